@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(Tessera VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the baker and the runtime are useless slow.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TESSERA_WERROR "Treat warnings in project code as errors" OFF)
+option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TESSERA_BUILD_TESTS "Build the test suite" ON)
+option(TESSERA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(TesseraDependencies)
+include(TesseraWarnings)
+include(TesseraShaders)
+
+if(TESSERA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The source tree's assets (scene recipes) and the shared folder are found at run time
+# relative to the build, so that programs work from build/bin without installing.
+set(TESSERA_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(baker)
+add_subdirectory(editor)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TESSERA_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

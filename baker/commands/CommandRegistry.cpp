@@ -1,0 +1,11 @@
+#include "commands/CommandRegistry.h"
+
+namespace tessera::baker {
+
+CommandList registerAllCommands(CLI::App& root) {
+    CommandList commands;
+    commands.push_back(registerInfoCommand(root));
+    return commands;
+}
+
+}  // namespace tessera::baker

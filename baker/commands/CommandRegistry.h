@@ -1,0 +1,27 @@
+#pragma once
+// tessera-bake's subcommands. Each command file defines a register function that adds a
+// CLI11 subcommand and returns what runs when it is chosen; main() only dispatches.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <vector>
+
+#include "tessera/core/Result.h"
+
+namespace tessera::baker {
+
+struct Command {
+    CLI::App* app;
+    std::function<Status()> run;
+};
+
+using CommandList = std::vector<Command>;
+
+// Every subcommand, in the order `--help` lists them.
+CommandList registerAllCommands(CLI::App& root);
+
+// Per-command registration (each in its own file).
+Command registerInfoCommand(CLI::App& root);
+
+}  // namespace tessera::baker

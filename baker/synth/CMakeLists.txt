@@ -1,0 +1,2 @@
+target_sources(tessera_baker_lib PRIVATE
+)

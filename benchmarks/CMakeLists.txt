@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark and whole-pipeline timings). Not part of ctest.

@@ -1,0 +1,11 @@
+# tessera_project_target(TARGET): the warning flags for Tessera's own code. Third-party
+# headers come in through imported targets, which CMake marks SYSTEM, so they stay quiet.
+function(tessera_project_target target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                                           -Wnon-virtual-dtor -Wcast-align -Wunused
+                                           -Woverloaded-virtual -Wnull-dereference
+                                           -Wimplicit-fallthrough)
+  if(TESSERA_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

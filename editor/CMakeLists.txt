@@ -1,0 +1,1 @@
+# editor: tessera-edit, built on engine/ (lands with the editor issue).

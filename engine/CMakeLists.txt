@@ -1,0 +1,9 @@
+# The runtime library, one CMake library per layer. Each layer links only the ones below it:
+#   core -> format -> ibr -> vulkan -> renderer -> ui
+# No layer here links OpenCV; format and ibr have no Vulkan (the baker links them too).
+add_subdirectory(core)
+add_subdirectory(format)
+add_subdirectory(ibr)
+add_subdirectory(vulkan)
+add_subdirectory(renderer)
+add_subdirectory(ui)

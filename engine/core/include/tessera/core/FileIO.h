@@ -1,0 +1,70 @@
+#pragma once
+// File I/O with the project's guarantees: reads that name the file in their errors, and
+// atomic writes (temp file in the same folder, fsync, rename) so that a crash or an error
+// never leaves a half-written output behind.
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "tessera/core/Result.h"
+
+namespace tessera {
+
+// Reads a whole file. Errors name the file.
+Result<std::vector<std::byte>> readFile(const std::filesystem::path& path);
+Result<std::string> readTextFile(const std::filesystem::path& path);
+
+// Writes bytes atomically: path.tmp-XXXX, fsync, rename over path.
+Status writeFileAtomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
+Status writeTextFileAtomic(const std::filesystem::path& path, std::string_view text);
+
+// A temporary output that becomes `path` only on commit(); otherwise it is removed when
+// destroyed. For outputs written piece by piece (e.g. a package streamed to disk).
+class AtomicFile {
+public:
+    static Result<AtomicFile> create(const std::filesystem::path& path);
+    AtomicFile(AtomicFile&& other) noexcept;
+    AtomicFile& operator=(AtomicFile&& other) noexcept;
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+    ~AtomicFile();
+
+    Status write(std::span<const std::byte> bytes);
+    // fsync + rename over the final path.
+    Status commit();
+
+private:
+    AtomicFile(std::filesystem::path path, std::filesystem::path tempPath, int fd);
+    void discard();
+
+    std::filesystem::path m_path;
+    std::filesystem::path m_tempPath;
+    int m_fd = -1;
+};
+
+// A read-only memory mapping of a whole file (empty files map to an empty span).
+class MappedFile {
+public:
+    static Result<MappedFile> open(const std::filesystem::path& path);
+    MappedFile(MappedFile&& other) noexcept;
+    MappedFile& operator=(MappedFile&& other) noexcept;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    ~MappedFile();
+
+    std::span<const std::byte> bytes() const { return {m_data, m_size}; }
+    const std::filesystem::path& path() const { return m_path; }
+
+private:
+    MappedFile() = default;
+    void release();
+
+    std::filesystem::path m_path;
+    const std::byte* m_data = nullptr;
+    size_t m_size = 0;
+};
+
+}  // namespace tessera

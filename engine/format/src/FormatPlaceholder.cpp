@@ -1,0 +1,1 @@
+// Replaced by the package reader and writer.

@@ -1,0 +1,9 @@
+# ibr: cameras, planes and quads, the shape-preserving warp solver, view selection and
+# blending weights. Shared by the baker and the runtime: no Vulkan, no OpenCV.
+add_library(tessera_ibr
+  src/Camera.cpp
+)
+add_library(tessera::ibr ALIAS tessera_ibr)
+target_include_directories(tessera_ibr PUBLIC include)
+target_link_libraries(tessera_ibr PUBLIC tessera::core tessera::format Eigen3::Eigen)
+tessera_project_target(tessera_ibr)

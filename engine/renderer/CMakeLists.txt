@@ -1,0 +1,5 @@
+# renderer: streaming, per-label batches, blending, hole filling. (Runtime issue.)
+add_library(tessera_renderer INTERFACE)
+add_library(tessera::renderer ALIAS tessera_renderer)
+target_include_directories(tessera_renderer INTERFACE include)
+target_link_libraries(tessera_renderer INTERFACE tessera::vulkan tessera::ibr tessera::format)

@@ -1,0 +1,5 @@
+# ui: the Dear ImGui layer (debug panel, editor panels). (Runtime issue.)
+add_library(tessera_ui INTERFACE)
+add_library(tessera::ui ALIAS tessera_ui)
+target_include_directories(tessera_ui INTERFACE include)
+target_link_libraries(tessera_ui INTERFACE tessera::renderer)

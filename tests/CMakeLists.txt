@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+# Real captures live beside the repository in ../shared/datasets; tests that use them skip
+# with a message when the folder is absent (a user's clone).
+get_filename_component(TESSERA_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+
+# tessera_add_test(NAME SOURCES ... LIBS ...): one gtest executable, its tests discovered
+# into ctest.
+function(tessera_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    TESSERA_SHARED_DIR="${TESSERA_SHARED_DIR}"
+    TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TESSERA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    TESSERA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  tessera_project_target(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(format)
+add_subdirectory(colmap)
+add_subdirectory(synth)
+add_subdirectory(ibr)
+add_subdirectory(tools)

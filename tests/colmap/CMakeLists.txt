@@ -1,0 +1,1 @@
+# Tests for colmap (see tests/CMakeLists.txt for tessera_add_test).

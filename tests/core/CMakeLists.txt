@@ -1,0 +1,3 @@
+tessera_add_test(test_core
+  SOURCES ByteReaderTest.cpp FileIOTest.cpp
+  LIBS tessera::core)

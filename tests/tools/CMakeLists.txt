@@ -1,0 +1,1 @@
+# Tests for tools (see tests/CMakeLists.txt for tessera_add_test).
