@@ -1,0 +1,98 @@
+#pragma once
+// A COLMAP sparse model (cameras, images, points3D) in memory, and its text and binary
+// readers and writers. The layouts follow COLMAP's documentation (Output Format). Readers
+// are safe for untrusted input: malformed files give an Error naming the file, the line (text)
+// or byte offset (binary) and what is wrong.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tessera/core/Result.h"
+
+namespace tessera::colmap {
+
+// COLMAP's camera model ids (src/colmap/sensor/models.h), in id order.
+enum class CameraModel : int {
+    SimplePinhole = 0,
+    Pinhole = 1,
+    SimpleRadial = 2,
+    Radial = 3,
+    OpenCV = 4,
+    OpenCVFisheye = 5,
+    FullOpenCV = 6,
+    FOV = 7,
+    SimpleRadialFisheye = 8,
+    RadialFisheye = 9,
+    ThinPrismFisheye = 10,
+};
+
+// "PINHOLE" etc. as COLMAP spells them; number of parameters each model takes.
+std::string_view cameraModelName(CameraModel model);
+Result<CameraModel> cameraModelFromName(std::string_view name);
+Result<CameraModel> cameraModelFromId(int id);
+int cameraModelParamCount(CameraModel model);
+
+constexpr uint64_t kInvalidPoint3D = static_cast<uint64_t>(-1);
+
+struct Camera {
+    uint32_t id = 0;
+    CameraModel model = CameraModel::Pinhole;
+    uint64_t width = 0;
+    uint64_t height = 0;
+    std::vector<double> params;  // in COLMAP's order for the model (f/fx, fy, cx, cy, ...)
+};
+
+struct Observation {
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // pixel position, COLMAP convention
+    uint64_t point3DId = kInvalidPoint3D;          // kInvalidPoint3D when unmatched
+};
+
+struct Image {
+    uint32_t id = 0;
+    Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // world -> camera
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();         // world -> camera
+    uint32_t cameraId = 0;
+    std::string name;  // path relative to the images folder
+    std::vector<Observation> observations;
+};
+
+struct TrackElement {
+    uint32_t imageId = 0;
+    uint32_t observationIndex = 0;  // index into Image::observations
+};
+
+struct Point3D {
+    uint64_t id = 0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    std::array<uint8_t, 3> colour{0, 0, 0};
+    double error = 0;  // mean reprojection error in pixels
+    std::vector<TrackElement> track;
+};
+
+struct Model {
+    std::map<uint32_t, Camera> cameras;
+    std::map<uint32_t, Image> images;
+    std::map<uint64_t, Point3D> points;
+};
+
+enum class ModelFormat { Text, Binary };
+
+// Reads a model folder: `dir/cameras.txt|bin`, ... or, if those are absent, `dir/0/...`.
+// Text is used when both forms are present. Cross-references are validated (camera ids,
+// track image ids and observation indices, observation point ids).
+Result<Model> readModel(const std::filesystem::path& dir);
+Result<Model> readTextModel(const std::filesystem::path& dir);
+Result<Model> readBinaryModel(const std::filesystem::path& dir);
+
+// Writes the three files atomically into dir (created if missing).
+Status writeModel(const Model& model, const std::filesystem::path& dir, ModelFormat format);
+
+}  // namespace tessera::colmap
