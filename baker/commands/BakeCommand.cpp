@@ -1,0 +1,125 @@
+#include <fmt/format.h>
+#include <opencv2/core/utility.hpp>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "commands/CommandRegistry.h"
+#include "pipeline/Bake.h"
+#include "tessera/core/Log.h"
+
+namespace tessera::baker {
+
+namespace {
+
+Result<std::array<double, 3>> parsePrior(const std::string& text) {
+    std::array<double, 3> prior{};
+    std::stringstream in(text);
+    std::string item;
+    for (size_t i = 0; i < 3; ++i) {
+        if (!std::getline(in, item, ',')) return makeError("--prior: expected three numbers, got '{}'", text);
+        try {
+            prior[i] = std::stod(item);
+        } catch (...) {
+            return makeError("--prior: '{}' is not a number", item);
+        }
+        if (!(prior[i] >= 0)) return makeError("--prior: values must be >= 0");
+    }
+    if (prior[0] + prior[1] + prior[2] <= 0) return makeError("--prior: values must not all be 0");
+    return prior;
+}
+
+}  // namespace
+
+Command registerBakeCommand(CLI::App& root) {
+    struct Options {
+        std::string capture;
+        std::string out;
+        std::string prior = "1,1,1";
+        std::string slic = "slic";
+        int threads = 0;
+        bool noDense = false;
+        BakeOptions bake;
+    };
+    auto o = std::make_shared<Options>();
+    BakeOptions& b = o->bake;
+    CLI::App* app = root.add_subcommand(
+        "bake", "Bake a capture (images/ + sparse/) into a scene package: superpixels, depth "
+                "synthesis, FPLAN/PLAN/SWARP, and the MAP choice of a method per superpixel");
+    app->add_option("capture", o->capture, "Capture folder (images/, sparse/ or sparse/0, optional dense/, gt/)")
+        ->required();
+    app->add_option("-o,--out", o->out, "Output scene package (.tpk)")->required();
+    app->add_option("--threads", o->threads, "Worker threads (0: all cores); the output does not depend on it")
+        ->capture_default_str();
+    auto* input = "Input";
+    app->add_option("--max-size", b.import.maxSize, "Downscale images so the long side is at most this (0: keep)")
+        ->capture_default_str()->group(input);
+    app->add_option("--holdout", b.import.holdout,
+                    "Views kept out of the bake for evaluation: none, every8, or NAME,NAME,...")
+        ->capture_default_str()->group(input);
+    app->add_option("--dense", b.import.densePoints,
+                    "Dense points PLY with a .vis beside it (default: dense/points.ply or dense/fused.ply if present)")
+        ->group(input);
+    app->add_flag("--no-dense", o->noDense, "Ignore dense points even if present")->group(input);
+    auto* seg = "Superpixels";
+    app->add_option("--superpixel-size", b.superpixels.regionSize, "SLIC region size in pixels")
+        ->capture_default_str()->group(seg);
+    app->add_option("--compactness", b.superpixels.ruler, "SLIC compactness (ruler)")->capture_default_str()->group(seg);
+    app->add_option("--slic", o->slic, "SLIC variant: slic, slico, mslic")->capture_default_str()->group(seg);
+    auto* depth = "Depth";
+    app->add_option("--synth-fraction", b.synthesis.targetFraction,
+                    "Superpixels with fewer real samples than this fraction of their pixels get synthetic depth")
+        ->capture_default_str()->group(depth);
+    app->add_option("--synth-max-ratio", b.synthesis.maxInverseDepthRatio,
+                    "Sources whose inverse depths differ more than this ratio are inconsistent")
+        ->capture_default_str()->group(depth);
+    auto* geo = "Geometry";
+    app->add_option("--ransac-threshold", b.geometry.ransac.inlierThreshold,
+                    "PLAN inlier distance, relative to depth")->capture_default_str()->group(geo);
+    app->add_option("--ransac-min-points", b.geometry.ransac.minPoints, "PLAN needs at least this many real points")
+        ->capture_default_str()->group(geo);
+    app->add_option("--max-grazing", b.geometry.maxGrazingAngleDegrees,
+                    "PLAN rejected beyond this viewing angle (degrees)")->capture_default_str()->group(geo);
+    app->add_option("--warp-cell", b.geometry.warpCellSize, "SWARP mesh cell size in pixels")
+        ->capture_default_str()->group(geo);
+    app->add_option("--warp-similarity", b.geometry.warp.similarityWeight, "SWARP shape-preserving weight w_s")
+        ->capture_default_str()->group(geo);
+    auto* sel = "Selection (paper Eq. 10-13)";
+    app->add_option("--sigma-geom", b.selection.likelihood.sigmaGeom, "Geometric sigma, pixels")
+        ->capture_default_str()->group(sel);
+    app->add_option("--sigma-photo", b.selection.likelihood.sigmaPhoto, "Photometric sigma2 for SWARP (colour MSE)")
+        ->capture_default_str()->group(sel);
+    app->add_option("--sigma-photo-planar", b.selection.likelihood.sigmaPhotoPlanar,
+                    "Photometric sigma2 for FPLAN and PLAN (smaller: planar wins ties)")
+        ->capture_default_str()->group(sel);
+    app->add_option("--prior", o->prior, "Prior p(l) for FPLAN,PLAN,SWARP")->capture_default_str()->group(sel);
+    app->add_option("--neighbours", b.selection.neighbours,
+                    "Score against the K nearest views (0: all when <= 30 views, else 30)")
+        ->capture_default_str()->group(sel);
+
+    return Command{app, [o]() -> Status {
+        BakeOptions options = o->bake;
+        options.import.useDense = !o->noDense;
+        TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o->prior));
+        if (o->slic == "slic") options.superpixels.algorithm = SlicAlgorithm::Slic;
+        else if (o->slic == "slico") options.superpixels.algorithm = SlicAlgorithm::Slico;
+        else if (o->slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;
+        else return makeError("--slic: unknown variant '{}' (slic, slico, mslic)", o->slic);
+        if (o->threads < 0) return makeError("--threads must be >= 0");
+        const int threads = o->threads > 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+        cv::setNumThreads(threads);
+
+        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options));
+        logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
+                report.points, o->out, report.packageBytes / 1e6);
+        logInfo("stage times:\n{}", formatStageTimes(report));
+        logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
+        return {};
+    }};
+}
+
+}  // namespace tessera::baker

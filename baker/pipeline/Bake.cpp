@@ -1,0 +1,179 @@
+#include "pipeline/Bake.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "pipeline/Pack.h"
+#include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+
+namespace tessera::baker {
+namespace fs = std::filesystem;
+
+nlohmann::json BakeOptions::toJson() const {
+    const char* slic[] = {"slic", "slico", "mslic"};
+    return {
+        {"max_size", import.maxSize},
+        {"holdout", import.holdout},
+        {"dense", import.useDense},
+        {"superpixels",
+         {{"algorithm", slic[static_cast<int>(superpixels.algorithm)]},
+          {"region_size", superpixels.regionSize},
+          {"ruler", superpixels.ruler},
+          {"iterations", superpixels.iterations}}},
+        {"depth_samples", {{"max_reprojection_px", depthSamples.maxReprojectionErrorPx}}},
+        {"synthesis",
+         {{"target_fraction", synthesis.targetFraction},
+          {"candidates", synthesis.candidateCount},
+          {"sources", synthesis.sourceCount},
+          {"max_inverse_depth_ratio", synthesis.maxInverseDepthRatio},
+          {"sky", synthesis.skyEnabled}}},
+        {"geometry",
+         {{"ransac_threshold", geometry.ransac.inlierThreshold},
+          {"ransac_min_points", geometry.ransac.minPoints},
+          {"ransac_min_inliers", geometry.ransac.minInliers},
+          {"max_grazing_deg", geometry.maxGrazingAngleDegrees},
+          {"warp_cell", geometry.warpCellSize},
+          {"warp_similarity_weight", geometry.warp.similarityWeight}}},
+        {"selection",
+         {{"sigma_geom", selection.likelihood.sigmaGeom},
+          {"sigma_photo", selection.likelihood.sigmaPhoto},
+          {"sigma_photo_planar", selection.likelihood.sigmaPhotoPlanar},
+          {"prior", selection.likelihood.prior},
+          {"neighbours", selection.neighbours}}},
+    };
+}
+
+namespace {
+
+// Runs fn(view) for every view in parallel with a progress bar; the first error (in view
+// order) wins. Returns the stage time.
+template <class Fn>
+Result<double> forEachView(const char* stage, size_t count, const std::vector<std::string>& names,
+                           Fn fn) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::optional<Error>> errors(count);
+    {
+        Progress progress(stage, count, "views");
+        tbb::parallel_for(size_t{0}, count, [&](size_t v) {
+            Status s = fn(v);
+            if (!s) errors[v] = s.error().withContext(fmt::format("{} ({})", names[v], stage));
+            progress.advance();
+        });
+    }
+    for (auto& e : errors)
+        if (e) return *e;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outPath,
+                               const BakeOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    BakeReport report;
+    auto timed = [&](const char* stage, double seconds) { report.stages.push_back({stage, seconds}); };
+
+    auto t0 = std::chrono::steady_clock::now();
+    TESSERA_TRY(Capture capture, importCapture(capturePath, options.import));
+    timed("import", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const size_t n = capture.views.size();
+    std::vector<std::string> names;
+    for (const auto& v : capture.views) {
+        names.push_back(v.name);
+        report.megapixels += v.image.cols * static_cast<double>(v.image.rows) / 1e6;
+    }
+
+    std::vector<SuperpixelResult> superpixels(n);
+    TESSERA_TRY(double tSp, forEachView("superpixels", n, names, [&](size_t v) -> Status {
+        TESSERA_TRY(superpixels[v], computeSuperpixels(capture.views[v].image, options.superpixels));
+        return {};
+    }));
+    timed("superpixels", tSp);
+
+    std::vector<DepthSampleResult> samples(n);
+    TESSERA_TRY(double tDs, forEachView("depth samples", n, names, [&](size_t v) -> Status {
+        TESSERA_TRY(samples[v], computeDepthSamples(superpixels[v], capture.views[v].camera,
+                                                    capture.views[v].observations, options.depthSamples));
+        return {};
+    }));
+    timed("depth samples", tDs);
+
+    std::vector<DepthSynthesisResult> synthetic(n);
+    TESSERA_TRY(double tSy, forEachView("depth synthesis", n, names, [&](size_t v) -> Status {
+        TESSERA_TRY(synthetic[v], synthesiseDepth(superpixels[v], samples[v], options.synthesis));
+        return {};
+    }));
+    timed("depth synthesis", tSy);
+
+    std::vector<ViewGeometry> geometry(n);
+    TESSERA_TRY(double tGe, forEachView("geometry", n, names, [&](size_t v) -> Status {
+        TESSERA_TRY(geometry[v], buildGeometry(capture.views[v].camera, superpixels[v], samples[v],
+                                               synthetic[v], options.geometry));
+        return {};
+    }));
+    timed("geometry", tGe);
+
+    t0 = std::chrono::steady_clock::now();
+    std::vector<SelectionInput> selectionInputs;
+    for (size_t v = 0; v < n; ++v)
+        selectionInputs.push_back({&capture.views[v], &superpixels[v], &geometry[v]});
+    TESSERA_TRY(auto selection, selectLabels(selectionInputs, options.selection));
+    timed("selection", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+    t0 = std::chrono::steady_clock::now();
+    std::vector<PackInput> packInputs;
+    for (size_t v = 0; v < n; ++v)
+        packInputs.push_back({&capture.views[v], &superpixels[v], &geometry[v], &selection[v]});
+    TESSERA_TRY(report.packageBytes, writePackage(outPath, capture, packInputs, options.toJson()));
+    timed("pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+    report.views = n;
+    report.heldOut = capture.heldOut.size();
+    report.points = capture.pointCount;
+    report.viewNames = names;
+    for (const auto& s : selection) {
+        std::array<uint32_t, 3> counts{};
+        for (const auto& d : s.decisions) ++counts[static_cast<size_t>(d.label)];
+        report.labelCounts.push_back(counts);
+    }
+    report.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+}
+
+std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts) {
+    std::array<double, 3> mean{}, m2{};
+    const double n = static_cast<double>(counts.size());
+    std::vector<std::array<double, 3>> percent;
+    for (const auto& c : counts) {
+        const double total = std::max<double>(1, c[0] + c[1] + c[2]);
+        percent.push_back({100 * c[0] / total, 100 * c[1] / total, 100 * c[2] / total});
+    }
+    for (const auto& p : percent)
+        for (size_t l = 0; l < 3; ++l) mean[l] += p[l] / std::max(1.0, n);
+    for (const auto& p : percent)
+        for (size_t l = 0; l < 3; ++l) m2[l] += (p[l] - mean[l]) * (p[l] - mean[l]);
+    std::string out = fmt::format("{:<26}{:>16}{:>16}{:>16}\n", "", "FPLAN", "PLAN", "SWARP");
+    out += fmt::format("{:<26}", "% superpixels (mean ± sd)");
+    for (size_t l = 0; l < 3; ++l) {
+        const double sd = n > 1 ? std::sqrt(m2[l] / (n - 1)) : 0.0;
+        out += fmt::format("{:>16}", fmt::format("{:.2f} ± {:.2f}", mean[l], sd));
+    }
+    out += "\n";
+    return out;
+}
+
+std::string formatStageTimes(const BakeReport& report) {
+    std::string out;
+    for (const auto& s : report.stages) out += fmt::format("  {:<16} {:8.2f} s\n", s.stage, s.seconds);
+    out += fmt::format("  {:<16} {:8.2f} s  ({:.2f} s per megapixel, {:.2f} MP in {} views)\n", "total",
+                       report.totalSeconds, report.totalSeconds / std::max(1e-9, report.megapixels),
+                       report.megapixels, report.views);
+    return out;
+}
+
+}  // namespace tessera::baker

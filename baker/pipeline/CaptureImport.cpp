@@ -1,0 +1,230 @@
+#include "pipeline/CaptureImport.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "colmap/ColmapModel.h"
+#include "pipeline/DensePoints.h"
+#include "pipeline/Undistort.h"
+#include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+
+namespace tessera::baker {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ImageSlot {
+    const colmap::Image* image = nullptr;
+    const colmap::Camera* camera = nullptr;
+};
+
+// The scale from original pixels to baked pixels for a max-size policy.
+double scaleFor(uint64_t width, uint64_t height, int maxSize) {
+    const uint64_t longSide = std::max(width, height);
+    if (maxSize <= 0 || longSide <= static_cast<uint64_t>(maxSize)) return 1.0;
+    return static_cast<double>(maxSize) / static_cast<double>(longSide);
+}
+
+ibr::Camera pinholeCamera(const colmap::Camera& camera, const colmap::Image& image,
+                          double scale) {
+    ibr::Intrinsics in = undistortedIntrinsics(camera);
+    if (scale != 1.0) {
+        const int w = std::max(1, static_cast<int>(std::lround(in.width * scale)));
+        const int h = std::max(1, static_cast<int>(std::lround(in.height * scale)));
+        in = in.scaled(w, h);
+    }
+    return ibr::Camera::fromColmap(in, image.rotation, image.translation);
+}
+
+fs::path findDenseCloud(const fs::path& dir, const ImportOptions& options) {
+    if (!options.useDense) return {};
+    if (!options.densePoints.empty()) return options.densePoints;
+    for (const char* name : {"dense/points.ply", "dense/fused.ply"})
+        if (fs::exists(dir / name)) return dir / name;
+    return {};
+}
+
+Result<InputView> loadView(const fs::path& dir, const ImageSlot& slot, const ImportOptions& options) {
+    InputView view;
+    view.name = slot.image->name;
+    view.imagePath = dir / "images" / slot.image->name;
+    cv::Mat raw = cv::imread(view.imagePath.string(), cv::IMREAD_COLOR);
+    if (raw.empty())
+        return makeError("{}: missing or unreadable image", view.imagePath.string());
+    if (static_cast<uint64_t>(raw.cols) != slot.camera->width ||
+        static_cast<uint64_t>(raw.rows) != slot.camera->height)
+        return makeError("{}: image is {}x{} but its camera {} says {}x{}",
+                         view.imagePath.string(), raw.cols, raw.rows, slot.camera->id,
+                         slot.camera->width, slot.camera->height);
+    TESSERA_TRY(cv::Mat pinhole, undistortImage(raw, *slot.camera));
+    const double scale = scaleFor(slot.camera->width, slot.camera->height, options.maxSize);
+    view.camera = pinholeCamera(*slot.camera, *slot.image, scale);
+    if (scale != 1.0)
+        cv::resize(pinhole, view.image, cv::Size(view.camera.width(), view.camera.height()), 0,
+                   0, cv::INTER_AREA);
+    else
+        view.image = pinhole;
+    return view;
+}
+
+}  // namespace
+
+Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& sortedNames,
+                                              const std::string& policy) {
+    std::vector<std::string> out;
+    if (policy.empty() || policy == "none") return out;
+    if (policy == "every8") {
+        for (size_t i = 0; i < sortedNames.size(); i += 8) out.push_back(sortedNames[i]);
+        return out;
+    }
+    std::stringstream list(policy);
+    std::string name;
+    const std::set<std::string> known(sortedNames.begin(), sortedNames.end());
+    while (std::getline(list, name, ',')) {
+        if (name.empty()) continue;
+        if (!known.count(name))
+            return makeError("--holdout: '{}' is not an image of the model", name);
+        out.push_back(name);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options) {
+    if (!fs::is_directory(dir)) return makeError("{}: not a capture folder", dir.string());
+    if (!fs::is_directory(dir / "images"))
+        return makeError("{}: capture has no images/ folder", dir.string());
+    const fs::path sparse = dir / "sparse";
+    if (!fs::is_directory(sparse))
+        return makeError("{}: capture has no sparse/ folder (a COLMAP model)", dir.string());
+    TESSERA_TRY(colmap::Model model, colmap::readModel(sparse));
+    if (model.images.empty())
+        return makeError("{}: the model has no registered images", sparse.string());
+
+    // Sorted by name: the order of views in the package and of the every-8th holdout.
+    std::vector<ImageSlot> slots;
+    for (const auto& [id, image] : model.images) {
+        auto cam = model.cameras.find(image.cameraId);
+        if (cam == model.cameras.end())
+            return makeError("{}: image {} refers to unknown camera {}", sparse.string(),
+                             image.name, image.cameraId);
+        if (Status supported = checkSupported(cam->second); !supported)
+            return supported.error().withContext(sparse.string());
+        slots.push_back({&image, &cam->second});
+    }
+    std::sort(slots.begin(), slots.end(),
+              [](const ImageSlot& a, const ImageSlot& b) { return a.image->name < b.image->name; });
+    std::vector<std::string> names;
+    for (const auto& s : slots) names.push_back(s.image->name);
+    TESSERA_TRY(auto heldOut, heldOutNames(names, options.holdout));
+    const std::set<std::string> heldOutSet(heldOut.begin(), heldOut.end());
+
+    Capture capture;
+    capture.root = dir;
+    std::vector<ImageSlot> baked;
+    for (const auto& s : slots) {
+        if (heldOutSet.count(s.image->name)) {
+            const double scale = scaleFor(s.camera->width, s.camera->height, options.maxSize);
+            capture.heldOut.push_back(HeldOutView{s.image->name,
+                                                  fs::absolute(dir / "images" / s.image->name),
+                                                  pinholeCamera(*s.camera, *s.image, scale)});
+        } else {
+            baked.push_back(s);
+        }
+    }
+    if (baked.size() < 2)
+        return makeError("{}: need at least 2 views to bake, have {}", sparse.string(),
+                         baked.size());
+
+    // Images: decoded, undistorted and resized in parallel; errors reported in name order.
+    std::vector<std::optional<Result<InputView>>> loaded(baked.size());
+    {
+        Progress progress("import", baked.size(), "views");
+        tbb::parallel_for(size_t{0}, baked.size(), [&](size_t i) {
+            loaded[i].emplace(loadView(dir, baked[i], options));
+            progress.advance();
+        });
+    }
+    std::map<uint32_t, size_t> viewOfImageId;
+    for (size_t i = 0; i < baked.size(); ++i) {
+        if (!loaded[i]->ok()) return loaded[i]->error();
+        capture.views.push_back(std::move(*loaded[i]).value());
+        viewOfImageId[baked[i].image->id] = i;
+    }
+
+    // Sparse observations, mapped into each baked image's pinhole pixels.
+    std::set<uint64_t> usedPoints;
+    for (size_t i = 0; i < baked.size(); ++i) {
+        const colmap::Image& image = *baked[i].image;
+        InputView& view = capture.views[i];
+        const double scale = view.camera.width() / static_cast<double>(baked[i].camera->width);
+        for (const auto& obs : image.observations) {
+            if (obs.point3DId == colmap::kInvalidPoint3D) continue;
+            auto point = model.points.find(obs.point3DId);
+            if (point == model.points.end()) continue;  // validated by the reader
+            auto projected = view.camera.project(point->second.position);
+            const Eigen::Vector2d pixel = undistortPoint(obs.xy, *baked[i].camera) * scale;
+            if (!projected ||
+                (*projected - pixel).norm() > options.maxReprojectionError * scale)
+                continue;
+            view.observations.push_back(PointObservation{obs.point3DId, point->second.position, pixel});
+            usedPoints.insert(obs.point3DId);
+        }
+    }
+
+    // Dense points, if any: their observation is their projection.
+    const fs::path dense = findDenseCloud(dir, options);
+    if (!dense.empty()) {
+        TESSERA_TRY(auto densePoints, readDensePoints(dense));
+        std::vector<uint32_t> idsInOrder;  // COLMAP dense workspace order: by image id
+        for (const auto& [id, image] : model.images) idsInOrder.push_back(id);
+        const uint64_t firstId = model.points.empty() ? 1 : model.points.rbegin()->first + 1;
+        for (size_t p = 0; p < densePoints.size(); ++p) {
+            for (uint32_t index : densePoints[p].visibleIn) {
+                if (index >= idsInOrder.size())
+                    return makeError("{}.vis: point {} names image index {} of {}", dense.string(),
+                                     p, index, idsInOrder.size());
+                auto v = viewOfImageId.find(idsInOrder[index]);
+                if (v == viewOfImageId.end()) continue;  // held out
+                InputView& view = capture.views[v->second];
+                auto projected = view.camera.project(densePoints[p].position);
+                if (!projected || !view.camera.inImage(*projected)) continue;
+                view.observations.push_back(PointObservation{firstId + p, densePoints[p].position, *projected});
+                usedPoints.insert(firstId + p);
+            }
+        }
+        logInfo("import: {} dense points from {}", densePoints.size(), dense.string());
+    }
+    capture.pointCount = usedPoints.size();
+
+    // A synthetic capture's ground-truth test cameras.
+    const fs::path gt = dir / "gt";
+    if (fs::is_directory(gt / "sparse")) {
+        capture.hasGroundTruth = true;
+        TESSERA_TRY(colmap::Model gtModel, colmap::readModel(gt / "sparse"));
+        for (const auto& [id, image] : gtModel.images) {
+            auto cam = gtModel.cameras.find(image.cameraId);
+            if (cam == gtModel.cameras.end())
+                return makeError("{}: test image {} refers to unknown camera {}",
+                                 (gt / "sparse").string(), image.name, image.cameraId);
+            const double scale = scaleFor(cam->second.width, cam->second.height, options.maxSize);
+            capture.heldOut.push_back(HeldOutView{image.name,
+                                                  fs::absolute(gt / "images" / image.name),
+                                                  pinholeCamera(cam->second, image, scale)});
+        }
+    }
+    std::sort(capture.heldOut.begin(), capture.heldOut.end(),
+              [](const HeldOutView& a, const HeldOutView& b) { return a.name < b.name; });
+    return capture;
+}
+
+}  // namespace tessera::baker

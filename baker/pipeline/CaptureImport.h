@@ -1,0 +1,66 @@
+#pragma once
+// Stage 1 of the bake: a capture folder (images/, sparse/, optional dense points, optional
+// gt/) becomes undistorted pinhole views with their point observations, plus the held-out
+// cameras kept out of the bake for evaluation.
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stages/DepthSamples.h"
+#include "tessera/core/Result.h"
+#include "tessera/ibr/Camera.h"
+
+namespace tessera::baker {
+
+struct InputView {
+    std::string name;                  // image name as in the model ("0003.jpg")
+    std::filesystem::path imagePath;   // where it was read from
+    cv::Mat image;                     // CV_8UC3 BGR, undistorted, resized
+    ibr::Camera camera;                // pinhole, matching `image`
+    std::vector<PointObservation> observations;
+};
+
+// A camera kept out of the bake; its photo is the ground truth for evaluation.
+struct HeldOutView {
+    std::string name;
+    std::filesystem::path imagePath;   // absolute path of the reference photo
+    ibr::Camera camera;                // pinhole, at the baked image scale
+};
+
+struct Capture {
+    std::filesystem::path root;
+    std::vector<InputView> views;      // sorted by name
+    std::vector<HeldOutView> heldOut;  // sorted by name
+    uint64_t pointCount = 0;           // 3D points with at least one baked observation
+    bool hasGroundTruth = false;       // a synthetic capture's gt/ folder
+};
+
+struct ImportOptions {
+    // Downscale so that the long side is at most this many pixels (0: keep the size).
+    int maxSize = 0;
+    // "none", "every8" (every 8th image sorted by name, starting with the first), or a
+    // comma-separated list of image names.
+    std::string holdout = "none";
+    // Optional dense points: a PLY with x, y, z and a COLMAP-style .vis file beside it
+    // (`points.ply.vis`). Empty: look for dense/points.ply, then dense/fused.ply.
+    std::filesystem::path densePoints;
+    bool useDense = true;
+    // Observations farther than this from the point's projection are dropped (pixels at the
+    // original image size).
+    double maxReprojectionError = 4.0;
+};
+
+// Reads and validates the capture. Errors name the file (and line) and what is wrong.
+// Safe for untrusted input.
+Result<Capture> importCapture(const std::filesystem::path& dir, const ImportOptions& options);
+
+// The names of the views held out by a --holdout policy, or an error for an unknown name.
+Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& sortedNames,
+                                              const std::string& policy);
+
+}  // namespace tessera::baker

@@ -1,0 +1,298 @@
+#include "pipeline/Selection.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <unordered_map>
+
+#include "tessera/core/Progress.h"
+#include "tessera/ibr/Quad.h"
+
+namespace tessera::baker {
+
+namespace {
+
+constexpr int kMaxPixelsPerSuperpixel = 400;  // evaluated pixels (a deterministic stride)
+constexpr double kFailedGeometricErrorPx = 100;
+
+// The pixels of every superpixel, in raster order (compressed rows).
+struct PixelLists {
+    std::vector<int> offsets;             // superpixel s: [offsets[s], offsets[s+1])
+    std::vector<Eigen::Vector2i> pixels;  // integer pixel indices
+};
+
+PixelLists buildPixelLists(const SuperpixelResult& sp) {
+    PixelLists lists;
+    const int n = sp.count();
+    lists.offsets.assign(static_cast<size_t>(n) + 1, 0);
+    const cv::Mat& labels = sp.labels;
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x) ++lists.offsets[static_cast<size_t>(labels.at<int32_t>(y, x)) + 1];
+    std::partial_sum(lists.offsets.begin(), lists.offsets.end(), lists.offsets.begin());
+    lists.pixels.resize(static_cast<size_t>(lists.offsets.back()));
+    std::vector<int> cursor(lists.offsets.begin(), lists.offsets.end() - 1);
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            lists.pixels[static_cast<size_t>(cursor[static_cast<size_t>(labels.at<int32_t>(y, x))]++)] =
+                Eigen::Vector2i(x, y);
+    return lists;
+}
+
+// Bilinear colour of a BGR8 image at a continuous pixel position (COLMAP convention),
+// in [0, 1]; nothing outside the image.
+std::optional<Eigen::Vector3f> sampleColour(const cv::Mat& image, const Eigen::Vector2d& q) {
+    if (!(q.x() >= 0 && q.y() >= 0 && q.x() < image.cols && q.y() < image.rows)) return std::nullopt;
+    const double fx = q.x() - 0.5, fy = q.y() - 0.5;
+    const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+    const float ax = static_cast<float>(fx - x0), ay = static_cast<float>(fy - y0);
+    const int xa = std::clamp(x0, 0, image.cols - 1), xb = std::clamp(x0 + 1, 0, image.cols - 1);
+    const int ya = std::clamp(y0, 0, image.rows - 1), yb = std::clamp(y0 + 1, 0, image.rows - 1);
+    auto px = [&](int x, int y) {
+        const cv::Vec3b& c = image.at<cv::Vec3b>(y, x);
+        return Eigen::Vector3f(c[0], c[1], c[2]);
+    };
+    const Eigen::Vector3f top = (1 - ax) * px(xa, ya) + ax * px(xb, ya);
+    const Eigen::Vector3f bottom = (1 - ax) * px(xa, yb) + ax * px(xb, yb);
+    return ((1 - ay) * top + ay * bottom) / 255.0f;
+}
+
+Eigen::Vector3f pixelColour(const cv::Mat& image, const Eigen::Vector2i& p) {
+    const cv::Vec3b& c = image.at<cv::Vec3b>(p.y(), p.x());
+    return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
+}
+
+// The K nearest other views of each view, by camera centre distance (ties by index).
+std::vector<std::vector<int>> nearestViews(std::span<const SelectionInput> views, int k) {
+    const int n = static_cast<int>(views.size());
+    if (k <= 0) k = n <= 31 ? n - 1 : 30;
+    std::vector<std::vector<int>> out(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        std::vector<std::pair<double, int>> byDistance;
+        const Eigen::Vector3d c = views[static_cast<size_t>(j)].view->camera.centre();
+        for (int i = 0; i < n; ++i)
+            if (i != j)
+                byDistance.push_back({(views[static_cast<size_t>(i)].view->camera.centre() - c).norm(), i});
+        std::sort(byDistance.begin(), byDistance.end());
+        for (int m = 0; m < std::min<int>(k, static_cast<int>(byDistance.size())); ++m)
+            out[static_cast<size_t>(j)].push_back(byDistance[static_cast<size_t>(m)].second);
+        std::sort(out[static_cast<size_t>(j)].begin(), out[static_cast<size_t>(j)].end());
+    }
+    return out;
+}
+
+struct Evaluator {
+    std::span<const SelectionInput> views;
+    const std::vector<PixelLists>& pixelLists;
+    const std::unordered_map<uint64_t, std::vector<int>>& pointViews;
+    const SelectionOptions& options;
+
+    // Is superpixel s of view j (without real points) visible in view i? Its centre at its
+    // depth must land in i and not lie behind what i sees there.
+    bool visibleByDepth(int j, int s, int i) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        const auto& vi = views[static_cast<size_t>(i)];
+        const auto& g = vj.geometry->superpixels[static_cast<size_t>(s)];
+        const Eigen::Vector3d centre = vj.view->camera.unproject(
+            vj.superpixels->superpixels[static_cast<size_t>(s)].centroid, g.fplanDepth);
+        auto q = vi.view->camera.project(centre);
+        if (!q || !vi.view->camera.inImage(*q)) return false;
+        const int id = vi.superpixels->labels.at<int32_t>(static_cast<int>(q->y()), static_cast<int>(q->x()));
+        const auto& there = vi.geometry->superpixels[static_cast<size_t>(id)];
+        if (!there.hasDepth) return true;
+        return vi.view->camera.depthOf(centre) <= options.occlusionTolerance * there.fplanDepth;
+    }
+
+    std::vector<int> targetsOf(int j, int s, const std::vector<int>& neighbours) const {
+        const auto& samples = views[static_cast<size_t>(j)].geometry->samples[static_cast<size_t>(s)];
+        std::vector<int> targets;
+        if (samples.realCount > 0) {
+            std::vector<char> seen(views.size(), 0);
+            for (int k = 0; k < samples.realCount; ++k) {
+                auto it = pointViews.find(samples.samples[static_cast<size_t>(k)].pointId);
+                if (it == pointViews.end()) continue;
+                for (int v : it->second) seen[static_cast<size_t>(v)] = 1;
+            }
+            for (int i : neighbours)
+                if (seen[static_cast<size_t>(i)]) targets.push_back(i);
+        } else {
+            for (int i : neighbours)
+                if (visibleByDepth(j, s, i)) targets.push_back(i);
+        }
+        return targets;
+    }
+
+    // Photometric MSE and geometric errors of one mapping of s from view j into view i.
+    template <class MapPixel, class MapSample>
+    ViewEvidence evaluate(int j, int s, int i, Label label, MapPixel mapPixel,
+                          MapSample mapSample) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        const auto& vi = views[static_cast<size_t>(i)];
+        const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+        const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
+        const int count = end - begin;
+        const int stride = std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
+        double sum = 0;
+        int used = 0;
+        for (int k = begin; k < end; k += stride) {
+            const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
+            const Eigen::Vector2d source(p.x() + 0.5, p.y() + 0.5);
+            auto q = mapPixel(k - begin, source);
+            std::optional<Eigen::Vector3f> target;
+            if (q) target = sampleColour(vi.view->image, *q);
+            if (target)
+                sum += (pixelColour(vj.view->image, p) - *target).squaredNorm() / 3.0;
+            else
+                sum += options.outsidePenalty;
+            ++used;
+        }
+        ViewEvidence evidence;
+        evidence.logPhoto = logPhotometric(used ? sum / used : options.outsidePenalty, label,
+                                           options.likelihood);
+        const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
+        std::vector<double> errors;
+        for (int k = 0; k < samples.realCount; ++k) {
+            auto truth = vi.view->camera.project(samples.world[static_cast<size_t>(k)]);
+            if (!truth) continue;
+            auto mapped = mapSample(k);
+            errors.push_back(mapped ? (*mapped - *truth).norm() : kFailedGeometricErrorPx);
+        }
+        evidence.logGeom = logGeometric(errors, static_cast<size_t>(samples.realCount),
+                                        options.likelihood.sigmaGeom);
+        return evidence;
+    }
+
+    ViewEvidence failed(int j, int s, Label label) const {
+        const auto& samples = views[static_cast<size_t>(j)].geometry->samples[static_cast<size_t>(s)];
+        std::vector<double> errors(static_cast<size_t>(samples.realCount), kFailedGeometricErrorPx);
+        return ViewEvidence{logGeometric(errors, errors.size(), options.likelihood.sigmaGeom),
+                            logPhotometric(options.outsidePenalty, label, options.likelihood)};
+    }
+
+    ViewEvidence planar(int j, int s, int i, Label label, const ibr::Plane& plane) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        auto h = ibr::planeHomography(vj.view->camera, views[static_cast<size_t>(i)].view->camera, plane);
+        if (!h) return failed(j, s, label);
+        const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
+        return evaluate(
+            j, s, i, label, [&](int, const Eigen::Vector2d& p) { return ibr::applyHomography(*h, p); },
+            [&](int k) { return ibr::applyHomography(*h, samples.samples[static_cast<size_t>(k)].pixel); });
+    }
+
+    ViewEvidence warped(int j, int s, int i, const std::vector<ibr::MeshLocation>& pixelLocations) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        const auto& g = vj.geometry->superpixels[static_cast<size_t>(s)];
+        const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
+        const ibr::Camera& target = views[static_cast<size_t>(i)].view->camera;
+        std::vector<Eigen::Vector2d> targets;
+        for (const auto& w : samples.world) {
+            auto q = target.project(w);
+            if (!q) return failed(j, s, Label::SWarp);
+            targets.push_back(*q);
+        }
+        auto solved = g.warp->solve(targets);
+        if (!solved) return failed(j, s, Label::SWarp);
+        const std::vector<Eigen::Vector2d>& v = *solved;
+        const auto& tris = g.mesh.triangles;
+        auto through = [&](const ibr::MeshLocation& loc) {
+            const auto& t = tris[loc.triangle];
+            return std::optional<Eigen::Vector2d>(loc.barycentric[0] * v[t[0]] + loc.barycentric[1] * v[t[1]] +
+                                                  loc.barycentric[2] * v[t[2]]);
+        };
+        const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+        const int count = lists.offsets[static_cast<size_t>(s) + 1] - lists.offsets[static_cast<size_t>(s)];
+        const int stride = std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
+        return evaluate(
+            j, s, i, Label::SWarp,
+            [&](int k, const Eigen::Vector2d&) { return through(pixelLocations[static_cast<size_t>(k / stride)]); },
+            [&](int k) { return through(g.warp->sampleLocation(static_cast<size_t>(k))); });
+    }
+
+    void decide(int j, int s, const std::vector<int>& neighbours, SuperpixelDecision& decision,
+                std::vector<TargetTerms>& terms) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        const auto& g = vj.geometry->superpixels[static_cast<size_t>(s)];
+        LabelPosterior posterior(options.likelihood);
+        if (!g.hasPlane) posterior.markImpossible(Label::Plan);
+        if (!g.warp) posterior.markImpossible(Label::SWarp);
+        if (g.hasDepth) {
+            // Where each evaluated pixel lies in the source mesh: the same for every target.
+            std::vector<ibr::MeshLocation> locations;
+            if (g.warp) {
+                const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+                const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
+                const int stride = std::max(1, (end - begin + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
+                for (int k = begin; k < end; k += stride) {
+                    const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
+                    locations.push_back(ibr::locateInMesh(g.mesh, Eigen::Vector2d(p.x() + 0.5, p.y() + 0.5)));
+                }
+            }
+            const ibr::Plane fronto = ibr::frontoParallelPlane(vj.view->camera, g.fplanDepth);
+            for (int i : targetsOf(j, s, neighbours)) {
+                TargetTerms t;
+                t.superpixel = static_cast<uint32_t>(s);
+                t.targetView = static_cast<uint32_t>(i);
+                std::array<ViewEvidence, kLabelCount> evidence{};
+                evidence[0] = planar(j, s, i, Label::FPlan, fronto);
+                if (g.hasPlane) evidence[1] = planar(j, s, i, Label::Plan, g.plane);
+                if (g.warp) evidence[2] = warped(j, s, i, locations);
+                for (Label l : kAllLabels) {
+                    const int li = labelIndex(l);
+                    if ((l == Label::Plan && !g.hasPlane) || (l == Label::SWarp && !g.warp)) continue;
+                    posterior.add(l, evidence[static_cast<size_t>(li)]);
+                    t.logGeom[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logGeom);
+                    t.logPhoto[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logPhoto);
+                }
+                terms.push_back(t);
+                ++decision.targets;
+            }
+        }
+        decision.label = posterior.best();
+        for (Label l : kAllLabels) {
+            const auto li = static_cast<size_t>(labelIndex(l));
+            decision.logGeom[li] = posterior.logGeom(l);
+            decision.logPhoto[li] = posterior.logPhoto(l);
+            decision.logPosterior[li] = posterior.logPosterior(l);
+        }
+    }
+};
+
+}  // namespace
+
+Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
+                                                const SelectionOptions& options) {
+    if (options.likelihood.sigmaGeom <= 0 || options.likelihood.sigmaPhoto <= 0 ||
+        options.likelihood.sigmaPhotoPlanar <= 0)
+        return makeError("selection: sigmas must be positive");
+    std::vector<PixelLists> pixelLists(views.size());
+    tbb::parallel_for(size_t{0}, views.size(),
+                      [&](size_t v) { pixelLists[v] = buildPixelLists(*views[v].superpixels); });
+    std::unordered_map<uint64_t, std::vector<int>> pointViews;
+    for (size_t v = 0; v < views.size(); ++v)
+        for (const auto& obs : views[v].view->observations) pointViews[obs.pointId].push_back(static_cast<int>(v));
+    for (auto& [id, list] : pointViews) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    const auto neighbours = nearestViews(views, options.neighbours);
+    const Evaluator evaluator{views, pixelLists, pointViews, options};
+
+    std::vector<ViewSelection> out(views.size());
+    Progress progress("selection", views.size(), "views");
+    for (size_t j = 0; j < views.size(); ++j) {
+        const int n = views[j].superpixels->count();
+        std::vector<std::vector<TargetTerms>> terms(static_cast<size_t>(n));
+        out[j].decisions.resize(static_cast<size_t>(n));
+        tbb::parallel_for(0, n, [&](int s) {
+            evaluator.decide(static_cast<int>(j), s, neighbours[j], out[j].decisions[static_cast<size_t>(s)],
+                             terms[static_cast<size_t>(s)]);
+        });
+        for (auto& t : terms) out[j].terms.insert(out[j].terms.end(), t.begin(), t.end());
+        progress.advance();
+    }
+    return out;
+}
+
+}  // namespace tessera::baker

@@ -1,0 +1,67 @@
+#pragma once
+// Stage 6 of the bake: the MAP choice of a rendering method per superpixel (paper Eq. 10-13).
+// Every superpixel of view j is re-rendered into each other view i it is visible in, with
+// each method: its pixels are mapped into i (a plane homography for FPLAN and PLAN, the
+// solved warp for SWARP) and compared with i's colours (photometric term), and its real
+// points are mapped the same way and compared with where they truly project (geometric
+// term). Occlusion-aware: a view counts only where the superpixel is visible in it.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pipeline/CaptureImport.h"
+#include "pipeline/Geometry.h"
+#include "pipeline/Labels.h"
+#include "pipeline/Likelihood.h"
+#include "stages/Superpixels.h"
+#include "tessera/core/Result.h"
+
+namespace tessera::baker {
+
+struct SelectionOptions {
+    LikelihoodOptions likelihood;
+    // Evaluate against the K nearest views (by camera centre); 0: all views when there are
+    // at most 30, else the 30 nearest.
+    int neighbours = 0;
+    // Squared colour error charged for a pixel a method maps outside the target image.
+    double outsidePenalty = 0.1;
+    // A synthetic-depth superpixel counts as visible in a view when its depth there is at
+    // most this factor times the depth of what the view sees at that place.
+    double occlusionTolerance = 1.15;
+};
+
+// The per-target-view numbers behind one decision (for the editor's inspector).
+struct TargetTerms {
+    uint32_t superpixel = 0;
+    uint32_t targetView = 0;
+    std::array<float, kLabelCount> logGeom{};
+    std::array<float, kLabelCount> logPhoto{};
+};
+
+struct SuperpixelDecision {
+    Label label = Label::FPlan;
+    std::array<double, kLabelCount> logGeom{};
+    std::array<double, kLabelCount> logPhoto{};
+    std::array<double, kLabelCount> logPosterior{};
+    int targets = 0;  // views evaluated
+};
+
+struct ViewSelection {
+    std::vector<SuperpixelDecision> decisions;
+    std::vector<TargetTerms> terms;  // sorted by superpixel, then target view
+};
+
+// What selection needs of each baked view.
+struct SelectionInput {
+    const InputView* view = nullptr;
+    const SuperpixelResult* superpixels = nullptr;
+    const ViewGeometry* geometry = nullptr;
+};
+
+// Decides the labels of every view. Deterministic whatever the thread count.
+Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
+                                                const SelectionOptions& options);
+
+}  // namespace tessera::baker

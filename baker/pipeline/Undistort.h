@@ -1,0 +1,27 @@
+#pragma once
+// Undistortion of COLMAP camera models to pinhole: every baked image is pinhole, keeping its
+// size, focal lengths and principal point; the model's distortion is removed by remapping.
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "colmap/ColmapModel.h"
+#include "tessera/core/Result.h"
+#include "tessera/ibr/Camera.h"
+
+namespace tessera::baker {
+
+// An error for cameras the baker cannot undistort (a parameter count that does not match,
+// non-finite or non-positive focal length, zero size).
+Status checkSupported(const colmap::Camera& camera);
+
+// The pinhole intrinsics of the undistorted image (same size as the original).
+ibr::Intrinsics undistortedIntrinsics(const colmap::Camera& camera);
+
+// The image with the model's distortion removed (a copy for pinhole models).
+Result<cv::Mat> undistortImage(const cv::Mat& image, const colmap::Camera& camera);
+
+// A distorted pixel position -> its position in the undistorted image.
+Eigen::Vector2d undistortPoint(const Eigen::Vector2d& pixel, const colmap::Camera& camera);
+
+}  // namespace tessera::baker
