@@ -1,2 +1,8 @@
 target_sources(tessera_baker_lib PRIVATE
+  CameraModelTable.cpp
+  ColmapModel.cpp
+  ColmapTextReader.cpp
+  ColmapTextWriter.cpp
+  ColmapBinaryReader.cpp
+  ColmapBinaryWriter.cpp
 )

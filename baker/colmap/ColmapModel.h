@@ -92,7 +92,24 @@ Result<Model> readModel(const std::filesystem::path& dir);
 Result<Model> readTextModel(const std::filesystem::path& dir);
 Result<Model> readBinaryModel(const std::filesystem::path& dir);
 
-// Writes the three files atomically into dir (created if missing).
+// Writes the three files atomically into dir (created if missing). Deterministic: the same
+// model gives the same bytes. Text doubles use the shortest form that reads back exactly.
 Status writeModel(const Model& model, const std::filesystem::path& dir, ModelFormat format);
+Status writeTextModel(const Model& model, const std::filesystem::path& dir);
+Status writeBinaryModel(const Model& model, const std::filesystem::path& dir);
+
+// Checks the cross-references readModel checks (every image's camera exists, every track
+// element names an existing image and an observation index inside it that observes this
+// point, every matched observation names an existing point), and that each camera has the
+// parameter count of its model. `context` prefixes the errors (e.g. the model folder).
+Status validateModel(const Model& model, std::string_view context);
+// The same, with errors about cameras, images and tracks prefixed by their own context (the
+// readers pass the file each comes from).
+Status validateModel(const Model& model, std::string_view camerasContext,
+                     std::string_view imagesContext, std::string_view pointsContext);
+
+// Which form readModel would read in dir (after resolving dir/0), or an error when neither
+// a complete text nor a complete binary model is there. Sets `resolved` to the folder used.
+Result<ModelFormat> detectModel(const std::filesystem::path& dir, std::filesystem::path& resolved);
 
 }  // namespace tessera::colmap
