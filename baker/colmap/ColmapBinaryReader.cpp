@@ -86,8 +86,7 @@ constexpr uint64_t kObservationBytes = 8 + 8 + 8;
 constexpr uint64_t kPointMinBytes = 8 + 3 * 8 + 3 + 8 + 8;
 constexpr uint64_t kTrackElementBytes = 4 + 4;
 
-Status readCameras(const fs::path& file, Model& model) {
-    TESSERA_TRY(auto bytes, readFile(file));
+Status parseCameras(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("camera count", kCameraMinBytes));
     for (uint64_t c = 0; c < count; ++c) {
@@ -112,8 +111,7 @@ Status readCameras(const fs::path& file, Model& model) {
     return in.expectEnd();
 }
 
-Status readImages(const fs::path& file, Model& model) {
-    TESSERA_TRY(auto bytes, readFile(file));
+Status parseImages(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("image count", kImageMinBytes));
     for (uint64_t n = 0; n < count; ++n) {
@@ -145,8 +143,7 @@ Status readImages(const fs::path& file, Model& model) {
     return in.expectEnd();
 }
 
-Status readPoints(const fs::path& file, Model& model) {
-    TESSERA_TRY(auto bytes, readFile(file));
+Status parsePoints(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("point count", kPointMinBytes));
     for (uint64_t n = 0; n < count; ++n) {
@@ -177,10 +174,19 @@ Status readPoints(const fs::path& file, Model& model) {
 }  // namespace
 
 Result<Model> readBinaryModel(const fs::path& dir) {
+    TESSERA_TRY(auto cameras, readFile(dir / "cameras.bin"));
+    TESSERA_TRY(auto images, readFile(dir / "images.bin"));
+    TESSERA_TRY(auto points, readFile(dir / "points3D.bin"));
+    return parseBinaryModel(cameras, images, points, dir);
+}
+
+Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
+                               std::span<const std::byte> images,
+                               std::span<const std::byte> points, const fs::path& dir) {
     Model model;
-    TESSERA_CHECK(readCameras(dir / "cameras.bin", model));
-    TESSERA_CHECK(readImages(dir / "images.bin", model));
-    TESSERA_CHECK(readPoints(dir / "points3D.bin", model));
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.bin", model));
+    TESSERA_CHECK(parseImages(images, dir / "images.bin", model));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.bin", model));
     TESSERA_CHECK(validateModel(model, (dir / "cameras.bin").string(),
                                 (dir / "images.bin").string(), (dir / "points3D.bin").string()));
     return model;

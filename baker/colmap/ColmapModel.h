@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -91,6 +92,11 @@ enum class ModelFormat { Text, Binary };
 Result<Model> readModel(const std::filesystem::path& dir);
 Result<Model> readTextModel(const std::filesystem::path& dir);
 Result<Model> readBinaryModel(const std::filesystem::path& dir);
+// The binary reader on file contents already in memory; `dir` only names the files in errors.
+Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
+                               std::span<const std::byte> images,
+                               std::span<const std::byte> points,
+                               const std::filesystem::path& dir);
 
 // Writes the three files atomically into dir (created if missing). Deterministic: the same
 // model gives the same bytes. Text doubles use the shortest form that reads back exactly.
