@@ -5,4 +5,6 @@ target_sources(tessera_baker_lib PRIVATE
   ColmapTextWriter.cpp
   ColmapBinaryReader.cpp
   ColmapBinaryWriter.cpp
+  CameraModels.cpp
+  ModelStats.cpp
 )
