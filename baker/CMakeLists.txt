@@ -18,6 +18,7 @@ tessera_project_target(tessera_baker_lib)
 add_subdirectory(colmap)
 add_subdirectory(synth)
 add_subdirectory(commands)
+add_subdirectory(stages)
 
 add_executable(tessera-bake main.cpp)
 target_link_libraries(tessera-bake PRIVATE tessera::baker)

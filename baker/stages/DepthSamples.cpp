@@ -1,0 +1,77 @@
+#include "stages/DepthSamples.h"
+
+#include "stages/StageTimer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera::baker {
+
+double medianDepth(const std::vector<DepthSample>& samples) {
+    if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> depths;
+    depths.reserve(samples.size());
+    for (const DepthSample& s : samples) depths.push_back(s.depth);
+    const size_t mid = depths.size() / 2;
+    std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid), depths.end());
+    const double upper = depths[mid];
+    if (depths.size() % 2 == 1) return upper;
+    const double lower = *std::max_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid));
+    return 0.5 * (lower + upper);
+}
+
+Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixels,
+                                              const ibr::Camera& camera,
+                                              const std::vector<PointObservation>& observations,
+                                              const DepthSampleOptions& options) {
+    StageTimer timer;
+    const cv::Mat& labels = superpixels.labels;
+    if (labels.type() != CV_32S)
+        return makeError("depth samples: label map type {} is not CV_32S", labels.type());
+    if (labels.cols != camera.width() || labels.rows != camera.height())
+        return makeError("depth samples: label map {}x{} does not match the camera's {}x{}",
+                         labels.cols, labels.rows, camera.width(), camera.height());
+    if (!(options.maxReprojectionErrorPx >= 0))
+        return makeError("depth samples: max reprojection error {} is negative",
+                         options.maxReprojectionErrorPx);
+
+    DepthSampleResult out;
+    const int n = superpixels.count();
+    out.samples.resize(n);
+    const double maxError2 = options.maxReprojectionErrorPx * options.maxReprojectionErrorPx;
+    for (const PointObservation& obs : observations) {
+        if (!obs.world.allFinite() || !obs.pixel.allFinite()) {
+            ++out.droppedBehind;
+            continue;
+        }
+        const double depth = camera.depthOf(obs.world);
+        const std::optional<Eigen::Vector2d> projected = camera.project(obs.world);
+        if (!(depth > options.minDepth) || !projected || !projected->allFinite()) {
+            ++out.droppedBehind;
+            continue;
+        }
+        if (!camera.inImage(*projected)) {
+            ++out.droppedOutside;
+            continue;
+        }
+        if ((*projected - obs.pixel).squaredNorm() > maxError2) {
+            ++out.droppedReprojection;
+            continue;
+        }
+        // Pixel-centre convention: pixel (x, y) covers [x, x + 1) x [y, y + 1).
+        const int x = static_cast<int>(std::floor(projected->x()));
+        const int y = static_cast<int>(std::floor(projected->y()));
+        const int id = labels.at<int>(y, x);
+        if (id < 0 || id >= n)
+            return makeError("depth samples: label map has id {} at ({}, {}), outside 0..{}", id,
+                             x, y, n - 1);
+        out.samples[id].push_back(DepthSample{*projected, depth, obs.pointId, false});
+        ++out.kept;
+    }
+    out.medianDepth.resize(n);
+    for (int id = 0; id < n; ++id) out.medianDepth[id] = medianDepth(out.samples[id]);
+    out.seconds = timer.seconds();
+    return out;
+}
+
+}  // namespace tessera::baker

@@ -1,0 +1,71 @@
+#pragma once
+// Stage 3 of the bake: the view's sparse 3D points become depth samples of the superpixels
+// under their projections (ALGORITHMS.md, "Depth samples").
+//
+// Pure function of its inputs; safe for untrusted data (non-finite points are dropped,
+// a label map that does not match the camera is an Error).
+
+#include "stages/Superpixels.h"
+
+#include <tessera/core/Result.h>
+#include <tessera/ibr/Camera.h>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace tessera::baker {
+
+// One observation of a 3D point in this view, as recorded by structure from motion.
+struct PointObservation {
+    std::uint64_t pointId = 0;
+    Eigen::Vector3d world{0, 0, 0};
+    Eigen::Vector2d pixel{0, 0};  // observed position (pixel-centre convention of ibr::Camera)
+};
+
+inline constexpr std::uint64_t kSyntheticPointId = std::numeric_limits<std::uint64_t>::max();
+
+struct DepthSample {
+    Eigen::Vector2d pixel{0, 0};  // where the sample lies in the view (projection of the point)
+    double depth = 0;             // camera z
+    std::uint64_t pointId = kSyntheticPointId;
+    bool synthetic = false;
+};
+
+struct DepthSampleOptions {
+    // A point whose projection lands farther than this (px) from its observation is
+    // inconsistent with the camera (bad triangulation or a wrong match) and is dropped.
+    double maxReprojectionErrorPx = 2.0;
+    // Points closer than this camera z are treated as behind the camera.
+    double minDepth = 1e-9;
+};
+
+struct DepthSampleResult {
+    // Per superpixel: its real samples, in the order of the observations.
+    std::vector<std::vector<DepthSample>> samples;
+    // Per superpixel: median sample depth (mean of the two middle ones for an even count),
+    // NaN without samples.
+    std::vector<double> medianDepth;
+    int kept = 0;
+    int droppedBehind = 0;         // behind the camera, or non-finite
+    int droppedOutside = 0;        // projection outside the image
+    int droppedReprojection = 0;   // projection too far from the observation
+    double seconds = 0;
+
+    int count(int superpixel) const { return static_cast<int>(samples[superpixel].size()); }
+};
+
+// Errors: the label map is not CV_32S of the camera's size, or has ids outside the
+// superpixel list; options out of range.
+Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixels,
+                                              const ibr::Camera& camera,
+                                              const std::vector<PointObservation>& observations,
+                                              const DepthSampleOptions& options = {});
+
+// Median of the depths of a sample list; NaN when empty.
+double medianDepth(const std::vector<DepthSample>& samples);
+
+}  // namespace tessera::baker

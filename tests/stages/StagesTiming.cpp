@@ -1,0 +1,51 @@
+// Times stages 2-4 on one real image (herzjesu25/images/0000.jpg, 1536x1024) with synthetic
+// sparse points (one per 400 px at random pixels and depths, half the image left without
+// points so that depth synthesis has work). Usage: stages_timing [image] [threads]
+#include "stages/DepthSynthesis.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <random>
+
+using namespace tessera;
+using namespace tessera::baker;
+
+int main(int argc, char** argv) {
+    const std::string path =
+        argc > 1 ? argv[1] : std::string(TESSERA_SHARED_DIR) + "/datasets/herzjesu25/images/0000.jpg";
+    const int threads = argc > 2 ? std::atoi(argv[2]) : 1;
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+    if (img.empty()) {
+        std::printf("skip: cannot read %s\n", path.c_str());
+        return 0;
+    }
+    ibr::Intrinsics k{1.2 * img.cols, 1.2 * img.cols, img.cols / 2.0, img.rows / 2.0, img.cols, img.rows};
+    const ibr::Camera cam(k, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<PointObservation> obs;
+    for (int i = 0; i < img.cols * img.rows / 400; ++i) {
+        const Eigen::Vector2d p(u(rng) * img.cols * 0.5, u(rng) * img.rows);
+        obs.push_back({std::uint64_t(i), cam.unproject(p, 2 + 6 * p.y() / img.rows), p});
+    }
+    auto sp = computeSuperpixels(img, {});
+    if (!sp) return std::printf("error: %s\n", sp.error().message.c_str()), 1;
+    auto samples = computeDepthSamples(*sp, cam, obs);
+    if (!samples) return std::printf("error: %s\n", samples.error().message.c_str()), 1;
+    auto syn = synthesiseDepth(*sp, *samples);
+    if (!syn) return std::printf("error: %s\n", syn.error().message.c_str()), 1;
+    const double mp = img.cols * img.rows / 1e6;
+    std::printf("%dx%d, %d threads: %d superpixels, %d samples kept\n", img.cols, img.rows, threads,
+                sp->count(), samples->kept);
+    std::printf("superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s "
+                "(%d targets: %d synthesised, %d no sources, %d inconsistent, %d sky)\n",
+                sp->seconds, samples->seconds, syn->seconds, syn->targets, syn->synthesised,
+                syn->noSources, syn->inconsistent, syn->sky);
+    std::printf("total %.3f s = %.3f s per megapixel\n",
+                sp->seconds + samples->seconds + syn->seconds,
+                (sp->seconds + samples->seconds + syn->seconds) / mp);
+    return 0;
+}
