@@ -95,7 +95,7 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
             const int id = targets[t];
             const Superpixel& s = sp.superpixels[id];
             TargetOutcome& out = outcomes[t];
-            const std::vector<int> candidates = histogramCandidates(sp, id, pool, o.candidateCount);
+            const std::vector<int> candidates = histogramCandidates(sp, id, pool, o.candidateCount, scratch);
             const std::vector<int> sources =
                 shortestPathSources(sp, weights, id, candidates, params, scratch);
             std::copy(sources.begin(), sources.end(), out.sources.begin());

@@ -34,8 +34,10 @@ struct DepthSynthesisOptions {
     int minRealSamples = 1;
     int candidateCount = 40;
     int sourceCount = 3;
-    // Bounded Dijkstra: give up (no depth) after settling this many superpixels.
-    int maxSearchNodes = 2000;
+    // Bounded Dijkstra: give up (no depth) after settling this many superpixels (600 is a
+    // radius of about 14 superpixels: sources farther away are unlikely to be the same
+    // surface, and the bound keeps a target in a large sample-free area cheap).
+    int maxSearchNodes = 600;
     // Sources disagree when the ratio of their largest to smallest median inverse depth
     // exceeds this; the target is then left without depth.
     double maxInverseDepthRatio = 2.0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 
 namespace tessera::baker {
@@ -21,10 +20,11 @@ std::vector<std::vector<float>> adjacencyWeights(const SuperpixelResult& superpi
 }
 
 std::vector<int> histogramCandidates(const SuperpixelResult& superpixels, int target,
-                                     const std::vector<int>& pool, int candidateCount) {
+                                     const std::vector<int>& pool, int candidateCount,
+                                     SourceSearchScratch& scratch) {
     const LabHistogram& h = superpixels.superpixels[static_cast<size_t>(target)].histogram;
-    std::vector<std::pair<float, int>> scored;
-    scored.reserve(pool.size());
+    std::vector<std::pair<float, int>>& scored = scratch.scored;
+    scored.clear();
     for (int id : pool)
         if (id != target)
             scored.emplace_back(chi2(h, superpixels.superpixels[static_cast<size_t>(id)].histogram), id);
@@ -51,23 +51,27 @@ std::vector<int> shortestPathSources(const SuperpixelResult& superpixels,
     const int stamp = ++scratch.stamp;
     for (int c : candidates) scratch.candidateStamp[static_cast<size_t>(c)] = stamp;
 
-    using Entry = std::pair<float, int>;  // (path cost, id): ties settle by id
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    // A min-heap of (path cost, id) in the scratch storage: ties settle by id.
+    std::vector<std::pair<float, int>>& heap = scratch.heap;
+    heap.clear();
+    const std::greater<std::pair<float, int>> later;
     auto relax = [&](int id, float cost) {
         const auto i = static_cast<size_t>(id);
         if (scratch.distanceStamp[i] == stamp && scratch.distance[i] <= cost) return;
         scratch.distanceStamp[i] = stamp;
         scratch.distance[i] = cost;
-        queue.emplace(cost, id);
+        heap.emplace_back(cost, id);
+        std::push_heap(heap.begin(), heap.end(), later);
     };
     relax(target, 0.0f);
 
     std::vector<int> sources;
     int settled = 0;
-    while (!queue.empty() && settled < params.maxSearchNodes &&
+    while (!heap.empty() && settled < params.maxSearchNodes &&
            static_cast<int>(sources.size()) < params.sourceCount) {
-        const auto [cost, id] = queue.top();
-        queue.pop();
+        std::pop_heap(heap.begin(), heap.end(), later);
+        const auto [cost, id] = heap.back();
+        heap.pop_back();
         const auto i = static_cast<size_t>(id);
         if (cost > scratch.distance[i]) continue;  // stale entry
         ++settled;

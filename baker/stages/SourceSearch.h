@@ -5,6 +5,7 @@
 
 #include "stages/Superpixels.h"
 
+#include <utility>
 #include <vector>
 
 namespace tessera::baker {
@@ -18,18 +19,21 @@ struct SourceSearchScratch {
     std::vector<int> distanceStamp;   // distance[i] is valid when distanceStamp[i] == stamp
     std::vector<int> candidateStamp;  // i is a candidate of the search with this stamp
     int stamp = 0;
+    std::vector<std::pair<float, int>> heap;    // Dijkstra queue storage
+    std::vector<std::pair<float, int>> scored;  // candidate ranking storage
 };
 
 struct SourceSearchParams {
     int candidateCount = 40;
     int sourceCount = 3;
-    int maxSearchNodes = 2000;
+    int maxSearchNodes = 600;
 };
 
 // The candidateCount members of pool (sample-bearing superpixels) nearest to target in
 // histogram chi2, ties broken by id.
 std::vector<int> histogramCandidates(const SuperpixelResult& superpixels, int target,
-                                     const std::vector<int>& pool, int candidateCount);
+                                     const std::vector<int>& pool, int candidateCount,
+                                     SourceSearchScratch& scratch);
 
 // Up to sourceCount candidates, in increasing path cost from target (ties by id); fewer when
 // the bounded search settles maxSearchNodes superpixels first.

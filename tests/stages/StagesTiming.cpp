@@ -1,6 +1,6 @@
 // Times stages 2-4 on one real image (herzjesu25/images/0000.jpg, 1536x1024) with synthetic
-// sparse points (one per 400 px at random pixels and depths, half the image left without
-// points so that depth synthesis has work). Usage: stages_timing [image] [threads]
+// sparse points (one per 600 px at random pixels, none in the top-right quarter, so that
+// depth synthesis has work both near and far from samples). Usage: stages_timing [image] [threads]
 #include "stages/DepthSynthesis.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -27,8 +27,9 @@ int main(int argc, char** argv) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(0, 1);
     std::vector<PointObservation> obs;
-    for (int i = 0; i < img.cols * img.rows / 400; ++i) {
-        const Eigen::Vector2d p(u(rng) * img.cols * 0.5, u(rng) * img.rows);
+    for (int i = 0; i < img.cols * img.rows / 600; ++i) {
+        const Eigen::Vector2d p(u(rng) * img.cols, u(rng) * img.rows);
+        if (p.x() > img.cols / 2 && p.y() < img.rows / 2) continue;
         obs.push_back({std::uint64_t(i), cam.unproject(p, 2 + 6 * p.y() / img.rows), p});
     }
     auto sp = computeSuperpixels(img, {});
