@@ -72,6 +72,8 @@ TEST(DepthSynthesis, CopiesDepthFromTheRegionOfTheSameAppearance) {
             // Inside the target's mask.
             EXPECT_EQ(sp.labels.at<int>(int(s.pixel.y()), int(s.pixel.x())), id);
         }
+        for (size_t a = 0; a < syn.size(); ++a)  // distinct positions
+            for (size_t b = a + 1; b < syn.size(); ++b) EXPECT_NE(syn[a].pixel, syn[b].pixel);
         for (int src : r->sources[id]) {
             ASSERT_GE(src, 0);
             EXPECT_EQ(sp.superpixels[src].centroid.x() < 160, id == red);
@@ -155,6 +157,19 @@ TEST(DepthSynthesis, GivesBrightUnreachableTopSuperpixelsAFarSkyDepth) {
     ASSERT_TRUE(off.ok());
     EXPECT_EQ(off->status[top], SynthesisStatus::NoSources);
     EXPECT_TRUE(off->synthetic[top].empty());
+}
+
+TEST(DepthSynthesis, AViewWithoutPointsGetsNoDepth) {
+    const SuperpixelResult sp = superpixelsOf(twoRegionImage());
+    const auto none = samplesExcept(sp, {}, [](int) { return 1.0; });
+    DepthSampleResult empty = none;
+    for (auto& list : empty.samples) list.clear();
+    for (auto& m : empty.medianDepth) m = medianDepth({});
+    auto r = synthesiseDepth(sp, empty);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->targets, sp.count());
+    EXPECT_EQ(r->noSources, sp.count());
+    for (const auto& list : r->synthetic) EXPECT_TRUE(list.empty());
 }
 
 TEST(DepthSynthesis, RejectsMismatchedSamples) {

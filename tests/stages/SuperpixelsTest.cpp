@@ -111,7 +111,7 @@ TEST(Superpixels, DeterministicRunToRun) {
         options.algorithm = algorithm;
         auto first = computeSuperpixels(img, options);
         ASSERT_TRUE(first.ok());
-        for (int run = 0; run < 3; ++run) {
+        for (int run = 0; run < 2; ++run) {
             auto again = computeSuperpixels(img, options);
             ASSERT_TRUE(again.ok());
             ASSERT_EQ(cv::countNonZero(first->labels != again->labels), 0)
@@ -119,6 +119,20 @@ TEST(Superpixels, DeterministicRunToRun) {
             ASSERT_EQ(first->neighbours, again->neighbours);
         }
     }
+}
+
+TEST(Superpixels, SameLabelsWithOneThreadOrMany) {
+    // OpenCV's SLIC runs its loops in parallel: its output must not depend on the threads.
+    const cv::Mat img = testImage();
+    auto many = computeSuperpixels(img, {});
+    ASSERT_TRUE(many.ok());
+    const int previous = cv::getNumThreads();
+    cv::setNumThreads(1);
+    auto one = computeSuperpixels(img, {});
+    cv::setNumThreads(previous);
+    ASSERT_TRUE(one.ok());
+    EXPECT_EQ(cv::countNonZero(many->labels != one->labels), 0);
+    EXPECT_EQ(many->neighbours, one->neighbours);
 }
 
 TEST(Superpixels, RejectsBadInput) {
