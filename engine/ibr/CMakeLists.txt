@@ -2,6 +2,12 @@
 # blending weights. Shared by the baker and the runtime: no Vulkan, no OpenCV.
 add_library(tessera_ibr
   src/Camera.cpp
+  src/Plane.cpp
+  src/Quad.cpp
+  src/WarpMesh.cpp
+  src/WarpSystem.cpp
+  src/ViewSelection.cpp
+  src/BlendWeights.cpp
 )
 add_library(tessera::ibr ALIAS tessera_ibr)
 target_include_directories(tessera_ibr PUBLIC include)

@@ -1,1 +1,3 @@
-# Tests for ibr (see tests/CMakeLists.txt for tessera_add_test).
+tessera_add_test(test_ibr
+  SOURCES PlaneTest.cpp QuadTest.cpp WarpTest.cpp ViewSelectionTest.cpp BlendWeightsTest.cpp
+  LIBS tessera::ibr)

@@ -1,0 +1,36 @@
+#pragma once
+// Per-fragment blending weights in the style of unstructured lumigraph rendering (Buehler et
+// al. 2001), as ALGORITHMS.md "Runtime" describes. Written in plain float arithmetic with
+// fixed-size arrays and no library calls beyond sqrt/acos/min/max, so that the blend shader
+// can mirror it line by line (shaders/ must keep the same constants).
+
+#include <array>
+#include <cstddef>
+
+namespace tessera::ibr {
+
+inline constexpr int kMaxBlendViews = 8;
+
+struct Vec3f {
+    float x = 0, y = 0, z = 0;
+};
+
+// Penalty of input view i for a fragment at world point `point`:
+//   P = angle(point -> inputCentre, point -> novelCentre)            [radians, 0..pi]
+//     + resolutionWeight * max(0, |point - inputCentre| - |point - novelCentre|)
+//                        / |point - inputCentre|                     [0..1)
+// The second term penalises input views farther from the point than the novel camera (less
+// resolution), relative so that it is scale-free. Degenerate rays (zero length) give 0 for
+// their term. Safe for any finite input.
+float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& novelCentre,
+                   float resolutionWeight = 0.1f);
+
+// k-nearest weights from penalties (count <= kMaxBlendViews): the k best views (ties to the
+// lower index) get w = 1 - P / P_thresh, with P_thresh the (k+1)-th smallest penalty, or the
+// largest plus 1e-3 when there are at most k views; the others get 0; weights are
+// normalised to sum to 1. When all chosen weights vanish (equal penalties) the views tied
+// with the best share equally. count == 0 writes nothing. Returns the number of non-zero
+// weights.
+int blendWeights(const float* penalties, int count, int k, float* weights);
+
+}  // namespace tessera::ibr

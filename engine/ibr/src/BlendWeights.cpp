@@ -1,0 +1,66 @@
+#include "tessera/ibr/BlendWeights.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera::ibr {
+namespace {
+
+float length(const Vec3f& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+Vec3f sub(const Vec3f& a, const Vec3f& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+float dot(const Vec3f& a, const Vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+}  // namespace
+
+float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& novelCentre,
+                   float resolutionWeight) {
+    const Vec3f toInput = sub(inputCentre, point);
+    const Vec3f toNovel = sub(novelCentre, point);
+    const float di = length(toInput), dn = length(toNovel);
+    float angle = 0.0f;
+    if (di > 0.0f && dn > 0.0f) angle = std::acos(std::clamp(dot(toInput, toNovel) / (di * dn), -1.0f, 1.0f));
+    const float resolution = di > 0.0f ? std::max(0.0f, di - dn) / di : 0.0f;
+    return angle + resolutionWeight * resolution;
+}
+
+int blendWeights(const float* penalties, int count, int k, float* weights) {
+    count = std::clamp(count, 0, kMaxBlendViews);
+    if (count == 0) return 0;
+    k = std::clamp(k, 1, count);
+    // Rank by (penalty, index): a selection sort, as a shader would do on <= 8 entries.
+    std::array<int, kMaxBlendViews> order{};
+    for (int i = 0; i < count; ++i) order[std::size_t(i)] = i;
+    for (int i = 0; i < count; ++i)
+        for (int j = i + 1; j < count; ++j) {
+            const int a = order[std::size_t(i)], b = order[std::size_t(j)];
+            if (penalties[b] < penalties[a] || (penalties[b] == penalties[a] && b < a))
+                std::swap(order[std::size_t(i)], order[std::size_t(j)]);
+        }
+    const float thresh = k < count ? penalties[order[std::size_t(k)]]
+                                   : penalties[order[std::size_t(count - 1)]] + 1e-3f;
+    float sum = 0.0f;
+    for (int i = 0; i < count; ++i) weights[i] = 0.0f;
+    for (int r = 0; r < k; ++r) {
+        const int i = order[std::size_t(r)];
+        const float w = thresh > 0.0f ? std::max(0.0f, 1.0f - penalties[i] / thresh) : 0.0f;
+        weights[i] = w;
+        sum += w;
+    }
+    if (!(sum > 0.0f)) {
+        // Equal penalties: the views tied with the best share equally.
+        const float best = penalties[order[0]];
+        for (int r = 0; r < k; ++r) {
+            const int i = order[std::size_t(r)];
+            weights[i] = penalties[i] == best ? 1.0f : 0.0f;
+            sum += weights[i];
+        }
+    }
+    int nonZero = 0;
+    for (int i = 0; i < count; ++i) {
+        weights[i] /= sum;
+        if (weights[i] > 0.0f) ++nonZero;
+    }
+    return nonZero;
+}
+
+}  // namespace tessera::ibr

@@ -1,0 +1,55 @@
+#include "tessera/ibr/BlendWeights.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+using namespace tessera::ibr;
+
+TEST(BlendWeights, PenaltyAngleAndResolution) {
+    const Vec3f point{0, 0, 10};
+    const Vec3f novel{0, 0, 0};
+    EXPECT_NEAR(blendPenalty(point, novel, novel), 0.0f, 1e-6f);
+    // Same ray, twice as far: only the resolution term, 0.1 * (20 - 10) / 20.
+    EXPECT_NEAR(blendPenalty(point, Vec3f{0, 0, -10}, novel), 0.05f, 1e-6f);
+    // Closer on the same ray: no resolution penalty.
+    EXPECT_NEAR(blendPenalty(point, Vec3f{0, 0, 5}, novel), 0.0f, 1e-6f);
+    // 45 degrees off at the same distance from the point.
+    const float s = 10.0f / std::sqrt(2.0f);
+    EXPECT_NEAR(blendPenalty(point, Vec3f{s, 0, 10 - s}, novel), 0.785398f, 1e-5f);
+}
+
+TEST(BlendWeights, SumToOneAndFavourTheCloserAngle) {
+    const Vec3f point{0, 0, 10}, novel{0, 0, 0};
+    const Vec3f inputs[4] = {{3, 0, 0}, {-1, 0, 0}, {0, 5, 0}, {-8, 0, 0}};
+    float penalties[4], weights[4];
+    for (int i = 0; i < 4; ++i) penalties[i] = blendPenalty(point, inputs[i], novel);
+    const int used = blendWeights(penalties, 4, 2, weights);
+    EXPECT_EQ(used, 2);
+    EXPECT_NEAR(std::accumulate(weights, weights + 4, 0.0f), 1.0f, 1e-6f);
+    EXPECT_GT(weights[1], weights[0]);  // view 1 is closer in angle than view 0
+    EXPECT_EQ(weights[2], 0.0f);
+    EXPECT_EQ(weights[3], 0.0f);
+
+    // All four blended, still normalised, ordered by penalty.
+    EXPECT_EQ(blendWeights(penalties, 4, 4, weights), 4);
+    EXPECT_NEAR(std::accumulate(weights, weights + 4, 0.0f), 1.0f, 1e-6f);
+    EXPECT_GT(weights[1], weights[0]);
+    EXPECT_GT(weights[0], weights[2]);
+    EXPECT_GT(weights[2], weights[3]);
+}
+
+TEST(BlendWeights, TiesAndDegenerateCounts) {
+    float weights[3];
+    const float equal[3] = {0.2f, 0.2f, 0.2f};
+    blendWeights(equal, 3, 2, weights);  // threshold equals the penalties: tie fallback
+    EXPECT_NEAR(weights[0] + weights[1] + weights[2], 1.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(weights[0], 0.5f);
+    EXPECT_FLOAT_EQ(weights[1], 0.5f);
+    EXPECT_FLOAT_EQ(weights[2], 0.0f);
+    const float zero[1] = {0.0f};
+    EXPECT_EQ(blendWeights(zero, 1, 4, weights), 1);
+    EXPECT_FLOAT_EQ(weights[0], 1.0f);
+    EXPECT_EQ(blendWeights(zero, 0, 4, weights), 0);
+}
