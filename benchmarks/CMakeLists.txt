@@ -1,1 +1,3 @@
 # Benchmarks (Google Benchmark and whole-pipeline timings). Not part of ctest.
+
+add_subdirectory(ibr)
