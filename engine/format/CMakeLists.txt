@@ -1,7 +1,11 @@
 # format: the scene package (.tpk) reader and writer. No Vulkan, no OpenCV; safe for
 # untrusted input.
 add_library(tessera_format
-  src/FormatPlaceholder.cpp
+  src/ChunkCodecs.cpp
+  src/ChunkDecoders.cpp
+  src/ChunkLayouts.cpp
+  src/PackageReader.cpp
+  src/PackageWriter.cpp
 )
 add_library(tessera::format ALIAS tessera_format)
 target_include_directories(tessera_format PUBLIC include)

@@ -1,0 +1,86 @@
+#pragma once
+// PackageReader: reads a .tpk scene package. Safe for untrusted input: open() validates the
+// header and table of contents (bounds, alignment, order, overlaps, versions, codecs, view
+// indices, caps) without decoding anything; each chunk is decoded on request, its hash is
+// verified on first use and its content checked (finite values, ids and indices in range,
+// sizes consistent) before it is returned. Errors name the file, the chunk and the problem.
+// Thread-safe after open(): several threads may decode different (or the same) chunks.
+// A view's chunks are decoded without touching other views' bytes.
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "tessera/core/FileIO.h"
+#include "tessera/core/Result.h"
+#include "tessera/format/PackageTypes.h"
+
+namespace tessera::format {
+
+class PackageReader {
+public:
+    // Maps the file and validates its structure.
+    static Result<PackageReader> open(const std::filesystem::path& path);
+    // Validates bytes held in memory (tests, fuzzing); `name` appears in errors.
+    static Result<PackageReader> fromBytes(std::vector<std::byte> bytes,
+                                           std::string name = "<memory>");
+
+    const FileHeader& header() const { return m_header; }
+    uint32_t viewCount() const { return m_header.viewCount; }
+    uint64_t fileSize() const { return m_header.fileSize; }
+    const std::string& name() const { return m_name; }
+    // Every TOC entry, in file order (unknown optional chunks included).
+    const std::vector<TocEntry>& entries() const { return m_entries; }
+    // Index of the chunk of `type` for `view` (kSceneLevel for scene-level), if present.
+    std::optional<size_t> find(ChunkType type, uint32_t view) const;
+    bool has(ChunkType type, uint32_t view) const { return find(type, view).has_value(); }
+
+    Result<nlohmann::json> metadata() const;
+    Result<CameraRecord> camera(uint32_t view) const;
+    Result<ColourImage> colourImage(uint32_t view) const;
+    Result<LabelMap> labelMap(uint32_t view) const;
+    Result<std::vector<SuperpixelRecord>> superpixels(uint32_t view) const;
+    Result<std::vector<uint8_t>> labels(uint32_t view) const;
+    Result<std::vector<DepthSample>> depthSamples(uint32_t view) const;
+    Result<WarpMeshes> warpMeshes(uint32_t view) const;
+    Result<std::vector<LikelihoodTerm>> likelihoodTerms(uint32_t view) const;
+    Result<LabelStatistics> labelStatistics() const;
+
+    // A chunk's stored bytes after hash verification (a span into the mapping).
+    Result<std::span<const std::byte>> storedBytes(size_t index) const;
+    // A chunk's bytes after the codec is undone (None/Zstd/Json/Jpeg/Png; not Draco).
+    Result<std::vector<std::byte>> rawBytes(size_t index) const;
+
+    // "scene.tpk: chunk 3 (CAMERA, view 1)" for error messages.
+    std::string describe(size_t index) const;
+
+private:
+    PackageReader() = default;
+    static Result<PackageReader> validate(PackageReader reader);
+    Status validateEntry(size_t index, uint64_t previousEnd) const;
+    Result<size_t> require(ChunkType type, uint32_t view) const;
+    Error chunkError(size_t index, std::string_view what) const;
+    // Superpixel count of a view from its TOC entry (no decode), if the chunk exists.
+    std::optional<uint64_t> superpixelCount(uint32_t view) const;
+
+    std::string m_name;
+    std::optional<MappedFile> m_file;
+    std::vector<std::byte> m_owned;
+    std::span<const std::byte> m_bytes;
+    FileHeader m_header{};
+    std::vector<TocEntry> m_entries;
+    std::unordered_map<uint64_t, size_t> m_index;  // (type << 32 | view) -> entry
+    // Per entry: 1 once its hash has been verified (benign race: verification is pure).
+    std::unique_ptr<std::atomic<uint8_t>[]> m_verified;
+};
+
+}  // namespace tessera::format
