@@ -35,7 +35,7 @@ struct Shape {
 
 Shape shapeOf(ChunkType type) {
     switch (type) {
-        case ChunkType::Camera: return {sizeof(CameraHeader), sizeof(CameraHeader), false};
+        case ChunkType::Camera: return {sizeof(CameraHeader), 0, false};
         case ChunkType::ColourImage: return {0, sizeof(ImageHeader) + 1, false};
         case ChunkType::LabelMap: return {sizeof(uint32_t), sizeof(ImageHeader), true};
         case ChunkType::Superpixels: return {sizeof(SuperpixelRecord), 0, true};

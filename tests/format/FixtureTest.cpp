@@ -1,0 +1,33 @@
+// The committed v1.0 fixture must keep reading, with the content it was made from.
+// Regenerate only for a new format version (see MakeFixture.cpp).
+#include <gtest/gtest.h>
+
+#include "SamplePackage.h"
+#include "tessera/format/PackageReader.h"
+
+using namespace tessera::format;
+using namespace tessera::format::testing;
+
+TEST(PackageFixture, Version1_0StillReads) {
+    auto reader = PackageReader::open(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_0.tpk");
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->header().major, 1);
+    EXPECT_EQ(reader->header().minor, 0);
+    ASSERT_EQ(reader->viewCount(), kSampleViews);
+    EXPECT_EQ(*reader->metadata(), sampleMetadata());
+    EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
+    for (uint32_t v = 0; v < kSampleViews; ++v) {
+        const ViewContent expected = sampleView(v);
+        auto camera = reader->camera(v);
+        ASSERT_TRUE(camera.ok()) << camera.error().message;
+        EXPECT_EQ(*camera, expected.camera);
+        EXPECT_EQ(*reader->labelMap(v), *expected.labelMap);
+        EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
+        EXPECT_EQ(*reader->labels(v), *expected.labels);
+        EXPECT_EQ(*reader->depthSamples(v), *expected.depthSamples);
+        EXPECT_EQ(*reader->likelihoodTerms(v), *expected.likelihoodTerms);
+        auto meshes = reader->warpMeshes(v);
+        ASSERT_TRUE(meshes.ok()) << meshes.error().message;
+        EXPECT_EQ(meshes->triangles, expected.warpMeshes->triangles);
+    }
+}
