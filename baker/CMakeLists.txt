@@ -19,6 +19,7 @@ add_subdirectory(colmap)
 add_subdirectory(synth)
 add_subdirectory(commands)
 add_subdirectory(stages)
+add_subdirectory(pipeline)
 
 add_executable(tessera-bake main.cpp)
 target_link_libraries(tessera-bake PRIVATE tessera::baker)

@@ -4,6 +4,7 @@ namespace tessera::baker {
 
 CommandList registerAllCommands(CLI::App& root) {
     CommandList commands;
+    commands.push_back(registerBakeCommand(root));
     commands.push_back(registerInfoCommand(root));
     return commands;
 }
