@@ -7,4 +7,5 @@ target_sources(tessera_baker_lib PRIVATE
   ColmapBinaryWriter.cpp
   CameraModels.cpp
   ModelStats.cpp
+  CaptureInfo.cpp
 )
