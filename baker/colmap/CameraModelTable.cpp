@@ -34,9 +34,13 @@ const ModelInfo& info(CameraModel model) {
 
 }  // namespace
 
-std::string_view cameraModelName(CameraModel model) { return info(model).name; }
+std::string_view cameraModelName(CameraModel model) {
+    return info(model).name;
+}
 
-int cameraModelParamCount(CameraModel model) { return info(model).paramCount; }
+int cameraModelParamCount(CameraModel model) {
+    return info(model).paramCount;
+}
 
 Result<CameraModel> cameraModelFromName(std::string_view name) {
     for (const ModelInfo& entry : kModels)

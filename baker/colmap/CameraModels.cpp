@@ -17,17 +17,20 @@ bool hasSingleFocal(CameraModel model) {
         case CameraModel::SimpleRadial:
         case CameraModel::Radial:
         case CameraModel::SimpleRadialFisheye:
-        case CameraModel::RadialFisheye: return true;
-        default: return false;
+        case CameraModel::RadialFisheye:
+            return true;
+        default:
+            return false;
     }
 }
 
 // Index of the first distortion parameter.
-size_t extraOffset(CameraModel model) { return hasSingleFocal(model) ? 3 : 4; }
+size_t extraOffset(CameraModel model) {
+    return hasSingleFocal(model) ? 3 : 4;
+}
 
 // Equidistant fisheye: a ray at angle theta lands at radius theta (times the polynomial).
-Eigen::Vector2d equidistant(const Eigen::Vector2d& uv, double k1, double k2, double k3,
-                            double k4) {
+Eigen::Vector2d equidistant(const Eigen::Vector2d& uv, double k1, double k2, double k3, double k4) {
     const double r = uv.norm();
     if (r <= kEpsilon) return uv;
     const double theta = std::atan(r);
@@ -87,9 +90,12 @@ Eigen::Vector2d distortNormalized(const Camera& camera, const Eigen::Vector2d& u
     const double r2 = u * u + v * v;
     switch (camera.model) {
         case CameraModel::SimplePinhole:
-        case CameraModel::Pinhole: return uv;
-        case CameraModel::SimpleRadial: return uv * (1 + e[0] * r2);
-        case CameraModel::Radial: return uv * (1 + r2 * (e[0] + e[1] * r2));
+        case CameraModel::Pinhole:
+            return uv;
+        case CameraModel::SimpleRadial:
+            return uv * (1 + e[0] * r2);
+        case CameraModel::Radial:
+            return uv * (1 + r2 * (e[0] + e[1] * r2));
         case CameraModel::OpenCV: {
             const double radial = r2 * (e[0] + e[1] * r2);
             return {u + u * radial + 2 * e[2] * u * v + e[3] * (r2 + 2 * u * u),
@@ -98,15 +104,19 @@ Eigen::Vector2d distortNormalized(const Camera& camera, const Eigen::Vector2d& u
         case CameraModel::FullOpenCV: {
             const double r4 = r2 * r2;
             const double r6 = r4 * r2;
-            const double radial = (1 + e[0] * r2 + e[1] * r4 + e[4] * r6) /
-                                  (1 + e[5] * r2 + e[6] * r4 + e[7] * r6);
+            const double radial =
+                (1 + e[0] * r2 + e[1] * r4 + e[4] * r6) / (1 + e[5] * r2 + e[6] * r4 + e[7] * r6);
             return {u * radial + 2 * e[2] * u * v + e[3] * (r2 + 2 * u * u),
                     v * radial + 2 * e[3] * u * v + e[2] * (r2 + 2 * v * v)};
         }
-        case CameraModel::OpenCVFisheye: return equidistant(uv, e[0], e[1], e[2], e[3]);
-        case CameraModel::FOV: return fovDistort(uv, e[0]);
-        case CameraModel::SimpleRadialFisheye: return equidistant(uv, e[0], 0, 0, 0);
-        case CameraModel::RadialFisheye: return equidistant(uv, e[0], e[1], 0, 0);
+        case CameraModel::OpenCVFisheye:
+            return equidistant(uv, e[0], e[1], e[2], e[3]);
+        case CameraModel::FOV:
+            return fovDistort(uv, e[0]);
+        case CameraModel::SimpleRadialFisheye:
+            return equidistant(uv, e[0], 0, 0, 0);
+        case CameraModel::RadialFisheye:
+            return equidistant(uv, e[0], e[1], 0, 0);
         case CameraModel::ThinPrismFisheye: {
             // Equidistant mapping, then radial, tangential and thin-prism terms on it.
             // Parameters: k1 k2 p1 p2 k3 k4 sx1 sy1.

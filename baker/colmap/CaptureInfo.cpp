@@ -53,9 +53,11 @@ Result<CaptureInfo> inspectCapture(const fs::path& capture) {
     CaptureInfo info;
     info.root = capture;
     const fs::path images = capture / "images";
-    if (!fs::is_directory(images, ec)) return makeError("{}: missing images folder", images.string());
+    if (!fs::is_directory(images, ec))
+        return makeError("{}: missing images folder", images.string());
     const fs::path sparse = capture / "sparse";
-    if (!fs::is_directory(sparse, ec)) return makeError("{}: missing model folder", sparse.string());
+    if (!fs::is_directory(sparse, ec))
+        return makeError("{}: missing model folder", sparse.string());
     TESSERA_TRY(info.format, detectModel(sparse, info.modelDir));
     TESSERA_TRY(info.model, info.format == ModelFormat::Text ? readTextModel(info.modelDir)
                                                              : readBinaryModel(info.modelDir));
@@ -120,29 +122,34 @@ nlohmann::json captureInfoJson(const CaptureInfo& info) {
     const GroundTruthInfo& gt = info.groundTruth;
     return {
         {"capture", info.root.string()},
-        {"model", {{"path", info.modelDir.string()},
-                   {"format", info.format == ModelFormat::Text ? "text" : "binary"}}},
-        {"images", {{"files", info.imageFiles},
-                    {"registered", s.images},
-                    {"registeredWithoutFile", info.registeredWithoutFile}}},
+        {"model",
+         {{"path", info.modelDir.string()},
+          {"format", info.format == ModelFormat::Text ? "text" : "binary"}}},
+        {"images",
+         {{"files", info.imageFiles},
+          {"registered", s.images},
+          {"registeredWithoutFile", info.registeredWithoutFile}}},
         {"cameras", cameras},
         {"points", s.points},
         {"observations", s.observations},
         {"unmatchedKeypoints", s.unmatchedKeypoints},
         {"meanTrackLength", s.meanTrackLength},
-        {"reprojectionError", {{"mean", s.meanReprojectionError},
-                               {"median", s.medianReprojectionError},
-                               {"max", s.maxReprojectionError},
-                               {"storedMean", s.meanStoredError},
-                               {"behindCamera", s.behindCamera}}},
-        {"observationsPerImage", {{"min", s.minObservationsPerImage},
-                                  {"mean", s.meanObservationsPerImage},
-                                  {"max", s.maxObservationsPerImage}}},
-        {"gt", {{"present", gt.present},
-                {"hasModel", gt.hasModel},
-                {"testCameras", gt.testCameras},
-                {"images", gt.imageFiles},
-                {"depthMaps", gt.depthMaps}}},
+        {"reprojectionError",
+         {{"mean", s.meanReprojectionError},
+          {"median", s.medianReprojectionError},
+          {"max", s.maxReprojectionError},
+          {"storedMean", s.meanStoredError},
+          {"behindCamera", s.behindCamera}}},
+        {"observationsPerImage",
+         {{"min", s.minObservationsPerImage},
+          {"mean", s.meanObservationsPerImage},
+          {"max", s.maxObservationsPerImage}}},
+        {"gt",
+         {{"present", gt.present},
+          {"hasModel", gt.hasModel},
+          {"testCameras", gt.testCameras},
+          {"images", gt.imageFiles},
+          {"depthMaps", gt.depthMaps}}},
     };
 }
 

@@ -48,8 +48,8 @@ public:
         const size_t at = m_offset;
         TESSERA_TRY(uint64_t count, read<uint64_t>(what));
         if (count > remaining() / minRecordBytes)
-            return error(at, fmt::format("{} {} is too large for the {} bytes left", what,
-                                         count, remaining()));
+            return error(at, fmt::format("{} {} is too large for the {} bytes left", what, count,
+                                         remaining()));
         return count;
     }
 
@@ -68,8 +68,8 @@ public:
 
     Status expectEnd() const {
         if (remaining() != 0)
-            return error(m_offset, fmt::format("{} unexpected bytes after the last record",
-                                               remaining()));
+            return error(m_offset,
+                         fmt::format("{} unexpected bytes after the last record", remaining()));
         return {};
     }
 
@@ -181,8 +181,8 @@ Result<Model> readBinaryModel(const fs::path& dir) {
 }
 
 Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
-                               std::span<const std::byte> images,
-                               std::span<const std::byte> points, const fs::path& dir) {
+                               std::span<const std::byte> images, std::span<const std::byte> points,
+                               const fs::path& dir) {
     Model model;
     TESSERA_CHECK(parseCameras(cameras, dir / "cameras.bin", model));
     TESSERA_CHECK(parseImages(images, dir / "images.bin", model));

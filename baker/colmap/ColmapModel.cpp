@@ -24,9 +24,25 @@ Result<ModelFormat> detectModel(const fs::path& dir, fs::path& resolved) {
         if (hasAll(candidate, ".bin")) return ModelFormat::Binary;
     }
     resolved = dir;
-    return makeError("{}: no COLMAP model (cameras, images, points3D as .txt or .bin) in it "
-                     "or in its 0/ subfolder",
-                     dir.string());
+    // Name a missing file when the folder holds part of a model (the likelier mistake).
+    std::error_code ec;
+    for (const fs::path& candidate : {dir, dir / "0"}) {
+        for (std::string_view extension : {".txt", ".bin"}) {
+            if (!fs::is_regular_file(candidate / (std::string("cameras") + std::string(extension)),
+                                     ec))
+                continue;
+            for (const char* stem : {"images", "points3D"}) {
+                const fs::path file = candidate / (std::string(stem) + std::string(extension));
+                if (!fs::is_regular_file(file, ec))
+                    return makeError("{}: missing (the model in {} is incomplete)", file.string(),
+                                     candidate.string());
+            }
+        }
+    }
+    return makeError(
+        "{}: no COLMAP model (cameras, images, points3D as .txt or .bin) in it "
+        "or in its 0/ subfolder",
+        dir.string());
 }
 
 Result<Model> readModel(const fs::path& dir) {
@@ -36,8 +52,7 @@ Result<Model> readModel(const fs::path& dir) {
 }
 
 Status writeModel(const Model& model, const fs::path& dir, ModelFormat format) {
-    return format == ModelFormat::Text ? writeTextModel(model, dir)
-                                       : writeBinaryModel(model, dir);
+    return format == ModelFormat::Text ? writeTextModel(model, dir) : writeBinaryModel(model, dir);
 }
 
 Status validateModel(const Model& model, std::string_view context) {
@@ -50,9 +65,8 @@ Status validateModel(const Model& model, std::string_view camerasContext,
     for (const auto& [id, camera] : model.cameras) {
         const size_t expected = static_cast<size_t>(cameraModelParamCount(camera.model));
         if (camera.params.size() != expected)
-            return makeError("{}: camera {} ({}) has {} parameters, the model takes {}",
-                             context, id, cameraModelName(camera.model), camera.params.size(),
-                             expected);
+            return makeError("{}: camera {} ({}) has {} parameters, the model takes {}", context,
+                             id, cameraModelName(camera.model), camera.params.size(), expected);
     }
     context = imagesContext;
     for (const auto& [id, image] : model.images) {
@@ -75,14 +89,15 @@ Status validateModel(const Model& model, std::string_view camerasContext,
                                  element.imageId);
             const auto& observations = image->second.observations;
             if (element.observationIndex >= observations.size())
-                return makeError("{}: point {} track refers to observation {} of image {}, "
-                                 "which has {} observations",
-                                 context, id, element.observationIndex, element.imageId,
-                                 observations.size());
+                return makeError(
+                    "{}: point {} track refers to observation {} of image {}, "
+                    "which has {} observations",
+                    context, id, element.observationIndex, element.imageId, observations.size());
             if (observations[element.observationIndex].point3DId != id)
-                return makeError("{}: point {} track refers to observation {} of image {}, "
-                                 "which does not observe it",
-                                 context, id, element.observationIndex, element.imageId);
+                return makeError(
+                    "{}: point {} track refers to observation {} of image {}, "
+                    "which does not observe it",
+                    context, id, element.observationIndex, element.imageId);
         }
     }
     return {};

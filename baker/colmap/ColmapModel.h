@@ -94,8 +94,7 @@ Result<Model> readTextModel(const std::filesystem::path& dir);
 Result<Model> readBinaryModel(const std::filesystem::path& dir);
 // The binary reader on file contents already in memory; `dir` only names the files in errors.
 Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
-                               std::span<const std::byte> images,
-                               std::span<const std::byte> points,
+                               std::span<const std::byte> images, std::span<const std::byte> points,
                                const std::filesystem::path& dir);
 
 // Writes the three files atomically into dir (created if missing). Deterministic: the same

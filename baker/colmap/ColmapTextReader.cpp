@@ -11,7 +11,9 @@ namespace tessera::colmap {
 namespace fs = std::filesystem;
 namespace {
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 // Lines of a text file with their 1-based numbers.
 class LineCursor {
@@ -105,8 +107,8 @@ Status readCameras(const fs::path& file, Model& model) {
             TESSERA_TRY(camera.height, parseInteger<uint64_t>(fields[3], "HEIGHT"));
             const size_t expected = static_cast<size_t>(cameraModelParamCount(camera.model));
             if (fields.size() - 4 != expected)
-                return makeError("camera model {} takes {} parameters, got {}", fields[1],
-                                 expected, fields.size() - 4);
+                return makeError("camera model {} takes {} parameters, got {}", fields[1], expected,
+                                 fields.size() - 4);
             for (size_t i = 4; i < fields.size(); ++i) {
                 TESSERA_TRY(double value, parseDouble(fields[i], "camera parameter"));
                 camera.params.push_back(value);
@@ -180,9 +182,10 @@ Status readImages(const fs::path& file, Model& model) {
 Status parsePointLine(std::string_view line, Point3D& point) {
     const auto fields = splitFields(line);
     if (fields.size() < 8 || (fields.size() - 8) % 2 != 0)
-        return makeError("expected POINT3D_ID X Y Z R G B ERROR then (IMAGE_ID POINT2D_IDX) "
-                         "pairs, got {} fields",
-                         fields.size());
+        return makeError(
+            "expected POINT3D_ID X Y Z R G B ERROR then (IMAGE_ID POINT2D_IDX) "
+            "pairs, got {} fields",
+            fields.size());
     TESSERA_TRY(point.id, parseInteger<uint64_t>(fields[0], "POINT3D_ID"));
     if (point.id == kInvalidPoint3D) return makeError("POINT3D_ID {} is reserved", point.id);
     for (int i = 0; i < 3; ++i) {

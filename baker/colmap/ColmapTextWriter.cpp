@@ -16,9 +16,10 @@ namespace {
 std::string camerasText(const Model& model) {
     std::string out;
     auto it = std::back_inserter(out);
-    fmt::format_to(it, "# Camera list with one line of data per camera:\n"
-                       "#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
-                       "# Number of cameras: {}\n",
+    fmt::format_to(it,
+                   "# Camera list with one line of data per camera:\n"
+                   "#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
+                   "# Number of cameras: {}\n",
                    model.cameras.size());
     for (const auto& [id, camera] : model.cameras) {
         fmt::format_to(it, "{} {} {} {}", id, cameraModelName(camera.model), camera.width,
@@ -37,16 +38,17 @@ std::string imagesText(const Model& model) {
                                                    static_cast<double>(model.images.size());
     std::string out;
     auto it = std::back_inserter(out);
-    fmt::format_to(it, "# Image list with two lines of data per image:\n"
-                       "#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
-                       "#   POINTS2D[] as (X, Y, POINT3D_ID)\n"
-                       "# Number of images: {}, mean observations per image: {:.6f}\n",
+    fmt::format_to(it,
+                   "# Image list with two lines of data per image:\n"
+                   "#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
+                   "#   POINTS2D[] as (X, Y, POINT3D_ID)\n"
+                   "# Number of images: {}, mean observations per image: {:.6f}\n",
                    model.images.size(), mean);
     for (const auto& [id, image] : model.images) {
         const Eigen::Quaterniond& q = image.rotation;
         const Eigen::Vector3d& t = image.translation;
-        fmt::format_to(it, "{} {} {} {} {} {} {} {} {} {}\n", id, q.w(), q.x(), q.y(), q.z(),
-                       t.x(), t.y(), t.z(), image.cameraId, image.name);
+        fmt::format_to(it, "{} {} {} {} {} {} {} {} {} {}\n", id, q.w(), q.x(), q.y(), q.z(), t.x(),
+                       t.y(), t.z(), image.cameraId, image.name);
         bool first = true;
         for (const Observation& observation : image.observations) {
             if (!first) out += ' ';
@@ -70,10 +72,11 @@ std::string pointsText(const Model& model) {
                                                    static_cast<double>(model.points.size());
     std::string out;
     auto it = std::back_inserter(out);
-    fmt::format_to(it, "# 3D point list with one line of data per point:\n"
-                       "#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, "
-                       "POINT2D_IDX)\n"
-                       "# Number of points: {}, mean track length: {:.6f}\n",
+    fmt::format_to(it,
+                   "# 3D point list with one line of data per point:\n"
+                   "#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, "
+                   "POINT2D_IDX)\n"
+                   "# Number of points: {}, mean track length: {:.6f}\n",
                    model.points.size(), mean);
     for (const auto& [id, point] : model.points) {
         const Eigen::Vector3d& p = point.position;
@@ -89,14 +92,15 @@ std::string pointsText(const Model& model) {
 // COLMAP's text reader splits on spaces, so a name with white space cannot round-trip.
 Status checkNames(const Model& model, const fs::path& dir) {
     for (const auto& [id, image] : model.images) {
-        const bool bad = image.name.empty() ||
-                         std::any_of(image.name.begin(), image.name.end(), [](char c) {
-                             return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0';
-                         });
+        const bool bad =
+            image.name.empty() || std::any_of(image.name.begin(), image.name.end(), [](char c) {
+                return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0';
+            });
         if (bad)
-            return makeError("{}: image {} name '{}' is empty or contains white space, which "
-                             "COLMAP's text format cannot hold",
-                             (dir / "images.txt").string(), id, image.name);
+            return makeError(
+                "{}: image {} name '{}' is empty or contains white space, which "
+                "COLMAP's text format cannot hold",
+                (dir / "images.txt").string(), id, image.name);
     }
     return {};
 }

@@ -40,8 +40,8 @@ ModelStats computeModelStats(const Model& model) {
         }
     }
     if (!model.points.empty()) {
-        stats.meanTrackLength = static_cast<double>(stats.observations) /
-                                static_cast<double>(model.points.size());
+        stats.meanTrackLength =
+            static_cast<double>(stats.observations) / static_cast<double>(model.points.size());
         stats.meanStoredError = storedSum / static_cast<double>(model.points.size());
     }
     if (!errors.empty()) {

@@ -13,8 +13,8 @@ struct ModelStats {
     size_t cameras = 0;
     size_t images = 0;
     size_t points = 0;
-    size_t observations = 0;         // track elements (2D observations of 3D points)
-    size_t unmatchedKeypoints = 0;   // image 2D points without a 3D point
+    size_t observations = 0;        // track elements (2D observations of 3D points)
+    size_t unmatchedKeypoints = 0;  // image 2D points without a 3D point
     double meanTrackLength = 0;
     double meanReprojectionError = 0;    // recomputed, mean over observations, pixels
     double medianReprojectionError = 0;  // recomputed, pixels

@@ -16,10 +16,18 @@ Camera cameraFor(CameraModel model) {
     const double cx = 801.5;
     const double cy = 598.25;
     switch (model) {
-        case CameraModel::SimplePinhole: camera.params = {f, cx, cy}; break;
-        case CameraModel::Pinhole: camera.params = {f, fy, cx, cy}; break;
-        case CameraModel::SimpleRadial: camera.params = {f, cx, cy, -0.12}; break;
-        case CameraModel::Radial: camera.params = {f, cx, cy, -0.15, 0.03}; break;
+        case CameraModel::SimplePinhole:
+            camera.params = {f, cx, cy};
+            break;
+        case CameraModel::Pinhole:
+            camera.params = {f, fy, cx, cy};
+            break;
+        case CameraModel::SimpleRadial:
+            camera.params = {f, cx, cy, -0.12};
+            break;
+        case CameraModel::Radial:
+            camera.params = {f, cx, cy, -0.15, 0.03};
+            break;
         case CameraModel::OpenCV:
             camera.params = {f, fy, cx, cy, -0.2, 0.05, 0.001, -0.0005};
             break;
@@ -29,12 +37,18 @@ Camera cameraFor(CameraModel model) {
         case CameraModel::FullOpenCV:
             camera.params = {f, fy, cx, cy, -0.2, 0.05, 0.001, -0.0005, 0.01, 0.02, -0.01, 0.003};
             break;
-        case CameraModel::FOV: camera.params = {f, fy, cx, cy, 0.9}; break;
-        case CameraModel::SimpleRadialFisheye: camera.params = {600, cx, cy, 0.04}; break;
-        case CameraModel::RadialFisheye: camera.params = {600, cx, cy, 0.04, -0.005}; break;
+        case CameraModel::FOV:
+            camera.params = {f, fy, cx, cy, 0.9};
+            break;
+        case CameraModel::SimpleRadialFisheye:
+            camera.params = {600, cx, cy, 0.04};
+            break;
+        case CameraModel::RadialFisheye:
+            camera.params = {600, cx, cy, 0.04, -0.005};
+            break;
         case CameraModel::ThinPrismFisheye:
-            camera.params = {600, 601, cx, cy, 0.05, -0.01, 0.0008, -0.0004, 0.002, -0.0003,
-                             0.0005, -0.0002};
+            camera.params = {600,    601,     cx,    cy,      0.05,   -0.01,
+                             0.0008, -0.0004, 0.002, -0.0003, 0.0005, -0.0002};
             break;
     }
     return camera;

@@ -28,9 +28,11 @@ fs::path makeCapture(const std::string& name, bool withGt) {
         fs::create_directories(root / "gt" / "images");
         fs::create_directories(root / "gt" / "depth");
         for (int i = 0; i < 2; ++i)
-            EXPECT_TRUE(writeTextFileAtomic(root / "gt" / "images" / fmt::format("{}.png", i), "x").ok());
+            EXPECT_TRUE(
+                writeTextFileAtomic(root / "gt" / "images" / fmt::format("{}.png", i), "x").ok());
         for (int i = 0; i < 3; ++i)
-            EXPECT_TRUE(writeTextFileAtomic(root / "gt" / "depth" / fmt::format("{}.exr", i), "x").ok());
+            EXPECT_TRUE(
+                writeTextFileAtomic(root / "gt" / "depth" / fmt::format("{}.exr", i), "x").ok());
     }
     return root;
 }

@@ -35,7 +35,9 @@ constexpr std::array<Dataset, 4> kDatasets{{
     {"sceaux", 11, 7842, 37740, 1472, 1085, 0.40},
 }};
 
-fs::path datasetDir(const char* name) { return fs::path(TESSERA_SHARED_DIR) / "datasets" / name; }
+fs::path datasetDir(const char* name) {
+    return fs::path(TESSERA_SHARED_DIR) / "datasets" / name;
+}
 
 class RealCapture : public ::testing::TestWithParam<Dataset> {};
 
@@ -65,7 +67,9 @@ TEST_P(RealCapture, CountsAndReprojection) {
 INSTANTIATE_TEST_SUITE_P(Datasets, RealCapture, ::testing::ValuesIn(kDatasets),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
-bool haveColmap() { return fs::exists("/usr/bin/colmap"); }
+bool haveColmap() {
+    return fs::exists("/usr/bin/colmap");
+}
 
 // Runs a colmap subcommand headless; returns its exit status and its combined output.
 int runColmap(const std::string& arguments, std::string& output) {
@@ -84,7 +88,9 @@ template <class A, class B>
 bool near(const A& a, const B& b) {
     return ((a - b).array().abs() <= 1e-15 * (1 + a.array().abs())).all();
 }
-bool near(double a, double b) { return std::abs(a - b) <= 1e-15 * (1 + std::abs(a)); }
+bool near(double a, double b) {
+    return std::abs(a - b) <= 1e-15 * (1 + std::abs(a));
+}
 
 void expectSameModel(const Model& a, const Model& b) {
     ASSERT_EQ(a.cameras.size(), b.cameras.size());

@@ -83,9 +83,9 @@ struct BadCase {
     const char* cameras;
     const char* images;
     const char* points;
-    const char* file;       // file the error must name
-    const char* where;      // ":line" or "" for cross-reference errors
-    const char* what;       // part of the message
+    const char* file;   // file the error must name
+    const char* where;  // ":line" or "" for cross-reference errors
+    const char* what;   // part of the message
 };
 
 class MalformedText : public ::testing::TestWithParam<BadCase> {};
@@ -103,39 +103,39 @@ TEST_P(MalformedText, NamesFileLineAndProblem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, MalformedText,
-    ::testing::Values(
-        BadCase{"fields", "1 PINHOLE 64 48\n", kImages, kPoints, "cameras.txt", ":1:",
-                "takes 4 parameters"},
-        BadCase{"model", "# c\n1 PINHOL 64 48 1 2 3 4\n", kImages, kPoints, "cameras.txt",
-                ":2:", "unknown camera model"},
-        BadCase{"number", "1 PINHOLE 64 48 1 2 x3 4\n2 PINHOLE 1 1 1 1 1 1\n", kImages, kPoints,
-                "cameras.txt", ":1:", "not a number"},
-        BadCase{"dupcam", "1 PINHOLE 64 48 1 2 3 4\n1 PINHOLE 64 48 1 2 3 4\n", kImages, kPoints,
-                "cameras.txt", ":2:", "duplicate CAMERA_ID"},
-        BadCase{"imgfields", kCameras, "7 1 0 0 0 0.5 -1 2 2\n\n", kPoints, "images.txt", ":1:",
-                "got 9 fields"},
-        BadCase{"triples", kCameras, "7 1 0 0 0 0.5 -1 2 2 a.jpg\n1 2\n", kPoints, "images.txt",
-                ":2:", "triples"},
-        BadCase{"pointid", kCameras, "7 1 0 0 0 0.5 -1 2 2 a.jpg\n1 2 -2\n", kPoints,
-                "images.txt", ":2:", "POINT3D_ID"},
-        BadCase{"dupimg", kCameras, "7 1 0 0 0 0 0 0 1 a.jpg\n\n7 1 0 0 0 0 0 0 1 b.jpg\n\n",
-                "", "images.txt", ":3:", "duplicate IMAGE_ID"},
-        BadCase{"colour", kCameras, kImages, "5 1 2 3 256 0 0 0.1\n", "points3D.txt", ":1:",
-                "out of range"},
-        BadCase{"pairs", kCameras, kImages, "5 1 2 3 1 0 0 0.1 7\n", "points3D.txt", ":1:",
-                "pairs"},
-        BadCase{"nan", kCameras, kImages, "5 1 nan 3 1 0 0 0.1\n", "points3D.txt", ":1:",
-                "not finite"},
-        BadCase{"unknowncam", kCameras, "7 1 0 0 0 0 0 0 9 a.jpg\n\n", "", "images.txt", "",
-                "unknown camera 9"},
-        BadCase{"unknownpoint", kCameras, kImages, "5 1.5 2.5 -3 10 20 30 0.25 7 2\n",
-                "images.txt", "", "unknown point 2"},
-        BadCase{"unknownimage", kCameras, kImages,
-                "5 1 2 3 1 0 0 0.1 7 2 8 0\n2 0 0 1 255 0 0 0 7 0\n", "points3D.txt", "",
-                "unknown image 8"},
-        BadCase{"index", kCameras, kImages,
-                "5 1.5 2.5 -3 10 20 30 0.25 7 3\n2 0 0 1 255 0 0 0 7 0\n", "points3D.txt", "",
-                "observation 3 of image 7"}),
+    ::testing::Values(BadCase{"fields", "1 PINHOLE 64 48\n", kImages, kPoints, "cameras.txt",
+                              ":1:", "takes 4 parameters"},
+                      BadCase{"model", "# c\n1 PINHOL 64 48 1 2 3 4\n", kImages, kPoints,
+                              "cameras.txt", ":2:", "unknown camera model"},
+                      BadCase{"number", "1 PINHOLE 64 48 1 2 x3 4\n2 PINHOLE 1 1 1 1 1 1\n",
+                              kImages, kPoints, "cameras.txt", ":1:", "not a number"},
+                      BadCase{"dupcam", "1 PINHOLE 64 48 1 2 3 4\n1 PINHOLE 64 48 1 2 3 4\n",
+                              kImages, kPoints, "cameras.txt", ":2:", "duplicate CAMERA_ID"},
+                      BadCase{"imgfields", kCameras, "7 1 0 0 0 0.5 -1 2 2\n\n", kPoints,
+                              "images.txt", ":1:", "got 9 fields"},
+                      BadCase{"triples", kCameras, "7 1 0 0 0 0.5 -1 2 2 a.jpg\n1 2\n", kPoints,
+                              "images.txt", ":2:", "triples"},
+                      BadCase{"pointid", kCameras, "7 1 0 0 0 0.5 -1 2 2 a.jpg\n1 2 -2\n", kPoints,
+                              "images.txt", ":2:", "POINT3D_ID"},
+                      BadCase{"dupimg", kCameras,
+                              "7 1 0 0 0 0 0 0 1 a.jpg\n\n7 1 0 0 0 0 0 0 1 b.jpg\n\n", "",
+                              "images.txt", ":3:", "duplicate IMAGE_ID"},
+                      BadCase{"colour", kCameras, kImages, "5 1 2 3 256 0 0 0.1\n", "points3D.txt",
+                              ":1:", "out of range"},
+                      BadCase{"pairs", kCameras, kImages, "5 1 2 3 1 0 0 0.1 7\n", "points3D.txt",
+                              ":1:", "pairs"},
+                      BadCase{"nan", kCameras, kImages, "5 1 nan 3 1 0 0 0.1\n", "points3D.txt",
+                              ":1:", "not finite"},
+                      BadCase{"unknowncam", kCameras, "7 1 0 0 0 0 0 0 9 a.jpg\n\n", "",
+                              "images.txt", "", "unknown camera 9"},
+                      BadCase{"unknownpoint", kCameras, kImages, "5 1.5 2.5 -3 10 20 30 0.25 7 2\n",
+                              "images.txt", "", "unknown point 2"},
+                      BadCase{"unknownimage", kCameras, kImages,
+                              "5 1 2 3 1 0 0 0.1 7 2 8 0\n2 0 0 1 255 0 0 0 7 0\n", "points3D.txt",
+                              "", "unknown image 8"},
+                      BadCase{"index", kCameras, kImages,
+                              "5 1.5 2.5 -3 10 20 30 0.25 7 3\n2 0 0 1 255 0 0 0 7 0\n",
+                              "points3D.txt", "", "observation 3 of image 7"}),
     [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
 TEST(ColmapBinary, EveryTruncationFailsCleanly) {

@@ -76,6 +76,16 @@ TEST(ColmapModel, MissingModelNamesFolder) {
     EXPECT_NE(model.error().message.find(dir.string()), std::string::npos);
 }
 
+TEST(ColmapModel, IncompleteModelNamesMissingFile) {
+    const fs::path dir = outDir("incomplete");
+    ASSERT_TRUE(writeTextModel(testing::makeSmallModel(), dir).ok());
+    fs::remove(dir / "points3D.txt");
+    auto model = readModel(dir);
+    ASSERT_FALSE(model.ok());
+    EXPECT_EQ(model.error().message.find((dir / "points3D.txt").string() + ": missing"), 0u)
+        << model.error().message;
+}
+
 TEST(ColmapModel, WriterRejectsBadReferencesAndNames) {
     Model model = testing::makeSmallModel();
     model.images[10].cameraId = 99;

@@ -22,7 +22,8 @@ inline Model makeSmallModel() {
     for (uint32_t i = 1; i <= 3; ++i) {
         Image image;
         image.id = i * 10;
-        image.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d(1, 2, 3).normalized()));
+        image.rotation =
+            Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * i, Eigen::Vector3d(1, 2, 3).normalized()));
         image.translation = Eigen::Vector3d(0.1 * i, -1.0 / 3.0, 1e-17 * i);
         image.cameraId = i;
         image.name = "dir/img_" + std::to_string(i) + ".png";
@@ -63,8 +64,8 @@ inline bool sameModel(const Model& a, const Model& b) {
         if (it == b.images.end()) return false;
         const Image& ib = it->second;
         if (ia.id != ib.id || ia.rotation.coeffs() != ib.rotation.coeffs() ||
-            ia.translation != ib.translation || ia.cameraId != ib.cameraId ||
-            ia.name != ib.name || ia.observations.size() != ib.observations.size())
+            ia.translation != ib.translation || ia.cameraId != ib.cameraId || ia.name != ib.name ||
+            ia.observations.size() != ib.observations.size())
             return false;
         for (size_t i = 0; i < ia.observations.size(); ++i)
             if (ia.observations[i].xy != ib.observations[i].xy ||
