@@ -23,7 +23,10 @@ struct SuperpixelOptions {
     // image, within the "15-30 px on ~1 MP" range of the literature.
     int regionSize = 24;
     // Compactness (OpenCV "ruler"); larger is more regular. Ignored by SLICO (adaptive).
-    float ruler = 10.0f;
+    // SLIC runs on OpenCV's 8-bit Lab, whose L spans 0..255 instead of 0..100, so colour
+    // distances are ~2.5x those of real Lab: 25 here is about the m = 10 of Achanta et al.
+    // (on herzjesu25, 10 gives ragged boundaries, 25 compact ones that still follow edges).
+    float ruler = 25.0f;
     int iterations = 10;
     // Fragments smaller than this percentage of the nominal superpixel area are merged into
     // a neighbour (OpenCV enforceLabelConnectivity); 0 skips the merge.
