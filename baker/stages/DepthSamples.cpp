@@ -13,10 +13,12 @@ double medianDepth(const std::vector<DepthSample>& samples) {
     depths.reserve(samples.size());
     for (const DepthSample& s : samples) depths.push_back(s.depth);
     const size_t mid = depths.size() / 2;
-    std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid), depths.end());
+    std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid),
+                     depths.end());
     const double upper = depths[mid];
     if (depths.size() % 2 == 1) return upper;
-    const double lower = *std::max_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid));
+    const double lower =
+        *std::max_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(mid));
     return 0.5 * (lower + upper);
 }
 
@@ -63,8 +65,8 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
         const int y = static_cast<int>(std::floor(projected->y()));
         const int id = labels.at<int>(y, x);
         if (id < 0 || id >= n)
-            return makeError("depth samples: label map has id {} at ({}, {}), outside 0..{}", id,
-                             x, y, n - 1);
+            return makeError("depth samples: label map has id {} at ({}, {}), outside 0..{}", id, x,
+                             y, n - 1);
         out.samples[id].push_back(DepthSample{*projected, depth, obs.pointId, false});
         ++out.kept;
     }

@@ -50,9 +50,9 @@ struct DepthSampleResult {
     // NaN without samples.
     std::vector<double> medianDepth;
     int kept = 0;
-    int droppedBehind = 0;         // behind the camera, or non-finite
-    int droppedOutside = 0;        // projection outside the image
-    int droppedReprojection = 0;   // projection too far from the observation
+    int droppedBehind = 0;        // behind the camera, or non-finite
+    int droppedOutside = 0;       // projection outside the image
+    int droppedReprojection = 0;  // projection too far from the observation
     double seconds = 0;
 
     int count(int superpixel) const { return static_cast<int>(samples[superpixel].size()); }

@@ -25,8 +25,9 @@ Status checkInputs(const SuperpixelResult& sp, const DepthSampleResult& samples,
     if (!(o.targetFraction >= 0) || o.minRealSamples < 0)
         return makeError("depth synthesis: negative target threshold");
     if (o.candidateCount < 1 || o.sourceCount < 1 || o.sourceCount > 3 || o.maxSearchNodes < 1)
-        return makeError("depth synthesis: candidate count, source count (1..3) and search "
-                         "bound must be positive");
+        return makeError(
+            "depth synthesis: candidate count, source count (1..3) and search "
+            "bound must be positive");
     if (!(o.maxInverseDepthRatio >= 1))
         return makeError("depth synthesis: max inverse depth ratio {} < 1", o.maxInverseDepthRatio);
     if (!(o.pixelsPerSample > 0) || o.minSyntheticSamples < 1)
@@ -60,7 +61,8 @@ struct TargetOutcome {
 };
 
 int syntheticCount(const Superpixel& s, const DepthSynthesisOptions& o) {
-    return std::max(o.minSyntheticSamples, static_cast<int>(std::lround(s.pixelCount / o.pixelsPerSample)));
+    return std::max(o.minSyntheticSamples,
+                    static_cast<int>(std::lround(s.pixelCount / o.pixelsPerSample)));
 }
 
 bool looksLikeSky(const Superpixel& s, const DepthSynthesisOptions& o) {
@@ -78,8 +80,10 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
 
     std::vector<int> targets, pool;  // pool: sample-bearing superpixels (non-targets)
     for (int id = 0; id < n; ++id) {
-        if (isTarget(sp.superpixels[id], samples.count(id), o)) targets.push_back(id);
-        else if (samples.count(id) > 0) pool.push_back(id);
+        if (isTarget(sp.superpixels[id], samples.count(id), o))
+            targets.push_back(id);
+        else if (samples.count(id) > 0)
+            pool.push_back(id);
     }
     const std::vector<std::vector<float>> weights = adjacencyWeights(sp);
     const double skyDepth = o.skyDepthScale * farReferenceDepth(samples);
@@ -95,7 +99,8 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
             const int id = targets[t];
             const Superpixel& s = sp.superpixels[id];
             TargetOutcome& out = outcomes[t];
-            const std::vector<int> candidates = histogramCandidates(sp, id, pool, o.candidateCount, scratch);
+            const std::vector<int> candidates =
+                histogramCandidates(sp, id, pool, o.candidateCount, scratch);
             const std::vector<int> sources =
                 shortestPathSources(sp, weights, id, candidates, params, scratch);
             std::copy(sources.begin(), sources.end(), out.sources.begin());
@@ -110,7 +115,8 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
                                                               : SynthesisStatus::Synthesised;
             }
             if (out.status == SynthesisStatus::Synthesised) {
-                for (const Eigen::Vector2d& p : jitteredGridPositions(sp.labels, s, id, syntheticCount(s, o))) {
+                for (const Eigen::Vector2d& p :
+                     jitteredGridPositions(sp.labels, s, id, syntheticCount(s, o))) {
                     // Inverse-squared-distance weights (at least 1 px) over the sources'
                     // median inverse depths: interpolating in inverse depth is what keeps
                     // the result correct in perspective.
@@ -125,7 +131,8 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
                 }
             } else if (o.skyEnabled && skyDepth > 0 && looksLikeSky(s, o)) {
                 out.status = SynthesisStatus::Sky;
-                for (const Eigen::Vector2d& p : jitteredGridPositions(sp.labels, s, id, syntheticCount(s, o)))
+                for (const Eigen::Vector2d& p :
+                     jitteredGridPositions(sp.labels, s, id, syntheticCount(s, o)))
                     out.synthetic.push_back(DepthSample{p, skyDepth, kSyntheticPointId, true});
             }
         }
@@ -142,11 +149,20 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
         result.sources[id] = outcomes[t].sources;
         result.synthetic[id] = std::move(outcomes[t].synthetic);
         switch (outcomes[t].status) {
-        case SynthesisStatus::Synthesised: ++result.synthesised; break;
-        case SynthesisStatus::NoSources: ++result.noSources; break;
-        case SynthesisStatus::Inconsistent: ++result.inconsistent; break;
-        case SynthesisStatus::Sky: ++result.sky; break;
-        case SynthesisStatus::NotTarget: break;
+            case SynthesisStatus::Synthesised:
+                ++result.synthesised;
+                break;
+            case SynthesisStatus::NoSources:
+                ++result.noSources;
+                break;
+            case SynthesisStatus::Inconsistent:
+                ++result.inconsistent;
+                break;
+            case SynthesisStatus::Sky:
+                ++result.sky;
+                break;
+            case SynthesisStatus::NotTarget:
+                break;
         }
     }
     result.seconds = timer.seconds();

@@ -18,7 +18,9 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
     return x ^ (x >> 31);
 }
 
-double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
+double unit(std::uint64_t h) {
+    return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
 
 struct Cell {
     int x = -1, y = -1;
@@ -48,7 +50,8 @@ std::vector<Cell> fillCells(const cv::Mat& labels, const Superpixel& sp, int id,
         for (int x = sp.x0; x < sp.x1; ++x) {
             if (row[x] != id) continue;
             const int cx = std::min(cols - 1, static_cast<int>((x - sp.x0) / step));
-            const size_t c = static_cast<size_t>(cy) * static_cast<size_t>(cols) + static_cast<size_t>(cx);
+            const size_t c =
+                static_cast<size_t>(cy) * static_cast<size_t>(cols) + static_cast<size_t>(cx);
             const double d = (Eigen::Vector2d(x + 0.5, y + 0.5) - aim[c]).squaredNorm();
             if (d < cells[c].distance) cells[c] = Cell{x, y, d};  // ties keep raster order
         }

@@ -27,10 +27,12 @@ std::vector<int> histogramCandidates(const SuperpixelResult& superpixels, int ta
     scored.clear();
     for (int id : pool)
         if (id != target)
-            scored.emplace_back(chi2(h, superpixels.superpixels[static_cast<size_t>(id)].histogram), id);
+            scored.emplace_back(chi2(h, superpixels.superpixels[static_cast<size_t>(id)].histogram),
+                                id);
     const size_t keep = std::min(scored.size(), static_cast<size_t>(std::max(candidateCount, 0)));
     // Pairs compare by distance, then id: a total order, so the selection is deterministic.
-    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep), scored.end());
+    std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(keep),
+                      scored.end());
     std::vector<int> out;
     out.reserve(keep);
     for (size_t i = 0; i < keep; ++i) out.push_back(scored[i].second);
@@ -40,7 +42,8 @@ std::vector<int> histogramCandidates(const SuperpixelResult& superpixels, int ta
 std::vector<int> shortestPathSources(const SuperpixelResult& superpixels,
                                      const std::vector<std::vector<float>>& weights, int target,
                                      const std::vector<int>& candidates,
-                                     const SourceSearchParams& params, SourceSearchScratch& scratch) {
+                                     const SourceSearchParams& params,
+                                     SourceSearchScratch& scratch) {
     const size_t n = superpixels.superpixels.size();
     if (scratch.distance.size() != n) {
         scratch.distance.assign(n, 0.0f);

@@ -40,6 +40,7 @@ std::vector<int> histogramCandidates(const SuperpixelResult& superpixels, int ta
 std::vector<int> shortestPathSources(const SuperpixelResult& superpixels,
                                      const std::vector<std::vector<float>>& weights, int target,
                                      const std::vector<int>& candidates,
-                                     const SourceSearchParams& params, SourceSearchScratch& scratch);
+                                     const SourceSearchParams& params,
+                                     SourceSearchScratch& scratch);
 
 }  // namespace tessera::baker

@@ -25,9 +25,12 @@ namespace {
 
 int slicType(SlicAlgorithm algorithm) {
     switch (algorithm) {
-    case SlicAlgorithm::Slic: return cv::ximgproc::SLIC;
-    case SlicAlgorithm::Slico: return cv::ximgproc::SLICO;
-    case SlicAlgorithm::Mslic: return cv::ximgproc::MSLIC;
+        case SlicAlgorithm::Slic:
+            return cv::ximgproc::SLIC;
+        case SlicAlgorithm::Slico:
+            return cv::ximgproc::SLICO;
+        case SlicAlgorithm::Mslic:
+            return cv::ximgproc::MSLIC;
     }
     return cv::ximgproc::SLIC;
 }
@@ -36,9 +39,12 @@ Status checkInputs(const cv::Mat& bgr, const SuperpixelOptions& options) {
     if (bgr.empty()) return makeError("superpixels: empty image");
     if (bgr.type() != CV_8UC3)
         return makeError("superpixels: image type {} is not 8-bit BGR (CV_8UC3)", bgr.type());
-    if (options.regionSize < 2) return makeError("superpixels: region size {} < 2", options.regionSize);
-    if (options.iterations < 1) return makeError("superpixels: iterations {} < 1", options.iterations);
-    if (!(options.ruler > 0)) return makeError("superpixels: ruler {} is not positive", options.ruler);
+    if (options.regionSize < 2)
+        return makeError("superpixels: region size {} < 2", options.regionSize);
+    if (options.iterations < 1)
+        return makeError("superpixels: iterations {} < 1", options.iterations);
+    if (!(options.ruler > 0))
+        return makeError("superpixels: ruler {} is not positive", options.ruler);
     if (options.minElementSizePercent < 0 || options.minElementSizePercent > 100)
         return makeError("superpixels: min element size {} % not in [0, 100]",
                          options.minElementSizePercent);
@@ -70,7 +76,10 @@ void accumulateStatistics(const cv::Mat& labels, const cv::Mat& lab, SuperpixelR
     std::vector<std::array<int, 3 * kLabHistogramBins>> counts(n);
     for (auto& c : counts) c.fill(0);
     for (auto& s : out.superpixels) {
-        s.x0 = labels.cols; s.y0 = labels.rows; s.x1 = 0; s.y1 = 0;
+        s.x0 = labels.cols;
+        s.y0 = labels.rows;
+        s.x1 = 0;
+        s.y1 = 0;
     }
     for (int y = 0; y < labels.rows; ++y) {
         const int* row = labels.ptr<int>(y);
@@ -78,8 +87,10 @@ void accumulateStatistics(const cv::Mat& labels, const cv::Mat& lab, SuperpixelR
         for (int x = 0; x < labels.cols; ++x) {
             const int id = row[x];
             Superpixel& s = out.superpixels[id];
-            s.x0 = std::min(s.x0, x); s.y0 = std::min(s.y0, y);
-            s.x1 = std::max(s.x1, x + 1); s.y1 = std::max(s.y1, y + 1);
+            s.x0 = std::min(s.x0, x);
+            s.y0 = std::min(s.y0, y);
+            s.x1 = std::max(s.x1, x + 1);
+            s.y1 = std::max(s.y1, y + 1);
             ++s.pixelCount;
             posSum[id] += Eigen::Vector2d(x + 0.5, y + 0.5);
             const cv::Vec3b& c = labRow[x];
@@ -138,7 +149,8 @@ Result<SuperpixelResult> computeSuperpixels(const cv::Mat& bgr, const Superpixel
     cv::Ptr<cv::ximgproc::SuperpixelSLIC> slic = cv::ximgproc::createSuperpixelSLIC(
         lab, slicType(options.algorithm), options.regionSize, options.ruler);
     slic->iterate(options.iterations);
-    if (options.minElementSizePercent > 0) slic->enforceLabelConnectivity(options.minElementSizePercent);
+    if (options.minElementSizePercent > 0)
+        slic->enforceLabelConnectivity(options.minElementSizePercent);
 
     SuperpixelResult out;
     slic->getLabels(out.labels);

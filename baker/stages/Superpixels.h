@@ -44,7 +44,7 @@ float chi2(const LabHistogram& a, const LabHistogram& b);
 struct Superpixel {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, x1/y1 exclusive
     int pixelCount = 0;
-    Eigen::Vector2d centroid{0, 0};  // pixel-centre convention of ibr::Camera: (x + 0.5, y + 0.5)
+    Eigen::Vector2d centroid{0, 0};    // pixel-centre convention of ibr::Camera: (x + 0.5, y + 0.5)
     Eigen::Vector3f meanLab{0, 0, 0};  // CIE L* in [0, 100], a*, b* in about [-128, 127]
     LabHistogram histogram{};
 };

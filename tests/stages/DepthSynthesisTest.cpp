@@ -1,8 +1,8 @@
 #include "stages/DepthSynthesis.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/imgproc.hpp>
 #include <tbb/task_arena.h>
+#include <opencv2/imgproc.hpp>
 
 #include <random>
 
@@ -18,8 +18,8 @@ cv::Mat twoRegionImage() {
     for (int y = 0; y < img.rows; ++y)
         for (int x = 0; x < img.cols; ++x) {
             const int v = noise(rng);
-            img.at<cv::Vec3b>(y, x) = x < 160 ? cv::Vec3b(40, 40, uchar(200 + v))
-                                              : cv::Vec3b(uchar(200 + v), 60, 40);
+            img.at<cv::Vec3b>(y, x) =
+                x < 160 ? cv::Vec3b(40, 40, uchar(200 + v)) : cv::Vec3b(uchar(200 + v), 60, 40);
         }
     return img;
 }
@@ -55,9 +55,8 @@ DepthSampleResult samplesExcept(const SuperpixelResult& sp, const std::vector<in
 TEST(DepthSynthesis, CopiesDepthFromTheRegionOfTheSameAppearance) {
     const SuperpixelResult sp = superpixelsOf(twoRegionImage());
     const int red = sp.labels.at<int>(120, 60), blue = sp.labels.at<int>(120, 260);
-    const auto samples = samplesExcept(sp, {red, blue}, [&](int id) {
-        return sp.superpixels[id].centroid.x() < 160 ? 2.0 : 8.0;
-    });
+    const auto samples = samplesExcept(
+        sp, {red, blue}, [&](int id) { return sp.superpixels[id].centroid.x() < 160 ? 2.0 : 8.0; });
     auto r = synthesiseDepth(sp, samples);
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->targets, 2);
@@ -94,7 +93,8 @@ TEST(DepthSynthesis, LeavesATargetWithDisagreeingSourcesWithoutDepth) {
     ASSERT_EQ(first->status[target], SynthesisStatus::Synthesised);
     // The sources depend on appearance only: moving one of them far away makes them disagree.
     const int moved = first->sources[target][1];
-    const auto split = samplesExcept(sp, {target}, [&](int id) { return id == moved ? 20.0 : 4.0; });
+    const auto split =
+        samplesExcept(sp, {target}, [&](int id) { return id == moved ? 20.0 : 4.0; });
     auto second = synthesiseDepth(sp, split);
     ASSERT_TRUE(second.ok());
     EXPECT_EQ(second->sources[target], first->sources[target]);

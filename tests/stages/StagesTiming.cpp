@@ -3,8 +3,8 @@
 // depth synthesis has work both near and far from samples). Usage: stages_timing [image] [threads]
 #include "stages/DepthSynthesis.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/global_control.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <ctime>
@@ -15,7 +15,8 @@ using namespace tessera::baker;
 
 int main(int argc, char** argv) {
     const std::string path =
-        argc > 1 ? argv[1] : std::string(TESSERA_SHARED_DIR) + "/datasets/herzjesu25/images/0000.jpg";
+        argc > 1 ? argv[1]
+                 : std::string(TESSERA_SHARED_DIR) + "/datasets/herzjesu25/images/0000.jpg";
     const int threads = argc > 2 ? std::atoi(argv[2]) : 1;
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
     const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
         std::printf("skip: cannot read %s\n", path.c_str());
         return 0;
     }
-    ibr::Intrinsics k{1.2 * img.cols, 1.2 * img.cols, img.cols / 2.0, img.rows / 2.0, img.cols, img.rows};
+    ibr::Intrinsics k{1.2 * img.cols, 1.2 * img.cols, img.cols / 2.0,
+                      img.rows / 2.0, img.cols,       img.rows};
     const ibr::Camera cam(k, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(0, 1);
@@ -48,14 +50,16 @@ int main(int argc, char** argv) {
     const double mp = img.cols * img.rows / 1e6;
     std::printf("%dx%d, %d threads: %d superpixels, %d samples kept\n", img.cols, img.rows, threads,
                 sp->count(), samples->kept);
-    std::printf("superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s "
-                "(%d targets: %d synthesised, %d no sources, %d inconsistent, %d sky)\n",
-                sp->seconds, samples->seconds, syn->seconds, syn->targets, syn->synthesised,
-                syn->noSources, syn->inconsistent, syn->sky);
+    std::printf(
+        "superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s "
+        "(%d targets: %d synthesised, %d no sources, %d inconsistent, %d sky)\n",
+        sp->seconds, samples->seconds, syn->seconds, syn->targets, syn->synthesised, syn->noSources,
+        syn->inconsistent, syn->sky);
     auto cpu = [](std::clock_t a, std::clock_t b) { return double(b - a) / CLOCKS_PER_SEC; };
-    std::printf("CPU time: superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s, "
-                "total %.3f s per megapixel\n",
-                cpu(c0, c1), cpu(c1, c2), cpu(c2, c3), cpu(c0, c3) / mp);
+    std::printf(
+        "CPU time: superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s, "
+        "total %.3f s per megapixel\n",
+        cpu(c0, c1), cpu(c1, c2), cpu(c2, c3), cpu(c0, c3) / mp);
     // Determinism on a full-size image: again with all cores, same labels and depths?
     {
         tbb::global_control all(tbb::global_control::max_allowed_parallelism, 64);

@@ -17,8 +17,8 @@ cv::Mat testImage() {
     std::uniform_int_distribution<int> noise(0, 40);
     for (int y = 0; y < img.rows; ++y)
         for (int x = 0; x < img.cols; ++x)
-            img.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(100 + noise(rng)), uchar(120 + noise(rng)),
-                                                uchar(90 + noise(rng)));
+            img.at<cv::Vec3b>(y, x) =
+                cv::Vec3b(uchar(100 + noise(rng)), uchar(120 + noise(rng)), uchar(90 + noise(rng)));
     cv::circle(img, {100, 120}, 60, {30, 30, 220}, cv::FILLED);
     cv::rectangle(img, {180, 40}, {300, 200}, {220, 60, 20}, cv::FILLED);
     cv::line(img, {0, 230}, {320, 150}, {20, 220, 220}, 9);
@@ -76,7 +76,8 @@ TEST(Superpixels, AdjacencyIsSymmetricSortedAndMatchesPixels) {
             const int a = r.labels.at<int>(y, x);
             for (int b : {r.labels.at<int>(y, x + 1), r.labels.at<int>(y + 1, x)})
                 if (a != b) {
-                    ASSERT_TRUE(std::binary_search(r.neighbours[a].begin(), r.neighbours[a].end(), b));
+                    ASSERT_TRUE(
+                        std::binary_search(r.neighbours[a].begin(), r.neighbours[a].end(), b));
                 }
         }
 }
@@ -106,7 +107,8 @@ TEST(Superpixels, Chi2OfDisjointHistogramsIsTwo) {
 
 TEST(Superpixels, DeterministicRunToRun) {
     const cv::Mat img = testImage();
-    for (SlicAlgorithm algorithm : {SlicAlgorithm::Slic, SlicAlgorithm::Slico, SlicAlgorithm::Mslic}) {
+    for (SlicAlgorithm algorithm :
+         {SlicAlgorithm::Slic, SlicAlgorithm::Slico, SlicAlgorithm::Mslic}) {
         SuperpixelOptions options;
         options.algorithm = algorithm;
         auto first = computeSuperpixels(img, options);
