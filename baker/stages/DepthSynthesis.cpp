@@ -22,6 +22,18 @@ Status checkInputs(const SuperpixelResult& sp, const DepthSampleResult& samples,
                          samples.samples.size(), sp.superpixels.size());
     if (sp.neighbours.size() != sp.superpixels.size())
         return makeError("depth synthesis: adjacency graph does not match the superpixels");
+    const int n = sp.count();
+    for (int id = 0; id < n; ++id) {
+        const Superpixel& s = sp.superpixels[id];
+        if (s.x0 < 0 || s.y0 < 0 || s.x1 > sp.labels.cols || s.y1 > sp.labels.rows ||
+            s.x0 >= s.x1 || s.y0 >= s.y1 || s.pixelCount <= 0)
+            return makeError("depth synthesis: superpixel {} has a bad bounding box", id);
+        for (int b : sp.neighbours[id])
+            if (b < 0 || b >= n)
+                return makeError("depth synthesis: superpixel {} has neighbour {}, outside 0..{}",
+                                 id, b, n - 1);
+    }
+    if (sp.labels.type() != CV_32S) return makeError("depth synthesis: label map is not CV_32S");
     if (!(o.targetFraction >= 0) || o.minRealSamples < 0)
         return makeError("depth synthesis: negative target threshold");
     if (o.candidateCount < 1 || o.sourceCount < 1 || o.sourceCount > 3 || o.maxSearchNodes < 1)
@@ -80,10 +92,12 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
 
     std::vector<int> targets, pool;  // pool: sample-bearing superpixels (non-targets)
     for (int id = 0; id < n; ++id) {
-        if (isTarget(sp.superpixels[id], samples.count(id), o))
+        if (isTarget(sp.superpixels[id], samples.count(id), o)) {
             targets.push_back(id);
-        else if (samples.count(id) > 0)
-            pool.push_back(id);
+        } else if (samples.count(id) > 0 && std::isfinite(samples.medianDepth[id]) &&
+                   samples.medianDepth[id] > 0) {
+            pool.push_back(id);  // only usable depths can be sources
+        }
     }
     const std::vector<std::vector<float>> weights = adjacencyWeights(sp);
     const double skyDepth = o.skyDepthScale * farReferenceDepth(samples);

@@ -15,7 +15,8 @@
 // synthetic samples at skyDepthScale x the view's 95th-percentile real depth, flagged sky.
 //
 // Parallel over targets (TBB); each target's result depends only on the inputs, so the
-// output is identical whatever the thread count. Pure function of its inputs.
+// output is identical whatever the thread count. Pure function of its inputs; safe for
+// untrusted data (inconsistent inputs or options are an Error, never a crash).
 
 #include "stages/DepthSamples.h"
 #include "stages/Superpixels.h"

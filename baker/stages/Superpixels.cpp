@@ -156,6 +156,9 @@ Result<SuperpixelResult> computeSuperpixels(const cv::Mat& bgr, const Superpixel
     slic->getLabels(out.labels);
     if (out.labels.type() != CV_32S || out.labels.size() != bgr.size())
         return makeError("superpixels: SLIC returned an unexpected label map");
+    double minLabel = 0;
+    cv::minMaxLoc(out.labels, &minLabel, nullptr);
+    if (minLabel < 0) return makeError("superpixels: SLIC returned a negative label");
     if (!out.labels.isContinuous()) out.labels = out.labels.clone();
     const int n = relabelCompact(out.labels);
     out.superpixels.resize(n);
