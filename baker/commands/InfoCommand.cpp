@@ -1,10 +1,105 @@
+// `tessera-bake info PKG [--json]`: the header, each view (name, size, superpixels, label
+// shares) and the stored/raw bytes per chunk type. Validates the package as it goes, so it
+// doubles as a checker: a corrupt package gives one error line and exit status 1.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <map>
 #include <memory>
 #include <string>
 
 #include "commands/CommandRegistry.h"
 #include "tessera/core/Log.h"
+#include "tessera/format/PackageReader.h"
 
 namespace tessera::baker {
+namespace {
+
+using format::ChunkType;
+
+constexpr const char* kLabelNames[format::kLabelCount] = {"FPLAN", "PLAN", "SWARP"};
+
+Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
+    nlohmann::json out;
+    out["file"] = reader.name();
+    out["version"] = fmt::format("{}.{}", reader.header().major, reader.header().minor);
+    out["file_size"] = reader.fileSize();
+    out["view_count"] = reader.viewCount();
+    out["chunk_count"] = reader.entries().size();
+
+    std::vector<uint64_t> viewBytes(reader.viewCount(), 0);
+    std::map<std::string, nlohmann::json> types;
+    uint64_t totalStored = 0, totalRaw = 0;
+    for (const format::TocEntry& e : reader.entries()) {
+        const std::string name = format::isKnownChunkType(e.type)
+                                     ? std::string(format::chunkTypeName(e.type))
+                                     : fmt::format("UNKNOWN_{}", e.type);
+        nlohmann::json& type = types[name];
+        if (type.is_null()) type = {{"count", 0}, {"stored", 0}, {"raw", 0}};
+        type["count"] = type["count"].get<uint64_t>() + 1;
+        type["stored"] = type["stored"].get<uint64_t>() + e.storedSize;
+        type["raw"] = type["raw"].get<uint64_t>() + e.rawSize;
+        totalStored += e.storedSize;
+        totalRaw += e.rawSize;
+        if (e.view != format::kSceneLevel) viewBytes[e.view] += e.storedSize;
+    }
+    out["chunk_types"] = types;
+    out["total"] = {{"stored", totalStored}, {"raw", totalRaw}};
+
+    out["views"] = nlohmann::json::array();
+    for (uint32_t v = 0; v < reader.viewCount(); ++v) {
+        TESSERA_TRY(const auto camera, reader.camera(v));
+        nlohmann::json view = {{"index", v},          {"name", camera.name},
+                               {"width", camera.width}, {"height", camera.height},
+                               {"bytes", viewBytes[v]}};
+        if (const auto index = reader.find(ChunkType::Superpixels, v))
+            view["superpixels"] = reader.entries()[*index].elementCount;
+        if (reader.has(ChunkType::Labels, v)) {
+            TESSERA_TRY(const auto labels, reader.labels(v));
+            std::array<uint64_t, format::kLabelCount> counts{};
+            for (uint8_t label : labels) ++counts[label];
+            nlohmann::json shares;
+            for (uint32_t l = 0; l < format::kLabelCount; ++l)
+                shares[kLabelNames[l]] =
+                    labels.empty() ? 0.0 : 100.0 * double(counts[l]) / double(labels.size());
+            view["label_percent"] = shares;
+        }
+        out["views"].push_back(view);
+    }
+    return out;
+}
+
+void printText(const nlohmann::json& info) {
+    fmt::print("{}: Tessera scene package version {}, {} bytes, {} views, {} chunks\n",
+               info["file"].get<std::string>(), info["version"].get<std::string>(),
+               info["file_size"].get<uint64_t>(), info["view_count"].get<uint32_t>(),
+               info["chunk_count"].get<uint64_t>());
+    fmt::print("views:\n");
+    for (const auto& view : info["views"]) {
+        std::string line = fmt::format("  {:>4}  {:<24} {}x{}  {:>10} bytes",
+                                       view["index"].get<uint32_t>(),
+                                       view["name"].get<std::string>(),
+                                       view["width"].get<uint32_t>(),
+                                       view["height"].get<uint32_t>(),
+                                       view["bytes"].get<uint64_t>());
+        if (view.contains("superpixels"))
+            line += fmt::format("  {:>6} superpixels", view["superpixels"].get<uint64_t>());
+        if (view.contains("label_percent"))
+            for (const char* label : kLabelNames)
+                line += fmt::format("  {} {:.1f}%", label,
+                                    view["label_percent"][label].get<double>());
+        fmt::print("{}\n", line);
+    }
+    fmt::print("chunk types:\n  {:<18} {:>6} {:>14} {:>14}\n", "type", "count", "stored",
+               "raw");
+    for (const auto& [name, type] : info["chunk_types"].items())
+        fmt::print("  {:<18} {:>6} {:>14} {:>14}\n", name, type["count"].get<uint64_t>(),
+                   type["stored"].get<uint64_t>(), type["raw"].get<uint64_t>());
+    fmt::print("  {:<18} {:>6} {:>14} {:>14}\n", "total", "", info["total"]["stored"].get<uint64_t>(),
+               info["total"]["raw"].get<uint64_t>());
+}
+
+}  // namespace
 
 Command registerInfoCommand(CLI::App& root) {
     struct Options {
@@ -17,8 +112,14 @@ Command registerInfoCommand(CLI::App& root) {
     app->add_option("package", options->package, "Scene package (.tpk)")->required();
     app->add_flag("--json", options->json, "Machine-readable output");
     return Command{app, [options]() -> Status {
-                       return makeError("{}: package reading is not built yet",
-                                        options->package);
+                       TESSERA_TRY(const auto reader,
+                                   format::PackageReader::open(options->package));
+                       TESSERA_TRY(const auto info, describePackage(reader));
+                       if (options->json)
+                           fmt::print("{}\n", info.dump(2));
+                       else
+                           printText(info);
+                       return {};
                    }};
 }
 

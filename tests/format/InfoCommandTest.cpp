@@ -12,17 +12,17 @@
 
 namespace {
 
-struct Run {
+struct InfoRun {
     int exitCode;
     std::string output;  // stdout and stderr
 };
 
-Run runInfo(const std::string& arguments) {
+InfoRun runInfo(const std::string& arguments) {
     const std::string command = std::string(TESSERA_BIN_DIR "/tessera-bake info ") + arguments +
                                 " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     EXPECT_NE(pipe, nullptr);
-    Run run{-1, {}};
+    InfoRun run{-1, {}};
     std::array<char, 4096> buffer;
     size_t n;
     while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
@@ -42,13 +42,13 @@ std::filesystem::path outputDir() {
 TEST(InfoCommand, PrintsHeaderViewsAndChunkSizes) {
     const auto path = outputDir() / "sample.tpk";
     ASSERT_TRUE(tessera::format::testing::sampleWriter().write(path).ok());
-    const Run text = runInfo(path.string());
+    const InfoRun text = runInfo(path.string());
     EXPECT_EQ(text.exitCode, 0) << text.output;
     EXPECT_NE(text.output.find("version 1.0"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("view_1.jpg"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("WARP_MESHES"), std::string::npos) << text.output;
 
-    const Run json = runInfo(path.string() + " --json");
+    const InfoRun json = runInfo(path.string() + " --json");
     ASSERT_EQ(json.exitCode, 0) << json.output;
     const auto parsed = nlohmann::json::parse(json.output, nullptr, false);
     ASSERT_FALSE(parsed.is_discarded()) << json.output;
@@ -61,10 +61,10 @@ TEST(InfoCommand, PrintsHeaderViewsAndChunkSizes) {
 TEST(InfoCommand, CorruptFileIsOneErrorLine) {
     const auto path = outputDir() / "corrupt.tpk";
     std::ofstream(path) << "this is not a package, just text of some length\n";
-    const Run run = runInfo(path.string());
+    const InfoRun run = runInfo(path.string());
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_EQ(run.output.rfind("error: " + path.string() + ":", 0), 0u) << run.output;
-    const Run missing = runInfo((outputDir() / "missing.tpk").string());
+    const InfoRun missing = runInfo((outputDir() / "missing.tpk").string());
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_NE(missing.output.find("error:"), std::string::npos);
 }
