@@ -49,8 +49,10 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
     out["views"] = nlohmann::json::array();
     for (uint32_t v = 0; v < reader.viewCount(); ++v) {
         TESSERA_TRY(const auto camera, reader.camera(v));
-        nlohmann::json view = {{"index", v},          {"name", camera.name},
-                               {"width", camera.width}, {"height", camera.height},
+        nlohmann::json view = {{"index", v},
+                               {"name", camera.name},
+                               {"width", camera.width},
+                               {"height", camera.height},
                                {"bytes", viewBytes[v]}};
         if (const auto index = reader.find(ChunkType::Superpixels, v))
             view["superpixels"] = reader.entries()[*index].elementCount;
@@ -76,27 +78,24 @@ void printText(const nlohmann::json& info) {
                info["chunk_count"].get<uint64_t>());
     fmt::print("views:\n");
     for (const auto& view : info["views"]) {
-        std::string line = fmt::format("  {:>4}  {:<24} {}x{}  {:>10} bytes",
-                                       view["index"].get<uint32_t>(),
-                                       view["name"].get<std::string>(),
-                                       view["width"].get<uint32_t>(),
-                                       view["height"].get<uint32_t>(),
-                                       view["bytes"].get<uint64_t>());
+        std::string line =
+            fmt::format("  {:>4}  {:<24} {}x{}  {:>10} bytes", view["index"].get<uint32_t>(),
+                        view["name"].get<std::string>(), view["width"].get<uint32_t>(),
+                        view["height"].get<uint32_t>(), view["bytes"].get<uint64_t>());
         if (view.contains("superpixels"))
             line += fmt::format("  {:>6} superpixels", view["superpixels"].get<uint64_t>());
         if (view.contains("label_percent"))
             for (const char* label : kLabelNames)
-                line += fmt::format("  {} {:.1f}%", label,
-                                    view["label_percent"][label].get<double>());
+                line +=
+                    fmt::format("  {} {:.1f}%", label, view["label_percent"][label].get<double>());
         fmt::print("{}\n", line);
     }
-    fmt::print("chunk types:\n  {:<18} {:>6} {:>14} {:>14}\n", "type", "count", "stored",
-               "raw");
+    fmt::print("chunk types:\n  {:<18} {:>6} {:>14} {:>14}\n", "type", "count", "stored", "raw");
     for (const auto& [name, type] : info["chunk_types"].items())
         fmt::print("  {:<18} {:>6} {:>14} {:>14}\n", name, type["count"].get<uint64_t>(),
                    type["stored"].get<uint64_t>(), type["raw"].get<uint64_t>());
-    fmt::print("  {:<18} {:>6} {:>14} {:>14}\n", "total", "", info["total"]["stored"].get<uint64_t>(),
-               info["total"]["raw"].get<uint64_t>());
+    fmt::print("  {:<18} {:>6} {:>14} {:>14}\n", "total", "",
+               info["total"]["stored"].get<uint64_t>(), info["total"]["raw"].get<uint64_t>());
 }
 
 }  // namespace
@@ -107,8 +106,9 @@ Command registerInfoCommand(CLI::App& root) {
         bool json = false;
     };
     auto options = std::make_shared<Options>();
-    CLI::App* app = root.add_subcommand("info", "Print a scene package's header, views and "
-                                                "the size of each chunk type");
+    CLI::App* app = root.add_subcommand("info",
+                                        "Print a scene package's header, views and "
+                                        "the size of each chunk type");
     app->add_option("package", options->package, "Scene package (.tpk)")->required();
     app->add_flag("--json", options->json, "Machine-readable output");
     return Command{app, [options]() -> Status {

@@ -1,7 +1,7 @@
 // Runs the real `tessera-bake info` binary on a package and on a corrupt file.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>
@@ -18,14 +18,15 @@ struct InfoRun {
 };
 
 InfoRun runInfo(const std::string& arguments) {
-    const std::string command = std::string(TESSERA_BIN_DIR "/tessera-bake info ") + arguments +
-                                " 2>&1";
+    const std::string command =
+        std::string(TESSERA_BIN_DIR "/tessera-bake info ") + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     EXPECT_NE(pipe, nullptr);
     InfoRun run{-1, {}};
     std::array<char, 4096> buffer;
     size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+        run.output.append(buffer.data(), n);
     const int status = pclose(pipe);
     run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return run;

@@ -67,8 +67,7 @@ TEST(PackageCorruption, BadOffsetsAreRejected) {
                          "outside the file"));
     EXPECT_TRUE(contains(openError(withEntry(1, [](TocEntry& e) { e.storedSize = ~0ull; })),
                          "outside the file"));
-    EXPECT_TRUE(contains(openError(withEntry(0, [](TocEntry& e) { e.offset = 64; })),
-                         "overlaps"));
+    EXPECT_TRUE(contains(openError(withEntry(0, [](TocEntry& e) { e.offset = 64; })), "overlaps"));
 }
 
 TEST(PackageCorruption, OverlappingChunksAreRejected) {
@@ -85,9 +84,9 @@ TEST(PackageCorruption, OverlappingChunksAreRejected) {
 TEST(PackageCorruption, OversizedCountsAreRejected) {
     const auto sample = sampleBytes();
     const size_t superpixels = indexOf(sample, ChunkType::Superpixels);
-    EXPECT_TRUE(contains(openError(withEntry(superpixels, [](TocEntry& e) {
-                             e.elementCount = 1ull << 60;
-                         })), "overflows"));
+    EXPECT_TRUE(contains(
+        openError(withEntry(superpixels, [](TocEntry& e) { e.elementCount = 1ull << 60; })),
+        "overflows"));
     EXPECT_TRUE(contains(openError(withEntry(superpixels, [](TocEntry& e) { ++e.elementCount; })),
                          "does not fit"));
     const size_t map = indexOf(sample, ChunkType::LabelMap);
@@ -110,14 +109,13 @@ TEST(PackageCorruption, OversizedCountsAreRejected) {
 TEST(PackageCorruption, ViewIndexAndCodecChecked) {
     const auto sample = sampleBytes();
     const size_t camera = indexOf(sample, ChunkType::Camera);
-    EXPECT_TRUE(contains(openError(withEntry(camera, [](TocEntry& e) { e.view = 7; })),
-                         "view index 7"));
-    EXPECT_TRUE(contains(openError(withEntry(camera, [](TocEntry& e) { e.codec = 42; })),
-                         "unknown codec"));
-    EXPECT_TRUE(contains(openError(withEntry(camera, [](TocEntry& e) { e.codec = 1; })),
-                         "not valid"));
-    EXPECT_TRUE(contains(openError(withEntry(0, [](TocEntry& e) { e.view = 0; })),
-                         "scene-level"));
+    EXPECT_TRUE(
+        contains(openError(withEntry(camera, [](TocEntry& e) { e.view = 7; })), "view index 7"));
+    EXPECT_TRUE(
+        contains(openError(withEntry(camera, [](TocEntry& e) { e.codec = 42; })), "unknown codec"));
+    EXPECT_TRUE(
+        contains(openError(withEntry(camera, [](TocEntry& e) { e.codec = 1; })), "not valid"));
+    EXPECT_TRUE(contains(openError(withEntry(0, [](TocEntry& e) { e.view = 0; })), "scene-level"));
 }
 
 TEST(PackageCorruption, WrongMajorRejectedMinorBumpAccepted) {

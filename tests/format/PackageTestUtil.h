@@ -41,7 +41,9 @@ inline void reseal(std::vector<std::byte>& bytes, FileHeader h) {
     h.headerHash = hash64(std::as_bytes(std::span(&h, 1)));
     std::memcpy(bytes.data(), &h, sizeof(h));
 }
-inline void reseal(std::vector<std::byte>& bytes) { reseal(bytes, headerOf(bytes)); }
+inline void reseal(std::vector<std::byte>& bytes) {
+    reseal(bytes, headerOf(bytes));
+}
 
 // Index of the first entry of `type` (for view, if given).
 inline size_t indexOf(const std::vector<std::byte>& bytes, ChunkType type,

@@ -19,8 +19,7 @@ std::vector<std::byte> zstdCompress(std::span<const std::byte> raw, int level) {
     return out;
 }
 
-Result<std::vector<std::byte>> zstdDecompress(std::span<const std::byte> stored,
-                                              uint64_t rawSize) {
+Result<std::vector<std::byte>> zstdDecompress(std::span<const std::byte> stored, uint64_t rawSize) {
     const unsigned long long declared = ZSTD_getFrameContentSize(stored.data(), stored.size());
     if (declared == ZSTD_CONTENTSIZE_ERROR) return makeError("not a zstd frame");
     if (declared == ZSTD_CONTENTSIZE_UNKNOWN)

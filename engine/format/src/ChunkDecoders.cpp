@@ -112,8 +112,8 @@ Result<LabelMap> PackageReader::labelMap(uint32_t view) const {
     ImageHeader h;
     std::memcpy(&h, raw.data(), sizeof(h));  // raw size = header + count * 4 checked at open
     if (!validImageSize(h.width, h.height) || uint64_t{h.width} * h.height != e.elementCount)
-        return chunkError(index, fmt::format("label map size {}x{} does not match {} ids",
-                                             h.width, h.height, e.elementCount));
+        return chunkError(index, fmt::format("label map size {}x{} does not match {} ids", h.width,
+                                             h.height, e.elementCount));
     LabelMap map;
     map.width = h.width;
     map.height = h.height;
@@ -139,8 +139,10 @@ Result<std::vector<SuperpixelRecord>> PackageReader::superpixels(uint32_t view) 
         if (r.id != i) return fail(fmt::format("id {} (ids must equal the record index)", r.id));
         if (r.x0 < 0 || r.y0 < 0 || r.x0 >= r.x1 || r.y0 >= r.y1 ||
             r.x1 > static_cast<int64_t>(cam.width) || r.y1 > static_cast<int64_t>(cam.height))
-            return fail(fmt::format("bounding box [{},{})x[{},{}) is empty or outside the "
-                                    "{}x{} image", r.x0, r.x1, r.y0, r.y1, cam.width, cam.height));
+            return fail(
+                fmt::format("bounding box [{},{})x[{},{}) is empty or outside the "
+                            "{}x{} image",
+                            r.x0, r.x1, r.y0, r.y1, cam.width, cam.height));
         if (r.pixelCount > uint64_t(r.x1 - r.x0) * uint64_t(r.y1 - r.y0))
             return fail("pixel count exceeds its bounding box");
         const std::array<float, 3> scalars{r.fplanDepth, r.planInlierRatio, 0.0f};
@@ -162,11 +164,12 @@ Result<std::vector<uint8_t>> PackageReader::labels(uint32_t view) const {
     TESSERA_TRY(auto stored, storedBytes(index));
     auto labels = copyRecords<uint8_t>(stored, m_entries[index].elementCount);
     if (const auto count = superpixelCount(view); count && *count != labels.size())
-        return chunkError(index, fmt::format("{} labels for {} superpixels", labels.size(), *count));
+        return chunkError(index,
+                          fmt::format("{} labels for {} superpixels", labels.size(), *count));
     for (size_t i = 0; i < labels.size(); ++i)
         if (labels[i] >= kLabelCount)
-            return chunkError(index, fmt::format("superpixel {} has label {} (not 0, 1 or 2)", i,
-                                                 labels[i]));
+            return chunkError(
+                index, fmt::format("superpixel {} has label {} (not 0, 1 or 2)", i, labels[i]));
     return labels;
 }
 
@@ -181,8 +184,8 @@ Result<std::vector<DepthSample>> PackageReader::depthSamples(uint32_t view) cons
         if (!finite(values) || !(s.depth > 0))
             return chunkError(index, fmt::format("sample {}: non-finite or non-positive depth", i));
         if (s.superpixel >= count)
-            return chunkError(index, fmt::format("sample {}: superpixel {} >= {}", i,
-                                                 s.superpixel, count));
+            return chunkError(
+                index, fmt::format("sample {}: superpixel {} >= {}", i, s.superpixel, count));
     }
     return samples;
 }
@@ -208,8 +211,8 @@ Result<WarpMeshes> PackageReader::warpMeshes(uint32_t view) const {
         const WarpMeshRange& r = meshes.ranges[i];
         if (r.superpixel >= count || !rangeInside(r.firstVertex, r.vertexCount, h.vertexCount) ||
             !rangeInside(r.firstTriangle, r.triangleCount, h.triangleCount))
-            return chunkError(index, fmt::format("range {} (superpixel {}) is out of bounds", i,
-                                                 r.superpixel));
+            return chunkError(
+                index, fmt::format("range {} (superpixel {}) is out of bounds", i, r.superpixel));
     }
     auto mesh = detail::dracoDecode(stored.subspan(in.offset()), h.vertexCount, h.triangleCount);
     if (!mesh) return chunkError(index, mesh.error().message);
@@ -220,8 +223,8 @@ Result<WarpMeshes> PackageReader::warpMeshes(uint32_t view) const {
             for (uint32_t v : meshes.triangles[t])
                 if (v < r.firstVertex || v - r.firstVertex >= r.vertexCount)
                     return chunkError(index, fmt::format("triangle {} of superpixel {} uses "
-                                                         "vertex {} outside its range", t,
-                                                         r.superpixel, v));
+                                                         "vertex {} outside its range",
+                                                         t, r.superpixel, v));
     return meshes;
 }
 
@@ -235,8 +238,8 @@ Result<std::vector<LikelihoodTerm>> PackageReader::likelihoodTerms(uint32_t view
         if (t.superpixel >= count || t.targetView >= viewCount() || !finite(t.logGeom) ||
             !finite(t.logPhoto))
             return chunkError(index, fmt::format("term {}: superpixel {} or target view {} out "
-                                                 "of range, or a non-finite value", i,
-                                                 t.superpixel, t.targetView));
+                                                 "of range, or a non-finite value",
+                                                 i, t.superpixel, t.targetView));
     }
     return terms;
 }
@@ -247,8 +250,8 @@ Result<LabelStatistics> PackageReader::labelStatistics() const {
     auto stats = copyRecords<ViewLabelCounts>(stored, m_entries[index].elementCount);
     for (const ViewLabelCounts& s : stats)
         if (s.view >= viewCount())
-            return chunkError(index, fmt::format("statistics for view {} >= view count {}",
-                                                 s.view, viewCount()));
+            return chunkError(
+                index, fmt::format("statistics for view {} >= view count {}", s.view, viewCount()));
     return stats;
 }
 

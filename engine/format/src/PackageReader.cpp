@@ -11,18 +11,24 @@
 namespace tessera::format {
 namespace {
 
-uint64_t indexKey(uint32_t type, uint32_t view) { return uint64_t{type} << 32 | view; }
+uint64_t indexKey(uint32_t type, uint32_t view) {
+    return uint64_t{type} << 32 | view;
+}
 
 Codec expectedCodec(ChunkType type, uint32_t actual) {
     switch (type) {
-        case ChunkType::Metadata: return Codec::Json;
+        case ChunkType::Metadata:
+            return Codec::Json;
         case ChunkType::ColourImage:
             return actual == static_cast<uint32_t>(Codec::Png) ? Codec::Png : Codec::Jpeg;
         case ChunkType::LabelMap:
         case ChunkType::DepthSamples:
-        case ChunkType::LikelihoodTerms: return Codec::Zstd;
-        case ChunkType::WarpMeshes: return Codec::Draco;
-        default: return Codec::None;
+        case ChunkType::LikelihoodTerms:
+            return Codec::Zstd;
+        case ChunkType::WarpMeshes:
+            return Codec::Draco;
+        default:
+            return Codec::None;
     }
 }
 
@@ -35,16 +41,26 @@ struct Shape {
 
 Shape shapeOf(ChunkType type) {
     switch (type) {
-        case ChunkType::Camera: return {sizeof(CameraHeader), 0, false};
-        case ChunkType::ColourImage: return {0, sizeof(ImageHeader) + 1, false};
-        case ChunkType::LabelMap: return {sizeof(uint32_t), sizeof(ImageHeader), true};
-        case ChunkType::Superpixels: return {sizeof(SuperpixelRecord), 0, true};
-        case ChunkType::Labels: return {1, 0, true};
-        case ChunkType::DepthSamples: return {sizeof(DepthSample), 0, true};
-        case ChunkType::WarpMeshes: return {sizeof(WarpMeshRange), sizeof(WarpMeshHeader), false};
-        case ChunkType::LikelihoodTerms: return {sizeof(LikelihoodTerm), 0, true};
-        case ChunkType::LabelStatistics: return {sizeof(ViewLabelCounts), 0, true};
-        case ChunkType::Metadata: return {0, 0, false};
+        case ChunkType::Camera:
+            return {sizeof(CameraHeader), 0, false};
+        case ChunkType::ColourImage:
+            return {0, sizeof(ImageHeader) + 1, false};
+        case ChunkType::LabelMap:
+            return {sizeof(uint32_t), sizeof(ImageHeader), true};
+        case ChunkType::Superpixels:
+            return {sizeof(SuperpixelRecord), 0, true};
+        case ChunkType::Labels:
+            return {1, 0, true};
+        case ChunkType::DepthSamples:
+            return {sizeof(DepthSample), 0, true};
+        case ChunkType::WarpMeshes:
+            return {sizeof(WarpMeshRange), sizeof(WarpMeshHeader), false};
+        case ChunkType::LikelihoodTerms:
+            return {sizeof(LikelihoodTerm), 0, true};
+        case ChunkType::LabelStatistics:
+            return {sizeof(ViewLabelCounts), 0, true};
+        case ChunkType::Metadata:
+            return {0, 0, false};
     }
     return {0, 0, false};
 }
@@ -77,8 +93,10 @@ Result<PackageReader> PackageReader::validate(PackageReader reader) {
     FileHeader header;
     std::memcpy(&header, bytes.data(), sizeof(header));
     if (header.magic != kMagic)
-        return makeError("{}: not a Tessera scene package (bad identifier; a text-mode "
-                         "transfer can cause this)", name);
+        return makeError(
+            "{}: not a Tessera scene package (bad identifier; a text-mode "
+            "transfer can cause this)",
+            name);
     FileHeader zeroed = header;
     zeroed.headerHash = 0;
     if (hash64(std::as_bytes(std::span(&zeroed, 1))) != header.headerHash)
@@ -116,12 +134,13 @@ Result<PackageReader> PackageReader::validate(PackageReader reader) {
         TESSERA_CHECK(reader.validateEntry(i, previousEnd));
         previousEnd = entry.offset + entry.storedSize;
         if (addOverflows(totalRaw, entry.rawSize, totalRaw) || totalRaw > kMaxTotalRawSize)
-            return reader.chunkError(i, fmt::format("total raw size exceeds {} bytes",
-                                                    kMaxTotalRawSize));
+            return reader.chunkError(
+                i, fmt::format("total raw size exceeds {} bytes", kMaxTotalRawSize));
         if (entry.view != kSceneLevel) {
             if (entry.view < lastView)
                 return reader.chunkError(i, fmt::format("view {} after view {}: chunks are not "
-                                                        "grouped per view", entry.view, lastView));
+                                                        "grouped per view",
+                                                        entry.view, lastView));
             lastView = entry.view;
         }
         if (isKnownChunkType(entry.type) &&
@@ -140,22 +159,26 @@ Status PackageReader::validateEntry(size_t index, uint64_t previousEnd) const {
         return fail(fmt::format("{} bytes at offset {} lie outside the file ({} bytes)",
                                 e.storedSize, e.offset, m_header.fileSize));
     if (e.offset < previousEnd)
-        return fail(fmt::format("offset {} overlaps the previous chunk or header (ends at {}) "
-                                "or the chunks are not sorted", e.offset, previousEnd));
+        return fail(
+            fmt::format("offset {} overlaps the previous chunk or header (ends at {}) "
+                        "or the chunks are not sorted",
+                        e.offset, previousEnd));
     const uint64_t tocEnd = m_header.tocOffset + uint64_t{m_header.chunkCount} * sizeof(TocEntry);
-    const bool beforeToc = e.storedSize <= m_header.tocOffset &&
-                           e.offset <= m_header.tocOffset - e.storedSize;
+    const bool beforeToc =
+        e.storedSize <= m_header.tocOffset && e.offset <= m_header.tocOffset - e.storedSize;
     if (!beforeToc && e.offset < tocEnd && m_header.chunkCount > 0)
         return fail("overlaps the table of contents");
     if (e.view != kSceneLevel && e.view >= m_header.viewCount)
         return fail(fmt::format("view index {} >= view count {}", e.view, m_header.viewCount));
     if (e.rawSize > kMaxChunkRawSize)
-        return fail(fmt::format("raw size {} exceeds the limit of {}", e.rawSize,
-                                kMaxChunkRawSize));
+        return fail(
+            fmt::format("raw size {} exceeds the limit of {}", e.rawSize, kMaxChunkRawSize));
     if (!isKnownChunkType(e.type)) {
         if (e.flags & kChunkRequired)
-            return fail(fmt::format("unknown required chunk type {} (written by a newer "
-                                    "version?)", e.type));
+            return fail(
+                fmt::format("unknown required chunk type {} (written by a newer "
+                            "version?)",
+                            e.type));
         return {};  // unknown optional chunk: skipped
     }
     const auto type = static_cast<ChunkType>(e.type);
@@ -172,8 +195,8 @@ Status PackageReader::validateEntry(size_t index, uint64_t previousEnd) const {
     if (stored && e.rawSize != e.storedSize)
         return fail(fmt::format("raw size {} differs from stored size {} without compression",
                                 e.rawSize, e.storedSize));
-    if (type == ChunkType::LabelMap &&
-        e.storedSize >= kLargeChunkThreshold && e.offset % kLargeChunkAlignment != 0)
+    if (type == ChunkType::LabelMap && e.storedSize >= kLargeChunkThreshold &&
+        e.offset % kLargeChunkAlignment != 0)
         return fail(fmt::format("large chunk offset {} is not {}-byte aligned", e.offset,
                                 kLargeChunkAlignment));
     const Shape shape = shapeOf(type);
@@ -226,15 +249,15 @@ std::optional<uint64_t> PackageReader::superpixelCount(uint32_t view) const {
 }
 
 Result<std::span<const std::byte>> PackageReader::storedBytes(size_t index) const {
-    if (index >= m_entries.size())
-        return makeError("{}: chunk {} does not exist", m_name, index);
+    if (index >= m_entries.size()) return makeError("{}: chunk {} does not exist", m_name, index);
     const TocEntry& e = m_entries[index];
     const auto stored = m_bytes.subspan(e.offset, e.storedSize);  // bounds checked at open
     if (m_verified[index].load(std::memory_order_acquire) == 0) {
         const uint64_t actual = hash64(stored);
         if (actual != e.contentHash)
             return chunkError(index, fmt::format("content hash mismatch (stored {:016x}, "
-                                                 "computed {:016x})", e.contentHash, actual));
+                                                 "computed {:016x})",
+                                                 e.contentHash, actual));
         m_verified[index].store(1, std::memory_order_release);
     }
     return stored;

@@ -57,21 +57,20 @@ Result<std::vector<Chunk>> viewChunks(const ViewContent& view, uint32_t index,
     {
         ByteWriter out;
         out.write(CameraHeader{camera.width, camera.height,
-                               static_cast<uint32_t>(camera.name.size()), 0, camera.fx,
-                               camera.fy, camera.cx, camera.cy, camera.rotation,
-                               camera.translation});
+                               static_cast<uint32_t>(camera.name.size()), 0, camera.fx, camera.fy,
+                               camera.cx, camera.cy, camera.rotation, camera.translation});
         out.append(std::as_bytes(std::span(camera.name.data(), camera.name.size())));
         const uint64_t size = out.size();
-        chunks.push_back(makeChunk(ChunkType::Camera, index, Codec::None, true, out.take(), size,
-                                   1, sizeof(CameraHeader)));
+        chunks.push_back(makeChunk(ChunkType::Camera, index, Codec::None, true, out.take(), size, 1,
+                                   sizeof(CameraHeader)));
     }
     if (view.image) {
         std::vector<std::byte> stored = imageHeaderBytes(view.image->width, view.image->height);
         stored.insert(stored.end(), view.image->bytes.begin(), view.image->bytes.end());
         const uint64_t size = stored.size();
         const Codec codec = view.image->codec == ImageCodec::Png ? Codec::Png : Codec::Jpeg;
-        chunks.push_back(makeChunk(ChunkType::ColourImage, index, codec, true, std::move(stored),
-                                   size, 1, 0));
+        chunks.push_back(
+            makeChunk(ChunkType::ColourImage, index, codec, true, std::move(stored), size, 1, 0));
     }
     if (view.labelMap) {
         const LabelMap& map = *view.labelMap;
@@ -87,8 +86,7 @@ Result<std::vector<Chunk>> viewChunks(const ViewContent& view, uint32_t index,
     }
     if (view.superpixels)
         chunks.push_back(recordChunk(ChunkType::Superpixels, index, true, *view.superpixels, 0));
-    if (view.labels)
-        chunks.push_back(recordChunk(ChunkType::Labels, index, true, *view.labels, 0));
+    if (view.labels) chunks.push_back(recordChunk(ChunkType::Labels, index, true, *view.labels, 0));
     if (view.depthSamples)
         chunks.push_back(recordChunk(ChunkType::DepthSamples, index, false, *view.depthSamples,
                                      options.zstdLevel));
@@ -133,8 +131,17 @@ void PackageWriter::addRawChunk(uint32_t type, uint32_t flags, Codec codec, uint
                                 std::vector<std::byte> stored, uint64_t rawSize,
                                 uint64_t elementCount, uint32_t elementStride) {
     RawChunk chunk;
-    chunk.entry = TocEntry{type, flags, static_cast<uint32_t>(codec), view, 0, stored.size(),
-                           rawSize, elementCount, elementStride, 0, 0};
+    chunk.entry = TocEntry{type,
+                           flags,
+                           static_cast<uint32_t>(codec),
+                           view,
+                           0,
+                           stored.size(),
+                           rawSize,
+                           elementCount,
+                           elementStride,
+                           0,
+                           0};
     chunk.stored = std::move(stored);
     m_rawChunks.push_back(std::move(chunk));
 }
@@ -157,8 +164,8 @@ Result<std::vector<std::byte>> PackageWriter::serialize() const {
         appendRaw(v);
     }
     if (m_statistics)
-        chunks.push_back(recordChunk(ChunkType::LabelStatistics, kSceneLevel, false,
-                                     *m_statistics, 0));
+        chunks.push_back(
+            recordChunk(ChunkType::LabelStatistics, kSceneLevel, false, *m_statistics, 0));
     appendRaw(kSceneLevel);
     for (const RawChunk& raw : m_rawChunks)
         if (raw.entry.view != kSceneLevel && raw.entry.view >= m_views.size())

@@ -33,16 +33,16 @@ inline constexpr uint64_t kLargeChunkThreshold = 64 * 1024;  // image/label chun
 inline constexpr uint32_t kMaxImageSide = 16384;
 inline constexpr uint32_t kMaxViews = 65536;
 inline constexpr uint32_t kMaxChunks = 1u << 20;
-inline constexpr uint64_t kMaxChunkRawSize = 1ull << 31;   // 2 GiB (a 16384^2 label map)
-inline constexpr uint64_t kMaxTotalRawSize = 1ull << 34;   // 16 GiB
+inline constexpr uint64_t kMaxChunkRawSize = 1ull << 31;  // 2 GiB (a 16384^2 label map)
+inline constexpr uint64_t kMaxTotalRawSize = 1ull << 34;  // 16 GiB
 inline constexpr uint32_t kMaxNameLength = 4096;
 
 struct FileHeader {
     std::array<uint8_t, 8> magic;
     uint16_t major;
     uint16_t minor;
-    uint32_t flags;       // none defined in 1.x; readers ignore unknown bits
-    uint64_t fileSize;    // must equal the actual size: catches truncation and appending
+    uint32_t flags;     // none defined in 1.x; readers ignore unknown bits
+    uint64_t fileSize;  // must equal the actual size: catches truncation and appending
     uint64_t tocOffset;
     uint32_t chunkCount;
     uint32_t viewCount;
@@ -53,16 +53,16 @@ struct FileHeader {
 static_assert(sizeof(FileHeader) == 64 && std::is_trivially_copyable_v<FileHeader>);
 
 enum class ChunkType : uint32_t {
-    Metadata = 1,         // scene-level JSON
-    Camera = 2,           // per view
-    ColourImage = 3,      // per view, JPEG/PNG
-    LabelMap = 4,         // per view, zstd
-    Superpixels = 5,      // per view
-    Labels = 6,           // per view
-    DepthSamples = 7,     // per view, zstd
-    WarpMeshes = 8,       // per view, draco
-    LikelihoodTerms = 9,  // per view, zstd
-    LabelStatistics = 10, // scene-level
+    Metadata = 1,          // scene-level JSON
+    Camera = 2,            // per view
+    ColourImage = 3,       // per view, JPEG/PNG
+    LabelMap = 4,          // per view, zstd
+    Superpixels = 5,       // per view
+    Labels = 6,            // per view
+    DepthSamples = 7,      // per view, zstd
+    WarpMeshes = 8,        // per view, draco
+    LikelihoodTerms = 9,   // per view, zstd
+    LabelStatistics = 10,  // scene-level
 };
 inline constexpr uint32_t kLastKnownChunkType = 10;
 
@@ -73,14 +73,14 @@ struct TocEntry {
     uint32_t type;
     uint32_t flags;
     uint32_t codec;
-    uint32_t view;           // kSceneLevel for scene-level chunks
-    uint64_t offset;         // from the start of the file
-    uint64_t storedSize;     // bytes in the file
-    uint64_t rawSize;        // bytes after decoding the codec
+    uint32_t view;        // kSceneLevel for scene-level chunks
+    uint64_t offset;      // from the start of the file
+    uint64_t storedSize;  // bytes in the file
+    uint64_t rawSize;     // bytes after decoding the codec
     uint64_t elementCount;
     uint32_t elementStride;
-    uint32_t reserved;       // zero
-    uint64_t contentHash;    // xxh3-64 of the stored bytes
+    uint32_t reserved;     // zero
+    uint64_t contentHash;  // xxh3-64 of the stored bytes
 };
 static_assert(sizeof(TocEntry) == 64 && std::is_trivially_copyable_v<TocEntry>);
 
@@ -122,8 +122,8 @@ enum class RenderLabel : uint8_t { Fplan = 0, Plan = 1, Swarp = 2 };
 inline constexpr uint32_t kLabelCount = 3;
 
 struct LabelLikelihood {
-    float logGeom;       // summed log p_geom over the evaluated target views
-    float logPhoto;      // summed log p_photo
+    float logGeom;   // summed log p_geom over the evaluated target views
+    float logPhoto;  // summed log p_photo
     float logPosterior;
     bool operator==(const LabelLikelihood&) const = default;
 };
@@ -153,8 +153,8 @@ static_assert(sizeof(SuperpixelRecord) == 200 && std::is_trivially_copyable_v<Su
 inline constexpr uint32_t kDepthSampleSynthetic = 1u << 0;
 inline constexpr uint64_t kNoPointId = ~0ull;
 struct DepthSample {
-    float x, y;      // source-image pixel position
-    float depth;     // camera z
+    float x, y;   // source-image pixel position
+    float depth;  // camera z
     uint32_t superpixel;
     uint32_t flags;
     uint32_t reserved;
