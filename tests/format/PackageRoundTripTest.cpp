@@ -150,3 +150,18 @@ TEST(PackageRoundTrip, WriterRejectsInconsistentLabelMap) {
     writer.addView(view);
     EXPECT_FALSE(writer.serialize().ok());
 }
+
+TEST(PackageRoundTrip, LargeImageChunksArePageAligned) {
+    PackageWriter writer;
+    ViewContent view = sampleView(0);
+    view.image->bytes.resize(70000, std::byte{0x5A});
+    writer.addView(view);
+    auto bytes = writer.serialize();
+    ASSERT_TRUE(bytes.ok());
+    auto reader = PackageReader::fromBytes(std::move(bytes).value());
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    const auto index = reader->find(ChunkType::ColourImage, 0);
+    ASSERT_TRUE(index.has_value());
+    EXPECT_EQ(reader->entries()[*index].offset % kLargeChunkAlignment, 0u);
+    EXPECT_EQ(reader->colourImage(0)->bytes, view.image->bytes);
+}

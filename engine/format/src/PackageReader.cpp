@@ -195,8 +195,11 @@ Status PackageReader::validateEntry(size_t index, uint64_t previousEnd) const {
     if (stored && e.rawSize != e.storedSize)
         return fail(fmt::format("raw size {} differs from stored size {} without compression",
                                 e.rawSize, e.storedSize));
-    if (type == ChunkType::LabelMap && e.storedSize >= kLargeChunkThreshold &&
-        e.offset % kLargeChunkAlignment != 0)
+    if (type == ChunkType::LabelMap && e.elementCount > uint64_t{kMaxImageSide} * kMaxImageSide)
+        return fail(
+            fmt::format("label map of {} pixels exceeds {}^2", e.elementCount, kMaxImageSide));
+    if ((type == ChunkType::LabelMap || type == ChunkType::ColourImage) &&
+        e.storedSize >= kLargeChunkThreshold && e.offset % kLargeChunkAlignment != 0)
         return fail(fmt::format("large chunk offset {} is not {}-byte aligned", e.offset,
                                 kLargeChunkAlignment));
     const Shape shape = shapeOf(type);
