@@ -3,7 +3,7 @@
 function(tessera_project_target target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            -Wnon-virtual-dtor -Wcast-align -Wunused
-                                           -Woverloaded-virtual -Wnull-dereference
+                                           -Woverloaded-virtual
                                            -Wimplicit-fallthrough)
   if(TESSERA_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
