@@ -6,6 +6,7 @@ CommandList registerAllCommands(CLI::App& root) {
     CommandList commands;
     commands.push_back(registerBakeCommand(root));
     commands.push_back(registerInfoCommand(root));
+    commands.push_back(registerCaptureInfoCommand(root));
     return commands;
 }
 

@@ -23,7 +23,10 @@ struct SuperpixelOptions {
     // image, within the "15-30 px on ~1 MP" range of the literature.
     int regionSize = 24;
     // Compactness (OpenCV "ruler"); larger is more regular. Ignored by SLICO (adaptive).
-    float ruler = 10.0f;
+    // SLIC runs on OpenCV's 8-bit Lab, whose L spans 0..255 instead of 0..100, so colour
+    // distances are ~2.5x those of real Lab: 25 here is about the m = 10 of Achanta et al.
+    // (on herzjesu25, 10 gives ragged boundaries, 25 compact ones that still follow edges).
+    float ruler = 25.0f;
     int iterations = 10;
     // Fragments smaller than this percentage of the nominal superpixel area are merged into
     // a neighbour (OpenCV enforceLabelConnectivity); 0 skips the merge.
@@ -41,7 +44,7 @@ float chi2(const LabHistogram& a, const LabHistogram& b);
 struct Superpixel {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, x1/y1 exclusive
     int pixelCount = 0;
-    Eigen::Vector2d centroid{0, 0};  // pixel-centre convention of ibr::Camera: (x + 0.5, y + 0.5)
+    Eigen::Vector2d centroid{0, 0};    // pixel-centre convention of ibr::Camera: (x + 0.5, y + 0.5)
     Eigen::Vector3f meanLab{0, 0, 0};  // CIE L* in [0, 100], a*, b* in about [-128, 127]
     LabHistogram histogram{};
 };
