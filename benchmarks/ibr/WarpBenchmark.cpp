@@ -16,8 +16,8 @@ struct Superpixel {
 
 Superpixel makeSuperpixel(int size, double cell, int samples) {
     Superpixel s;
-    s.mesh = *buildWarpMesh([](int, int) { return true; }, 100, 100, 100 + size - 1,
-                            100 + size - 1, cell);
+    s.mesh = *buildWarpMesh([](int, int) { return true; }, 100, 100, 100 + size - 1, 100 + size - 1,
+                            cell);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(100.5, 100 + size - 0.5);
     for (int k = 0; k < samples; ++k) {
@@ -57,7 +57,8 @@ void BM_WarpDenseMatVec(benchmark::State& state) {
     const Eigen::MatrixXd m = sys->denseOperator();
     const Eigen::VectorXd c = sys->denseOffset();
     Eigen::VectorXd p(2 * Eigen::Index(s.targets.size()));
-    for (std::size_t k = 0; k < s.targets.size(); ++k) p.segment<2>(2 * Eigen::Index(k)) = s.targets[k];
+    for (std::size_t k = 0; k < s.targets.size(); ++k)
+        p.segment<2>(2 * Eigen::Index(k)) = s.targets[k];
     Eigen::VectorXd out(m.rows());
     for (auto _ : state) {
         out.noalias() = m * p;

@@ -13,13 +13,14 @@ using Eigen::Vector3d;
 namespace {
 
 double angleDeg(const Vector3d& a, const Vector3d& b) {
-    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 / std::numbers::pi;
+    return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180 /
+           std::numbers::pi;
 }
 
 // Points on the plane through `origin` with normal `n`, Gaussian noise `sigma` along the
 // normal, and a fraction of outliers scattered in depth.
-std::vector<Vector3d> noisyPlane(const Vector3d& origin, const Vector3d& n, int count,
-                                 double sigma, double outlierFraction, unsigned seed) {
+std::vector<Vector3d> noisyPlane(const Vector3d& origin, const Vector3d& n, int count, double sigma,
+                                 double outlierFraction, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> uni(-1, 1);
     std::normal_distribution<double> noise(0, sigma);
@@ -27,7 +28,8 @@ std::vector<Vector3d> noisyPlane(const Vector3d& origin, const Vector3d& n, int 
     std::vector<Vector3d> pts;
     for (int i = 0; i < count; ++i) {
         Vector3d p = origin + uni(rng) * u + uni(rng) * v + noise(rng) * n;
-        if (i < int(outlierFraction * count)) p += Vector3d(0, 0, 1) * (0.3 + 1.5 * std::abs(uni(rng))) * (i % 2 ? 1 : -1);
+        if (i < int(outlierFraction * count))
+            p += Vector3d(0, 0, 1) * (0.3 + 1.5 * std::abs(uni(rng))) * (i % 2 ? 1 : -1);
         pts.push_back(p);
     }
     return pts;

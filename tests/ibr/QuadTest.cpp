@@ -17,7 +17,8 @@ TEST(Quad, PixelBoxFromPixels) {
 
 TEST(Quad, PlanQuadProjectsBackOntoTheBox) {
     const Camera cam = test::lookAt(Vector3d(0.2, -0.1, -1), Vector3d(0, 0, 4));
-    const Plane plane = Plane{Vector3d(0.3, -0.2, -1).normalized(), 0}.orientedTowards(cam.centre());
+    const Plane plane =
+        Plane{Vector3d(0.3, -0.2, -1).normalized(), 0}.orientedTowards(cam.centre());
     const Plane p{plane.normal, -plane.normal.dot(Vector3d(0, 0, 4))};
     const PixelBox box = PixelBox::fromPixels(300, 200, 339, 229);
     const auto quad = backProjectBox(cam, box, p);

@@ -7,7 +7,9 @@
 
 namespace tessera::ibr::test {
 
-inline Intrinsics testIntrinsics() { return Intrinsics{500, 500, 320, 240, 640, 480}; }
+inline Intrinsics testIntrinsics() {
+    return Intrinsics{500, 500, 320, 240, 640, 480};
+}
 
 // A camera at `centre` whose +z axis points at `target` and whose image +y is as close to
 // `down` as possible (down must not be parallel to the view direction).

@@ -21,7 +21,8 @@ WarpMesh squareMesh(int minX, int minY, int size, double cell) {
 
 std::vector<Vector2d> randomPixels(const PixelBox& box, int count, unsigned seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> ux(box.x0 + 0.5, box.x1 - 0.5), uy(box.y0 + 0.5, box.y1 - 0.5);
+    std::uniform_real_distribution<double> ux(box.x0 + 0.5, box.x1 - 0.5),
+        uy(box.y0 + 0.5, box.y1 - 0.5);
     std::vector<Vector2d> out;
     for (int i = 0; i < count; ++i) out.emplace_back(ux(rng), uy(rng));
     return out;
@@ -43,7 +44,8 @@ TEST(WarpMesh, LShapedMaskKeepsTheRightCells) {
     for (std::size_t c = 0; c < 9; ++c) EXPECT_EQ(mesh->cellTriangle[c] >= 0, kept[c] == 1) << c;
     EXPECT_EQ(mesh->vertices.front(), Vector2d(100, 50));
     EXPECT_EQ(mesh->vertices.back(), Vector2d(130, 80));
-    for (const auto& v : mesh->vertices) EXPECT_FALSE(v.x() > 120.5 && v.y() < 69.5);  // no top-right vertex
+    for (const auto& v : mesh->vertices)
+        EXPECT_FALSE(v.x() > 120.5 && v.y() < 69.5);  // no top-right vertex
     for (const auto& t : mesh->triangles)
         for (auto i : t) EXPECT_LT(i, mesh->vertices.size());
 
@@ -125,6 +127,27 @@ TEST(WarpSystem, OneSampleTranslatesRigidly) {
     ASSERT_TRUE(still);
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
         EXPECT_LT(((*still)[v] - mesh.vertices[v]).norm(), 1e-9);
+}
+
+TEST(WarpSystem, SampleWeightsPullProportionally) {
+    // Two samples at one place with different targets act as one sample at their weighted
+    // mean target: a real sample (weight 1) pulls four times as hard as a synthetic one.
+    const WarpMesh mesh = squareMesh(0, 0, 20, 10);
+    const Vector2d s(8, 13);
+    const std::vector<Vector2d> sources{s, s};
+    const auto sys = WarpSystem::build(mesh, sources, std::vector<double>{1.0, 0.25});
+    ASSERT_TRUE(sys);
+    const std::vector<Vector2d> targets{s + Vector2d(10, 0), s + Vector2d(0, 10)};
+    const auto warped = sys->solve(targets);
+    ASSERT_TRUE(warped);
+    EXPECT_LT((warpPoint(mesh, *warped, s) - (s + Vector2d(8, 2))).norm(), 1e-6);
+}
+
+TEST(WarpSystem, RefusesHugeMeshes) {
+    const WarpMesh mesh = squareMesh(0, 0, 400, 10);  // 41 x 41 vertices
+    const auto sys = WarpSystem::build(mesh, {});
+    ASSERT_FALSE(sys);
+    EXPECT_NE(sys.error().message.find("vertices"), std::string::npos);
 }
 
 TEST(WarpSystem, FactoredSolveEqualsDenseOperator) {

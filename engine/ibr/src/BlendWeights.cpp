@@ -6,9 +6,15 @@
 namespace tessera::ibr {
 namespace {
 
-float length(const Vec3f& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
-Vec3f sub(const Vec3f& a, const Vec3f& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-float dot(const Vec3f& a, const Vec3f& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+float length(const Vec3f& v) {
+    return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
+Vec3f sub(const Vec3f& a, const Vec3f& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+float dot(const Vec3f& a, const Vec3f& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 }  // namespace
 
@@ -18,7 +24,8 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
     const Vec3f toNovel = sub(novelCentre, point);
     const float di = length(toInput), dn = length(toNovel);
     float angle = 0.0f;
-    if (di > 0.0f && dn > 0.0f) angle = std::acos(std::clamp(dot(toInput, toNovel) / (di * dn), -1.0f, 1.0f));
+    if (di > 0.0f && dn > 0.0f)
+        angle = std::acos(std::clamp(dot(toInput, toNovel) / (di * dn), -1.0f, 1.0f));
     const float resolution = di > 0.0f ? std::max(0.0f, di - dn) / di : 0.0f;
     return angle + resolutionWeight * resolution;
 }

@@ -10,7 +10,9 @@
 namespace tessera::ibr {
 namespace {
 
-bool finite(const Eigen::Vector3d& p) { return p.allFinite(); }
+bool finite(const Eigen::Vector3d& p) {
+    return p.allFinite();
+}
 
 double median(std::vector<double> values) {
     const std::size_t mid = values.size() / 2;
@@ -114,16 +116,18 @@ Result<PlaneFit> fitPlaneRansac(const Camera& view, std::span<const Eigen::Vecto
     std::mt19937 rng(options.seed);
     // rng() % n rather than std::uniform_int_distribution: the latter differs between
     // standard libraries, and the baker's output must not.
-    auto pick = [&] { return candidates[static_cast<std::size_t>(rng() % static_cast<unsigned>(n))]; };
+    auto pick = [&] {
+        return candidates[static_cast<std::size_t>(rng() % static_cast<unsigned>(n))];
+    };
     std::optional<Plane> best;
     std::vector<int> bestInliers, inliers;
     double bestSum = 0;
     for (int it = 0; it < options.iterations; ++it) {
         const int a = pick(), b = pick(), c = pick();
         if (a == b || b == c || a == c) continue;
-        const auto plane = planeThrough(points[static_cast<std::size_t>(a)],
-                                        points[static_cast<std::size_t>(b)],
-                                        points[static_cast<std::size_t>(c)]);
+        const auto plane =
+            planeThrough(points[static_cast<std::size_t>(a)], points[static_cast<std::size_t>(b)],
+                         points[static_cast<std::size_t>(c)]);
         if (!plane) continue;
         const double sum = score(*plane, inliers);
         if (!best || inliers.size() > bestInliers.size() ||

@@ -20,7 +20,8 @@ Eigen::Vector3d barycentric(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 }
 
 // Closest point to p on segment ab, as the parameter s in [0, 1] of a + s (b - a).
-double closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                        const Eigen::Vector2d& b) {
     const Eigen::Vector2d ab = b - a;
     const double len2 = ab.squaredNorm();
     return len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -28,8 +29,8 @@ double closestOnSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 
 }  // namespace
 
-Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, int minX,
-                               int minY, int maxX, int maxY, double cellSize) {
+Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, int minX, int minY,
+                               int maxX, int maxY, double cellSize) {
     if (maxX < minX || maxY < minY)
         return makeError("warp mesh: empty box ({}, {})-({}, {})", minX, minY, maxX, maxY);
     if (!(cellSize > 0) || !std::isfinite(cellSize))
@@ -62,7 +63,9 @@ Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, 
     // Compact the grid vertices of kept cells in row-major order.
     const int vcols = mesh.cols + 1;
     std::vector<std::int32_t> index(std::size_t(vcols) * std::size_t(mesh.rows + 1), -1);
-    auto gridIndex = [&](int c, int r) { return std::size_t(r) * std::size_t(vcols) + std::size_t(c); };
+    auto gridIndex = [&](int c, int r) {
+        return std::size_t(r) * std::size_t(vcols) + std::size_t(c);
+    };
     for (int r = 0; r < mesh.rows; ++r)
         for (int c = 0; c < mesh.cols; ++c)
             if (keep[std::size_t(r) * std::size_t(mesh.cols) + std::size_t(c)])
@@ -96,20 +99,28 @@ Result<WarpMesh> buildWarpMesh(std::span<const std::uint8_t> mask, int minX, int
                                int maxY, double cellSize) {
     const long w = long(maxX) - minX + 1, h = long(maxY) - minY + 1;
     if (w <= 0 || h <= 0 || std::size_t(w) * std::size_t(h) != mask.size())
-        return makeError("warp mesh: mask of {} bytes does not match a {} x {} box", mask.size(), w, h);
+        return makeError("warp mesh: mask of {} bytes does not match a {} x {} box", mask.size(), w,
+                         h);
     return buildWarpMesh(
-        [&](int x, int y) { return mask[std::size_t(y - minY) * std::size_t(w) + std::size_t(x - minX)] != 0; },
+        [&](int x, int y) {
+            return mask[std::size_t(y - minY) * std::size_t(w) + std::size_t(x - minX)] != 0;
+        },
         minX, minY, maxX, maxY, cellSize);
 }
 
 MeshLocation locateInMesh(const WarpMesh& mesh, const Eigen::Vector2d& point) {
-    auto tri = [&](std::uint32_t t, int corner) { return mesh.vertices[mesh.triangles[t][std::size_t(corner)]]; };
+    auto tri = [&](std::uint32_t t, int corner) {
+        return mesh.vertices[mesh.triangles[t][std::size_t(corner)]];
+    };
     constexpr double kEps = 1e-9;
     // Fast path: the grid cell under the point.
     if (mesh.cellWidth > 0 && mesh.cellHeight > 0) {
-        const int c = std::clamp(int(std::floor((point.x() - mesh.box.x0) / mesh.cellWidth)), 0, mesh.cols - 1);
-        const int r = std::clamp(int(std::floor((point.y() - mesh.box.y0) / mesh.cellHeight)), 0, mesh.rows - 1);
-        const std::int32_t first = mesh.cellTriangle[std::size_t(r) * std::size_t(mesh.cols) + std::size_t(c)];
+        const int c = std::clamp(int(std::floor((point.x() - mesh.box.x0) / mesh.cellWidth)), 0,
+                                 mesh.cols - 1);
+        const int r = std::clamp(int(std::floor((point.y() - mesh.box.y0) / mesh.cellHeight)), 0,
+                                 mesh.rows - 1);
+        const std::int32_t first =
+            mesh.cellTriangle[std::size_t(r) * std::size_t(mesh.cols) + std::size_t(c)];
         if (first >= 0)
             for (std::uint32_t t = std::uint32_t(first); t < std::uint32_t(first) + 2; ++t) {
                 const Eigen::Vector3d b = barycentric(point, tri(t, 0), tri(t, 1), tri(t, 2));

@@ -8,8 +8,16 @@ namespace tessera::ibr {
 namespace {
 
 // Unknowns are interleaved: x of vertex v at 2v, y at 2v + 1.
-Eigen::Index xi(std::uint32_t v) { return Eigen::Index(2 * v); }
-Eigen::Index yi(std::uint32_t v) { return Eigen::Index(2 * v + 1); }
+Eigen::Index xi(std::uint32_t v) {
+    return Eigen::Index(2 * v);
+}
+Eigen::Index yi(std::uint32_t v) {
+    return Eigen::Index(2 * v + 1);
+}
+
+// The normal matrix is dense (2V x 2V doubles): 1024 vertices make 32 MiB. A superpixel
+// needs 320 x 320 px at 10 px cells to get there; larger ones are refused, not allocated.
+constexpr std::size_t kMaxVertices = 1024;
 
 // Adds w * r r^T to n for a sparse residual row r (indices, coefficients).
 template <std::size_t N>
@@ -31,11 +39,15 @@ Result<WarpSystem> WarpSystem::build(const WarpMesh& mesh, std::span<const Eigen
         !(options.regularisation > 0) || !std::isfinite(options.pointWeight) ||
         !std::isfinite(options.similarityWeight) || !std::isfinite(options.regularisation))
         return makeError("warp system: weights must be finite, w_p and regularisation > 0");
+    if (mesh.vertices.size() > kMaxVertices)
+        return makeError("warp system: {} vertices, at most {} supported (use larger cells)",
+                         mesh.vertices.size(), kMaxVertices);
     for (const auto& v : mesh.vertices)
         if (!v.allFinite()) return makeError("warp system: non-finite mesh vertex");
     for (const auto& t : mesh.triangles)
         for (auto v : t)
-            if (v >= mesh.vertices.size()) return makeError("warp system: triangle index out of range");
+            if (v >= mesh.vertices.size())
+                return makeError("warp system: triangle index out of range");
 
     WarpSystem sys;
     sys.m_vertexCount = mesh.vertices.size();
@@ -76,7 +88,8 @@ Result<WarpSystem> WarpSystem::build(const WarpMesh& mesh, std::span<const Eigen
             if (!(len2 > 0)) return makeError("warp system: degenerate triangle");
             const double u = d.dot(e) / len2;
             const double v = d.dot(Eigen::Vector2d(-e.y(), e.x())) / len2;
-            // x residual: xa + (u-1) xb - u xc - v yb + v yc; y residual: ya + (u-1) yb - u yc + v xb - v xc.
+            // x residual: xa + (u-1) xb - u xc - v yb + v yc
+            // y residual: ya + (u-1) yb - u yc + v xb - v xc
             addRow<5>(normal, {xi(a), xi(b), xi(c), yi(b), yi(c)}, {1, u - 1, -u, -v, v}, ws);
             addRow<5>(normal, {yi(a), yi(b), yi(c), xi(b), xi(c)}, {1, u - 1, -u, v, -v}, ws);
         }
@@ -111,9 +124,11 @@ Eigen::VectorXd WarpSystem::rhs(std::span<const Eigen::Vector2d> targets) const 
     return r;
 }
 
-Result<std::vector<Eigen::Vector2d>> WarpSystem::solve(std::span<const Eigen::Vector2d> targets) const {
+Result<std::vector<Eigen::Vector2d>> WarpSystem::solve(
+    std::span<const Eigen::Vector2d> targets) const {
     if (targets.size() != m_locations.size())
-        return makeError("warp solve: {} targets for {} samples", targets.size(), m_locations.size());
+        return makeError("warp solve: {} targets for {} samples", targets.size(),
+                         m_locations.size());
     const Eigen::VectorXd x = m_factor.solve(rhs(targets));
     std::vector<Eigen::Vector2d> out(m_vertexCount);
     for (std::size_t v = 0; v < m_vertexCount; ++v)
@@ -146,7 +161,8 @@ Eigen::MatrixXd WarpSystem::denseOperator() const {
 
 Eigen::VectorXd WarpSystem::denseOffset() const {
     // The right-hand side for targets = 0.
-    return m_factor.solve(rhs(std::vector<Eigen::Vector2d>(m_locations.size(), Eigen::Vector2d::Zero())));
+    return m_factor.solve(
+        rhs(std::vector<Eigen::Vector2d>(m_locations.size(), Eigen::Vector2d::Zero())));
 }
 
 std::optional<double> medianDepth(const Camera& target, std::span<const Eigen::Vector3d> points) {

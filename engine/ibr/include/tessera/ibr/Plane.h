@@ -41,17 +41,17 @@ struct PlaneRansacOptions {
     int minInliers = 4;           // fewer inliers: no plane
     double minInlierRatio = 0.5;  // inliers / all input points
     int iterations = 200;
-    std::uint32_t seed = 1;       // std::mt19937 seed: same input -> same plane
+    std::uint32_t seed = 1;  // std::mt19937 seed: same input -> same plane
     // Preliminary outlier filter: points whose depth differs from the median depth by more
     // than madFactor * 1.4826 * MAD are dropped before RANSAC. 0 disables the filter.
     double madFactor = 3.5;
 };
 
 struct PlaneFit {
-    Plane plane;                // refitted on the inliers, normal facing the view's centre
-    std::vector<int> inliers;   // indices into the input points, ascending
-    double inlierRatio = 0;     // inliers / input points
-    double rmsResidual = 0;     // RMS distance of the inliers to the plane (world units)
+    Plane plane;               // refitted on the inliers, normal facing the view's centre
+    std::vector<int> inliers;  // indices into the input points, ascending
+    double inlierRatio = 0;    // inliers / input points
+    double rmsResidual = 0;    // RMS distance of the inliers to the plane (world units)
 };
 
 // RANSAC plane through `points` (world) as seen from `view` (depths are taken in it),

@@ -23,10 +23,10 @@
 namespace tessera::ibr {
 
 struct WarpMesh {
-    PixelBox box;                            // the superpixel's bounding box (pixels)
-    int cols = 0, rows = 0;                  // grid cells
-    double cellWidth = 0, cellHeight = 0;    // <= the requested cell size, fits the box
-    std::vector<Eigen::Vector2d> vertices;   // source positions (pixels), row-major grid order
+    PixelBox box;                           // the superpixel's bounding box (pixels)
+    int cols = 0, rows = 0;                 // grid cells
+    double cellWidth = 0, cellHeight = 0;   // <= the requested cell size, fits the box
+    std::vector<Eigen::Vector2d> vertices;  // source positions (pixels), row-major grid order
     std::vector<std::array<std::uint32_t, 3>> triangles;  // two per kept cell, row-major
     std::vector<std::int32_t> cellTriangle;  // per cell: first triangle index, or -1 (dropped)
 };
@@ -37,8 +37,8 @@ struct WarpMesh {
 // inside(x, y) is asked for image pixel indices within the box. Only vertices of kept
 // cells are kept (compacted in row-major order), so the output is deterministic. Fails for
 // an empty box, a non-positive cell size, a grid over 1e6 cells or an empty mask.
-Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, int minX,
-                               int minY, int maxX, int maxY, double cellSize);
+Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, int minX, int minY,
+                               int maxX, int maxY, double cellSize);
 // The same with a bitmap of the box (row-major, (maxX-minX+1) x (maxY-minY+1), non-zero =
 // inside). Fails when the bitmap size does not match the box.
 Result<WarpMesh> buildWarpMesh(std::span<const std::uint8_t> mask, int minX, int minY, int maxX,
@@ -72,15 +72,16 @@ struct WarpOptions {
 
 class WarpSystem {
 public:
-    // Builds the normal equations of E = sum_k w_p w_k || sum_v b_kv V'_v - p_k ||^2
-    //   + w_s sum_triangles sum_corners || V'_a - (V'_b + u (V'_c - V'_b) + v R90 (V'_c - V'_b)) ||^2
-    //   + regularisation * sum_v || V'_v - (V_v + t) ||^2
+    // Builds the normal equations of
+    //   E = sum_k w_p w_k || sum_v b_kv V'_v - p_k ||^2
+    //     + w_s sum_tri sum_corners || V'_a - (V'_b + u (V'_c - V'_b) + v R90 (V'_c - V'_b)) ||^2
+    //     + regularisation * sum_v || V'_v - (V_v + t) ||^2
     // and factors them (dense LDLT; the matrix is SPD). Each corner of each triangle is
     // expressed in the frame of its opposite edge (a symmetric form of the paper's term).
     // sources: the samples' 2D positions in the source view; weights: per sample (empty ->
-    // all 1; e.g. synthetic samples weighted less). Fails for a mesh without triangles,
-    // mismatched sizes, non-finite positions or non-positive weights. Safe for untrusted
-    // input.
+    // all 1; e.g. synthetic samples weighted less). Fails for a mesh without triangles or
+    // over 1024 vertices (the dense matrix), mismatched sizes, non-finite positions or
+    // non-positive weights. Safe for untrusted input.
     static Result<WarpSystem> build(const WarpMesh& mesh, std::span<const Eigen::Vector2d> sources,
                                     std::span<const double> weights = {},
                                     const WarpOptions& options = {});
@@ -105,7 +106,7 @@ private:
 
     std::size_t m_vertexCount = 0;
     std::vector<MeshLocation> m_locations;
-    std::vector<double> m_weights;                // w_p * w_k
+    std::vector<double> m_weights;  // w_p * w_k
     std::vector<Eigen::Vector2d> m_sources;
     std::vector<Eigen::Vector2d> m_sourceVertices;
     std::vector<std::array<std::uint32_t, 3>> m_triangles;
