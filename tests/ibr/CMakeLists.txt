@@ -1,3 +1,4 @@
 tessera_add_test(test_ibr
   SOURCES PlaneTest.cpp QuadTest.cpp WarpTest.cpp ViewSelectionTest.cpp BlendWeightsTest.cpp
+    RobustnessTest.cpp
   LIBS tessera::ibr)
