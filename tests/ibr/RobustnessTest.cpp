@@ -19,7 +19,11 @@ using Eigen::Vector3d;
 namespace {
 
 double wild(std::mt19937& rng) {
-    static const double special[] = {0.0, -0.0, 1e300, -1e300, 1e-300,
+    static const double special[] = {0.0,
+                                     -0.0,
+                                     1e300,
+                                     -1e300,
+                                     1e-300,
                                      std::numeric_limits<double>::infinity(),
                                      std::numeric_limits<double>::quiet_NaN()};
     std::uniform_real_distribution<double> u(-10, 10);
@@ -55,6 +59,15 @@ TEST(Robustness, RandomInputsNeverCrash) {
         std::vector<Vector2d> src(rng() % 6);
         for (auto& s : src) s = Vector2d(wild(rng), wild(rng));
         (void)locateInMesh(*mesh, Vector2d(1e6, -1e6));
+        (void)locateInMesh(*mesh, Vector2d(1e300, std::numeric_limits<double>::quiet_NaN()));
+        (void)warpPoint(*mesh, mesh->vertices, Vector2d(-1e300, 1e300));
+        WarpMesh broken = *mesh;
+        broken.triangles.back()[1] = std::uint32_t(broken.vertices.size());
+        EXPECT_FALSE(validateWarpMesh(broken));
+        EXPECT_FALSE(WarpSystem::build(broken, {}));
+        broken = *mesh;
+        broken.cellTriangle.pop_back();
+        EXPECT_FALSE(validateWarpMesh(broken));
         auto sys = WarpSystem::build(*mesh, src);
         if (!sys) continue;
         ++systems;

@@ -108,20 +108,40 @@ Result<WarpMesh> buildWarpMesh(std::span<const std::uint8_t> mask, int minX, int
         minX, minY, maxX, maxY, cellSize);
 }
 
+Status validateWarpMesh(const WarpMesh& mesh) {
+    if (mesh.triangles.empty()) return makeError("warp mesh: no triangles");
+    for (const auto& v : mesh.vertices)
+        if (!v.allFinite()) return makeError("warp mesh: non-finite vertex");
+    for (const auto& t : mesh.triangles)
+        for (auto v : t)
+            if (v >= mesh.vertices.size())
+                return makeError("warp mesh: vertex index {} of {}", v, mesh.vertices.size());
+    const bool grid = mesh.cols > 0 && mesh.rows > 0 &&
+                      mesh.cellTriangle.size() == std::size_t(mesh.cols) * std::size_t(mesh.rows);
+    if (!grid || !(mesh.cellWidth > 0) || !(mesh.cellHeight > 0))
+        return makeError("warp mesh: inconsistent grid");
+    for (auto first : mesh.cellTriangle)
+        if (first >= 0 && std::size_t(first) + 2 > mesh.triangles.size())
+            return makeError("warp mesh: cell triangle {} out of range", first);
+    return {};
+}
+
 MeshLocation locateInMesh(const WarpMesh& mesh, const Eigen::Vector2d& point) {
     auto tri = [&](std::uint32_t t, int corner) {
         return mesh.vertices[mesh.triangles[t][std::size_t(corner)]];
     };
     constexpr double kEps = 1e-9;
-    // Fast path: the grid cell under the point.
-    if (mesh.cellWidth > 0 && mesh.cellHeight > 0) {
-        const int c = std::clamp(int(std::floor((point.x() - mesh.box.x0) / mesh.cellWidth)), 0,
-                                 mesh.cols - 1);
-        const int r = std::clamp(int(std::floor((point.y() - mesh.box.y0) / mesh.cellHeight)), 0,
-                                 mesh.rows - 1);
+    if (mesh.triangles.empty() || !point.allFinite()) return MeshLocation{};
+    // Fast path: the grid cell under the point (clamped in double: no overflowing casts).
+    if (mesh.cellWidth > 0 && mesh.cellHeight > 0 && mesh.cols > 0 && mesh.rows > 0 &&
+        mesh.cellTriangle.size() == std::size_t(mesh.cols) * std::size_t(mesh.rows)) {
+        const int c = int(std::clamp(std::floor((point.x() - mesh.box.x0) / mesh.cellWidth), 0.0,
+                                     double(mesh.cols - 1)));
+        const int r = int(std::clamp(std::floor((point.y() - mesh.box.y0) / mesh.cellHeight), 0.0,
+                                     double(mesh.rows - 1)));
         const std::int32_t first =
             mesh.cellTriangle[std::size_t(r) * std::size_t(mesh.cols) + std::size_t(c)];
-        if (first >= 0)
+        if (first >= 0 && std::size_t(first) + 2 <= mesh.triangles.size())
             for (std::uint32_t t = std::uint32_t(first); t < std::uint32_t(first) + 2; ++t) {
                 const Eigen::Vector3d b = barycentric(point, tri(t, 0), tri(t, 1), tri(t, 2));
                 if (b.minCoeff() >= -kEps) return MeshLocation{t, b, false};
@@ -151,6 +171,7 @@ MeshLocation locateInMesh(const WarpMesh& mesh, const Eigen::Vector2d& point) {
 
 Eigen::Vector2d warpPoint(const WarpMesh& mesh, std::span<const Eigen::Vector2d> warped,
                           const Eigen::Vector2d& sourcePoint) {
+    if (mesh.triangles.empty() || warped.size() != mesh.vertices.size()) return sourcePoint;
     const MeshLocation loc = locateInMesh(mesh, sourcePoint);
     const auto& t = mesh.triangles[loc.triangle];
     return loc.barycentric(0) * warped[t[0]] + loc.barycentric(1) * warped[t[1]] +

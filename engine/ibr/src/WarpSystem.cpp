@@ -31,8 +31,7 @@ void addRow(Eigen::MatrixXd& n, const std::array<Eigen::Index, N>& idx,
 
 Result<WarpSystem> WarpSystem::build(const WarpMesh& mesh, std::span<const Eigen::Vector2d> sources,
                                      std::span<const double> weights, const WarpOptions& options) {
-    if (mesh.triangles.empty() || mesh.vertices.empty())
-        return makeError("warp system: the mesh has no triangles");
+    if (auto valid = validateWarpMesh(mesh); !valid) return valid.error();
     if (!weights.empty() && weights.size() != sources.size())
         return makeError("warp system: {} weights for {} samples", weights.size(), sources.size());
     if (!(options.pointWeight > 0) || !(options.similarityWeight >= 0) ||
@@ -42,13 +41,6 @@ Result<WarpSystem> WarpSystem::build(const WarpMesh& mesh, std::span<const Eigen
     if (mesh.vertices.size() > kMaxVertices)
         return makeError("warp system: {} vertices, at most {} supported (use larger cells)",
                          mesh.vertices.size(), kMaxVertices);
-    for (const auto& v : mesh.vertices)
-        if (!v.allFinite()) return makeError("warp system: non-finite mesh vertex");
-    for (const auto& t : mesh.triangles)
-        for (auto v : t)
-            if (v >= mesh.vertices.size())
-                return makeError("warp system: triangle index out of range");
-
     WarpSystem sys;
     sys.m_vertexCount = mesh.vertices.size();
     sys.m_sourceVertices = mesh.vertices;

@@ -44,6 +44,10 @@ Result<WarpMesh> buildWarpMesh(const std::function<bool(int x, int y)>& inside, 
 Result<WarpMesh> buildWarpMesh(std::span<const std::uint8_t> mask, int minX, int minY, int maxX,
                                int maxY, double cellSize);
 
+// Checks a mesh from untrusted data (e.g. a package): finite vertices, triangle and cell
+// indices in range, a consistent grid. buildWarpMesh's meshes always pass.
+Status validateWarpMesh(const WarpMesh& mesh);
+
 // Where a source point lies in the mesh: a triangle and barycentric coordinates. Points in
 // no triangle are snapped to the closest point of the nearest triangle.
 struct MeshLocation {
@@ -51,11 +55,13 @@ struct MeshLocation {
     Eigen::Vector3d barycentric = Eigen::Vector3d(1, 0, 0);
     bool snapped = false;
 };
-// Requires a mesh with at least one triangle. Safe for any finite point.
+// The mesh must pass validateWarpMesh (else: triangle 0, or an empty location for a mesh
+// without triangles). A non-finite point gives triangle 0. Safe for any point.
 MeshLocation locateInMesh(const WarpMesh& mesh, const Eigen::Vector2d& point);
 
 // Maps a source point through the warped mesh: same barycentric coordinates, in the same
-// triangle of the warped vertices (warped.size() == mesh.vertices.size()).
+// triangle of the warped vertices. Returns the point unchanged when warped.size() !=
+// mesh.vertices.size() or the mesh has no triangles. The mesh must pass validateWarpMesh.
 Eigen::Vector2d warpPoint(const WarpMesh& mesh, std::span<const Eigen::Vector2d> warped,
                           const Eigen::Vector2d& sourcePoint);
 
