@@ -1,4 +1,5 @@
 # One file per tessera-bake subcommand: it declares its options and runs the work.
 target_sources(tessera_baker_lib PRIVATE
   InfoCommand.cpp
+  SynthCommand.cpp
 )

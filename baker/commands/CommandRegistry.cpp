@@ -5,6 +5,7 @@ namespace tessera::baker {
 CommandList registerAllCommands(CLI::App& root) {
     CommandList commands;
     commands.push_back(registerInfoCommand(root));
+    commands.push_back(registerSynthCommand(root));
     return commands;
 }
 

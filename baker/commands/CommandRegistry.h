@@ -23,5 +23,6 @@ CommandList registerAllCommands(CLI::App& root);
 
 // Per-command registration (each in its own file).
 Command registerInfoCommand(CLI::App& root);
+Command registerSynthCommand(CLI::App& root);
 
 }  // namespace tessera::baker

@@ -1,2 +1,15 @@
+# The synthetic capture: a CPU ray tracer over a JSON scene recipe, camera paths, an
+# MVS-like point cloud and the capture writer (see assets/scenes/README.md).
 target_sources(tessera_baker_lib PRIVATE
+  SynthMath.cpp
+  SceneRecipe.cpp
+  Primitive.cpp
+  Bvh.cpp
+  SynthScene.cpp
+  Shading.cpp
+  SynthCameras.cpp
+  SynthRender.cpp
+  SynthPoints.cpp
+  SynthOutput.cpp
+  SynthCapture.cpp
 )

@@ -1,0 +1,175 @@
+#include "synth/SynthCapture.h"
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <system_error>
+
+#include "colmap/ColmapModel.h"
+#include "synth/SynthCameras.h"
+#include "synth/SynthOutput.h"
+#include "synth/SynthPoints.h"
+#include "synth/SynthRender.h"
+#include "synth/SynthScene.h"
+#include "tessera/core/FileIO.h"
+#include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+
+namespace tessera::synth {
+namespace fs = std::filesystem;
+namespace {
+
+Status checkOptions(const SynthOptions& o) {
+    if (o.out.empty()) return makeError("synth: --out is required");
+    if (o.views < 2 || o.views > 1000) return makeError("synth: --views must be in [2, 1000]");
+    if (o.testViews < 0 || o.testViews > 1000)
+        return makeError("synth: --test-views must be in [0, 1000]");
+    if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+        return makeError("synth: --size must be between 16x16 and 8192x8192");
+    if (o.samples < 1 || o.samples > 256) return makeError("synth: --samples must be in [1, 256]");
+    if (o.threads < 0) return makeError("synth: --threads must be >= 0");
+    return {};
+}
+
+Status makeDirs(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return makeError("{}: cannot create the folder: {}", dir.string(), ec.message());
+    return {};
+}
+
+colmap::Model camerasModel(const std::vector<SynthView>& views, const ibr::Intrinsics& k) {
+    colmap::Model model;
+    colmap::Camera cam;
+    cam.id = 1;
+    cam.model = colmap::CameraModel::Pinhole;
+    cam.width = static_cast<uint64_t>(k.width);
+    cam.height = static_cast<uint64_t>(k.height);
+    cam.params = {k.fx, k.fy, k.cx, k.cy};
+    model.cameras.emplace(cam.id, cam);
+    for (size_t i = 0; i < views.size(); ++i) {
+        colmap::Image image;
+        image.id = static_cast<uint32_t>(i + 1);
+        image.cameraId = cam.id;
+        image.name = views[i].name;
+        image.rotation = views[i].camera.quaternion();
+        image.translation = views[i].camera.translation();
+        model.images.emplace(image.id, std::move(image));
+    }
+    return model;
+}
+
+std::string stem(const std::string& name) { return fs::path(name).stem().string(); }
+
+nlohmann::json viewsJson(const std::vector<SynthView>& views) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const SynthView& v : views) {
+        const Eigen::Vector3d c = v.camera.centre();
+        list.push_back({{"name", v.name}, {"onPath", v.onPath}, {"centre", {c.x(), c.y(), c.z()}}});
+    }
+    return list;
+}
+
+uint64_t folderBytes(const fs::path& dir) {
+    uint64_t total = 0;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+        if (it->is_regular_file(ec)) total += it->file_size(ec);
+    return total;
+}
+
+}  // namespace
+
+Result<SynthSummary> runSynth(const SynthOptions& o) {
+    const auto start = std::chrono::steady_clock::now();
+    TESSERA_CHECK(checkOptions(o));
+    const fs::path recipePath = sceneRecipePath(o.scene);
+    TESSERA_TRY(std::string recipeText, readTextFile(recipePath));
+    TESSERA_TRY(SceneRecipe recipe, parseSceneRecipe(recipeText, recipePath));
+    std::optional<tbb::global_control> threadLimit;
+    if (o.threads > 0)
+        threadLimit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(o.threads));
+
+    const SynthScene scene(recipe, o.seed);
+    const ibr::Intrinsics k = synthIntrinsics(scene.recipe().camera, o.width, o.height);
+    const std::vector<SynthView> inputs = makeInputViews(scene.recipe().camera, k, o.views, o.seed);
+    const std::vector<SynthView> tests = makeTestViews(scene.recipe().camera, k, o.testViews, o.seed);
+    logInfo("synth: scene '{}' ({} primitives), {} input + {} test views at {}x{}, {} spp",
+            scene.recipe().name, scene.primitiveCount(), o.views, o.testViews, o.width, o.height,
+            o.samples);
+
+    const fs::path gt = o.out / "gt";
+    for (const fs::path& d : {o.out / "images", o.out / "sparse", gt / "sparse", gt / "images",
+                              gt / "depth", gt / "classes"})
+        TESSERA_CHECK(makeDirs(d));
+
+    std::vector<ViewRender> inputRenders;
+    {
+        Progress progress("render", inputs.size() + tests.size(), "views");
+        for (size_t i = 0; i < inputs.size() + tests.size(); ++i) {
+            const bool isInput = i < inputs.size();
+            const SynthView& view = isInput ? inputs[i] : tests[i - inputs.size()];
+            ViewRender render = renderView(scene, view.camera, o.samples);
+            TESSERA_CHECK(writeColourPng((isInput ? o.out / "images" : gt / "images") / view.name, render));
+            TESSERA_CHECK(writeDepthTiff(gt / "depth" / (stem(view.name) + ".tiff"), render));
+            TESSERA_CHECK(writeClassPng(gt / "classes" / (stem(view.name) + ".png"), render));
+            if (isInput) inputRenders.push_back(std::move(render));
+            progress.advance();
+        }
+        progress.finish();
+    }
+
+    colmap::Model model = camerasModel(inputs, k);
+    PointCloudStats stats;
+    {
+        Progress progress("points", 1, "clouds");
+        stats = makePointCloud(scene, inputs, inputRenders, PointCloudOptions{}, o.seed, model);
+        progress.advance();
+        progress.finish();
+    }
+    TESSERA_CHECK(colmap::writeModel(model, o.out / "sparse", colmap::ModelFormat::Text));
+    TESSERA_CHECK(colmap::writeModel(camerasModel(tests, k), gt / "sparse", colmap::ModelFormat::Text));
+
+    std::string outliers = "# ids of deliberate outlier points in ../sparse/points3D.txt\n";
+    for (uint64_t id : stats.outlierIds) outliers += fmt::format("{}\n", id);
+    TESSERA_CHECK(writeTextFileAtomic(gt / "outliers.txt", outliers));
+    TESSERA_CHECK(writeTextFileAtomic(gt / "README.md", groundTruthReadme()));
+
+    // Everything that determines the bytes, and nothing that does not (no threads, no time).
+    nlohmann::json classes = nlohmann::json::object();
+    for (int c = 0; c < kSurfaceClassCount; ++c)
+        classes[std::to_string(c)] = surfaceClassName(static_cast<SurfaceClass>(c));
+    const nlohmann::json capture = {
+        {"generator", "tessera-bake synth " TESSERA_VERSION},
+        {"scene", scene.recipe().name},
+        {"recipe", nlohmann::json::parse(recipeText, nullptr, false)},
+        {"seed", o.seed},
+        {"options", {{"views", o.views}, {"testViews", o.testViews}, {"width", o.width},
+                     {"height", o.height}, {"samples", o.samples}}},
+        {"depth", {{"file", "gt/depth/<image stem>.tiff"}, {"type", "float32 camera z, metres"},
+                   {"sky", 0}}},
+        {"classes", classes},
+        {"inputViews", viewsJson(inputs)},
+        {"testViews", viewsJson(tests)},
+        {"points", {{"count", stats.points}, {"observations", stats.observations},
+                    {"outliers", stats.outliers}}},
+    };
+    TESSERA_CHECK(writeTextFileAtomic(o.out / "capture.json", capture.dump(2) + "\n"));
+
+    SynthSummary summary;
+    summary.views = o.views;
+    summary.testViews = o.testViews;
+    summary.points = stats.points;
+    summary.observations = stats.observations;
+    summary.outliers = stats.outliers;
+    summary.primitives = scene.primitiveCount();
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.outputBytes = folderBytes(o.out);
+    return summary;
+}
+
+}  // namespace tessera::synth

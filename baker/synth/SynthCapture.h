@@ -1,0 +1,37 @@
+#pragma once
+// `tessera-bake synth`: renders a procedural scene into a capture folder laid out exactly
+// like a real one (images/, sparse/) plus exact ground truth (gt/). See
+// assets/scenes/README.md for the layout, the class ids and the conventions.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "tessera/core/Result.h"
+
+namespace tessera::synth {
+
+struct SynthOptions {
+    std::filesystem::path out;
+    std::string scene = "street";  // a name in assets/scenes/ or a path to a .json recipe
+    int views = 12;
+    int testViews = 8;
+    int width = 960, height = 640;
+    uint64_t seed = 1;
+    int samples = 4;   // anti-aliasing samples per pixel
+    int threads = 0;   // 0: all cores
+};
+
+struct SynthSummary {
+    int views = 0, testViews = 0;
+    size_t points = 0, observations = 0, outliers = 0;
+    size_t primitives = 0;
+    double seconds = 0;
+    uint64_t outputBytes = 0;
+};
+
+// Checks the options (sizes, counts) and writes the capture. Output files are written
+// atomically; an existing folder is reused and its synth files overwritten.
+Result<SynthSummary> runSynth(const SynthOptions& options);
+
+}  // namespace tessera::synth
