@@ -70,7 +70,7 @@ std::string groundTruthReadme() {
         "The sparse point cloud imitates multi-view stereo, not the truth: points only where\n"
         "the image is textured and the material is reconstructable (none on foliage, the\n"
         "glossy car or the sky, few on plain plaster), seen un-occluded by at least two input\n"
-        "views, with a small 3D perturbation and {} px observation noise.\n",
+        "views, with a small 3D perturbation and {} px observation noise (Gaussian truncated at 3 sigma).\n",
         classes, "about 0.4");
 }
 

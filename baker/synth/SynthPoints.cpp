@@ -98,7 +98,9 @@ std::vector<Candidate> sampleView(const SynthScene& scene, const std::vector<Syn
             for (uint32_t j : seeing) {
                 const auto proj = views[j].camera.project(c.position);
                 if (!proj) continue;
-                const Eigen::Vector2d noise(rng.normal() * o.pixelNoise, rng.normal() * o.pixelNoise);
+                // Gaussian truncated at 3 sigma, so every observation stays within its noise.
+                const Eigen::Vector2d noise(std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise,
+                                            std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise);
                 const Eigen::Vector2d obs = *proj + noise;
                 if (!views[j].camera.inImage(obs)) continue;
                 c.observations.emplace_back(j, obs);
