@@ -86,3 +86,26 @@ TEST(SynthRecipe, BadOptionsAreRejected) {
     EXPECT_FALSE(synth::runSynth(o).ok());
     EXPECT_FALSE(fs::exists(o.out));
 }
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "synth/SynthOutput.h"
+
+TEST(SynthOutput, DepthTiffKeepsEveryFloatExactly) {
+    synth::ViewRender r;
+    r.width = 37;
+    r.height = 21;
+    r.depth.resize(static_cast<size_t>(r.width * r.height));
+    for (size_t i = 0; i < r.depth.size(); ++i)
+        r.depth[i] = i % 7 == 0 ? 0.0f : 0.1f + static_cast<float>(i) * 0.0137f + 1e-5f * static_cast<float>(i % 3);
+    const fs::path path = fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "depth.tiff";
+    fs::create_directories(path.parent_path());
+    ASSERT_TRUE(synth::writeDepthTiff(path, r).ok());
+    const cv::Mat back = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(back.type(), CV_32FC1);
+    ASSERT_EQ(back.cols, r.width);
+    ASSERT_EQ(back.rows, r.height);
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x)
+            ASSERT_EQ(back.at<float>(y, x), r.depth[static_cast<size_t>(y * r.width + x)]) << x << "," << y;
+}
