@@ -1,6 +1,6 @@
 #pragma once
-// A bounding-volume hierarchy over the scene's primitives (median split on the longest
-// centroid axis, small leaves). Built once, then read concurrently by every render thread.
+// A bounding-volume hierarchy over the scene's primitives (binned surface-area heuristic,
+// small leaves). Built once, then read concurrently by every render thread.
 
 #include <cstdint>
 #include <vector>
