@@ -73,6 +73,23 @@ nlohmann::json viewsJson(const std::vector<SynthView>& views) {
     return list;
 }
 
+// Reuses an earlier synth output (its old views must not linger: a capture with fewer views
+// would otherwise keep stale images); refuses any other non-empty folder.
+Status prepareOutput(const fs::path& out) {
+    std::error_code ec;
+    if (!fs::exists(out, ec)) return {};
+    if (!fs::is_directory(out, ec)) return makeError("{}: exists and is not a folder", out.string());
+    if (fs::is_empty(out, ec)) return {};
+    if (!fs::exists(out / "capture.json", ec))
+        return makeError("{}: folder is not empty and holds no synthetic capture; refusing to "
+                         "overwrite it", out.string());
+    for (const char* sub : {"images", "sparse", "gt"}) {
+        fs::remove_all(out / sub, ec);
+        if (ec) return makeError("{}: cannot remove the old output: {}", (out / sub).string(), ec.message());
+    }
+    return {};
+}
+
 uint64_t folderBytes(const fs::path& dir) {
     uint64_t total = 0;
     std::error_code ec;
@@ -102,6 +119,7 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
             scene.recipe().name, scene.primitiveCount(), o.views, o.testViews, o.width, o.height,
             o.samples);
 
+    TESSERA_CHECK(prepareOutput(o.out));
     const fs::path gt = o.out / "gt";
     for (const fs::path& d : {o.out / "images", o.out / "sparse", gt / "sparse", gt / "images",
                               gt / "depth", gt / "classes"})

@@ -31,7 +31,8 @@ struct SynthSummary {
 };
 
 // Checks the options (sizes, counts) and writes the capture. Output files are written
-// atomically; an existing folder is reused and its synth files overwritten.
+// atomically. An earlier synth output in `out` is replaced; any other non-empty folder is
+// refused.
 Result<SynthSummary> runSynth(const SynthOptions& options);
 
 }  // namespace tessera::synth

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -166,6 +167,7 @@ TEST_F(SynthCaptureTest, PointsAreRareOnFoliageGlossyAndSky) {
     for (int c : {0, 4, 5}) {  // sky, foliage, glossy
         const double p = pixelShare[c] / pixels, o = obsShare[c] / obsCount;
         EXPECT_GT(p, 0.01) << "class " << c << " should be visible in the scene";
+        std::printf("class %d: %.4f of pixels, %.4f of observations\n", c, p, o);
         EXPECT_LT(o, 0.25 * p) << "class " << c << ": " << o << " of points vs " << p << " of pixels";
     }
     EXPECT_GT(obsShare[1] + obsShare[2] + obsShare[3], 0.8 * obsCount);
@@ -183,6 +185,18 @@ TEST_F(SynthCaptureTest, SameSeedSameBytesWhateverTheThreads) {
         ASSERT_TRUE(a.ok() && b.ok());
         EXPECT_TRUE(*a == *b) << f << " differs";
     }
+}
+
+TEST_F(SynthCaptureTest, RerunWithFewerViewsLeavesNoStaleFiles) {
+    const fs::path dir = outputDir("capture-rerun");
+    ASSERT_TRUE(synth::runSynth(smallOptions(dir, 0)).ok());
+    synth::SynthOptions o = smallOptions(dir, 0);
+    o.views = 3;
+    o.testViews = 1;
+    ASSERT_TRUE(synth::runSynth(o).ok());
+    EXPECT_FALSE(fs::exists(dir / "images/view_003.png"));
+    EXPECT_FALSE(fs::exists(dir / "gt/images/test_001.png"));
+    EXPECT_TRUE(fs::exists(dir / "images/view_002.png"));
 }
 
 TEST_F(SynthCaptureTest, ADifferentSeedGivesADifferentCapture) {

@@ -73,6 +73,21 @@ TEST(SynthRecipe, MissingRecipeFileIsNamed) {
     EXPECT_NE(e.find("absent.json"), std::string::npos) << e;
 }
 
+TEST(SynthRecipe, RefusesToOverwriteAForeignFolder) {
+    const fs::path dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "foreign";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    ASSERT_TRUE(writeTextFileAtomic(dir / "precious.txt", "keep me").ok());
+    synth::SynthOptions o;
+    o.out = dir;
+    o.width = 32;
+    o.height = 32;
+    auto r = synth::runSynth(o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("foreign"), std::string::npos) << r.error().message;
+    EXPECT_TRUE(fs::exists(dir / "precious.txt"));
+}
+
 TEST(SynthRecipe, BadOptionsAreRejected) {
     synth::SynthOptions o;
     o.out = fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "never";
