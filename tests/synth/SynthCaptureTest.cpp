@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "colmap/ColmapModel.h"
 #include "synth/SynthCapture.h"
 #include "tessera/core/FileIO.h"
@@ -44,11 +46,13 @@ class SynthCaptureTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         Progress::setQuiet(true);
-        s_dir = outputDir("capture");
+        // One folder per process: ctest -j runs each test case in its own process.
+        s_dir = outputDir(fmt::format("capture-{}", ::getpid()));
         auto result = synth::runSynth(smallOptions(s_dir, 2));
         ASSERT_TRUE(result.ok()) << result.error().message;
         s_summary = *result;
     }
+    static void TearDownTestSuite() { fs::remove_all(s_dir); }
     static fs::path s_dir;
     static synth::SynthSummary s_summary;
 };
