@@ -26,27 +26,28 @@ Command registerSynthCommand(CLI::App& root) {
         ->capture_default_str();
     app->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     app->add_option("--seed", s.seed, "Random seed (same seed, same bytes)")->capture_default_str();
-    app->add_option("--samples", s.samples, "Anti-aliasing samples per pixel")->capture_default_str();
+    app->add_option("--samples", s.samples, "Anti-aliasing samples per pixel")
+        ->capture_default_str();
     app->add_option("--threads", s.threads, "Worker threads (0: all cores); output is the same")
         ->capture_default_str();
-    return Command{app, [options]() -> Status {
-                       synth::SynthOptions o = options->synth;
-                       int w = 0, h = 0;
-                       char tail = 0;
-                       if (std::sscanf(options->size.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
-                           return makeError("synth: --size '{}': expected WIDTHxHEIGHT",
-                                            options->size);
-                       o.width = w;
-                       o.height = h;
-                       TESSERA_TRY(synth::SynthSummary r, synth::runSynth(o));
-                       logInfo("synth: wrote {}: {} input + {} test views, {} points ({} outliers), "
-                               "{} observations ({:.1f} per point), {:.1f} s, {:.1f} MB",
-                               o.out.string(), r.views, r.testViews, r.points, r.outliers,
-                               r.observations,
-                               r.points ? static_cast<double>(r.observations) / r.points : 0.0,
-                               r.seconds, r.outputBytes / 1e6);
-                       return {};
-                   }};
+    return Command{
+        app, [options]() -> Status {
+            synth::SynthOptions o = options->synth;
+            int w = 0, h = 0;
+            char tail = 0;
+            if (std::sscanf(options->size.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
+                return makeError("synth: --size '{}': expected WIDTHxHEIGHT", options->size);
+            o.width = w;
+            o.height = h;
+            TESSERA_TRY(synth::SynthSummary r, synth::runSynth(o));
+            logInfo(
+                "synth: wrote {}: {} input + {} test views, {} points ({} outliers), "
+                "{} observations ({:.1f} per point), {:.1f} s, {:.1f} MB",
+                o.out.string(), r.views, r.testViews, r.points, r.outliers, r.observations,
+                r.points ? static_cast<double>(r.observations) / r.points : 0.0, r.seconds,
+                r.outputBytes / 1e6);
+            return {};
+        }};
 }
 
 }  // namespace tessera::baker

@@ -16,8 +16,10 @@ inline float boxEntry(const Vec3& lo, const Vec3& hi, const Vec3& origin, const 
     const float x0 = (lo.x - origin.x) * invDir.x, x1 = (hi.x - origin.x) * invDir.x;
     const float y0 = (lo.y - origin.y) * invDir.y, y1 = (hi.y - origin.y) * invDir.y;
     const float z0 = (lo.z - origin.z) * invDir.z, z1 = (hi.z - origin.z) * invDir.z;
-    const float tNear = std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::max(std::min(z0, z1), tMin));
-    const float tFar = std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::min(std::max(z0, z1), tMax));
+    const float tNear =
+        std::max(std::max(std::min(x0, x1), std::min(y0, y1)), std::max(std::min(z0, z1), tMin));
+    const float tFar =
+        std::min(std::min(std::max(x0, x1), std::max(y0, y1)), std::min(std::max(z0, z1), tMax));
     return tNear <= tFar ? tNear : std::numeric_limits<float>::infinity();
 }
 
@@ -77,7 +79,9 @@ uint32_t Bvh::buildNode(std::vector<Vec3>& centroids, uint32_t begin, uint32_t e
             binHi[b] = Vec3{-1e30f, -1e30f, -1e30f};
         }
         for (uint32_t i = begin; i < end; ++i) {
-            const int b = std::min(kBins - 1, static_cast<int>((centroids[m_indices[i]][axis] - clo[axis]) / extent * kBins));
+            const int b = std::min(
+                kBins - 1,
+                static_cast<int>((centroids[m_indices[i]][axis] - clo[axis]) / extent * kBins));
             Vec3 plo, phi;
             (*m_primitives)[m_indices[i]].bounds(plo, phi);
             binLo[b] = vmin(binLo[b], plo);
@@ -115,18 +119,22 @@ uint32_t Bvh::buildNode(std::vector<Vec3>& centroids, uint32_t begin, uint32_t e
     uint32_t mid = begin + (end - begin) / 2;
     if (bestAxis >= 0) {
         const float extent = chi[bestAxis] - clo[bestAxis];
-        const auto split = std::partition(m_indices.begin() + begin, m_indices.begin() + end, [&](uint32_t i) {
-            return std::min(kBins - 1, static_cast<int>((centroids[i][bestAxis] - clo[bestAxis]) / extent * kBins)) <= bestBin;
-        });
+        const auto split =
+            std::partition(m_indices.begin() + begin, m_indices.begin() + end, [&](uint32_t i) {
+                return std::min(kBins - 1,
+                                static_cast<int>((centroids[i][bestAxis] - clo[bestAxis]) / extent *
+                                                 kBins)) <= bestBin;
+            });
         mid = static_cast<uint32_t>(split - m_indices.begin());
     }
     if (mid == begin || mid == end) {
         // All centroids in one bin: fall back to an index-ordered median split.
         mid = begin + (end - begin) / 2;
         const Vec3 extent = chi - clo;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-        std::nth_element(m_indices.begin() + begin, m_indices.begin() + mid, m_indices.begin() + end,
-                         [&](uint32_t a, uint32_t b) {
+        const int axis =
+            extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        std::nth_element(m_indices.begin() + begin, m_indices.begin() + mid,
+                         m_indices.begin() + end, [&](uint32_t a, uint32_t b) {
                              const float ca = centroids[a][axis], cb = centroids[b][axis];
                              return ca < cb || (ca == cb && a < b);
                          });
@@ -149,7 +157,8 @@ bool Bvh::traverse(const Ray& ray, float tMin, float tMax, Hit& hit) const {
     float best = tMax;
     while (top > 0) {
         const Node& node = m_nodes[stack[--top]];
-        if (boxEntry(node.lo, node.hi, ray.origin, invDir, tMin, best) == std::numeric_limits<float>::infinity())
+        if (boxEntry(node.lo, node.hi, ray.origin, invDir, tMin, best) ==
+            std::numeric_limits<float>::infinity())
             continue;
         if (node.count > 0) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
@@ -157,7 +166,8 @@ bool Bvh::traverse(const Ray& ray, float tMin, float tMax, Hit& hit) const {
                 if (intersect((*m_primitives)[m_indices[i]], ray, tMin, best, h)) {
                     if constexpr (kAnyHit) return true;
                     // Equal distances: the lower primitive index wins, whatever the order.
-                    if (h.t < best || (h.t == best && static_cast<int>(m_indices[i]) < hit.primitive)) {
+                    if (h.t < best ||
+                        (h.t == best && static_cast<int>(m_indices[i]) < hit.primitive)) {
                         best = h.t;
                         hit = h;
                         hit.primitive = static_cast<int>(m_indices[i]);
@@ -169,8 +179,10 @@ bool Bvh::traverse(const Ray& ray, float tMin, float tMax, Hit& hit) const {
         }
         const uint32_t left = static_cast<uint32_t>(&node - m_nodes.data()) + 1;
         const uint32_t right = node.first;
-        const float tl = boxEntry(m_nodes[left].lo, m_nodes[left].hi, ray.origin, invDir, tMin, best);
-        const float tr = boxEntry(m_nodes[right].lo, m_nodes[right].hi, ray.origin, invDir, tMin, best);
+        const float tl =
+            boxEntry(m_nodes[left].lo, m_nodes[left].hi, ray.origin, invDir, tMin, best);
+        const float tr =
+            boxEntry(m_nodes[right].lo, m_nodes[right].hi, ray.origin, invDir, tMin, best);
         // Push the farther child first so the nearer one is visited first.
         if (tl <= tr) {
             if (tr != std::numeric_limits<float>::infinity()) stack[top++] = right;

@@ -4,8 +4,8 @@
 
 namespace tessera::synth {
 
-Primitive Primitive::quad(Vec3 origin, Vec3 edgeU, Vec3 edgeV, uint16_t material,
-                          QuadShape shape, uint32_t tint) {
+Primitive Primitive::quad(Vec3 origin, Vec3 edgeU, Vec3 edgeV, uint16_t material, QuadShape shape,
+                          uint32_t tint) {
     Primitive p;
     p.kind = PrimitiveKind::Quad;
     p.shape = shape;

@@ -16,11 +16,11 @@ struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Quad;
     QuadShape shape = QuadShape::Full;
     uint16_t material = 0;
-    uint32_t tint = 0;     // per-primitive random bits (leaf colour, brick offsets)
-    Vec3 a;                // quad origin / ellipsoid centre
-    Vec3 u, v;             // quad edges / (u = ellipsoid radii)
-    Vec3 n;                // quad unit normal
-    Vec3 uDual, vDual;     // s = dot(p - a, uDual), t = dot(p - a, vDual)
+    uint32_t tint = 0;  // per-primitive random bits (leaf colour, brick offsets)
+    Vec3 a;             // quad origin / ellipsoid centre
+    Vec3 u, v;          // quad edges / (u = ellipsoid radii)
+    Vec3 n;             // quad unit normal
+    Vec3 uDual, vDual;  // s = dot(p - a, uDual), t = dot(p - a, vDual)
     float lenU = 1, lenV = 1;
 
     static Primitive quad(Vec3 origin, Vec3 edgeU, Vec3 edgeV, uint16_t material,

@@ -104,8 +104,8 @@ SurfaceClass classFromName(const std::string& name, const std::string& key) {
     for (int c = 0; c < kSurfaceClassCount; ++c)
         if (name == surfaceClassName(static_cast<SurfaceClass>(c)))
             return static_cast<SurfaceClass>(c);
-    fail(key, "unknown class '" + name +
-                  "' (sky, facade, slanted, ground, foliage, glossy, opening)");
+    fail(key,
+         "unknown class '" + name + "' (sky, facade, slanted, ground, foliage, glossy, opening)");
 }
 
 MaterialRecipe parseMaterial(const std::string& name, const json& j, const std::string& path) {
@@ -229,7 +229,8 @@ SceneRecipe parse(const json& root, const std::filesystem::path& file) {
     }
     if (const json* l = member(root, "light")) {
         requireObject(*l, "light");
-        r.light.sunDirection = normalize(getVec3(*l, "sunDirection", "light.", r.light.sunDirection));
+        r.light.sunDirection =
+            normalize(getVec3(*l, "sunDirection", "light.", r.light.sunDirection));
         r.light.sunColour = getVec3(*l, "sunColour", "light.", r.light.sunColour);
         r.light.ambient = getVec3(*l, "ambient", "light.", r.light.ambient);
         r.light.shadows = getBool(*l, "shadows", "light.", r.light.shadows);
@@ -264,13 +265,20 @@ SceneRecipe parse(const json& root, const std::filesystem::path& file) {
 
 const char* surfaceClassName(SurfaceClass c) {
     switch (c) {
-        case SurfaceClass::Sky: return "sky";
-        case SurfaceClass::Facade: return "facade";
-        case SurfaceClass::Slanted: return "slanted";
-        case SurfaceClass::Ground: return "ground";
-        case SurfaceClass::Foliage: return "foliage";
-        case SurfaceClass::Glossy: return "glossy";
-        case SurfaceClass::Opening: return "opening";
+        case SurfaceClass::Sky:
+            return "sky";
+        case SurfaceClass::Facade:
+            return "facade";
+        case SurfaceClass::Slanted:
+            return "slanted";
+        case SurfaceClass::Ground:
+            return "ground";
+        case SurfaceClass::Foliage:
+            return "foliage";
+        case SurfaceClass::Glossy:
+            return "glossy";
+        case SurfaceClass::Opening:
+            return "opening";
     }
     return "?";
 }

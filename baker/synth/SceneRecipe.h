@@ -33,8 +33,8 @@ enum class Pattern { Brick, Plaster, Window, Door, Paving, Tiles, Leaf, Bark, Pa
 struct MaterialRecipe {
     std::string name;
     Pattern pattern = Pattern::Plaster;
-    Vec3 colour{0.6f, 0.6f, 0.6f};   // base albedo (linear)
-    Vec3 colour2{0.3f, 0.3f, 0.3f};  // mortar, frame, joints
+    Vec3 colour{0.6f, 0.6f, 0.6f};       // base albedo (linear)
+    Vec3 colour2{0.3f, 0.3f, 0.3f};      // mortar, frame, joints
     float cellU = 0.25f, cellV = 0.08f;  // pattern cell size in metres
     float contrast = 0.2f;               // amplitude of the noise modulating the albedo
     float specular = 0.0f;               // Fresnel reflectance at normal incidence (paint)
@@ -93,13 +93,13 @@ struct SkyRecipe {
 
 struct CameraRecipe {
     Vec3 pathStart{-3, 1.6f, 0}, pathEnd{3, 1.6f, 0};  // sideways walk
-    Vec3 lookAt{0, 2.5f, -10};                          // point the walk faces
+    Vec3 lookAt{0, 2.5f, -10};                         // point the walk faces
     float fovXDegrees = 65;
-    float jitterPosition = 0.04f;          // metres (hand-held)
+    float jitterPosition = 0.04f;  // metres (hand-held)
     float jitterRotationDegrees = 1.0f;
-    float offPathForward = 0.8f;           // free-viewpoint test cameras: metres forward
-    float offPathSideways = 0.6f;          // and sideways off the path
-    float offPathRotationDegrees = 8.0f;   // and yaw
+    float offPathForward = 0.8f;          // free-viewpoint test cameras: metres forward
+    float offPathSideways = 0.6f;         // and sideways off the path
+    float offPathRotationDegrees = 8.0f;  // and yaw
 };
 
 struct SceneRecipe {

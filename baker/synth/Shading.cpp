@@ -8,7 +8,9 @@ namespace {
 constexpr float kMortar = 0.012f;  // joint width in metres (bricks, paving, tiles)
 
 float cellHash(int64_t a, int64_t b, uint64_t seed) {
-    return static_cast<float>(hashCombine(seed, hashCombine(static_cast<uint64_t>(a), static_cast<uint64_t>(b))) >> 40) *
+    return static_cast<float>(
+               hashCombine(seed, hashCombine(static_cast<uint64_t>(a), static_cast<uint64_t>(b))) >>
+               40) *
            (1.0f / 16777216.0f);
 }
 
@@ -24,7 +26,9 @@ bool bondCell(float u, float v, float cu, float cv, float joint, float offset, u
     return false;
 }
 
-Vec3 scale(const Vec3& c, float f) { return c * std::max(0.0f, f); }
+Vec3 scale(const Vec3& c, float f) {
+    return c * std::max(0.0f, f);
+}
 
 }  // namespace
 
@@ -40,13 +44,16 @@ Vec3 albedo(const MaterialRecipe& m, float u, float v, uint32_t tint, uint64_t s
         }
         case Pattern::Tiles: {
             float h = 0;
-            if (bondCell(u, v, m.cellU, m.cellV, kMortar * 1.5f, 0.37f, seed + 3, h)) return m.colour2;
-            return scale(lerp(m.colour, m.colour2, 0.35f * h), 1.0f + k * (fbm2(u * 12, v * 12, seed + 4, 3) - 0.5f));
+            if (bondCell(u, v, m.cellU, m.cellV, kMortar * 1.5f, 0.37f, seed + 3, h))
+                return m.colour2;
+            return scale(lerp(m.colour, m.colour2, 0.35f * h),
+                         1.0f + k * (fbm2(u * 12, v * 12, seed + 4, 3) - 0.5f));
         }
         case Pattern::Paving: {
             float h = 0;
             if (bondCell(u, v, m.cellU, m.cellV, kMortar, 0.0f, seed + 5, h)) return m.colour2;
-            return scale(m.colour, 1.0f + k * 1.5f * (h - 0.5f) + k * (fbm2(u * 8, v * 8, seed + 6, 4) - 0.5f));
+            return scale(m.colour, 1.0f + k * 1.5f * (h - 0.5f) +
+                                       k * (fbm2(u * 8, v * 8, seed + 6, 4) - 0.5f));
         }
         case Pattern::Plaster:
             return scale(m.colour, 1.0f + k * (fbm2(u * m.cellU, v * m.cellV, seed + 7, 3) - 0.5f));
@@ -85,7 +92,8 @@ namespace {
 
 // What a mirror direction sees: sky, a sun highlight, or the (uniform) ground below.
 Vec3 environment(const SceneRecipe& r, const Vec3& dir) {
-    if (dir.y < 0) return lerp(r.sky.horizon * 0.6f, r.sky.groundColour, std::min(1.0f, -dir.y * 4));
+    if (dir.y < 0)
+        return lerp(r.sky.horizon * 0.6f, r.sky.groundColour, std::min(1.0f, -dir.y * 4));
     const float sun = std::max(0.0f, dot(dir, r.light.sunDirection));
     return skyRadiance(r, dir) + r.light.sunColour * (4.0f * std::pow(sun, 300.0f));
 }

@@ -10,7 +10,9 @@ namespace {
 
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
 
-Eigen::Vector3d toEigen(const Vec3& v) { return {v.x, v.y, v.z}; }
+Eigen::Vector3d toEigen(const Vec3& v) {
+    return {v.x, v.y, v.z};
+}
 
 // World y is up; the camera looks along `forward` with x right and y down (COLMAP).
 Eigen::Matrix3d lookRotation(const Eigen::Vector3d& forward) {
@@ -54,7 +56,8 @@ ibr::Camera jittered(const CameraRecipe& r, const ibr::Intrinsics& k, const Eige
     auto clamped = [&rng]() { return std::clamp(rng.normal(), -2.0, 2.0); };
     const Eigen::Vector3d offset(clamped(), clamped(), clamped());
     const double a = r.jitterRotationDegrees * kDegrees;
-    const Eigen::Matrix3d turn = cameraTurn(extraYaw + a * clamped(), a * clamped(), a * 0.5 * clamped());
+    const Eigen::Matrix3d turn =
+        cameraTurn(extraYaw + a * clamped(), a * clamped(), a * 0.5 * clamped());
     return placeCamera(k, centre + offset * r.jitterPosition, turn * lookRotation(forward));
 }
 
@@ -83,7 +86,8 @@ std::vector<SynthView> makeTestViews(const CameraRecipe& recipe, const ibr::Intr
     const Walk walk = walkOf(recipe);
     const int onPath = (count + 1) / 2;
     const int offPath = count - onPath;
-    const Eigen::Vector3d flat = Eigen::Vector3d(walk.forward.x(), 0, walk.forward.z()).normalized();
+    const Eigen::Vector3d flat =
+        Eigen::Vector3d(walk.forward.x(), 0, walk.forward.z()).normalized();
     std::vector<SynthView> views;
     for (int i = 0; i < count; ++i) {
         Rng rng(hashCombine(seed, 0x2000 + static_cast<uint64_t>(i)));

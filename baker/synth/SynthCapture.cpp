@@ -1,7 +1,7 @@
 #include "synth/SynthCapture.h"
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <memory>
@@ -62,7 +62,9 @@ colmap::Model camerasModel(const std::vector<SynthView>& views, const ibr::Intri
     return model;
 }
 
-std::string stem(const std::string& name) { return fs::path(name).stem().string(); }
+std::string stem(const std::string& name) {
+    return fs::path(name).stem().string();
+}
 
 nlohmann::json viewsJson(const std::vector<SynthView>& views) {
     nlohmann::json list = nlohmann::json::array();
@@ -78,14 +80,19 @@ nlohmann::json viewsJson(const std::vector<SynthView>& views) {
 Status prepareOutput(const fs::path& out) {
     std::error_code ec;
     if (!fs::exists(out, ec)) return {};
-    if (!fs::is_directory(out, ec)) return makeError("{}: exists and is not a folder", out.string());
+    if (!fs::is_directory(out, ec))
+        return makeError("{}: exists and is not a folder", out.string());
     if (fs::is_empty(out, ec)) return {};
     if (!fs::exists(out / "capture.json", ec))
-        return makeError("{}: folder is not empty and holds no synthetic capture; refusing to "
-                         "overwrite it", out.string());
+        return makeError(
+            "{}: folder is not empty and holds no synthetic capture; refusing to "
+            "overwrite it",
+            out.string());
     for (const char* sub : {"images", "sparse", "gt"}) {
         fs::remove_all(out / sub, ec);
-        if (ec) return makeError("{}: cannot remove the old output: {}", (out / sub).string(), ec.message());
+        if (ec)
+            return makeError("{}: cannot remove the old output: {}", (out / sub).string(),
+                             ec.message());
     }
     return {};
 }
@@ -93,8 +100,8 @@ Status prepareOutput(const fs::path& out) {
 uint64_t folderBytes(const fs::path& dir) {
     uint64_t total = 0;
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
+    for (auto it = fs::recursive_directory_iterator(dir, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
         if (it->is_regular_file(ec)) total += it->file_size(ec);
     return total;
 }
@@ -109,12 +116,14 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
     TESSERA_TRY(SceneRecipe recipe, parseSceneRecipe(recipeText, recipePath));
     std::optional<tbb::global_control> threadLimit;
     if (o.threads > 0)
-        threadLimit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(o.threads));
+        threadLimit.emplace(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(o.threads));
 
     const SynthScene scene(recipe, o.seed);
     const ibr::Intrinsics k = synthIntrinsics(scene.recipe().camera, o.width, o.height);
     const std::vector<SynthView> inputs = makeInputViews(scene.recipe().camera, k, o.views, o.seed);
-    const std::vector<SynthView> tests = makeTestViews(scene.recipe().camera, k, o.testViews, o.seed);
+    const std::vector<SynthView> tests =
+        makeTestViews(scene.recipe().camera, k, o.testViews, o.seed);
     logInfo("synth: scene '{}' ({} primitives), {} input + {} test views at {}x{}, {} spp",
             scene.recipe().name, scene.primitiveCount(), o.views, o.testViews, o.width, o.height,
             o.samples);
@@ -132,7 +141,8 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
             const bool isInput = i < inputs.size();
             const SynthView& view = isInput ? inputs[i] : tests[i - inputs.size()];
             ViewRender render = renderView(scene, view.camera, o.samples);
-            TESSERA_CHECK(writeColourPng((isInput ? o.out / "images" : gt / "images") / view.name, render));
+            TESSERA_CHECK(
+                writeColourPng((isInput ? o.out / "images" : gt / "images") / view.name, render));
             TESSERA_CHECK(writeDepthTiff(gt / "depth" / (stem(view.name) + ".tiff"), render));
             TESSERA_CHECK(writeClassPng(gt / "classes" / (stem(view.name) + ".png"), render));
             if (isInput) inputRenders.push_back(std::move(render));
@@ -150,7 +160,8 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
         progress.finish();
     }
     TESSERA_CHECK(colmap::writeModel(model, o.out / "sparse", colmap::ModelFormat::Text));
-    TESSERA_CHECK(colmap::writeModel(camerasModel(tests, k), gt / "sparse", colmap::ModelFormat::Text));
+    TESSERA_CHECK(
+        colmap::writeModel(camerasModel(tests, k), gt / "sparse", colmap::ModelFormat::Text));
 
     std::string outliers = "# ids of deliberate outlier points in ../sparse/points3D.txt\n";
     for (uint64_t id : stats.outlierIds) outliers += fmt::format("{}\n", id);
@@ -166,15 +177,23 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
         {"scene", scene.recipe().name},
         {"recipe", nlohmann::json::parse(recipeText, nullptr, false)},
         {"seed", o.seed},
-        {"options", {{"views", o.views}, {"testViews", o.testViews}, {"width", o.width},
-                     {"height", o.height}, {"samples", o.samples}}},
-        {"depth", {{"file", "gt/depth/<image stem>.tiff"}, {"type", "float32 camera z, metres"},
-                   {"sky", 0}}},
+        {"options",
+         {{"views", o.views},
+          {"testViews", o.testViews},
+          {"width", o.width},
+          {"height", o.height},
+          {"samples", o.samples}}},
+        {"depth",
+         {{"file", "gt/depth/<image stem>.tiff"},
+          {"type", "float32 camera z, metres"},
+          {"sky", 0}}},
         {"classes", classes},
         {"inputViews", viewsJson(inputs)},
         {"testViews", viewsJson(tests)},
-        {"points", {{"count", stats.points}, {"observations", stats.observations},
-                    {"outliers", stats.outliers}}},
+        {"points",
+         {{"count", stats.points},
+          {"observations", stats.observations},
+          {"outliers", stats.outliers}}},
     };
     TESSERA_CHECK(writeTextFileAtomic(o.out / "capture.json", capture.dump(2) + "\n"));
 
@@ -185,7 +204,8 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
     summary.observations = stats.observations;
     summary.outliers = stats.outliers;
     summary.primitives = scene.primitiveCount();
-    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.outputBytes = folderBytes(o.out);
     return summary;
 }

@@ -18,8 +18,8 @@ struct SynthOptions {
     int testViews = 8;
     int width = 960, height = 640;
     uint64_t seed = 1;
-    int samples = 4;   // anti-aliasing samples per pixel
-    int threads = 0;   // 0: all cores
+    int samples = 4;  // anti-aliasing samples per pixel
+    int threads = 0;  // 0: all cores
 };
 
 struct SynthSummary {

@@ -4,11 +4,14 @@ namespace tessera::synth {
 namespace {
 
 inline float latticeValue(int64_t ix, int64_t iy, uint64_t seed) {
-    const uint64_t h = hashCombine(seed, hashCombine(static_cast<uint64_t>(ix), static_cast<uint64_t>(iy)));
+    const uint64_t h =
+        hashCombine(seed, hashCombine(static_cast<uint64_t>(ix), static_cast<uint64_t>(iy)));
     return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
 }
 
-inline float smooth(float t) { return t * t * (3.0f - 2.0f * t); }
+inline float smooth(float t) {
+    return t * t * (3.0f - 2.0f * t);
+}
 
 }  // namespace
 

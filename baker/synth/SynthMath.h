@@ -29,11 +29,15 @@ struct Vec3 {
     }
 };
 
-inline float dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline float dot(const Vec3& a, const Vec3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline float length(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline float length(const Vec3& a) {
+    return std::sqrt(dot(a, a));
+}
 inline Vec3 normalize(const Vec3& a) {
     const float l = length(a);
     return l > 0 ? a * (1.0f / l) : a;
@@ -44,7 +48,9 @@ inline Vec3 vmin(const Vec3& a, const Vec3& b) {
 inline Vec3 vmax(const Vec3& a, const Vec3& b) {
     return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
 }
-inline Vec3 lerp(const Vec3& a, const Vec3& b, float t) { return a + (b - a) * t; }
+inline Vec3 lerp(const Vec3& a, const Vec3& b, float t) {
+    return a + (b - a) * t;
+}
 
 struct Ray {
     Vec3 origin;
@@ -58,7 +64,9 @@ inline uint64_t mix64(uint64_t z) {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
 }
-inline uint64_t hashCombine(uint64_t a, uint64_t b) { return mix64(a ^ mix64(b)); }
+inline uint64_t hashCombine(uint64_t a, uint64_t b) {
+    return mix64(a ^ mix64(b));
+}
 
 // A deterministic generator: the same seed gives the same sequence on every platform
 // (unlike std::normal_distribution, whose algorithm is implementation-defined).

@@ -11,8 +11,8 @@
 namespace tessera::synth {
 namespace {
 
-Status encodeAndWrite(const std::filesystem::path& path, const std::string& ext, const cv::Mat& image,
-                      const std::vector<int>& params) {
+Status encodeAndWrite(const std::filesystem::path& path, const std::string& ext,
+                      const cv::Mat& image, const std::vector<int>& params) {
     std::vector<uchar> bytes;
     try {
         if (!cv::imencode(ext, image, bytes, params))
@@ -29,7 +29,9 @@ Status writeColourPng(const std::filesystem::path& path, const ViewRender& r) {
     cv::Mat bgr(r.height, r.width, CV_8UC3);
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x) {
-            const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)) * 3;
+            const size_t i =
+                (static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)) *
+                3;
             bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(r.rgb[i + 2], r.rgb[i + 1], r.rgb[i]);
         }
     return encodeAndWrite(path, ".png", bgr, {cv::IMWRITE_PNG_COMPRESSION, 6});
@@ -70,7 +72,8 @@ std::string groundTruthReadme() {
         "The sparse point cloud imitates multi-view stereo, not the truth: points only where\n"
         "the image is textured and the material is reconstructable (none on foliage, the\n"
         "glossy car or the sky, few on plain plaster), seen un-occluded by at least two input\n"
-        "views, with a small 3D perturbation and {} px observation noise (Gaussian truncated at 3 sigma).\n",
+        "views, with a small 3D perturbation and {} px observation noise (Gaussian truncated at 3 "
+        "sigma).\n",
         classes, "about 0.4");
 }
 

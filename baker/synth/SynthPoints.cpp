@@ -21,7 +21,9 @@ double localContrast(const ViewRender& r, int cx, int cy) {
     int n = 0;
     for (int y = std::max(0, cy - 3); y <= std::min(r.height - 1, cy + 3); ++y)
         for (int x = std::max(0, cx - 3); x <= std::min(r.width - 1, cx + 3); ++x) {
-            const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)) * 3;
+            const size_t i =
+                (static_cast<size_t>(y) * static_cast<size_t>(r.width) + static_cast<size_t>(x)) *
+                3;
             const double l = 0.299 * r.rgb[i] + 0.587 * r.rgb[i + 1] + 0.114 * r.rgb[i + 2];
             sum += l;
             sum2 += l * l;
@@ -62,7 +64,8 @@ std::vector<Candidate> sampleView(const SynthScene& scene, const std::vector<Syn
     std::vector<Candidate> out;
     for (int gy = 0; gy < rows; ++gy)
         for (int gx = 0; gx < cols; ++gx) {
-            Rng rng(hashCombine(seed, hashCombine(viewIndex, static_cast<uint64_t>(gy) * 65536 + gx)));
+            Rng rng(
+                hashCombine(seed, hashCombine(viewIndex, static_cast<uint64_t>(gy) * 65536 + gx)));
             const double px = (gx + rng.uniform()) * step, py = (gy + rng.uniform()) * step;
             const Ray ray = cameraRay(cam, px, py);
             const SurfaceHit hit = scene.trace(ray);
@@ -92,7 +95,9 @@ std::vector<Candidate> sampleView(const SynthScene& scene, const std::vector<Syn
                 c.position += rayDir * (sign * depth * rng.uniform(0.05, 0.25));
                 c.outlier = true;
             }
-            const size_t pi = (static_cast<size_t>(iy) * static_cast<size_t>(cam.width()) + static_cast<size_t>(ix)) * 3;
+            const size_t pi = (static_cast<size_t>(iy) * static_cast<size_t>(cam.width()) +
+                               static_cast<size_t>(ix)) *
+                              3;
             c.colour = {render.rgb[pi], render.rgb[pi + 1], render.rgb[pi + 2]};
             double errorSum = 0;
             for (uint32_t j : seeing) {

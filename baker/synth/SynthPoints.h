@@ -22,7 +22,7 @@ struct PointCloudOptions {
     double pixelNoise = 0.4;        // sigma of observation noise, pixels
     double positionNoise = 0.0015;  // sigma of the 3D perturbation, metres per metre of depth
     double outlierFraction = 0.015;
-    double minGrazingCos = 0.2;     // |cos| between the view ray and the surface normal
+    double minGrazingCos = 0.2;  // |cos| between the view ray and the surface normal
 };
 
 struct PointCloudStats {

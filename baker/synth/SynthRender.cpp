@@ -33,8 +33,9 @@ std::vector<std::pair<float, float>> stratifiedPattern(int samples) {
 Ray cameraRay(const ibr::Camera& camera, double px, double py) {
     const Eigen::Vector3d d = camera.rayDirection(Eigen::Vector2d(px, py));
     const Eigen::Vector3d c = camera.centre();
-    return Ray{Vec3{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())},
-               Vec3{static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())}};
+    return Ray{
+        Vec3{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())},
+        Vec3{static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())}};
 }
 
 ViewRender renderView(const SynthScene& scene, const ibr::Camera& camera, int samples) {
@@ -51,25 +52,27 @@ ViewRender renderView(const SynthScene& scene, const ibr::Camera& camera, int sa
                    static_cast<float>(forward.z())};
     const float weight = 1.0f / static_cast<float>(pattern.size());
 
-    tbb::parallel_for(tbb::blocked_range<int>(0, out.height), [&](const tbb::blocked_range<int>& rows) {
-        for (int y = rows.begin(); y < rows.end(); ++y) {
-            for (int x = 0; x < out.width; ++x) {
-                const size_t i = static_cast<size_t>(y) * static_cast<size_t>(out.width) + static_cast<size_t>(x);
-                // Ground truth from the exact pixel centre.
-                const Ray centreRay = cameraRay(camera, x + 0.5, y + 0.5);
-                const SurfaceHit centre = scene.trace(centreRay);
-                out.depth[i] = centre.sky ? 0.0f : centre.t * dot(centreRay.dir, fwd);
-                out.classes[i] = static_cast<uint8_t>(centre.surfaceClass);
-                Vec3 sum;
-                for (const auto& [sx, sy] : pattern)
-                    sum += shadeRay(scene, cameraRay(camera, x + sx, y + sy));
-                sum = sum * weight;
-                out.rgb[i * 3 + 0] = toSrgb8(sum.x);
-                out.rgb[i * 3 + 1] = toSrgb8(sum.y);
-                out.rgb[i * 3 + 2] = toSrgb8(sum.z);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, out.height), [&](const tbb::blocked_range<int>& rows) {
+            for (int y = rows.begin(); y < rows.end(); ++y) {
+                for (int x = 0; x < out.width; ++x) {
+                    const size_t i = static_cast<size_t>(y) * static_cast<size_t>(out.width) +
+                                     static_cast<size_t>(x);
+                    // Ground truth from the exact pixel centre.
+                    const Ray centreRay = cameraRay(camera, x + 0.5, y + 0.5);
+                    const SurfaceHit centre = scene.trace(centreRay);
+                    out.depth[i] = centre.sky ? 0.0f : centre.t * dot(centreRay.dir, fwd);
+                    out.classes[i] = static_cast<uint8_t>(centre.surfaceClass);
+                    Vec3 sum;
+                    for (const auto& [sx, sy] : pattern)
+                        sum += shadeRay(scene, cameraRay(camera, x + sx, y + sy));
+                    sum = sum * weight;
+                    out.rgb[i * 3 + 0] = toSrgb8(sum.x);
+                    out.rgb[i * 3 + 1] = toSrgb8(sum.y);
+                    out.rgb[i * 3 + 2] = toSrgb8(sum.z);
+                }
             }
-        }
-    });
+        });
     return out;
 }
 

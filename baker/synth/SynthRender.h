@@ -13,9 +13,9 @@ namespace tessera::synth {
 
 struct ViewRender {
     int width = 0, height = 0;
-    std::vector<uint8_t> rgb;       // sRGB, row-major, 3 bytes per pixel
-    std::vector<float> depth;       // camera z; 0 where the pixel centre sees sky
-    std::vector<uint8_t> classes;   // SurfaceClass per pixel
+    std::vector<uint8_t> rgb;      // sRGB, row-major, 3 bytes per pixel
+    std::vector<float> depth;      // camera z; 0 where the pixel centre sees sky
+    std::vector<uint8_t> classes;  // SurfaceClass per pixel
 };
 
 // The sub-pixel offsets in [0, 1)^2 used for `samples` samples per pixel: a regular grid of

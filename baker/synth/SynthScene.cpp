@@ -46,9 +46,10 @@ void SynthScene::addBox(const BoxRecipe& b) {
     const float z = b.max.z + kOpeningOffset;
     for (int r = 0; r < o.rows; ++r)
         for (int c = 0; c < o.columns; ++c) {
-            const Vec3 origin{b.min.x + o.firstX + c * o.spacingX, b.min.y + o.firstY + r * o.spacingY, z};
-            m_primitives.push_back(Primitive::quad(origin, Vec3{o.width, 0, 0}, Vec3{0, o.height, 0},
-                                                   material(o.windowMaterial)));
+            const Vec3 origin{b.min.x + o.firstX + c * o.spacingX,
+                              b.min.y + o.firstY + r * o.spacingY, z};
+            m_primitives.push_back(Primitive::quad(
+                origin, Vec3{o.width, 0, 0}, Vec3{0, o.height, 0}, material(o.windowMaterial)));
         }
     if (o.door)
         m_primitives.push_back(Primitive::quad(Vec3{b.min.x + o.doorX, b.min.y, z},

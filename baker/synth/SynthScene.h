@@ -17,8 +17,8 @@ struct SurfaceHit {
     bool sky = true;
     float t = 0;
     Vec3 point;
-    Vec3 normal;       // unit, facing the incoming ray
-    Vec3 albedoUv;     // (u, v) in metres on the surface's texture frame; z unused
+    Vec3 normal;    // unit, facing the incoming ray
+    Vec3 albedoUv;  // (u, v) in metres on the surface's texture frame; z unused
     int material = -1;
     uint32_t tint = 0;
     SurfaceClass surfaceClass = SurfaceClass::Sky;

@@ -61,8 +61,12 @@ synth::SynthSummary SynthCaptureTest::s_summary;
 
 ibr::Camera cameraOf(const colmap::Model& m, const colmap::Image& image) {
     const colmap::Camera& c = m.cameras.at(image.cameraId);
-    const ibr::Intrinsics k{c.params[0], c.params[1], c.params[2], c.params[3],
-                            static_cast<int>(c.width), static_cast<int>(c.height)};
+    const ibr::Intrinsics k{c.params[0],
+                            c.params[1],
+                            c.params[2],
+                            c.params[3],
+                            static_cast<int>(c.width),
+                            static_cast<int>(c.height)};
     return ibr::Camera::fromColmap(k, image.rotation, image.translation);
 }
 
@@ -92,10 +96,12 @@ TEST_F(SynthCaptureTest, WritesTheLayoutOfARealCapture) {
         EXPECT_TRUE(fs::exists(s_dir / "gt/depth" / (stem + ".tiff"))) << stem;
         EXPECT_TRUE(fs::exists(s_dir / "gt/classes" / (stem + ".png"))) << stem;
     }
-    const cv::Mat image = cv::imread((s_dir / "images/view_000.png").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat image =
+        cv::imread((s_dir / "images/view_000.png").string(), cv::IMREAD_UNCHANGED);
     EXPECT_EQ(image.cols, 192);
     EXPECT_EQ(image.rows, 128);
-    const cv::Mat depth = cv::imread((s_dir / "gt/depth/test_001.tiff").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat depth =
+        cv::imread((s_dir / "gt/depth/test_001.tiff").string(), cv::IMREAD_UNCHANGED);
     EXPECT_EQ(depth.type(), CV_32FC1);
 }
 
@@ -135,7 +141,8 @@ TEST_F(SynthCaptureTest, PointsReprojectAndMatchTheGroundTruthDepth) {
             const Eigen::Vector2d obs = image.observations.at(t.observationIndex).xy;
             EXPECT_LT((*projected - obs).norm(), 2.0) << "point " << id;
             const cv::Mat& depth = depths[t.imageId];
-            const float gtDepth = depth.at<float>(static_cast<int>(obs.y()), static_cast<int>(obs.x()));
+            const float gtDepth =
+                depth.at<float>(static_cast<int>(obs.y()), static_cast<int>(obs.x()));
             const double z = camera.depthOf(point.position);
             if (gtDepth > 0 && std::abs(z - gtDepth) < 0.02 * gtDepth) ++depthAgrees;
             ++observations;
@@ -153,8 +160,8 @@ TEST_F(SynthCaptureTest, PointsAreRareOnFoliageGlossyAndSky) {
     double pixels = 0, obsCount = 0;
     for (const auto& [id, image] : model->images) {
         const fs::path stem = fs::path(image.name).stem();
-        const cv::Mat classes = cv::imread((s_dir / "gt/classes" / (stem.string() + ".png")).string(),
-                                           cv::IMREAD_UNCHANGED);
+        const cv::Mat classes = cv::imread(
+            (s_dir / "gt/classes" / (stem.string() + ".png")).string(), cv::IMREAD_UNCHANGED);
         ASSERT_EQ(classes.type(), CV_8UC1);
         for (int y = 0; y < classes.rows; ++y)
             for (int x = 0; x < classes.cols; ++x) {
@@ -164,7 +171,8 @@ TEST_F(SynthCaptureTest, PointsAreRareOnFoliageGlossyAndSky) {
                 pixels += 1;
             }
         for (const auto& o : image.observations) {
-            obsShare[classes.at<uint8_t>(static_cast<int>(o.xy.y()), static_cast<int>(o.xy.x()))] += 1;
+            obsShare[classes.at<uint8_t>(static_cast<int>(o.xy.y()), static_cast<int>(o.xy.x()))] +=
+                1;
             obsCount += 1;
         }
     }
@@ -172,7 +180,8 @@ TEST_F(SynthCaptureTest, PointsAreRareOnFoliageGlossyAndSky) {
         const double p = pixelShare[c] / pixels, o = obsShare[c] / obsCount;
         EXPECT_GT(p, 0.01) << "class " << c << " should be visible in the scene";
         std::printf("class %d: %.4f of pixels, %.4f of observations\n", c, p, o);
-        EXPECT_LT(o, 0.25 * p) << "class " << c << ": " << o << " of points vs " << p << " of pixels";
+        EXPECT_LT(o, 0.25 * p) << "class " << c << ": " << o << " of points vs " << p
+                               << " of pixels";
     }
     EXPECT_GT(obsShare[1] + obsShare[2] + obsShare[3], 0.8 * obsCount);
 }

@@ -53,8 +53,8 @@ TEST(SynthColmap, ModelAnalyzerReportsTheExpectedCounts) {
 }
 
 TEST(SynthColmap, CommandRejectsABadSize) {
-    const std::string cmd = fmt::format("\"{}/tessera-bake\" -q synth --out \"{}\" --size 12by5 2>/dev/null",
-                                        TESSERA_BIN_DIR,
-                                        (fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth" / "badsize").string());
+    const std::string cmd = fmt::format(
+        "\"{}/tessera-bake\" -q synth --out \"{}\" --size 12by5 2>/dev/null", TESSERA_BIN_DIR,
+        (fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth" / "badsize").string());
     EXPECT_NE(std::system(cmd.c_str()), 0);
 }

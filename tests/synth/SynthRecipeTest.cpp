@@ -2,10 +2,13 @@
 // (and the key); bad options are rejected before anything is written.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <filesystem>
 
 #include "synth/SceneRecipe.h"
 #include "synth/SynthCapture.h"
+#include "synth/SynthOutput.h"
 #include "tessera/core/FileIO.h"
 
 namespace fs = std::filesystem;
@@ -69,7 +72,8 @@ TEST(SynthRecipe, UnknownMaterialIsNamed) {
 }
 
 TEST(SynthRecipe, MissingRecipeFileIsNamed) {
-    const std::string e = errorOf(fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "absent.json");
+    const std::string e =
+        errorOf(fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "absent.json");
     EXPECT_NE(e.find("absent.json"), std::string::npos) << e;
 }
 
@@ -102,9 +106,6 @@ TEST(SynthRecipe, BadOptionsAreRejected) {
     EXPECT_FALSE(fs::exists(o.out));
 }
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "synth/SynthOutput.h"
 
 TEST(SynthOutput, DepthTiffKeepsEveryFloatExactly) {
     synth::ViewRender r;
@@ -112,7 +113,9 @@ TEST(SynthOutput, DepthTiffKeepsEveryFloatExactly) {
     r.height = 21;
     r.depth.resize(static_cast<size_t>(r.width * r.height));
     for (size_t i = 0; i < r.depth.size(); ++i)
-        r.depth[i] = i % 7 == 0 ? 0.0f : 0.1f + static_cast<float>(i) * 0.0137f + 1e-5f * static_cast<float>(i % 3);
+        r.depth[i] =
+            i % 7 == 0 ? 0.0f
+                       : 0.1f + static_cast<float>(i) * 0.0137f + 1e-5f * static_cast<float>(i % 3);
     const fs::path path = fs::path(TESSERA_TEST_OUTPUT_DIR) / "synth-recipes" / "depth.tiff";
     fs::create_directories(path.parent_path());
     ASSERT_TRUE(synth::writeDepthTiff(path, r).ok());
@@ -122,5 +125,6 @@ TEST(SynthOutput, DepthTiffKeepsEveryFloatExactly) {
     ASSERT_EQ(back.rows, r.height);
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x)
-            ASSERT_EQ(back.at<float>(y, x), r.depth[static_cast<size_t>(y * r.width + x)]) << x << "," << y;
+            ASSERT_EQ(back.at<float>(y, x), r.depth[static_cast<size_t>(y * r.width + x)])
+                << x << "," << y;
 }
