@@ -154,9 +154,9 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
     colmap::Model model = camerasModel(inputs, k);
     PointCloudStats stats;
     {
-        Progress progress("points", 1, "clouds");
-        stats = makePointCloud(scene, inputs, inputRenders, PointCloudOptions{}, o.seed, model);
-        progress.advance();
+        Progress progress("points", inputs.size(), "views");
+        stats = makePointCloud(scene, inputs, inputRenders, PointCloudOptions{}, o.seed, model,
+                               &progress);
         progress.finish();
     }
     TESSERA_CHECK(colmap::writeModel(model, o.out / "sparse", colmap::ModelFormat::Text));

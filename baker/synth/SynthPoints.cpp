@@ -123,10 +123,11 @@ std::vector<Candidate> sampleView(const SynthScene& scene, const std::vector<Syn
 PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthView>& views,
                                const std::vector<ViewRender>& renders,
                                const PointCloudOptions& options, uint64_t seed,
-                               colmap::Model& model) {
+                               colmap::Model& model, Progress* progress) {
     std::vector<std::vector<Candidate>> perView(views.size());
     tbb::parallel_for(size_t{0}, views.size(), [&](size_t i) {
         perView[i] = sampleView(scene, views, renders, i, options, hashCombine(seed, 0x3000 + i));
+        if (progress) progress->advance();
     });
     // Merge in view order: ids and observation indices do not depend on scheduling.
     PointCloudStats stats;

@@ -13,6 +13,7 @@
 #include "colmap/ColmapModel.h"
 #include "synth/SynthCameras.h"
 #include "synth/SynthRender.h"
+#include "tessera/core/Progress.h"
 
 namespace tessera::synth {
 
@@ -37,6 +38,6 @@ struct PointCloudStats {
 PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthView>& views,
                                const std::vector<ViewRender>& renders,
                                const PointCloudOptions& options, uint64_t seed,
-                               colmap::Model& model);
+                               colmap::Model& model, Progress* progress = nullptr);
 
 }  // namespace tessera::synth
