@@ -3,4 +3,5 @@ target_sources(tessera_baker_lib PRIVATE
   BakeCommand.cpp
   InfoCommand.cpp
   CaptureInfoCommand.cpp
+  SynthCommand.cpp
 )

@@ -4,9 +4,11 @@ namespace tessera::baker {
 
 CommandList registerAllCommands(CLI::App& root) {
     CommandList commands;
+    // The order of `tessera-bake --help`: the pipeline first, then the inspectors.
+    commands.push_back(registerSynthCommand(root));
     commands.push_back(registerBakeCommand(root));
-    commands.push_back(registerInfoCommand(root));
     commands.push_back(registerCaptureInfoCommand(root));
+    commands.push_back(registerInfoCommand(root));
     return commands;
 }
 

@@ -25,5 +25,6 @@ CommandList registerAllCommands(CLI::App& root);
 Command registerInfoCommand(CLI::App& root);
 Command registerBakeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
+Command registerSynthCommand(CLI::App& root);
 
 }  // namespace tessera::baker
