@@ -1,0 +1,145 @@
+// Instance and device creation, device selection, debug names and error paths.
+#include <gtest/gtest.h>
+
+#include "VulkanFixture.h"
+#include "tessera/vulkan/Memory.h"
+#include "tessera/vulkan/Pipelines.h"
+
+namespace tessera::vk {
+namespace {
+
+PhysicalDeviceInfo fakeDevice(uint32_t index, VkPhysicalDeviceType type, std::string name) {
+    PhysicalDeviceInfo info;
+    info.index = index;
+    info.type = type;
+    info.name = std::move(name);
+    info.apiVersion = VK_API_VERSION_1_3;
+    info.queueFamily = 0;
+    return info;
+}
+
+TEST(DeviceSelection, PrefersDiscreteThenIntegratedThenCpu) {
+    std::vector<PhysicalDeviceInfo> devices{
+        fakeDevice(0, VK_PHYSICAL_DEVICE_TYPE_CPU, "llvmpipe"),
+        fakeDevice(1, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, "igpu"),
+        fakeDevice(2, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, "dgpu"),
+    };
+    auto chosen = selectPhysicalDevice(devices, std::nullopt);
+    ASSERT_TRUE(chosen.ok());
+    EXPECT_EQ(chosen->name, "dgpu");
+    devices.pop_back();
+    chosen = selectPhysicalDevice(devices, std::nullopt);
+    ASSERT_TRUE(chosen.ok());
+    EXPECT_EQ(chosen->name, "igpu");
+    devices.pop_back();
+    chosen = selectPhysicalDevice(devices, std::nullopt);
+    ASSERT_TRUE(chosen.ok());
+    EXPECT_EQ(chosen->name, "llvmpipe");
+}
+
+TEST(DeviceSelection, SkipsUnsuitableAndHonoursIndex) {
+    std::vector<PhysicalDeviceInfo> devices{
+        fakeDevice(0, VK_PHYSICAL_DEVICE_TYPE_CPU, "llvmpipe"),
+        fakeDevice(1, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, "old"),
+    };
+    devices[1].apiVersion = VK_API_VERSION_1_1;
+    devices[1].unsuitable = "supports Vulkan 1.1 only, 1.2 is needed";
+    auto chosen = selectPhysicalDevice(devices, std::nullopt);
+    ASSERT_TRUE(chosen.ok());
+    EXPECT_EQ(chosen->name, "llvmpipe");
+
+    chosen = selectPhysicalDevice(devices, 0u);
+    ASSERT_TRUE(chosen.ok());
+    EXPECT_EQ(chosen->index, 0u);
+
+    auto unsuitable = selectPhysicalDevice(devices, 1u);
+    ASSERT_FALSE(unsuitable.ok());
+    EXPECT_NE(unsuitable.error().message.find("1.2 is needed"), std::string::npos);
+
+    auto missing = selectPhysicalDevice(devices, 7u);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_NE(missing.error().message.find("device 7 does not exist"), std::string::npos);
+    EXPECT_NE(missing.error().message.find("llvmpipe"), std::string::npos);
+
+    auto none = selectPhysicalDevice({}, std::nullopt);
+    ASSERT_FALSE(none.ok());
+    EXPECT_NE(none.error().message.find("no Vulkan device"), std::string::npos);
+}
+
+TEST(Device, CreatesNamesAndDestroysCleanly) {
+    const std::string reason = test::vulkanUnavailableReason();
+    if (!reason.empty()) GTEST_SKIP() << "no Vulkan here: " << reason;
+    auto instance = test::createValidatedInstance();
+    ASSERT_TRUE(instance.ok()) << instance.error().message;
+    EXPECT_TRUE(instance->validationEnabled());
+    ASSERT_TRUE(instance->debugUtilsEnabled());
+    {
+        auto devices = listPhysicalDevices(instance->handle(), VK_NULL_HANDLE);
+        ASSERT_TRUE(devices.ok());
+        ASSERT_FALSE(devices->empty());
+        const std::string listing = describeDevices(*devices);
+
+        auto device = Device::create(*instance, {});
+        ASSERT_TRUE(device.ok()) << device.error().message;
+        Device& d = **device;
+        EXPECT_FALSE(d.info().name.empty());
+        EXPECT_NE(listing.find(d.info().name), std::string::npos);
+        EXPECT_GE(d.properties().apiVersion, VK_API_VERSION_1_2);
+        EXPECT_NE(d.queue(), VK_NULL_HANDLE);
+
+        // The explicit index of the chosen device selects the same device.
+        DeviceOptions byIndex;
+        byIndex.deviceIndex = d.info().index;
+        auto again = Device::create(*instance, byIndex);
+        ASSERT_TRUE(again.ok()) << again.error().message;
+        EXPECT_EQ((*again)->physical(), d.physical());
+
+        DeviceOptions outOfRange;
+        outOfRange.deviceIndex = static_cast<uint32_t>(devices->size());
+        auto bad = Device::create(*instance, outOfRange);
+        ASSERT_FALSE(bad.ok());
+        EXPECT_NE(bad.error().message.find("does not exist"), std::string::npos);
+
+        // Named objects; memory counted while alive and after deferred destruction.
+        const uint64_t before = d.memoryStats().bytesInUse;
+        {
+            auto buffer = createBuffer(d, 4096, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       MemoryUsage::GpuOnly, "named test buffer");
+            ASSERT_TRUE(buffer.ok()) << buffer.error().message;
+            EXPECT_GE(d.memoryStats().bytesInUse, before + 4096);
+            d.setName(VK_OBJECT_TYPE_BUFFER, handleBits(buffer->get()), "renamed test buffer");
+        }
+        EXPECT_GT(d.deletionQueue().pending(), 0u);  // retired, not yet destroyed
+        ASSERT_TRUE(d.waitIdle().ok());
+        EXPECT_EQ(d.deletionQueue().pending(), 0u);
+        EXPECT_EQ(d.memoryStats().bytesInUse, before);
+    }
+    EXPECT_EQ(instance->validationLog().errorCount(), 0u);
+    EXPECT_EQ(instance->validationLog().warningCount(), 0u);
+    for (const auto& message : instance->validationLog().messages())
+        ADD_FAILURE() << "validation: " << message;
+}
+
+class DeviceErrors : public test::VulkanFixture {};
+
+TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
+    auto empty = createBuffer(device(), 0, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              MemoryUsage::GpuOnly, "empty buffer");
+    ASSERT_FALSE(empty.ok());
+    EXPECT_NE(empty.error().message.find("empty buffer"), std::string::npos);
+
+    ImageDesc huge;
+    huge.extent = {device().properties().limits.maxImageDimension2D + 1, 4};
+    huge.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    auto image = createImage(device(), huge, "huge image");
+    ASSERT_FALSE(image.ok());
+    EXPECT_NE(image.error().message.find("exceeds"), std::string::npos);
+
+    const uint32_t garbage[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    auto module = createShaderModule(device(), garbage, "garbage shader");
+    ASSERT_FALSE(module.ok());
+    EXPECT_NE(module.error().message.find("not SPIR-V"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tessera::vk
