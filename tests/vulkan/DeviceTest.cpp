@@ -143,3 +143,39 @@ TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
 
 }  // namespace
 }  // namespace tessera::vk
+
+namespace tessera::vk {
+namespace {
+
+class ValidationLayers : public test::VulkanFixture {};
+
+// The messenger catches a deliberate misuse, and the message names the object by its
+// debug name (so names reach the layers). The log is cleared: the misuse is intended.
+TEST_F(ValidationLayers, ReportsMisuseNamingTheObject) {
+    ImageDesc desc;
+    desc.extent = {8, 8};
+    desc.usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;  // no usage that allows a view
+    auto image = createImage(device(), desc, "deliberately viewless image");
+    ASSERT_TRUE(image.ok());
+    EXPECT_FALSE(image->view);
+    ASSERT_EQ(instance().validationLog().errorCount(), 0u);
+
+    VkImageViewCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    info.image = image->get();
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = desc.format;
+    info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    if (vkCreateImageView(device().handle(), &info, nullptr, &view) == VK_SUCCESS)
+        Owned<VkImageView> owner(device(), view, "invalid view");
+    EXPECT_GE(instance().validationLog().errorCount(), 1u);
+    bool named = false;
+    for (const auto& message : instance().validationLog().messages())
+        named |= message.find("deliberately viewless image") != std::string::npos;
+    EXPECT_TRUE(named);
+    instance().validationLog().clear();
+}
+
+}  // namespace
+}  // namespace tessera::vk
