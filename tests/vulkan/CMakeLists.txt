@@ -4,3 +4,7 @@ tessera_add_test(test_vulkan
   SOURCES VulkanFixture.cpp DeviceTest.cpp ComputeTest.cpp GraphicsTest.cpp TransferTest.cpp
           DeletionTest.cpp TimestampTest.cpp
   LIBS tessera::vulkan)
+
+tessera_add_test(test_vulkan_window
+  SOURCES VulkanFixture.cpp WindowTest.cpp
+  LIBS tessera::vulkan_window)
