@@ -61,8 +61,8 @@ TEST_F(Compute, FillShaderWritesExactColour) {
         transitionImage(cmd, image->get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                         VK_IMAGE_LAYOUT_GENERAL);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->get());
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout->get(), 0, 1,
-                                &*set, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout->get(), 0, 1, &*set, 0,
+                                nullptr);
         vkCmdPushConstants(cmd, layout->get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 16, colour.data());
         vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
         return {};

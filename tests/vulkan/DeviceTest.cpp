@@ -123,8 +123,8 @@ TEST(Device, CreatesNamesAndDestroysCleanly) {
 class DeviceErrors : public test::VulkanFixture {};
 
 TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
-    auto empty = createBuffer(device(), 0, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                              MemoryUsage::GpuOnly, "empty buffer");
+    auto empty = createBuffer(device(), 0, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::GpuOnly,
+                              "empty buffer");
     ASSERT_FALSE(empty.ok());
     EXPECT_NE(empty.error().message.find("empty buffer"), std::string::npos);
 

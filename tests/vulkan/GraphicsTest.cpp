@@ -63,8 +63,8 @@ TEST_F(Graphics, FullscreenTriangleCoversTargetWithItsUvs) {
             // Pixel centres: u = (x + 0.5) / w, v = (y + 0.5) / h (y down in Vulkan).
             const int r = static_cast<int>(std::lround((x + 0.5) / w * 255.0));
             const int g = static_cast<int>(std::lround((y + 0.5) / h * 255.0));
-            worst = std::max({worst, std::abs(p[0] - r), std::abs(p[1] - g),
-                              std::abs(p[2] - 51), std::abs(p[3] - 255)});
+            worst = std::max({worst, std::abs(p[0] - r), std::abs(p[1] - g), std::abs(p[2] - 51),
+                              std::abs(p[3] - 255)});
         }
     }
     // One step of UNORM8 rounding; the clear colour (255, 0, 255) would be far off.

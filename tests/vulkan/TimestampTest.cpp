@@ -2,6 +2,8 @@
 // when its frame slot comes round again.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "VulkanFixture.h"
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/FrameRing.h"
@@ -49,6 +51,9 @@ TEST_F(Timestamps, PassTimesArePlausible) {
     }
     ASSERT_TRUE(frames->waitAll().ok());
     ASSERT_FALSE(measured.empty());
+    std::cout << "16 MiB fill on " << device().info().name << ": " << measured.front()
+              << " ms (timestamp period " << device().properties().limits.timestampPeriod << " ns, "
+              << device().timestampValidBits() << " valid bits)\n";
     for (double ms : measured) {
         EXPECT_GT(ms, 0.0);     // filling 16 MiB takes some time on any device
         EXPECT_LT(ms, 5000.0);  // and not seconds, even on a loaded CPU device

@@ -108,8 +108,7 @@ TEST_F(Transfer, StagingRingUploadsAcrossFrames) {
             EXPECT_EQ(ring->dedicatedThisFrame(), 1u);
             ASSERT_TRUE(frames->submit().ok());
             ASSERT_TRUE(frames->waitAll().ok());
-            auto pixels =
-                readbackImage(device(), *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+            auto pixels = readbackImage(device(), *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
             ASSERT_TRUE(pixels.ok());
             EXPECT_TRUE(sameBytes(*pixels, texels));
         } else {

@@ -16,7 +16,9 @@
 namespace tessera::vk {
 namespace {
 
-bool hasDisplay() { return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY"); }
+bool hasDisplay() {
+    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+}
 
 TEST(Window, WithoutDisplayFailsWithAClearMessage) {
     if (hasDisplay()) GTEST_SKIP() << "a display is available";
@@ -55,7 +57,8 @@ TEST(Window, SwapchainPresentsAndSurvivesResize) {
             auto device = Device::create(*instance, deviceOptions);
             ASSERT_TRUE(device.ok()) << device.error().message;
             Device& d = **device;
-            auto swapchain = Swapchain::create(d, surface->get(), (*window)->framebufferExtent(), {});
+            auto swapchain =
+                Swapchain::create(d, surface->get(), (*window)->framebufferExtent(), {});
             ASSERT_TRUE(swapchain.ok()) << swapchain.error().message;
             auto frames = FrameRing::create(d);
             ASSERT_TRUE(frames.ok());

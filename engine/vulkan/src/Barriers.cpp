@@ -6,7 +6,8 @@ namespace tessera::vk {
 
 StageAccess layoutUsage(VkImageLayout layout) {
     switch (layout) {
-        case VK_IMAGE_LAYOUT_UNDEFINED: return {VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0};
+        case VK_IMAGE_LAYOUT_UNDEFINED:
+            return {VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0};
         case VK_IMAGE_LAYOUT_GENERAL:
             return {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
@@ -25,7 +26,8 @@ StageAccess layoutUsage(VkImageLayout layout) {
                         VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-        case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR: return {VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0};
+        case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR:
+            return {VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0};
         default:
             // A layout this table does not know: the safe (slow) full barrier.
             return {VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
@@ -53,7 +55,8 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
                      VkImageLayout oldLayout, VkImageLayout newLayout, uint32_t layers) {
     StageAccess dst = layoutUsage(newLayout);
     // Presenting needs no access; the destination stage only has to be a valid one.
-    if (newLayout == VK_IMAGE_LAYOUT_PRESENT_SRC_KHR) dst.stage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
+    if (newLayout == VK_IMAGE_LAYOUT_PRESENT_SRC_KHR)
+        dst.stage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT;
     imageBarrier(cmd, image, aspect, oldLayout, newLayout, layoutUsage(oldLayout), dst, layers);
 }
 

@@ -13,8 +13,7 @@ void retireHandle(Device& device, VkObjectType type, uint64_t handle, uint64_t b
     device.deletionQueue().retire({type, handle, bytes});
 }
 
-void nameHandle(const Device& device, VkObjectType type, uint64_t handle,
-                std::string_view name) {
+void nameHandle(const Device& device, VkObjectType type, uint64_t handle, std::string_view name) {
     device.setName(type, handle, name);
 }
 
@@ -118,18 +117,26 @@ void Device::destroyRetired(const RetiredHandle& retired) {
     VkDevice d = m_device;
     const uint64_t h = retired.handle;
     switch (retired.type) {
-        case VK_OBJECT_TYPE_BUFFER: vkDestroyBuffer(d, reinterpret_cast<VkBuffer>(h), nullptr); break;
-        case VK_OBJECT_TYPE_IMAGE: vkDestroyImage(d, reinterpret_cast<VkImage>(h), nullptr); break;
+        case VK_OBJECT_TYPE_BUFFER:
+            vkDestroyBuffer(d, reinterpret_cast<VkBuffer>(h), nullptr);
+            break;
+        case VK_OBJECT_TYPE_IMAGE:
+            vkDestroyImage(d, reinterpret_cast<VkImage>(h), nullptr);
+            break;
         case VK_OBJECT_TYPE_IMAGE_VIEW:
             vkDestroyImageView(d, reinterpret_cast<VkImageView>(h), nullptr);
             break;
-        case VK_OBJECT_TYPE_SAMPLER: vkDestroySampler(d, reinterpret_cast<VkSampler>(h), nullptr); break;
+        case VK_OBJECT_TYPE_SAMPLER:
+            vkDestroySampler(d, reinterpret_cast<VkSampler>(h), nullptr);
+            break;
         case VK_OBJECT_TYPE_DEVICE_MEMORY:
             vkFreeMemory(d, reinterpret_cast<VkDeviceMemory>(h), nullptr);
             m_bytesInUse -= retired.bytes;
             m_allocations--;
             break;
-        case VK_OBJECT_TYPE_PIPELINE: vkDestroyPipeline(d, reinterpret_cast<VkPipeline>(h), nullptr); break;
+        case VK_OBJECT_TYPE_PIPELINE:
+            vkDestroyPipeline(d, reinterpret_cast<VkPipeline>(h), nullptr);
+            break;
         case VK_OBJECT_TYPE_PIPELINE_LAYOUT:
             vkDestroyPipelineLayout(d, reinterpret_cast<VkPipelineLayout>(h), nullptr);
             break;
@@ -148,7 +155,9 @@ void Device::destroyRetired(const RetiredHandle& retired) {
         case VK_OBJECT_TYPE_COMMAND_POOL:
             vkDestroyCommandPool(d, reinterpret_cast<VkCommandPool>(h), nullptr);
             break;
-        case VK_OBJECT_TYPE_FENCE: vkDestroyFence(d, reinterpret_cast<VkFence>(h), nullptr); break;
+        case VK_OBJECT_TYPE_FENCE:
+            vkDestroyFence(d, reinterpret_cast<VkFence>(h), nullptr);
+            break;
         case VK_OBJECT_TYPE_SEMAPHORE:
             vkDestroySemaphore(d, reinterpret_cast<VkSemaphore>(h), nullptr);
             break;
@@ -161,7 +170,9 @@ void Device::destroyRetired(const RetiredHandle& retired) {
         case VK_OBJECT_TYPE_SWAPCHAIN_KHR:
             vkDestroySwapchainKHR(d, reinterpret_cast<VkSwapchainKHR>(h), nullptr);
             break;
-        default: assert(false && "Owned<> of an unknown handle type"); break;
+        default:
+            assert(false && "Owned<> of an unknown handle type");
+            break;
     }
 }
 

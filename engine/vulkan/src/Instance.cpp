@@ -12,9 +12,10 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
-VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                              void* user) {
     const bool isError = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
     std::string message = data && data->pMessage ? data->pMessage : "(no message)";
     logError("vulkan validation {}: {}", isError ? "error" : "warning", message);
@@ -35,8 +36,7 @@ bool hasLayer(const char* name) {
 std::vector<std::string> availableExtensions(const char* layer) {
     uint32_t count = 0;
     std::vector<std::string> names;
-    if (vkEnumerateInstanceExtensionProperties(layer, &count, nullptr) != VK_SUCCESS)
-        return names;
+    if (vkEnumerateInstanceExtensionProperties(layer, &count, nullptr) != VK_SUCCESS) return names;
     std::vector<VkExtensionProperties> props(count);
     if (vkEnumerateInstanceExtensionProperties(layer, &count, props.data()) != VK_SUCCESS)
         return names;
@@ -50,8 +50,10 @@ bool contains(const std::vector<std::string>& names, std::string_view name) {
 
 bool wantValidation(Validation validation) {
     switch (validation) {
-        case Validation::Require: return true;
-        case Validation::Off: return false;
+        case Validation::Require:
+            return true;
+        case Validation::Off:
+            return false;
         case Validation::Auto:
 #ifndef NDEBUG
             return true;
@@ -89,8 +91,7 @@ bool validationRequestedByEnvironment() {
 
 Result<Instance> Instance::create(const InstanceOptions& options) {
     uint32_t apiVersion = VK_API_VERSION_1_0;
-    if (vkEnumerateInstanceVersion(&apiVersion) != VK_SUCCESS ||
-        apiVersion < VK_API_VERSION_1_2) {
+    if (vkEnumerateInstanceVersion(&apiVersion) != VK_SUCCESS || apiVersion < VK_API_VERSION_1_2) {
         return makeError(
             "the Vulkan loader offers version {}.{}, Tessera needs Vulkan 1.2 or newer "
             "(install the packages scripts/setup installs)",
@@ -184,7 +185,9 @@ Result<Instance> Instance::create(const InstanceOptions& options) {
     return instance;
 }
 
-Instance::~Instance() { destroy(); }
+Instance::~Instance() {
+    destroy();
+}
 
 Instance::Instance(Instance&& other) noexcept
     : m_instance(std::exchange(other.m_instance, VK_NULL_HANDLE)),

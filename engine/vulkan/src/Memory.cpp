@@ -26,7 +26,9 @@ Result<Allocation> allocateMemory(Device& device, const VkMemoryRequirements& re
     VkMemoryPropertyFlags required = 0;
     VkMemoryPropertyFlags preferred = 0;
     switch (usage) {
-        case MemoryUsage::GpuOnly: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+        case MemoryUsage::GpuOnly:
+            preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+            break;
         case MemoryUsage::Upload:
             required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
             break;
@@ -35,8 +37,8 @@ Result<Allocation> allocateMemory(Device& device, const VkMemoryRequirements& re
             preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
             break;
     }
-    const auto type = findMemoryType(device.memoryProperties(), requirements.memoryTypeBits,
-                                     required, preferred);
+    const auto type =
+        findMemoryType(device.memoryProperties(), requirements.memoryTypeBits, required, preferred);
     if (!type) return makeError("{}: no suitable Vulkan memory type", name);
 
     VkMemoryAllocateInfo info{};
@@ -54,8 +56,7 @@ Result<Allocation> allocateMemory(Device& device, const VkMemoryRequirements& re
     Allocation allocation;
     allocation.memory = Owned<VkDeviceMemory>(device, memory, name, requirements.size);
     allocation.size = requirements.size;
-    const VkMemoryPropertyFlags flags =
-        device.memoryProperties().memoryTypes[*type].propertyFlags;
+    const VkMemoryPropertyFlags flags = device.memoryProperties().memoryTypes[*type].propertyFlags;
     allocation.coherent = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
     if (usage != MemoryUsage::GpuOnly)
         TESSERA_VK_CHECK(vkMapMemory, device.handle(), memory, 0, VK_WHOLE_SIZE, 0,
@@ -99,8 +100,8 @@ Result<Buffer> createBuffer(Device& device, VkDeviceSize size, VkBufferUsageFlag
     VkMemoryRequirements requirements;
     vkGetBufferMemoryRequirements(device.handle(), handle, &requirements);
     TESSERA_TRY(buffer.allocation, allocateMemory(device, requirements, memory, name));
-    TESSERA_VK_CHECK(vkBindBufferMemory, device.handle(), handle,
-                     buffer.allocation.memory.get(), 0);
+    TESSERA_VK_CHECK(vkBindBufferMemory, device.handle(), handle, buffer.allocation.memory.get(),
+                     0);
     return buffer;
 }
 
@@ -132,10 +133,8 @@ Result<Image> createImage(Device& device, const ImageDesc& desc, std::string_vie
     image.image = Owned<VkImage>(device, handle, name);
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(device.handle(), handle, &requirements);
-    TESSERA_TRY(image.allocation,
-                allocateMemory(device, requirements, MemoryUsage::GpuOnly, name));
-    TESSERA_VK_CHECK(vkBindImageMemory, device.handle(), handle,
-                     image.allocation.memory.get(), 0);
+    TESSERA_TRY(image.allocation, allocateMemory(device, requirements, MemoryUsage::GpuOnly, name));
+    TESSERA_VK_CHECK(vkBindImageMemory, device.handle(), handle, image.allocation.memory.get(), 0);
 
     // A view only where the usage allows one (transfer-only images have none).
     const VkImageUsageFlags viewUsages =
@@ -158,18 +157,24 @@ Result<Image> createImage(Device& device, const ImageDesc& desc, std::string_vie
 
 uint32_t formatTexelSize(VkFormat format) {
     switch (format) {
-        case VK_FORMAT_R8_UNORM: return 1;
+        case VK_FORMAT_R8_UNORM:
+            return 1;
         case VK_FORMAT_R8G8B8A8_UNORM:
         case VK_FORMAT_R8G8B8A8_SRGB:
         case VK_FORMAT_B8G8R8A8_UNORM:
         case VK_FORMAT_B8G8R8A8_SRGB:
         case VK_FORMAT_R32_UINT:
         case VK_FORMAT_R32_SFLOAT:
-        case VK_FORMAT_D32_SFLOAT: return 4;
-        case VK_FORMAT_R16_UINT: return 2;
-        case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
-        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-        default: return 0;
+        case VK_FORMAT_D32_SFLOAT:
+            return 4;
+        case VK_FORMAT_R16_UINT:
+            return 2;
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            return 8;
+        case VK_FORMAT_R32G32B32A32_SFLOAT:
+            return 16;
+        default:
+            return 0;
     }
 }
 

@@ -58,11 +58,14 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const std::array<float, 4>& cle
     setViewportAndScissor(cmd, m_desc.extent);
 }
 
-void OffscreenTarget::end(VkCommandBuffer cmd) const { vkCmdEndRenderPass(cmd); }
+void OffscreenTarget::end(VkCommandBuffer cmd) const {
+    vkCmdEndRenderPass(cmd);
+}
 
 void setViewportAndScissor(VkCommandBuffer cmd, VkExtent2D extent) {
-    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width),
-                              static_cast<float>(extent.height), 0.0f, 1.0f};
+    const VkViewport viewport{
+        0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
+        0.0f, 1.0f};
     const VkRect2D scissor{{0, 0}, extent};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);

@@ -22,8 +22,7 @@ Result<Owned<VkShaderModule>> createShaderModule(Device& device, std::span<const
 }
 
 Result<Owned<VkDescriptorSetLayout>> createDescriptorSetLayout(
-    Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-    std::string_view name) {
+    Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings, std::string_view name) {
     VkDescriptorSetLayoutCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
     info.bindingCount = static_cast<uint32_t>(bindings.size());
@@ -84,8 +83,8 @@ Result<Owned<VkPipeline>> createComputePipeline(Device& device, VkPipelineLayout
     info.stage.pName = "main";
     info.layout = layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    TESSERA_VK_CHECK(vkCreateComputePipelines, device.handle(), VK_NULL_HANDLE, 1, &info,
-                     nullptr, &pipeline);
+    TESSERA_VK_CHECK(vkCreateComputePipelines, device.handle(), VK_NULL_HANDLE, 1, &info, nullptr,
+                     &pipeline);
     return Owned<VkPipeline>(device, pipeline, name);
 }
 
@@ -187,8 +186,8 @@ Result<Owned<VkPipeline>> createGraphicsPipeline(Device& device, const GraphicsP
     info.renderPass = desc.renderPass;
     info.subpass = desc.subpass;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    TESSERA_VK_CHECK(vkCreateGraphicsPipelines, device.handle(), VK_NULL_HANDLE, 1, &info,
-                     nullptr, &pipeline);
+    TESSERA_VK_CHECK(vkCreateGraphicsPipelines, device.handle(), VK_NULL_HANDLE, 1, &info, nullptr,
+                     &pipeline);
     return Owned<VkPipeline>(device, pipeline, name);
 }
 

@@ -14,11 +14,11 @@ Result<StagingRing> StagingRing::create(Device& device, VkDeviceSize bytesPerFra
     // Copy offsets must suit every texel size we upload and the device's preference.
     ring.m_alignment =
         std::max<VkDeviceSize>(16, device.properties().limits.optimalBufferCopyOffsetAlignment);
-    ring.m_segmentSize = (bytesPerFrame + ring.m_alignment - 1) / ring.m_alignment * ring.m_alignment;
-    TESSERA_TRY(ring.m_buffer,
-                createBuffer(device, ring.m_segmentSize * device.framesInFlight(),
-                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload,
-                             "staging ring"));
+    ring.m_segmentSize =
+        (bytesPerFrame + ring.m_alignment - 1) / ring.m_alignment * ring.m_alignment;
+    TESSERA_TRY(ring.m_buffer, createBuffer(device, ring.m_segmentSize * device.framesInFlight(),
+                                            VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload,
+                                            "staging ring"));
     return ring;
 }
 

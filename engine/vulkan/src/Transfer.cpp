@@ -14,8 +14,7 @@ namespace {
 constexpr StageAccess kAnyWork{VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
                                VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT};
 constexpr StageAccess kTransferRead{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT};
-constexpr StageAccess kTransferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                     VK_ACCESS_TRANSFER_WRITE_BIT};
+constexpr StageAccess kTransferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
 constexpr StageAccess kHostRead{VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT};
 
 VkBufferImageCopy wholeImageCopy(const Image& image, VkDeviceSize bufferOffset) {
@@ -48,8 +47,7 @@ void recordImageUpload(VkCommandBuffer cmd, VkBuffer src, VkDeviceSize srcOffset
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, layoutUsage(oldLayout), kTransferWrite,
                  image.desc.layers);
     const VkBufferImageCopy region = wholeImageCopy(image, srcOffset);
-    vkCmdCopyBufferToImage(cmd, src, image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &region);
+    vkCmdCopyBufferToImage(cmd, src, image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     imageBarrier(cmd, image.get(), image.desc.aspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                  finalLayout, kTransferWrite, layoutUsage(finalLayout), image.desc.layers);
 }

@@ -58,7 +58,9 @@ Result<Swapchain> Swapchain::create(Device& device, VkSurfaceKHR surface, VkExte
     return swapchain;
 }
 
-Status Swapchain::recreate(VkExtent2D extent) { return build(extent); }
+Status Swapchain::recreate(VkExtent2D extent) {
+    return build(extent);
+}
 
 Status Swapchain::build(VkExtent2D wanted) {
     Device& device = *m_device;
@@ -67,7 +69,8 @@ Status Swapchain::build(VkExtent2D wanted) {
                      &caps);
     VkExtent2D extent = caps.currentExtent;
     if (extent.width == UINT32_MAX) {  // the surface lets the swapchain decide
-        extent.width = std::clamp(wanted.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+        extent.width =
+            std::clamp(wanted.width, caps.minImageExtent.width, caps.maxImageExtent.width);
         extent.height =
             std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height);
     }
@@ -127,8 +130,9 @@ Status Swapchain::build(VkExtent2D wanted) {
         TESSERA_VK_CHECK(vkCreateImageView, device.handle(), &viewInfo, nullptr, &view);
         m_views.emplace_back(device, view, fmt::format("swapchain view {}", i));
         const VkImageView attachments[] = {view};
-        TESSERA_TRY(auto framebuffer, createFramebuffer(device, m_renderPass.get(), attachments,
-                                                        extent, fmt::format("swapchain framebuffer {}", i)));
+        TESSERA_TRY(auto framebuffer,
+                    createFramebuffer(device, m_renderPass.get(), attachments, extent,
+                                      fmt::format("swapchain framebuffer {}", i)));
         m_framebuffers.push_back(std::move(framebuffer));
         TESSERA_TRY(auto semaphore,
                     createSemaphore(device, fmt::format("swapchain render finished {}", i)));
@@ -139,8 +143,8 @@ Status Swapchain::build(VkExtent2D wanted) {
 
 Result<std::optional<uint32_t>> Swapchain::acquire(VkSemaphore acquired) {
     uint32_t index = 0;
-    const VkResult result = vkAcquireNextImageKHR(m_device->handle(), m_swapchain.get(),
-                                                  UINT64_MAX, acquired, VK_NULL_HANDLE, &index);
+    const VkResult result = vkAcquireNextImageKHR(m_device->handle(), m_swapchain.get(), UINT64_MAX,
+                                                  acquired, VK_NULL_HANDLE, &index);
     if (result == VK_ERROR_OUT_OF_DATE_KHR) return std::optional<uint32_t>();
     // SUBOPTIMAL still acquired an image (and signals the semaphore): use it, and let
     // present() report that the swapchain should be re-created.

@@ -93,9 +93,15 @@ Result<Surface> Window::createSurface(VkInstance instance) const {
     return Surface(instance, surface);
 }
 
-bool Window::shouldClose() const { return glfwWindowShouldClose(m_window); }
-void Window::pollEvents() const { glfwPollEvents(); }
-void Window::waitEvents() const { glfwWaitEvents(); }
+bool Window::shouldClose() const {
+    return glfwWindowShouldClose(m_window);
+}
+void Window::pollEvents() const {
+    glfwPollEvents();
+}
+void Window::waitEvents() const {
+    glfwWaitEvents();
+}
 
 VkExtent2D Window::framebufferExtent() const {
     int width = 0, height = 0;
@@ -108,8 +114,12 @@ bool Window::minimised() const {
     return extent.width == 0 || extent.height == 0 || glfwGetWindowAttrib(m_window, GLFW_ICONIFIED);
 }
 
-void Window::resize(int width, int height) const { glfwSetWindowSize(m_window, width, height); }
+void Window::resize(int width, int height) const {
+    glfwSetWindowSize(m_window, width, height);
+}
 
-bool Window::takeResized() { return std::exchange(m_resized, false); }
+bool Window::takeResized() {
+    return std::exchange(m_resized, false);
+}
 
 }  // namespace tessera::vk

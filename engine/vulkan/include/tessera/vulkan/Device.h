@@ -20,7 +20,7 @@ namespace tessera::vk {
 inline constexpr uint32_t kDefaultFramesInFlight = 2;
 
 struct DeviceOptions {
-    std::optional<uint32_t> deviceIndex;  // --device N; the best device when empty
+    std::optional<uint32_t> deviceIndex;    // --device N; the best device when empty
     VkSurfaceKHR surface = VK_NULL_HANDLE;  // when set: presentation and VK_KHR_swapchain
     uint32_t framesInFlight = kDefaultFramesInFlight;
 };

@@ -18,10 +18,10 @@ class Device;
 template <class H>
 struct HandleTraits;
 
-#define TESSERA_VK_HANDLE_TRAITS(Handle, Type)               \
-    template <>                                              \
-    struct HandleTraits<Handle> {                            \
-        static constexpr VkObjectType kType = Type;          \
+#define TESSERA_VK_HANDLE_TRAITS(Handle, Type)      \
+    template <>                                     \
+    struct HandleTraits<Handle> {                   \
+        static constexpr VkObjectType kType = Type; \
     }
 TESSERA_VK_HANDLE_TRAITS(VkBuffer, VK_OBJECT_TYPE_BUFFER);
 TESSERA_VK_HANDLE_TRAITS(VkImage, VK_OBJECT_TYPE_IMAGE);
@@ -53,8 +53,7 @@ uint64_t handleBits(H handle) {
 // VkDeviceMemory, taken off the device's memory statistics when it is freed).
 void retireHandle(Device& device, VkObjectType type, uint64_t handle, uint64_t bytes);
 // Implemented in Device.cpp: names the handle through VK_EXT_debug_utils when available.
-void nameHandle(const Device& device, VkObjectType type, uint64_t handle,
-                std::string_view name);
+void nameHandle(const Device& device, VkObjectType type, uint64_t handle, std::string_view name);
 
 template <class H>
 class Owned {

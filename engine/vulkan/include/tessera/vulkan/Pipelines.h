@@ -20,8 +20,7 @@ Result<Owned<VkShaderModule>> createShaderModule(Device& device, std::span<const
                                                  std::string_view name);
 
 Result<Owned<VkDescriptorSetLayout>> createDescriptorSetLayout(
-    Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings,
-    std::string_view name);
+    Device& device, std::span<const VkDescriptorSetLayoutBinding> bindings, std::string_view name);
 
 Result<Owned<VkPipelineLayout>> createPipelineLayout(
     Device& device, std::span<const VkDescriptorSetLayout> setLayouts,
