@@ -147,6 +147,28 @@ TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
 namespace tessera::vk {
 namespace {
 
+TEST_F(DeviceErrors, MemoryBudgetRefusesAllocationsOverIt) {
+    const uint64_t inUse = device().memoryStats().bytesInUse;
+    device().setMemoryBudget(inUse + (1u << 20));
+    auto fits = createBuffer(device(), 512u << 10, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             MemoryUsage::GpuOnly, "fits the budget");
+    ASSERT_TRUE(fits.ok()) << fits.error().message;
+    auto over = createBuffer(device(), 768u << 10, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             MemoryUsage::GpuOnly, "over the budget");
+    ASSERT_FALSE(over.ok());
+    EXPECT_NE(over.error().message.find("GPU memory budget"), std::string::npos);
+    EXPECT_NE(over.error().message.find("over the budget"), std::string::npos);
+    // The refused allocation left no trace in the statistics.
+    EXPECT_EQ(device().memoryStats().bytesInUse, inUse + fits->allocation.size);
+    // Freed (after the deferred deletion) memory makes room again.
+    fits = Error{"dropped"};
+    ASSERT_TRUE(device().waitIdle().ok());
+    auto now = createBuffer(device(), 768u << 10, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            MemoryUsage::GpuOnly, "fits after eviction");
+    EXPECT_TRUE(now.ok());
+    device().setMemoryBudget(0);
+}
+
 class ValidationLayers : public test::VulkanFixture {};
 
 // The messenger catches a deliberate misuse, and the message names the object by its

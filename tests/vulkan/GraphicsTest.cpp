@@ -2,6 +2,7 @@
 // texture coordinate, and the depth attachment and render pass validate cleanly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -9,6 +10,7 @@
 
 #include "VulkanFixture.h"
 #include "tessera/vulkan/Commands.h"
+#include "tessera/vulkan/FrameRing.h"
 #include "tessera/vulkan/OffscreenTarget.h"
 #include "tessera/vulkan/Pipelines.h"
 #include "tessera/vulkan/Transfer.h"
@@ -69,6 +71,28 @@ TEST_F(Graphics, FullscreenTriangleCoversTargetWithItsUvs) {
     }
     // One step of UNORM8 rounding; the clear colour (255, 0, 255) would be far off.
     EXPECT_LE(worst, 1);
+
+    // The same frame through the frame ring, read back in the same command buffer (the
+    // per-frame headless path): identical bytes, and no validation message.
+    auto frames = FrameRing::create(device());
+    ASSERT_TRUE(frames.ok());
+    auto readback = createBuffer(device(), pixels->size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 MemoryUsage::Readback, "frame readback");
+    ASSERT_TRUE(readback.ok());
+    auto frame = frames->begin();
+    ASSERT_TRUE(frame.ok());
+    target->begin(frame->cmd, {0.0f, 0.0f, 0.0f, 1.0f});
+    vkCmdBindPipeline(frame->cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->get());
+    vkCmdPushConstants(frame->cmd, layout->get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, 8, blueAlpha);
+    vkCmdDraw(frame->cmd, 3, 1, 0, 0);
+    target->end(frame->cmd);
+    recordImageReadback(frame->cmd, target->colour(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                        layoutUsage(VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL), readback->get(), 0);
+    ASSERT_TRUE(frames->submit().ok());
+    ASSERT_TRUE(frames->waitAll().ok());
+    ASSERT_TRUE(invalidateMapped(device(), readback->allocation).ok());
+    const auto* bytes = static_cast<const uint8_t*>(readback->mapped());
+    EXPECT_TRUE(std::equal(pixels->begin(), pixels->end(), bytes));
 }
 
 }  // namespace

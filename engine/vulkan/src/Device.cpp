@@ -105,12 +105,29 @@ MemoryStats Device::memoryStats() const {
     return {m_bytesInUse.load(), m_allocations.load(), m_peakBytes.load()};
 }
 
-void Device::noteAllocated(uint64_t bytes) {
+Status Device::reserveMemory(uint64_t bytes, std::string_view name) {
     const uint64_t now = m_bytesInUse.fetch_add(bytes) + bytes;
-    m_allocations++;
+    const uint64_t count = m_allocations.fetch_add(1) + 1;
+    const uint64_t budget = m_budget.load();
+    if (budget != 0 && now > budget) {
+        unreserveMemory(bytes);
+        return makeError("{}: {} bytes would exceed the GPU memory budget ({} of {} bytes in use)",
+                         name, bytes, now - bytes, budget);
+    }
+    if (count > m_properties.limits.maxMemoryAllocationCount) {
+        unreserveMemory(bytes);
+        return makeError("{}: the device allows at most {} memory allocations", name,
+                         m_properties.limits.maxMemoryAllocationCount);
+    }
     uint64_t peak = m_peakBytes.load();
     while (now > peak && !m_peakBytes.compare_exchange_weak(peak, now)) {
     }
+    return {};
+}
+
+void Device::unreserveMemory(uint64_t bytes) {
+    m_bytesInUse -= bytes;
+    m_allocations--;
 }
 
 void Device::destroyRetired(const RetiredHandle& retired) {

@@ -46,12 +46,14 @@ Result<Allocation> allocateMemory(Device& device, const VkMemoryRequirements& re
     info.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
     info.allocationSize = requirements.size;
     info.memoryTypeIndex = *type;
+    TESSERA_CHECK(device.reserveMemory(requirements.size, name));
     VkDeviceMemory memory = VK_NULL_HANDLE;
     const VkResult result = vkAllocateMemory(device.handle(), &info, nullptr, &memory);
-    if (result != VK_SUCCESS)
+    if (result != VK_SUCCESS) {
+        device.unreserveMemory(requirements.size);
         return makeError("{}: allocating {} bytes of GPU memory failed: {}", name,
                          requirements.size, resultName(result));
-    device.noteAllocated(requirements.size);
+    }
 
     Allocation allocation;
     allocation.memory = Owned<VkDeviceMemory>(device, memory, name, requirements.size);

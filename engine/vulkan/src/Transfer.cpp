@@ -52,6 +52,19 @@ void recordImageUpload(VkCommandBuffer cmd, VkBuffer src, VkDeviceSize srcOffset
                  finalLayout, kTransferWrite, layoutUsage(finalLayout), image.desc.layers);
 }
 
+void recordImageReadback(VkCommandBuffer cmd, const Image& image, VkImageLayout layout,
+                         StageAccess lastUse, VkBuffer dst, VkDeviceSize dstOffset) {
+    const VkImageAspectFlags aspect = image.desc.aspect;
+    const uint32_t layers = image.desc.layers;
+    imageBarrier(cmd, image.get(), aspect, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, lastUse,
+                 kTransferRead, layers);
+    const VkBufferImageCopy region = wholeImageCopy(image, dstOffset);
+    vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, 1, &region);
+    bufferBarrier(cmd, dst, kTransferWrite, kHostRead);
+    imageBarrier(cmd, image.get(), aspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
+                 kTransferRead, layoutUsage(layout), layers);
+}
+
 Status uploadBufferNow(Device& device, const Buffer& dst, VkDeviceSize dstOffset,
                        std::span<const std::byte> data, StageAccess dstUse) {
     if (data.empty()) return {};
@@ -91,16 +104,7 @@ Result<std::vector<uint8_t>> readbackImage(Device& device, const Image& image,
     TESSERA_TRY(Buffer staging, createBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                              MemoryUsage::Readback, "image readback"));
     TESSERA_CHECK(submitOnce(device, [&](VkCommandBuffer cmd) -> Status {
-        const VkImageAspectFlags aspect = image.desc.aspect;
-        const uint32_t layers = image.desc.layers;
-        imageBarrier(cmd, image.get(), aspect, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     kAnyWork, kTransferRead, layers);
-        const VkBufferImageCopy region = wholeImageCopy(image, 0);
-        vkCmdCopyImageToBuffer(cmd, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               staging.get(), 1, &region);
-        bufferBarrier(cmd, staging.get(), kTransferWrite, kHostRead);
-        imageBarrier(cmd, image.get(), aspect, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout,
-                     kTransferRead, kAnyWork, layers);
+        recordImageReadback(cmd, image, layout, kAnyWork, staging.get(), 0);
         return {};
     }));
     TESSERA_CHECK(invalidateMapped(device, staging.allocation));

@@ -61,8 +61,16 @@ public:
     void setName(VkObjectType type, uint64_t handle, std::string_view name) const;
 
     MemoryStats memoryStats() const;
-    // Called by the allocator when device memory is allocated (bytes > 0).
-    void noteAllocated(uint64_t bytes);
+    // A cap on the bytes allocateMemory() may hold at once (0: none). An allocation over
+    // it fails with an error that says so, and the caller (the streamer) evicts and retries.
+    // Retired memory counts until the deletion queue frees it.
+    void setMemoryBudget(uint64_t bytes) { m_budget = bytes; }
+    uint64_t memoryBudget() const { return m_budget.load(); }
+    // Called by the allocator before vkAllocateMemory: counts the bytes, or fails when
+    // they exceed the budget or the device's allocation count limit.
+    Status reserveMemory(uint64_t bytes, std::string_view name);
+    // Undoes reserveMemory() when the allocation itself failed.
+    void unreserveMemory(uint64_t bytes);
 
 private:
     Device() = default;
@@ -81,6 +89,7 @@ private:
     std::atomic<uint64_t> m_bytesInUse{0};
     std::atomic<uint64_t> m_allocations{0};
     std::atomic<uint64_t> m_peakBytes{0};
+    std::atomic<uint64_t> m_budget{0};
 };
 
 }  // namespace tessera::vk

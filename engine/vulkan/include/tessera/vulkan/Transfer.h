@@ -27,6 +27,12 @@ void recordBufferUpload(VkCommandBuffer cmd, VkBuffer src, VkDeviceSize srcOffse
 void recordImageUpload(VkCommandBuffer cmd, VkBuffer src, VkDeviceSize srcOffset,
                        const Image& image, VkImageLayout oldLayout, VkImageLayout finalLayout);
 
+// Records a copy of all of image's texels (tightly packed) into dst at dstOffset, made
+// visible to the host; the image is in `layout`, last used as `lastUse`, and stays in
+// `layout`. Read dst once the frame's fence has signalled (per-frame headless output).
+void recordImageReadback(VkCommandBuffer cmd, const Image& image, VkImageLayout layout,
+                         StageAccess lastUse, VkBuffer dst, VkDeviceSize dstOffset);
+
 // Blocking uploads through a temporary staging buffer (load time, tests).
 Status uploadBufferNow(Device& device, const Buffer& dst, VkDeviceSize dstOffset,
                        std::span<const std::byte> data, StageAccess dstUse);
