@@ -122,7 +122,7 @@ TEST(Device, CreatesNamesAndDestroysCleanly) {
 
 class DeviceErrors : public test::VulkanFixture {};
 
-TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
+TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrorsAndMakesSamplers) {
     auto empty = createBuffer(device(), 0, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::GpuOnly,
                               "empty buffer");
     ASSERT_FALSE(empty.ok());
@@ -134,6 +134,10 @@ TEST_F(DeviceErrors, RejectsBadRequestsWithClearErrors) {
     auto image = createImage(device(), huge, "huge image");
     ASSERT_FALSE(image.ok());
     EXPECT_NE(image.error().message.find("exceeds"), std::string::npos);
+
+    auto sampler = createSampler(device(), VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                 16.0f, "linear clamp sampler");
+    EXPECT_TRUE(sampler.ok()) << sampler.error().message;
 
     const uint32_t garbage[8] = {1, 2, 3, 4, 5, 6, 7, 8};
     auto module = createShaderModule(device(), garbage, "garbage shader");

@@ -51,6 +51,7 @@ Result<std::unique_ptr<Device>> Device::create(const Instance& instance,
     vkGetPhysicalDeviceFeatures(chosen.handle, &supported);
     VkPhysicalDeviceFeatures features{};
     features.samplerAnisotropy = supported.samplerAnisotropy;
+    device->m_anisotropy = supported.samplerAnisotropy == VK_TRUE;
 
     VkDeviceCreateInfo info{};
 

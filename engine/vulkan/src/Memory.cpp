@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/VulkanCheck.h"
 
@@ -155,6 +157,28 @@ Result<Image> createImage(Device& device, const ImageDesc& desc, std::string_vie
     TESSERA_VK_CHECK(vkCreateImageView, device.handle(), &viewInfo, nullptr, &view);
     image.view = Owned<VkImageView>(device, view, fmt::format("{} view", name));
     return image;
+}
+
+Result<Owned<VkSampler>> createSampler(Device& device, VkFilter filter,
+                                       VkSamplerAddressMode addressMode, float maxAnisotropy,
+                                       std::string_view name) {
+    VkSamplerCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+    info.magFilter = filter;
+    info.minFilter = filter;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = addressMode;
+    info.addressModeV = addressMode;
+    info.addressModeW = addressMode;
+    const float limit = device.properties().limits.maxSamplerAnisotropy;
+    if (device.anisotropyEnabled() && maxAnisotropy > 1.0f) {
+        info.anisotropyEnable = VK_TRUE;
+        info.maxAnisotropy = std::min(maxAnisotropy, limit);
+    }
+    info.maxLod = 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    TESSERA_VK_CHECK(vkCreateSampler, device.handle(), &info, nullptr, &sampler);
+    return Owned<VkSampler>(device, sampler, name);
 }
 
 uint32_t formatTexelSize(VkFormat format) {

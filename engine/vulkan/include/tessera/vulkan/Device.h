@@ -51,6 +51,7 @@ public:
     // Bits of a timestamp query that are valid on the queue (0: no timestamps).
     uint32_t timestampValidBits() const { return m_timestampValidBits; }
     bool hasSwapchain() const { return m_swapchain; }
+    bool anisotropyEnabled() const { return m_anisotropy; }
 
     DeletionQueue& deletionQueue() { return *m_deletion; }
     uint32_t framesInFlight() const { return m_deletion->framesInFlight(); }
@@ -84,6 +85,7 @@ private:
     VkQueue m_queue = VK_NULL_HANDLE;
     uint32_t m_timestampValidBits = 0;
     bool m_swapchain = false;
+    bool m_anisotropy = false;
     PFN_vkSetDebugUtilsObjectNameEXT m_setName = nullptr;
     std::unique_ptr<DeletionQueue> m_deletion;
     std::atomic<uint64_t> m_bytesInUse{0};

@@ -73,6 +73,12 @@ struct Image {
 
 Result<Image> createImage(Device& device, const ImageDesc& desc, std::string_view name);
 
+// A sampler with one filter for min/mag (no mips) and one address mode for u and v;
+// anisotropy when the device has it enabled and maxAnisotropy > 1.
+Result<Owned<VkSampler>> createSampler(Device& device, VkFilter filter,
+                                       VkSamplerAddressMode addressMode, float maxAnisotropy,
+                                       std::string_view name);
+
 // The size in bytes of one texel of the formats Tessera uses (0 for others).
 uint32_t formatTexelSize(VkFormat format);
 

@@ -2,7 +2,9 @@
 // The swapchain of a window surface: creation and re-creation on resize (the old one is
 // handed to the new one and retired through the deletion queue), acquire and present that
 // report "out of date" instead of failing, and a render pass for its images (final layout
-// PRESENT_SRC, as ImGui's Vulkan backend expects a VkRenderPass).
+// PRESENT_SRC, as ImGui's Vulkan backend expects a VkRenderPass). The swapchain is retired
+// through the deletion queue like everything else: call Device::waitIdle() before the
+// Surface is destroyed. Acquire semaphores are the caller's (one per frame slot).
 
 #include <vulkan/vulkan.h>
 
