@@ -5,6 +5,11 @@ function(tessera_project_target target)
                                            -Wnon-virtual-dtor -Wcast-align -Wunused
                                            -Woverloaded-virtual
                                            -Wimplicit-fallthrough)
+  # GCC 12 at -O3 reports maybe-uninitialized inside libstdc++'s std::optional<std::vector>
+  # moves (a known false positive); it stays a warning, never an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+  endif()
   if(TESSERA_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
