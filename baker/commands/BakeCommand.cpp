@@ -118,6 +118,8 @@ Command registerBakeCommand(CLI::App& root) {
                 report.points, o->out, report.packageBytes / 1e6);
         logInfo("stage times:\n{}", formatStageTimes(report));
         logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
+        if (report.confusion)
+            logInfo("labels by ground-truth class (synthetic capture):\n{}", report.confusion->format());
         return {};
     }};
 }

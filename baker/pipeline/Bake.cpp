@@ -141,6 +141,15 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
         for (const auto& d : s.decisions) ++counts[static_cast<size_t>(d.label)];
         report.labelCounts.push_back(counts);
     }
+    if (capture.hasGroundTruth && fs::is_directory(capturePath / "gt" / "classes")) {
+        std::vector<std::vector<bool>> syntheticOnly(n);
+        std::vector<ConfusionInput> inputs;
+        for (size_t v = 0; v < n; ++v) {
+            for (const auto& g : geometry[v].superpixels) syntheticOnly[v].push_back(g.syntheticDepth);
+            inputs.push_back({names[v], &superpixels[v], &selection[v], &syntheticOnly[v]});
+        }
+        TESSERA_TRY(report.confusion, labelConfusion(capturePath, inputs));
+    }
     report.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
 }

@@ -6,11 +6,13 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/CaptureImport.h"
 #include "pipeline/Geometry.h"
+#include "pipeline/GroundTruthReport.h"
 #include "pipeline/Selection.h"
 #include "stages/DepthSamples.h"
 #include "stages/DepthSynthesis.h"
@@ -47,6 +49,8 @@ struct BakeReport {
     // Per view: superpixels per label (FPLAN, PLAN, SWARP).
     std::vector<std::array<uint32_t, 3>> labelCounts;
     std::vector<std::string> viewNames;
+    // Synthetic captures: labels against the ground-truth classes.
+    std::optional<LabelConfusion> confusion;
 };
 
 // Bakes the capture at `capturePath` into the package `outPath` (written atomically: on any

@@ -5,6 +5,7 @@ target_sources(tessera_baker_lib PRIVATE
   CaptureImport.cpp
   DensePoints.cpp
   Geometry.cpp
+  GroundTruthReport.cpp
   Likelihood.cpp
   Pack.cpp
   Selection.cpp
