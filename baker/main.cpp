@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
     CLI::App root{"tessera-bake " TESSERA_VERSION
                   " — bakes photos and their calibration into a Tessera scene package"};
     root.require_subcommand(1);
+    root.fallthrough();  // --quiet and --verbose also work after the subcommand
     bool quiet = false;
     bool verbose = false;
     root.add_flag("-q,--quiet", quiet, "Only print errors");

@@ -60,6 +60,9 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--holdout", b.import.holdout,
                     "Views kept out of the bake for evaluation: none, every8, or NAME,NAME,...")
         ->capture_default_str()->group(input);
+    app->add_option("--max-views", b.import.maxViews,
+                    "Bake at most this many views, evenly spaced (0: all); for quick previews")
+        ->capture_default_str()->group(input);
     app->add_option("--dense", b.import.densePoints,
                     "Dense points PLY with a .vis beside it (default: dense/points.ply or dense/fused.ply if present)")
         ->group(input);

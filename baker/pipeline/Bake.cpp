@@ -19,6 +19,7 @@ nlohmann::json BakeOptions::toJson() const {
     return {
         {"max_size", import.maxSize},
         {"holdout", import.holdout},
+        {"max_views", import.maxViews},
         {"dense", import.useDense},
         {"superpixels",
          {{"algorithm", slic[static_cast<int>(superpixels.algorithm)]},

@@ -141,6 +141,12 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
             baked.push_back(s);
         }
     }
+    if (options.maxViews > 0 && baked.size() > static_cast<size_t>(options.maxViews)) {
+        std::vector<ImageSlot> kept;
+        for (int k = 0; k < options.maxViews; ++k)
+            kept.push_back(baked[static_cast<size_t>(k) * baked.size() / static_cast<size_t>(options.maxViews)]);
+        baked = std::move(kept);
+    }
     if (baked.size() < 2)
         return makeError("{}: need at least 2 views to bake, have {}", sparse.string(),
                          baked.size());

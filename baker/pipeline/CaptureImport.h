@@ -46,6 +46,9 @@ struct ImportOptions {
     // "none", "every8" (every 8th image sorted by name, starting with the first), or a
     // comma-separated list of image names.
     std::string holdout = "none";
+    // Bake at most this many views (0: all), evenly spaced in name order after the holdout:
+    // for quick previews and tests.
+    int maxViews = 0;
     // Optional dense points: a PLY with x, y, z and a COLMAP-style .vis file beside it
     // (`points.ply.vis`). Empty: look for dense/points.ply, then dense/fused.ply.
     std::filesystem::path densePoints;

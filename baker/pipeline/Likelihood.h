@@ -16,10 +16,13 @@ struct LikelihoodOptions {
     // Geometric sigma in pixels, applied to e_X / |X_s| (paper Eq. 12).
     double sigmaGeom = 1.0;
     // Photometric sigma on the colour MSE (RGB in [0, 1]) for SWARP (Eq. 13).
-    double sigmaPhoto = 0.02;
+    double sigmaPhoto = 0.04;
     // The same for FPLAN and PLAN: smaller, so that a planar method wins a tie. The -log(sigma)
-    // of the normalised Gaussian is what makes it win (ALGORITHMS.md).
-    double sigmaPhotoPlanar = 0.01;
+    // of the normalised Gaussian is what makes it win (ALGORITHMS.md). With a ratio of 2, a
+    // planar method wins equal errors up to an MSE of about 0.027 (RMS 0.16).
+    // Defaults chosen on the synthetic street against its ground-truth classes
+    // (docs/selection-tuning.md).
+    double sigmaPhotoPlanar = 0.02;
     // Prior p(l) for FPLAN, PLAN, SWARP (normalised internally); uniform by default.
     std::array<double, kLabelCount> prior{1.0, 1.0, 1.0};
 };

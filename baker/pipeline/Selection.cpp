@@ -83,9 +83,44 @@ std::vector<std::vector<int>> nearestViews(std::span<const SelectionInput> views
     return out;
 }
 
+int strideOf(int count) {
+    return std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
+}
+
+// The 3D point of a superpixel's pixel: on its PLAN plane when it has one (the better
+// surface estimate), else on its fronto-parallel plane.
+Eigen::Vector3d pointOnSurface(const ibr::Camera& camera, const SuperpixelGeometry& g,
+                               const Eigen::Vector2d& pixel) {
+    if (g.hasPlane) {
+        auto hit = ibr::intersectPixelRay(camera, pixel, g.plane);
+        if (hit) {
+            const double z = camera.depthOf(*hit);
+            if (z > 0.5 * g.fplanDepth && z < 2 * g.fplanDepth) return *hit;
+        }
+    }
+    return camera.unproject(pixel, g.fplanDepth);
+}
+
+// Each view's approximate depth map: every pixel gets its superpixel's surface depth
+// (0 where the superpixel has no depth). What a view sees in front of a re-rendered
+// superpixel is an occluder.
+cv::Mat surfaceDepthMap(const SelectionInput& view) {
+    const cv::Mat& labels = view.superpixels->labels;
+    cv::Mat depth(labels.size(), CV_32F, cv::Scalar(0));
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x) {
+            const auto& g = view.geometry->superpixels[static_cast<size_t>(labels.at<int32_t>(y, x))];
+            if (!g.hasDepth) continue;
+            const Eigen::Vector3d p = pointOnSurface(view.view->camera, g, Eigen::Vector2d(x + 0.5, y + 0.5));
+            depth.at<float>(y, x) = static_cast<float>(view.view->camera.depthOf(p));
+        }
+    return depth;
+}
+
 struct Evaluator {
     std::span<const SelectionInput> views;
     const std::vector<PixelLists>& pixelLists;
+    const std::vector<cv::Mat>& depthMaps;
     const std::unordered_map<uint64_t, std::vector<int>>& pointViews;
     const SelectionOptions& options;
 
@@ -103,6 +138,21 @@ struct Evaluator {
         const auto& there = vi.geometry->superpixels[static_cast<size_t>(id)];
         if (!there.hasDepth) return true;
         return vi.view->camera.depthOf(centre) <= options.occlusionTolerance * there.fplanDepth;
+    }
+
+    // Which of a superpixel's surface points view i sees: in its image, and not behind
+    // what it sees there (by more than the occlusion tolerance).
+    std::vector<char> visibility(int i, const std::vector<Eigen::Vector3d>& points) const {
+        const ibr::Camera& camera = views[static_cast<size_t>(i)].view->camera;
+        const cv::Mat& depth = depthMaps[static_cast<size_t>(i)];
+        std::vector<char> visible(points.size(), 0);
+        for (size_t k = 0; k < points.size(); ++k) {
+            auto q = camera.project(points[k]);
+            if (!q || !camera.inImage(*q)) continue;
+            const float there = depth.at<float>(static_cast<int>(q->y()), static_cast<int>(q->x()));
+            visible[k] = there <= 0 || camera.depthOf(points[k]) <= options.occlusionTolerance * there;
+        }
+        return visible;
     }
 
     std::vector<int> targetsOf(int j, int s, const std::vector<int>& neighbours) const {
@@ -126,20 +176,20 @@ struct Evaluator {
 
     // Photometric MSE and geometric errors of one mapping of s from view j into view i.
     template <class MapPixel, class MapSample>
-    ViewEvidence evaluate(int j, int s, int i, Label label, MapPixel mapPixel,
-                          MapSample mapSample) const {
+    ViewEvidence evaluate(int j, int s, int i, Label label, const std::vector<char>& visible,
+                          MapPixel mapPixel, MapSample mapSample) const {
         const auto& vj = views[static_cast<size_t>(j)];
         const auto& vi = views[static_cast<size_t>(i)];
         const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
         const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
-        const int count = end - begin;
-        const int stride = std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
+        const int stride = strideOf(end - begin);
         double sum = 0;
         int used = 0;
-        for (int k = begin; k < end; k += stride) {
+        for (int k = begin, e = 0; k < end; k += stride, ++e) {
+            if (!visible[static_cast<size_t>(e)]) continue;  // occluded in the target view
             const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
             const Eigen::Vector2d source(p.x() + 0.5, p.y() + 0.5);
-            auto q = mapPixel(k - begin, source);
+            auto q = mapPixel(e, source);
             std::optional<Eigen::Vector3f> target;
             if (q) target = sampleColour(vi.view->image, *q);
             if (target)
@@ -171,17 +221,20 @@ struct Evaluator {
                             logPhotometric(options.outsidePenalty, label, options.likelihood)};
     }
 
-    ViewEvidence planar(int j, int s, int i, Label label, const ibr::Plane& plane) const {
+    ViewEvidence planar(int j, int s, int i, Label label, const ibr::Plane& plane,
+                        const std::vector<char>& visible) const {
         const auto& vj = views[static_cast<size_t>(j)];
         auto h = ibr::planeHomography(vj.view->camera, views[static_cast<size_t>(i)].view->camera, plane);
         if (!h) return failed(j, s, label);
         const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
         return evaluate(
-            j, s, i, label, [&](int, const Eigen::Vector2d& p) { return ibr::applyHomography(*h, p); },
+            j, s, i, label, visible,
+            [&](int, const Eigen::Vector2d& p) { return ibr::applyHomography(*h, p); },
             [&](int k) { return ibr::applyHomography(*h, samples.samples[static_cast<size_t>(k)].pixel); });
     }
 
-    ViewEvidence warped(int j, int s, int i, const std::vector<ibr::MeshLocation>& pixelLocations) const {
+    ViewEvidence warped(int j, int s, int i, const std::vector<ibr::MeshLocation>& pixelLocations,
+                        const std::vector<char>& visible) const {
         const auto& vj = views[static_cast<size_t>(j)];
         const auto& g = vj.geometry->superpixels[static_cast<size_t>(s)];
         const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
@@ -201,12 +254,9 @@ struct Evaluator {
             return std::optional<Eigen::Vector2d>(loc.barycentric[0] * v[t[0]] + loc.barycentric[1] * v[t[1]] +
                                                   loc.barycentric[2] * v[t[2]]);
         };
-        const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
-        const int count = lists.offsets[static_cast<size_t>(s) + 1] - lists.offsets[static_cast<size_t>(s)];
-        const int stride = std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
         return evaluate(
-            j, s, i, Label::SWarp,
-            [&](int k, const Eigen::Vector2d&) { return through(pixelLocations[static_cast<size_t>(k / stride)]); },
+            j, s, i, Label::SWarp, visible,
+            [&](int e, const Eigen::Vector2d&) { return through(pixelLocations[static_cast<size_t>(e)]); },
             [&](int k) { return through(g.warp->sampleLocation(static_cast<size_t>(k))); });
     }
 
@@ -218,26 +268,33 @@ struct Evaluator {
         if (!g.hasPlane) posterior.markImpossible(Label::Plan);
         if (!g.warp) posterior.markImpossible(Label::SWarp);
         if (g.hasDepth) {
-            // Where each evaluated pixel lies in the source mesh: the same for every target.
+            // Per evaluated pixel, the same for every target: where it lies in the source
+            // mesh, and its 3D point on the superpixel's best plane (for occlusion tests).
             std::vector<ibr::MeshLocation> locations;
-            if (g.warp) {
-                const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
-                const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
-                const int stride = std::max(1, (end - begin + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
-                for (int k = begin; k < end; k += stride) {
-                    const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
-                    locations.push_back(ibr::locateInMesh(g.mesh, Eigen::Vector2d(p.x() + 0.5, p.y() + 0.5)));
-                }
-            }
+            std::vector<Eigen::Vector3d> reference;
+            const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+            const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
             const ibr::Plane fronto = ibr::frontoParallelPlane(vj.view->camera, g.fplanDepth);
+            for (int k = begin; k < end; k += strideOf(end - begin)) {
+                const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
+                const Eigen::Vector2d centre(p.x() + 0.5, p.y() + 0.5);
+                if (g.warp) locations.push_back(ibr::locateInMesh(g.mesh, centre));
+                reference.push_back(pointOnSurface(vj.view->camera, g, centre));
+            }
             for (int i : targetsOf(j, s, neighbours)) {
+                const std::vector<char> visible = visibility(i, reference);
+                size_t visibleCount = 0;
+                for (char v : visible) visibleCount += v != 0;
+                // Mostly hidden or out of frame there: that view says nothing about s.
+                if (static_cast<double>(visibleCount) < options.minVisibleFraction * static_cast<double>(visible.size()))
+                    continue;
                 TargetTerms t;
                 t.superpixel = static_cast<uint32_t>(s);
                 t.targetView = static_cast<uint32_t>(i);
                 std::array<ViewEvidence, kLabelCount> evidence{};
-                evidence[0] = planar(j, s, i, Label::FPlan, fronto);
-                if (g.hasPlane) evidence[1] = planar(j, s, i, Label::Plan, g.plane);
-                if (g.warp) evidence[2] = warped(j, s, i, locations);
+                evidence[0] = planar(j, s, i, Label::FPlan, fronto, visible);
+                if (g.hasPlane) evidence[1] = planar(j, s, i, Label::Plan, g.plane, visible);
+                if (g.warp) evidence[2] = warped(j, s, i, locations, visible);
                 for (Label l : kAllLabels) {
                     const int li = labelIndex(l);
                     if ((l == Label::Plan && !g.hasPlane) || (l == Label::SWarp && !g.warp)) continue;
@@ -276,8 +333,10 @@ Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> 
         std::sort(list.begin(), list.end());
         list.erase(std::unique(list.begin(), list.end()), list.end());
     }
+    std::vector<cv::Mat> depthMaps(views.size());
+    tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) { depthMaps[v] = surfaceDepthMap(views[v]); });
     const auto neighbours = nearestViews(views, options.neighbours);
-    const Evaluator evaluator{views, pixelLists, pointViews, options};
+    const Evaluator evaluator{views, pixelLists, depthMaps, pointViews, options};
 
     std::vector<ViewSelection> out(views.size());
     Progress progress("selection", views.size(), "views");

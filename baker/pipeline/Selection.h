@@ -27,9 +27,12 @@ struct SelectionOptions {
     int neighbours = 0;
     // Squared colour error charged for a pixel a method maps outside the target image.
     double outsidePenalty = 0.1;
-    // A synthetic-depth superpixel counts as visible in a view when its depth there is at
-    // most this factor times the depth of what the view sees at that place.
+    // A point of a superpixel counts as visible in a view when its depth there is at most
+    // this factor times the depth of what the view sees at that place (its superpixel's
+    // surface); hidden pixels are left out of the photometric term.
     double occlusionTolerance = 1.15;
+    // A view is evaluated only when at least this fraction of the superpixel is visible in it.
+    double minVisibleFraction = 0.5;
 };
 
 // The per-target-view numbers behind one decision (for the editor's inspector).
