@@ -1,3 +1,4 @@
 # Benchmarks (Google Benchmark and whole-pipeline timings). Not part of ctest.
 
 add_subdirectory(ibr)
+add_subdirectory(bake)

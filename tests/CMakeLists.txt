@@ -4,10 +4,11 @@ include(GoogleTest)
 # with a message when the folder is absent (a user's clone).
 get_filename_component(TESSERA_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 
-# tessera_add_test(NAME SOURCES ... LIBS ...): one gtest executable, its tests discovered
-# into ctest.
+# tessera_add_test(NAME [WHOLE] SOURCES ... LIBS ...): one gtest executable, its tests
+# discovered into ctest one by one; WHOLE runs the executable as one ctest test instead (for
+# suites that share an expensive fixture, such as a rendered capture, within one process).
 function(tessera_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
@@ -17,7 +18,12 @@ function(tessera_add_test name)
     TESSERA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     TESSERA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   tessera_project_target(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  if(ARG_WHOLE)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands/CommandRegistry.h"
+#include "pipeline/LabelTable.h"
 #include "tessera/core/Log.h"
 #include "tessera/format/PackageReader.h"
 
@@ -47,6 +48,7 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
     out["total"] = {{"stored", totalStored}, {"raw", totalRaw}};
 
     out["views"] = nlohmann::json::array();
+    std::vector<std::array<uint64_t, 3>> labelCounts;
     for (uint32_t v = 0; v < reader.viewCount(); ++v) {
         TESSERA_TRY(const auto camera, reader.camera(v));
         nlohmann::json view = {{"index", v},
@@ -65,8 +67,16 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
                 shares[kLabelNames[l]] =
                     labels.empty() ? 0.0 : 100.0 * double(counts[l]) / double(labels.size());
             view["label_percent"] = shares;
+            labelCounts.push_back({counts[0], counts[1], counts[2]});
         }
         out["views"].push_back(view);
+    }
+    if (!labelCounts.empty()) {
+        const LabelTable table = computeLabelTable(labelCounts);
+        nlohmann::json labels;
+        for (uint32_t l = 0; l < format::kLabelCount; ++l)
+            labels[kLabelNames[l]] = {{"mean_percent", table.meanPercent[l]}, {"sd_percent", table.sdPercent[l]}};
+        out["label_table"] = labels;
     }
     return out;
 }
@@ -89,6 +99,14 @@ void printText(const nlohmann::json& info) {
                 line +=
                     fmt::format("  {} {:.1f}%", label, view["label_percent"][label].get<double>());
         fmt::print("{}\n", line);
+    }
+    if (info.contains("label_table")) {
+        LabelTable table;
+        for (uint32_t l = 0; l < format::kLabelCount; ++l) {
+            table.meanPercent[l] = info["label_table"][kLabelNames[l]]["mean_percent"].get<double>();
+            table.sdPercent[l] = info["label_table"][kLabelNames[l]]["sd_percent"].get<double>();
+        }
+        fmt::print("labels over views (as the paper's Table 1):\n{}", formatLabelTable(table));
     }
     fmt::print("chunk types:\n  {:<18} {:>6} {:>14} {:>14}\n", "type", "count", "stored", "raw");
     for (const auto& [name, type] : info["chunk_types"].items())

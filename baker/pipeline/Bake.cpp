@@ -156,25 +156,9 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
 }
 
 std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts) {
-    std::array<double, 3> mean{}, m2{};
-    const double n = static_cast<double>(counts.size());
-    std::vector<std::array<double, 3>> percent;
-    for (const auto& c : counts) {
-        const double total = std::max<double>(1, c[0] + c[1] + c[2]);
-        percent.push_back({100 * c[0] / total, 100 * c[1] / total, 100 * c[2] / total});
-    }
-    for (const auto& p : percent)
-        for (size_t l = 0; l < 3; ++l) mean[l] += p[l] / std::max(1.0, n);
-    for (const auto& p : percent)
-        for (size_t l = 0; l < 3; ++l) m2[l] += (p[l] - mean[l]) * (p[l] - mean[l]);
-    std::string out = fmt::format("{:<26}{:>16}{:>16}{:>16}\n", "", "FPLAN", "PLAN", "SWARP");
-    out += fmt::format("{:<26}", "% superpixels (mean ± sd)");
-    for (size_t l = 0; l < 3; ++l) {
-        const double sd = n > 1 ? std::sqrt(m2[l] / (n - 1)) : 0.0;
-        out += fmt::format("{:>16}", fmt::format("{:.2f} ± {:.2f}", mean[l], sd));
-    }
-    out += "\n";
-    return out;
+    std::vector<std::array<uint64_t, 3>> wide;
+    for (const auto& c : counts) wide.push_back({c[0], c[1], c[2]});
+    return formatLabelTable(computeLabelTable(wide));
 }
 
 std::string formatStageTimes(const BakeReport& report) {

@@ -13,6 +13,7 @@
 #include "pipeline/CaptureImport.h"
 #include "pipeline/Geometry.h"
 #include "pipeline/GroundTruthReport.h"
+#include "pipeline/LabelTable.h"
 #include "pipeline/Selection.h"
 #include "stages/DepthSamples.h"
 #include "stages/DepthSynthesis.h"

@@ -6,6 +6,7 @@ target_sources(tessera_baker_lib PRIVATE
   DensePoints.cpp
   Geometry.cpp
   GroundTruthReport.cpp
+  LabelTable.cpp
   Likelihood.cpp
   Pack.cpp
   Selection.cpp

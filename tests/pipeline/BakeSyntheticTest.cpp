@@ -1,0 +1,128 @@
+// The bake on the synthetic street, judged against its ground truth (not its labels).
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "PipelineTestUtil.h"
+#include "pipeline/Bake.h"
+#include "tessera/core/FileIO.h"
+#include "tessera/core/Progress.h"
+#include "tessera/format/PackageReader.h"
+
+using namespace tessera;
+using namespace tessera::baker;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Baked {
+    fs::path package;
+    BakeReport report;
+};
+
+const Baked& bakedSynthetic() {
+    static const Baked baked = [] {
+        Progress::setQuiet(true);
+        Baked b;
+        b.package = pipeline_test::scratch("bake-synthetic") / "scene.tpk";
+        auto report = bakeCapture(pipeline_test::smallSyntheticCapture(), b.package, BakeOptions{});
+        if (!report) throw std::runtime_error(report.error().message);
+        b.report = std::move(report).value();
+        return b;
+    }();
+    return baked;
+}
+
+int classIndex(const char* name) {
+    for (int c = 0; c < kGroundTruthClassCount; ++c)
+        if (std::string(kGroundTruthClassNames[static_cast<size_t>(c)]) == name) return c;
+    return -1;
+}
+
+}  // namespace
+
+TEST(BakeSynthetic, PackageHoldsEveryViewAndTheTestCameras) {
+    const Baked& b = bakedSynthetic();
+    auto reader = format::PackageReader::open(b.package);
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    ASSERT_EQ(reader->viewCount(), 8u);
+    auto meta = reader->metadata();
+    ASSERT_TRUE(meta.ok());
+    EXPECT_EQ((*meta)["test_cameras"].size(), 3u);
+    EXPECT_TRUE((*meta)["ground_truth"].get<bool>());
+    for (uint32_t v = 0; v < reader->viewCount(); ++v) {
+        auto sp = reader->superpixels(v);
+        auto labels = reader->labels(v);
+        auto map = reader->labelMap(v);
+        auto meshes = reader->warpMeshes(v);
+        auto terms = reader->likelihoodTerms(v);
+        ASSERT_TRUE(sp.ok() && labels.ok() && map.ok() && meshes.ok() && terms.ok());
+        EXPECT_EQ(sp->size(), labels->size());
+        EXPECT_GT(sp->size(), 100u);
+        EXPECT_FALSE(terms->empty());
+        size_t planes = 0;
+        for (const auto& r : *sp) planes += (r.flags & format::kSuperpixelHasPlane) != 0;
+        EXPECT_GT(planes, sp->size() / 10);  // the street is largely planar and textured
+    }
+    auto stats = reader->labelStatistics();
+    ASSERT_TRUE(stats.ok());
+    EXPECT_EQ(stats->size(), 8u);
+}
+
+TEST(BakeSynthetic, SlantedPlanesArePlanFoliageAndGlossyAreNot) {
+    const Baked& b = bakedSynthetic();
+    ASSERT_TRUE(b.report.confusion.has_value());
+    const LabelConfusion& c = *b.report.confusion;
+    std::cout << c.format();
+    // Textured slanted planes and facades: mostly PLAN.
+    for (const char* cls : {"slanted", "facade"}) {
+        const int i = classIndex(cls);
+        EXPECT_GT(c.fraction(i, Label::Plan), 0.5) << cls;
+        EXPECT_GT(c.fraction(i, Label::Plan), c.fraction(i, Label::SWarp)) << cls;
+    }
+    // Poorly reconstructed foliage and the glossy car: hardly ever PLAN; mostly SWARP or
+    // FPLAN with synthetic depth.
+    for (const char* cls : {"foliage", "glossy"}) {
+        const int i = classIndex(cls);
+        uint64_t total = 0;
+        for (auto n : c.counts[static_cast<size_t>(i)]) total += n;
+        ASSERT_GT(total, 20u) << cls;
+        EXPECT_LT(c.fraction(i, Label::Plan), 0.1) << cls;
+        const double swarpOrSynthetic =
+            c.fraction(i, Label::SWarp) + static_cast<double>(c.fplanSynthetic[static_cast<size_t>(i)]) / total;
+        EXPECT_GT(swarpOrSynthetic, 0.5) << cls;
+    }
+    // Overall, planar methods carry most superpixels (the paper: 70-90 %).
+    uint64_t planar = 0, all = 0;
+    for (const auto& counts : b.report.labelCounts) {
+        planar += counts[0] + counts[1];
+        all += counts[0] + counts[1] + counts[2];
+    }
+    EXPECT_GT(static_cast<double>(planar) / all, 0.6);
+}
+
+TEST(BakeSynthetic, ByteIdenticalWhateverTheThreadCount) {
+    const Baked& b = bakedSynthetic();
+    fs::path one = pipeline_test::scratch("bake-threads") / "one.tpk";
+    {
+        tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+        auto report = bakeCapture(pipeline_test::smallSyntheticCapture(), one, BakeOptions{});
+        ASSERT_TRUE(report.ok()) << report.error().message;
+    }
+    auto a = readFile(b.package);
+    auto c = readFile(one);
+    ASSERT_TRUE(a.ok() && c.ok());
+    EXPECT_EQ(a->size(), c->size());
+    EXPECT_TRUE(*a == *c);
+}
+
+TEST(BakeSynthetic, ReportHasEveryStage) {
+    const Baked& b = bakedSynthetic();
+    std::vector<std::string> stages;
+    for (const auto& s : b.report.stages) stages.push_back(s.stage);
+    EXPECT_EQ(stages, (std::vector<std::string>{"import", "superpixels", "depth samples", "depth synthesis",
+                                                "geometry", "selection", "pack"}));
+    EXPECT_GT(b.report.packageBytes, 0u);
+    const std::string table = formatLabelTable(b.report.labelCounts);
+    EXPECT_NE(table.find("FPLAN"), std::string::npos);
+    EXPECT_NE(table.find("±"), std::string::npos);
+}

@@ -1,0 +1,158 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <fstream>
+
+#include "PipelineTestUtil.h"
+#include "pipeline/Bake.h"
+#include "pipeline/CaptureImport.h"
+#include "pipeline/Undistort.h"
+#include "colmap/CameraModels.h"
+#include "tessera/core/Progress.h"
+
+using namespace tessera;
+using namespace tessera::baker;
+namespace fs = std::filesystem;
+
+namespace {
+
+class Import : public ::testing::Test {
+protected:
+    void SetUp() override { Progress::setQuiet(true); }
+};
+
+void expectError(const Result<Capture>& r, const std::string& a, const std::string& b = "") {
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find(a), std::string::npos) << r.error().message;
+    if (!b.empty()) {
+        EXPECT_NE(r.error().message.find(b), std::string::npos) << r.error().message;
+    }
+}
+
+}  // namespace
+
+TEST_F(Import, ReadsATinyCapture) {
+    fs::path dir = pipeline_test::makeTinyCapture("tiny");
+    auto capture = importCapture(dir, {});
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    ASSERT_EQ(capture->views.size(), 3u);
+    EXPECT_EQ(capture->views[0].name, "img0.png");
+    EXPECT_EQ(capture->views[0].image.cols, 64);
+    EXPECT_TRUE(capture->heldOut.empty());
+}
+
+TEST_F(Import, MaxSizeScalesImagesAndIntrinsics) {
+    fs::path dir = pipeline_test::makeTinyCapture("maxsize");
+    ImportOptions options;
+    options.maxSize = 32;
+    auto capture = importCapture(dir, options);
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    const auto& v = capture->views[0];
+    EXPECT_EQ(v.image.cols, 32);
+    EXPECT_EQ(v.image.rows, 24);
+    EXPECT_DOUBLE_EQ(v.camera.intrinsics().fx, 30);
+    EXPECT_DOUBLE_EQ(v.camera.intrinsics().cx, 16);
+}
+
+TEST_F(Import, HoldoutPolicies) {
+    std::vector<std::string> names;
+    for (int i = 0; i < 17; ++i) names.push_back(fmt::format("{:02d}.jpg", i));
+    auto every8 = heldOutNames(names, "every8");
+    ASSERT_TRUE(every8.ok());
+    EXPECT_EQ(*every8, (std::vector<std::string>{"00.jpg", "08.jpg", "16.jpg"}));
+    EXPECT_TRUE(heldOutNames(names, "none")->empty());
+    EXPECT_EQ(*heldOutNames(names, "03.jpg,01.jpg"), (std::vector<std::string>{"01.jpg", "03.jpg"}));
+    EXPECT_FALSE(heldOutNames(names, "nope.jpg").ok());
+
+    fs::path dir = pipeline_test::makeTinyCapture("holdout", 4);
+    ImportOptions options;
+    options.holdout = "img2.png";
+    auto capture = importCapture(dir, options);
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    EXPECT_EQ(capture->views.size(), 3u);
+    ASSERT_EQ(capture->heldOut.size(), 1u);
+    EXPECT_EQ(capture->heldOut[0].name, "img2.png");
+    EXPECT_TRUE(capture->heldOut[0].imagePath.is_absolute());
+}
+
+TEST_F(Import, MissingPiecesAreNamed) {
+    expectError(importCapture("/nonexistent/capture", {}), "/nonexistent/capture", "not a capture folder");
+    fs::path dir = pipeline_test::makeTinyCapture("missing");
+    fs::remove(dir / "images" / "img1.png");
+    expectError(importCapture(dir, {}), "img1.png", "missing or unreadable");
+    fs::remove_all(dir / "images");
+    expectError(importCapture(dir, {}), "no images/");
+    fs::path dir2 = pipeline_test::makeTinyCapture("nosparse");
+    fs::remove_all(dir2 / "sparse");
+    expectError(importCapture(dir2, {}), "no sparse/");
+}
+
+TEST_F(Import, ImageSizeMustMatchItsCamera) {
+    fs::path dir = pipeline_test::makeTinyCapture("size");
+    cv::imwrite((dir / "images" / "img0.png").string(), cv::Mat(40, 64, CV_8UC3, cv::Scalar(1, 2, 3)));
+    expectError(importCapture(dir, {}), "img0.png", "64x40");
+}
+
+TEST_F(Import, CorruptImageAndMalformedModel) {
+    fs::path dir = pipeline_test::makeTinyCapture("corrupt");
+    std::ofstream(dir / "images" / "img0.png") << "not a png";
+    expectError(importCapture(dir, {}), "img0.png");
+    fs::path dir2 = pipeline_test::makeTinyCapture("malformed");
+    std::ofstream(dir2 / "sparse" / "cameras.txt") << "1 PINHOLE 64 48 60 60\n";
+    expectError(importCapture(dir2, {}), "cameras.txt", ":1:");
+}
+
+TEST_F(Import, EmptyModelIsAnError) {
+    fs::path dir = pipeline_test::makeTinyCapture("empty");
+    colmap::Model model;
+    colmap::Camera cam;
+    cam.id = 1;
+    cam.width = 64;
+    cam.height = 48;
+    cam.params = {60, 60, 32, 24};
+    model.cameras[1] = cam;
+    ASSERT_TRUE(colmap::writeModel(model, dir / "sparse", colmap::ModelFormat::Text).ok());
+    expectError(importCapture(dir, {}), "no registered images");
+}
+
+TEST_F(Import, FailedBakeLeavesNoPackage) {
+    fs::path dir = pipeline_test::makeTinyCapture("nopackage");
+    fs::remove(dir / "images" / "img2.png");
+    fs::path out = pipeline_test::scratch("nopackage-out") / "scene.tpk";
+    auto report = bakeCapture(dir, out, BakeOptions{});
+    ASSERT_FALSE(report.ok());
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(fs::is_empty(out.parent_path()));
+}
+
+TEST_F(Import, UndistortionInvertsTheModel) {
+    colmap::Camera cam;
+    cam.id = 1;
+    cam.model = colmap::CameraModel::SimpleRadial;
+    cam.width = 640;
+    cam.height = 480;
+    cam.params = {500, 320, 240, -0.12};
+    ASSERT_TRUE(checkSupported(cam).ok());
+    // A distorted observation moves to where a pinhole camera with the same intrinsics sees it.
+    const Eigen::Vector2d normalized(0.4, -0.3);
+    const Eigen::Vector2d distorted = colmap::projectNormalized(cam, normalized);
+    const Eigen::Vector2d pinhole = undistortPoint(distorted, cam);
+    EXPECT_NEAR(pinhole.x(), 500 * 0.4 + 320, 1e-6);
+    EXPECT_NEAR(pinhole.y(), 500 * -0.3 + 240, 1e-6);
+    // And the image remap puts a distorted dot at its pinhole place.
+    cv::Mat image(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+    cv::circle(image, cv::Point(static_cast<int>(distorted.x()), static_cast<int>(distorted.y())), 3,
+               cv::Scalar(255, 255, 255), -1);
+    auto out = undistortImage(image, cam);
+    ASSERT_TRUE(out.ok());
+    cv::Mat grey;
+    cv::cvtColor(*out, grey, cv::COLOR_BGR2GRAY);
+    cv::Point maxAt;
+    cv::minMaxLoc(grey, nullptr, nullptr, nullptr, &maxAt);
+    EXPECT_NEAR(maxAt.x, pinhole.x(), 3);
+    EXPECT_NEAR(maxAt.y, pinhole.y(), 3);
+
+    cam.params = {500, 320, 240};  // wrong parameter count
+    EXPECT_FALSE(checkSupported(cam).ok());
+}
