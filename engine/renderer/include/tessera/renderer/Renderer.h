@@ -1,0 +1,119 @@
+#pragma once
+// The selective IBR renderer (issue 4, "Rendering a frame"): streams a scene package's views
+// to the GPU and renders novel views of it. Contract shared by the viewer application, the
+// editor and the evaluation; the implementation lives in engine/renderer/src.
+//
+// A frame: choose the 4 input views nearest the camera (ibr::selectViews); draw each chosen
+// view's superpixels into its own layer (colour + depth) in one batch per label — FPLAN and
+// PLAN as quads with projective texturing from the input image, masked by the superpixel's
+// pixels in the label map; SWARP as meshes warped for the current camera (ibr::WarpSystem,
+// factored at load time; only the right-hand side changes per frame); blend the layers per
+// pixel (soft depth test, ULR angle + resolution weights, ibr/BlendWeights.h mirrored in
+// GLSL); fill the remaining holes (pull-push); the result is an RGBA8 image of the requested
+// size.
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tessera/core/Result.h"
+#include "tessera/ibr/Camera.h"
+
+namespace tessera::vk {
+class Device;
+}
+
+namespace tessera::renderer {
+
+// Which method draws each superpixel. Selective uses the baked labels; the others force one
+// method for every superpixel (PLAN falls back to FPLAN where a superpixel has no plane,
+// SWARP falls back to FPLAN where it has no mesh).
+enum class RenderMode : uint8_t { Selective = 0, FPlan = 1, Plan = 2, SWarp = 3 };
+constexpr std::array<RenderMode, 4> kAllModes{RenderMode::Selective, RenderMode::FPlan,
+                                              RenderMode::Plan, RenderMode::SWarp};
+const char* modeName(RenderMode mode);  // "selective", "fplan", "plan", "swarp"
+Result<RenderMode> modeFromName(const std::string& name);
+
+struct RenderSettings {
+    RenderMode mode = RenderMode::Selective;
+    // Tint every pixel by the label of the superpixel it came from (FPLAN dark red, PLAN
+    // medium red, SWARP blue, as in the paper's Figure 4).
+    bool labelTint = false;
+    bool fillHoles = true;
+};
+
+struct RendererOptions {
+    uint64_t gpuBudgetBytes = 1024ull << 20;  // --gpu-budget: resident views are evicted (LRU)
+    int viewsPerFrame = 4;
+    int loaderThreads = 0;  // 0: hardware concurrency - 1 (at least 1)
+};
+
+// What happened in the last frame: for the debug panel, --bench and tests.
+struct FrameStats {
+    std::array<int, 4> viewsUsed{-1, -1, -1, -1};  // input view indices, -1 = none
+    std::array<uint32_t, 3> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP
+    // GPU time per pass in milliseconds (0 when timestamps are unsupported).
+    double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
+    // CPU time per stage in milliseconds.
+    double cpuSelectMs = 0, cpuWarpSolveMs = 0, cpuRecordMs = 0;
+    // Fraction of output pixels that needed hole filling.
+    double holeFraction = 0;
+    // Streaming state.
+    int residentViews = 0, pendingLoads = 0, failedViews = 0;
+    uint64_t gpuBytesResident = 0;
+};
+
+// One input view's identity, as the package records it.
+struct ViewInfo {
+    std::string name;
+    ibr::Camera camera;
+};
+
+// A held-out camera recorded in the package metadata, with its reference photo.
+struct TestCamera {
+    std::string name;
+    std::filesystem::path image;
+    ibr::Camera camera;
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+
+    // Opens the package (memory-mapped; nothing decoded yet). Errors name the file.
+    static Result<std::unique_ptr<Renderer>> open(vk::Device& device,
+                                                  const std::filesystem::path& package,
+                                                  const RendererOptions& options = {});
+
+    virtual const std::vector<ViewInfo>& views() const = 0;
+    virtual const std::vector<TestCamera>& testCameras() const = 0;
+    // Views that failed to decode, with the reason (they are skipped).
+    virtual std::vector<std::string> failedViews() const = 0;
+
+    // Starts loading the views this camera will need (nearest first); never blocks.
+    virtual void prefetch(const ibr::Camera& camera) = 0;
+    // Blocks until the views this camera needs are resident (headless and tests, for
+    // deterministic output); windowed rendering never calls it.
+    virtual Status waitForViews(const ibr::Camera& camera) = 0;
+
+    // Records a frame of `camera` (its intrinsics give the output size) into `cmd`, with
+    // the views resident now. Afterwards output() holds the frame in
+    // VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL (sampled by the UI or copied for readback).
+    virtual Status recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,
+                               const RenderSettings& settings) = 0;
+    virtual VkImage outputImage() const = 0;
+    virtual VkImageView outputView() const = 0;
+    virtual FrameStats lastStats() const = 0;
+
+    // Convenience for headless use: waits for the views, records, submits, waits, reads back
+    // tightly packed RGBA8 (width * height * 4 bytes, rows top to bottom).
+    virtual Result<std::vector<uint8_t>> renderToPixels(const ibr::Camera& camera,
+                                                        const RenderSettings& settings) = 0;
+};
+
+}  // namespace tessera::renderer
