@@ -1,5 +1,11 @@
 #include "pipeline/Pack.h"
 
+// GCC 12 warns maybe-uninitialized inside libstdc++ when a ViewContent (optionals of
+// vectors) is moved into the writer: a known false positive.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
