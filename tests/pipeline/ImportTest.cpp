@@ -156,3 +156,45 @@ TEST_F(Import, UndistortionInvertsTheModel) {
     cam.params = {500, 320, 240};  // wrong parameter count
     EXPECT_FALSE(checkSupported(cam).ok());
 }
+
+namespace {
+void writeVis(const fs::path& path, const std::vector<std::vector<uint32_t>>& lists) {
+    std::ofstream out(path, std::ios::binary);
+    const uint64_t n = lists.size();
+    out.write(reinterpret_cast<const char*>(&n), 8);
+    for (const auto& l : lists) {
+        const uint32_t count = static_cast<uint32_t>(l.size());
+        out.write(reinterpret_cast<const char*>(&count), 4);
+        out.write(reinterpret_cast<const char*>(l.data()), static_cast<std::streamsize>(4 * l.size()));
+    }
+}
+}  // namespace
+
+TEST_F(Import, DensePointsWithVisibilityBecomeObservations) {
+    fs::path dir = pipeline_test::makeTinyCapture("dense");
+    fs::create_directories(dir / "dense");
+    std::ofstream(dir / "dense" / "points.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+           "property float z\nproperty uchar red\nend_header\n0 0 2 7\n0.1 0.05 2.5 9\n";
+    writeVis(dir / "dense" / "points.ply.vis", {{0, 1}, {1, 2}});
+    auto capture = importCapture(dir, {});
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    EXPECT_EQ(capture->views[0].observations.size(), 1u);
+    EXPECT_EQ(capture->views[1].observations.size(), 2u);
+    EXPECT_EQ(capture->views[2].observations.size(), 1u);
+    EXPECT_EQ(capture->pointCount, 2u);
+    // The observation of point 1 in view 0 is its projection: (32, 24) + f * (x, y) / z.
+    EXPECT_NEAR(capture->views[0].observations[0].pixel.x(), 32.0, 1e-9);
+    ImportOptions noDense;
+    noDense.useDense = false;
+    EXPECT_TRUE(importCapture(dir, noDense)->views[1].observations.empty());
+
+    // A visibility list naming an image that does not exist, and a truncated .vis.
+    writeVis(dir / "dense" / "points.ply.vis", {{0, 7}, {1}});
+    expectError(importCapture(dir, {}), "points.ply.vis", "image index 7");
+    std::ofstream(dir / "dense" / "points.ply.vis", std::ios::binary) << "abc";
+    expectError(importCapture(dir, {}), "points.ply.vis", "truncated");
+    std::ofstream(dir / "dense" / "points.ply") << "ply\nformat ascii 1.0\nelement vertex 5\n"
+                                                  "property float x\nend_header\n1\n";
+    expectError(importCapture(dir, {}), "points.ply");
+}
