@@ -10,5 +10,5 @@ add_library(tessera_format
 add_library(tessera::format ALIAS tessera_format)
 target_include_directories(tessera_format PUBLIC include)
 target_link_libraries(tessera_format PUBLIC tessera::core nlohmann_json::nlohmann_json
-                                     PRIVATE PkgConfig::ZSTD PkgConfig::XXHASH draco::draco)
+                                     PRIVATE PkgConfig::ZSTD PkgConfig::XXHASH draco::draco TBB::tbb)
 tessera_project_target(tessera_format)

@@ -1,5 +1,7 @@
 #include "tessera/format/PackageWriter.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cstring>
 
 #include "ChunkCodecs.h"
@@ -158,8 +160,14 @@ Result<std::vector<std::byte>> PackageWriter::serialize() const {
         for (const RawChunk& raw : m_rawChunks)
             if (raw.entry.view == view) chunks.push_back(Chunk{raw.entry, raw.stored});
     };
+    // Views encode independently (zstd, Draco): in parallel, then laid out in view order,
+    // so the bytes do not depend on the thread count.
+    std::vector<std::optional<Result<std::vector<Chunk>>>> encoded(m_views.size());
+    tbb::parallel_for(size_t{0}, m_views.size(), [&](size_t v) {
+        encoded[v].emplace(viewChunks(m_views[v], static_cast<uint32_t>(v), m_options));
+    });
     for (uint32_t v = 0; v < m_views.size(); ++v) {
-        TESSERA_TRY(auto own, viewChunks(m_views[v], v, m_options));
+        TESSERA_TRY(auto own, std::move(*encoded[v]));
         for (Chunk& chunk : own) chunks.push_back(std::move(chunk));
         appendRaw(v);
     }
