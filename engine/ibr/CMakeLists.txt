@@ -8,6 +8,7 @@ add_library(tessera_ibr
   src/WarpSystem.cpp
   src/ViewSelection.cpp
   src/BlendWeights.cpp
+  src/CameraPath.cpp
 )
 add_library(tessera::ibr ALIAS tessera_ibr)
 target_include_directories(tessera_ibr PUBLIC include)
