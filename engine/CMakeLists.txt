@@ -1,5 +1,5 @@
 # The runtime library, one CMake library per layer. Each layer links only the ones below it:
-#   core -> format -> ibr -> vulkan -> renderer -> ui
+#   core -> format -> ibr -> vulkan -> renderer -> ui -> app (tessera-view)
 # No layer here links OpenCV; format and ibr have no Vulkan (the baker links them too).
 add_subdirectory(core)
 add_subdirectory(format)
@@ -7,3 +7,4 @@ add_subdirectory(ibr)
 add_subdirectory(vulkan)
 add_subdirectory(renderer)
 add_subdirectory(ui)
+add_subdirectory(app)

@@ -1,0 +1,35 @@
+# app: tessera-view. The program's logic is a library (tessera_viewer) so that tests can run
+# it in-process with a stand-in renderer; main.cpp only hands it Renderer::open.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+find_package(CLI11 REQUIRED)
+find_package(glfw3 REQUIRED)
+add_library(tessera_viewer
+  src/FlyCamera.cpp
+  src/FramePresenter.cpp
+  src/GpuContext.cpp
+  src/Headless.cpp
+  src/ImageOutput.cpp
+  src/SceneCameras.cpp
+  src/ViewerMain.cpp
+  src/ViewerOptions.cpp
+  src/ViewerSession.cpp
+  src/WindowedViewer.cpp
+)
+add_library(tessera::viewer ALIAS tessera_viewer)
+target_include_directories(tessera_viewer PUBLIC src)
+target_link_libraries(tessera_viewer PUBLIC tessera::ui tessera::vulkan_window tessera::renderer
+  tessera::ibr tessera::format CLI11::CLI11 PkgConfig::STB glfw)
+target_compile_definitions(tessera_viewer PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
+tessera_project_target(tessera_viewer)
+
+# The program needs the renderer's implementation; until engine/renderer has sources (it is
+# an interface-only contract then), only the library and its tests are built.
+get_target_property(TESSERA_RENDERER_TYPE tessera_renderer TYPE)
+if(TESSERA_RENDERER_TYPE STREQUAL "INTERFACE_LIBRARY")
+  message(STATUS "tessera-view: the renderer has no implementation yet; the program is not built")
+else()
+  add_executable(tessera-view main.cpp)
+  target_link_libraries(tessera-view PRIVATE tessera::viewer)
+  tessera_project_target(tessera-view)
+endif()

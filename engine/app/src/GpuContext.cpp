@@ -1,0 +1,30 @@
+#include "GpuContext.h"
+
+#include "tessera/core/Log.h"
+
+namespace tessera::app {
+
+Result<vk::Instance> createInstance(const GpuContextOptions& options) {
+    vk::InstanceOptions instanceOptions;
+    instanceOptions.appName = "tessera-view";
+    instanceOptions.validation = options.validation ? vk::Validation::Require : vk::Validation::Auto;
+    instanceOptions.extensions = options.instanceExtensions;
+    auto instance = vk::Instance::create(instanceOptions);
+    if (!instance)
+        return makeError("cannot start Vulkan: {} (install the packages scripts/setup installs)",
+                         instance.error().message);
+    return instance;
+}
+
+Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
+                                                 const GpuContextOptions& options,
+                                                 VkSurfaceKHR surface) {
+    vk::DeviceOptions deviceOptions;
+    deviceOptions.deviceIndex = options.deviceIndex;
+    deviceOptions.surface = surface;
+    TESSERA_TRY(auto device, vk::Device::create(instance, deviceOptions));
+    logVerbose("Vulkan device: {}", device->info().name);
+    return device;
+}
+
+}  // namespace tessera::app

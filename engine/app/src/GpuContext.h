@@ -1,0 +1,40 @@
+#pragma once
+// The Vulkan instance and device of a tessera-view run, headless or for a window surface,
+// and the renderer opened on them.
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tessera/core/Result.h"
+#include "tessera/renderer/Renderer.h"
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/Instance.h"
+
+namespace tessera::app {
+
+// How the renderer is made: Renderer::open in the program, a stand-in in tests.
+using RendererFactory = std::function<Result<std::unique_ptr<renderer::Renderer>>(
+    vk::Device&, const std::filesystem::path&, const renderer::RendererOptions&)>;
+
+struct GpuContextOptions {
+    std::optional<uint32_t> deviceIndex;
+    bool validation = false;
+    std::vector<std::string> instanceExtensions;  // the window's surface extensions
+};
+
+struct GpuContext {
+    vk::Instance instance;
+    std::unique_ptr<vk::Device> device;
+};
+
+Result<vk::Instance> createInstance(const GpuContextOptions& options);
+// surface: VK_NULL_HANDLE for headless rendering.
+Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
+                                                 const GpuContextOptions& options,
+                                                 VkSurfaceKHR surface);
+
+}  // namespace tessera::app

@@ -1,0 +1,105 @@
+#include "Headless.h"
+
+#include <filesystem>
+
+#include "ImageOutput.h"
+#include "SceneCameras.h"
+#include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+
+namespace tessera::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FramePlan {
+    std::vector<ibr::Camera> cameras;
+    int width = 0, height = 0;
+};
+
+Result<FramePlan> planFrames(const ViewerOptions& o, const renderer::Renderer& renderer,
+                             const std::optional<ibr::CameraPath>& loaded) {
+    std::optional<std::pair<int, int>> size;
+    if (!o.size.empty()) {
+        TESSERA_TRY(size, parseSize(o.size));
+    }
+    FramePlan plan;
+    if (!o.cameraOf.empty()) {
+        TESSERA_TRY(ibr::Camera camera, cameraOf(renderer, o.cameraOf, size));
+        plan.width = camera.width();
+        plan.height = camera.height();
+        plan.cameras.push_back(camera);
+        return plan;
+    }
+    ibr::CameraPath path;
+    if (loaded) {
+        path = *loaded;
+    } else {
+        TESSERA_TRY(path, builtinPath(renderer, o.path));
+    }
+    if (size) {
+        plan.width = size->first;
+        plan.height = size->second;
+    } else if (!renderer.views().empty()) {
+        plan.width = renderer.views().front().camera.width();
+        plan.height = renderer.views().front().camera.height();
+    } else {
+        plan.width = 1280;
+        plan.height = 720;
+    }
+    const int frames = path.frameCount(o.fps);
+    for (int i = 0; i < frames; ++i)
+        plan.cameras.push_back(path.cameraAt(path.startTime() + i / o.fps, plan.width, plan.height));
+    return plan;
+}
+
+}  // namespace
+
+Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
+                   const std::optional<ibr::CameraPath>& path) {
+    GpuContextOptions gpu;
+    gpu.deviceIndex = o.device;
+    gpu.validation = o.validation;
+    TESSERA_TRY(vk::Instance instance, createInstance(gpu));
+    TESSERA_TRY(auto device, createDevice(instance, gpu, VK_NULL_HANDLE));
+    renderer::RendererOptions rendererOptions;
+    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
+    TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
+
+    auto planned = planFrames(o, *renderer, path);
+    if (!planned) return planned.error().withContext(o.package);
+    const FramePlan& plan = *planned;
+
+    const fs::path out(o.out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) return makeError("{}: cannot create the output folder: {}", o.out, ec.message());
+    std::optional<VideoEncoder> video;
+    if (!o.video.empty()) {
+        TESSERA_TRY(auto encoder, VideoEncoder::start(o.video, plan.width, plan.height, o.fps));
+        video.emplace(std::move(encoder));
+    }
+
+    renderer::RenderSettings settings;
+    TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
+    settings.labelTint = o.labelTint;
+    logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
+            plan.width, plan.height, o.mode, o.out);
+    Progress progress("frames", plan.cameras.size(), "frames");
+    for (size_t i = 0; i < plan.cameras.size(); ++i) {
+        TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(plan.cameras[i], settings));
+        TESSERA_CHECK(writePng(out / frameFileName(static_cast<int>(i)), plan.width, plan.height, pixels));
+        if (video) TESSERA_CHECK(video->addFrame(pixels));
+        progress.advance();
+    }
+    const double seconds = progress.finish();
+    if (video) TESSERA_CHECK(video->finish());
+    for (const std::string& failure : renderer->failedViews()) logInfo("warning: skipped view: {}", failure);
+    logInfo("wrote {} frame(s) to {} in {:.2f} s ({:.1f} ms per frame){}", plan.cameras.size(), o.out,
+            seconds, 1000.0 * seconds / static_cast<double>(plan.cameras.size()),
+            video ? fmt::format(", video {}", o.video) : std::string());
+    TESSERA_CHECK(device->waitIdle());
+    return {};
+}
+
+}  // namespace tessera::app

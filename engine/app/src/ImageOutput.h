@@ -1,0 +1,42 @@
+#pragma once
+// Frames out of tessera-view: PNG files (written atomically) and an MP4 through ffmpeg.
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "tessera/core/Result.h"
+
+namespace tessera::app {
+
+// Tightly packed RGBA8 rows, top to bottom.
+Status writePng(const std::filesystem::path& path, int width, int height,
+                std::span<const uint8_t> rgba);
+
+// "frame_0042.png"
+std::string frameFileName(int index);
+
+// Pipes raw RGBA frames into `ffmpeg ... -c:v libx264 -pix_fmt yuv420p out.mp4`.
+class VideoEncoder {
+public:
+    // Fails with a clear message when ffmpeg is not installed.
+    static Result<VideoEncoder> start(const std::filesystem::path& out, int width, int height,
+                                      double fps);
+    VideoEncoder(VideoEncoder&& other) noexcept;
+    VideoEncoder& operator=(VideoEncoder&&) = delete;
+    ~VideoEncoder();
+
+    Status addFrame(std::span<const uint8_t> rgba);
+    // Closes the pipe and checks ffmpeg's exit status.
+    Status finish();
+
+private:
+    VideoEncoder() = default;
+    std::FILE* m_pipe = nullptr;
+    std::filesystem::path m_out;
+    size_t m_frameBytes = 0;
+};
+
+}  // namespace tessera::app

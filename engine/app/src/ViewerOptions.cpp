@@ -1,0 +1,71 @@
+#include "ViewerOptions.h"
+
+#include <charconv>
+
+namespace tessera::app {
+
+void addViewerOptions(CLI::App& app, ViewerOptions& o) {
+    app.add_option("package", o.package, "Scene package (.tpk) made by tessera-bake")->required();
+    app.add_option("--mode", o.mode, "Rendering mode: selective (the baked labels), fplan, plan, swarp")
+        ->check(CLI::IsMember({"selective", "fplan", "plan", "swarp"}))
+        ->capture_default_str();
+    app.add_option("--device", o.device, "Vulkan device index (default: the best device; a discrete GPU first)");
+    app.add_option("--gpu-budget", o.gpuBudgetMb, "GPU memory budget for resident views, in MiB (LRU eviction)")
+        ->capture_default_str();
+    app.add_flag("--validation", o.validation, "Enable the Vulkan validation layers");
+    app.add_flag("--tint", o.labelTint, "Tint pixels by the label of their superpixel (FPLAN dark red, PLAN red, SWARP blue)");
+
+    const char* headless = "Headless";
+    app.add_flag("--headless", o.headless, "Render without a window: numbered PNG frames into --out")->group(headless);
+    app.add_option("--path", o.path,
+                   "Camera path: a JSON file (docs/camera-paths.md), 'default' (through the input views) or "
+                   "'free' (leaves the input path sideways); default: 'default'")
+        ->group(headless);
+    app.add_option("--out", o.out, "Output folder for frame_0000.png ... (headless)")->group(headless);
+    app.add_option("--size", o.size,
+                   "Output size WxH (headless default: the first input view's size; window default: 1280x720)")
+        ->group(headless);
+    app.add_option("--fps", o.fps, "Frames per second of path time (headless)")
+        ->check(CLI::Range(0.01, 1000.0))
+        ->capture_default_str()
+        ->group(headless);
+    app.add_option("--video", o.video, "Also encode the frames as an MP4 (H.264, needs ffmpeg)")->group(headless);
+    app.add_option("--camera-of", o.cameraOf,
+                   "Render exactly the camera of the input or held-out view NAME (one frame, its size unless --size)")
+        ->group(headless);
+
+    const char* window = "Window";
+    app.add_option("--screenshot", o.screenshot,
+                   "Open the window, render a few frames with the debug panel, save the last as PNG, exit")
+        ->group(window);
+    app.add_option("--screenshot-frames", o.screenshotFrames, "Frames rendered before the screenshot")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str()
+        ->group(window);
+    app.add_flag("-q,--quiet", o.quiet, "Only print errors");
+}
+
+Status validateOptions(const ViewerOptions& o) {
+    if (o.headless && o.out.empty()) return makeError("--headless needs --out DIR");
+    if (!o.headless && (!o.out.empty() || !o.video.empty() || !o.cameraOf.empty() || !o.path.empty()))
+        return makeError("--out, --path, --video and --camera-of need --headless");
+    if (o.headless && !o.screenshot.empty()) return makeError("--screenshot opens a window: drop --headless");
+    if (!o.cameraOf.empty() && !o.path.empty()) return makeError("use either --camera-of or --path, not both");
+    if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
+    return {};
+}
+
+Result<std::pair<int, int>> parseSize(const std::string& text) {
+    const size_t x = text.find('x');
+    int w = 0, h = 0;
+    const char* begin = text.data();
+    const char* end = text.data() + text.size();
+    if (x == std::string::npos || std::from_chars(begin, begin + x, w).ptr != begin + x ||
+        std::from_chars(begin + x + 1, end, h).ptr != end)
+        return makeError("--size: expected WxH such as 1280x720, got '{}'", text);
+    if (w < 1 || h < 1 || w > 16384 || h > 16384)
+        return makeError("--size: {}x{} is outside 1..16384 pixels", w, h);
+    return std::pair{w, h};
+}
+
+}  // namespace tessera::app

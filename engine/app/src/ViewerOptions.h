@@ -1,0 +1,45 @@
+#pragma once
+// tessera-view's command line: what to open, how, and where the output goes.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "tessera/core/Result.h"
+#include "tessera/renderer/Renderer.h"
+
+namespace tessera::app {
+
+struct ViewerOptions {
+    std::string package;
+    std::string mode = "selective";
+    std::optional<uint32_t> device;  // --device N
+    uint64_t gpuBudgetMb = 1024;
+    bool validation = false;  // --validation: Vulkan validation layers on
+    // Headless.
+    bool headless = false;
+    std::string path;  // a JSON file, "default" or "free"; empty: default
+    std::string out;
+    std::string size;  // "WxH"; empty: the view's size (headless) or 1280x720 (window)
+    double fps = 30;
+    std::string video;
+    std::string cameraOf;
+    bool labelTint = false;
+    // Windowed.
+    std::string screenshot;
+    int screenshotFrames = 5;
+    bool quiet = false;
+};
+
+// Adds every option to `app`, bound to `options`.
+void addViewerOptions(CLI::App& app, ViewerOptions& options);
+
+// Checks combinations the parser cannot (e.g. --headless needs --out).
+Status validateOptions(const ViewerOptions& options);
+
+// "1280x720" -> {1280, 720}; errors name the option.
+Result<std::pair<int, int>> parseSize(const std::string& text);
+
+}  // namespace tessera::app

@@ -1,0 +1,245 @@
+#include "WindowedViewer.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+
+#include "FramePresenter.h"
+#include "ImageOutput.h"
+#include "ViewerSession.h"
+#include "tessera/core/Log.h"
+#include "tessera/ui/DebugPanel.h"
+#include "tessera/ui/FrameTimeGraph.h"
+#include "tessera/ui/ImGuiLayer.h"
+#include "tessera/vulkan/Commands.h"
+#include "tessera/vulkan/FrameRing.h"
+#include "tessera/vulkan/VulkanCheck.h"
+#include "tessera/vulkan/window/Window.h"
+
+namespace tessera::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Keys that act once per press (edge-triggered).
+struct KeyEdges {
+    bool previous[GLFW_KEY_LAST + 1] = {};
+    bool pressed(GLFWwindow* w, int key) {
+        const bool down = glfwGetKey(w, key) == GLFW_PRESS;
+        const bool edge = down && !previous[key];
+        previous[key] = down;
+        return edge;
+    }
+};
+
+struct MouseLook {
+    bool active = false;
+    double x = 0, y = 0;
+};
+
+FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
+    FlyInput in;
+    const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS ? 1.0 : 0.0; };
+    if (!ui.wantsKeyboard()) {
+        in.forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
+        in.right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
+        in.up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
+        in.fast = held(GLFW_KEY_LEFT_SHIFT) > 0;
+    }
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    if (right && look.active) {
+        in.yawPixels = x - look.x;
+        in.pitchPixels = y - look.y;
+    }
+    look.active = right && (look.active || !ui.wantsMouse());
+    look.x = x;
+    look.y = y;
+    if (!ui.wantsMouse()) in.wheel = ImGui::GetIO().MouseWheel;
+    return in;
+}
+
+struct WindowedRun {
+    std::unique_ptr<vk::Window> window;
+    vk::Instance instance;
+    std::optional<vk::Surface> surface;
+    std::unique_ptr<vk::Device> device;
+};
+
+// Everything that lives on the device, destroyed before it.
+struct DeviceObjects {
+    std::unique_ptr<renderer::Renderer> renderer;
+    std::optional<vk::Swapchain> swapchain;
+    std::optional<vk::FrameRing> frames;
+    std::optional<FramePresenter> presenter;
+    std::vector<vk::Owned<VkSemaphore>> acquired;
+    std::unique_ptr<ui::ImGuiLayer> ui;
+};
+
+Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
+    VkSurfaceCapabilitiesKHR caps{};
+    TESSERA_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR, device.physical(), surface, &caps);
+    if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT))
+        return makeError("this window system cannot copy swapchain images (no TRANSFER_SRC): "
+                         "use --headless to save frames");
+    return {};
+}
+
+Status loop(const ViewerOptions& o, WindowedRun& run, DeviceObjects& d) {
+    vk::Device& device = *run.device;
+    renderer::RenderSettings settings;
+    TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
+    settings.labelTint = o.labelTint;
+    ViewerSession session(*d.renderer, settings);
+    ui::FrameTimeGraph frameTimes;
+    KeyEdges keys;
+    MouseLook look;
+    bool showPanel = true;
+    double uiMs = 0;
+    const bool screenshot = !o.screenshot.empty();
+    if (screenshot) {
+        TESSERA_CHECK(canReadBack(device, run.surface->get()));
+        // A screenshot shows the scene, not a half-streamed frame: wait for its views once.
+        TESSERA_CHECK(d.renderer->waitForViews(session.camera(d.swapchain->extent().width,
+                                                              d.swapchain->extent().height)));
+    }
+    int framesDone = 0;
+    auto last = Clock::now();
+    while (!run.window->shouldClose()) {
+        run.window->pollEvents();
+        if (run.window->minimised()) {
+            run.window->waitEvents();
+            continue;
+        }
+        const double seconds = millisecondsSince(last) / 1000.0;
+        last = Clock::now();
+        frameTimes.add(seconds * 1000.0);
+
+        GLFWwindow* w = run.window->handle();
+        if (keys.pressed(w, GLFW_KEY_F1)) showPanel = !showPanel;
+        if (!d.ui->wantsKeyboard()) {
+            if (keys.pressed(w, GLFW_KEY_N)) session.jumpToNearestView();
+            if (keys.pressed(w, GLFW_KEY_R)) session.reset();
+            if (keys.pressed(w, GLFW_KEY_K)) session.addKeyframe();
+            if (keys.pressed(w, GLFW_KEY_ESCAPE)) break;
+        }
+        session.update(readInput(w, *d.ui, look), seconds);
+
+        TESSERA_TRY(vk::Frame frame, d.frames->begin());
+        TESSERA_TRY(auto image, d.swapchain->acquire(d.acquired[frame.slot].get()));
+        bool recreate = !image.has_value() || run.window->takeResized();
+        if (image) {
+            const VkExtent2D extent = d.swapchain->extent();
+            const ibr::Camera camera = session.camera(static_cast<int>(extent.width), static_cast<int>(extent.height));
+            d.renderer->prefetch(camera);
+            TESSERA_CHECK(d.renderer->recordFrame(frame.cmd, camera, session.panel().settings));
+
+            const auto uiStart = Clock::now();
+            d.ui->beginFrame();
+            if (showPanel) {
+                ui::PanelInput input;
+                input.frameTimes = &frameTimes;
+                input.stats = d.renderer->lastStats();
+                input.views = &d.renderer->views();
+                input.failedViews = d.renderer->failedViews();
+                input.gpuBudgetBytes = o.gpuBudgetMb << 20;
+                input.uiCpuMs = uiMs;
+                session.describe(input);
+                session.apply(ui::drawDebugPanel(input, session.panel()));
+            }
+            d.presenter->beginFrame(frame.cmd, *d.swapchain, *image, d.renderer->outputImage(), extent);
+            d.ui->render(frame.cmd);
+            d.presenter->endFrame(frame.cmd);
+            uiMs = millisecondsSince(uiStart);
+            const bool last_ = screenshot && framesDone + 1 >= o.screenshotFrames;
+            if (last_) TESSERA_CHECK(d.presenter->recordScreenshot(frame.cmd, *d.swapchain, *image));
+
+            const VkSemaphore wait[] = {d.acquired[frame.slot].get()};
+            const VkPipelineStageFlags stages[] = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                                   VK_PIPELINE_STAGE_TRANSFER_BIT};
+            const VkSemaphore signal[] = {d.swapchain->renderFinished(*image)};
+            TESSERA_CHECK(d.frames->submit(wait, stages, signal));
+            TESSERA_TRY(bool shown, d.swapchain->present(*image));
+            recreate = recreate || !shown;
+            ++framesDone;
+            if (last_) {
+                TESSERA_CHECK(d.frames->waitAll());
+                TESSERA_TRY(auto pixels, d.presenter->screenshotPixels());
+                TESSERA_CHECK(writePng(o.screenshot, static_cast<int>(extent.width),
+                                       static_cast<int>(extent.height), pixels));
+                logInfo("screenshot: {} ({}x{}, {} frames)", o.screenshot, extent.width, extent.height, framesDone);
+                break;
+            }
+        } else {
+            TESSERA_CHECK(d.frames->submit());  // keeps the slot's fence cycling
+        }
+        if (recreate && !run.window->minimised()) {
+            TESSERA_CHECK(d.frames->waitAll());
+            TESSERA_CHECK(d.swapchain->recreate(run.window->framebufferExtent()));
+            TESSERA_CHECK(d.presenter->rebuild(*d.swapchain));
+            d.ui->setImageCount(d.swapchain->imageCount());
+        }
+    }
+    TESSERA_CHECK(d.frames->waitAll());
+    return {};
+}
+
+}  // namespace
+
+Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
+    std::pair<int, int> size{1280, 720};
+    if (!o.size.empty()) {
+        TESSERA_TRY(size, parseSize(o.size));
+    }
+    WindowedRun run;
+    TESSERA_TRY(auto extensions, vk::windowInstanceExtensions());
+    vk::WindowOptions windowOptions;
+    windowOptions.title = "tessera-view " + o.package;
+    windowOptions.width = size.first;
+    windowOptions.height = size.second;
+    TESSERA_TRY(run.window, vk::Window::create(windowOptions));
+    GpuContextOptions gpu;
+    gpu.deviceIndex = o.device;
+    gpu.validation = o.validation;
+    gpu.instanceExtensions = extensions;
+    TESSERA_TRY(run.instance, createInstance(gpu));
+    TESSERA_TRY(auto surface, run.window->createSurface(run.instance.handle()));
+    run.surface.emplace(std::move(surface));
+    TESSERA_TRY(run.device, createDevice(run.instance, gpu, run.surface->get()));
+    vk::Device& device = *run.device;
+
+    Status status;
+    {
+        DeviceObjects d;
+        renderer::RendererOptions rendererOptions;
+        rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
+        TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions));
+        TESSERA_TRY(auto swapchain, vk::Swapchain::create(device, run.surface->get(),
+                                                          run.window->framebufferExtent(), {}));
+        d.swapchain.emplace(std::move(swapchain));
+        TESSERA_TRY(auto frames, vk::FrameRing::create(device));
+        d.frames.emplace(std::move(frames));
+        for (uint32_t i = 0; i < d.frames->framesInFlight(); ++i) {
+            TESSERA_TRY(auto semaphore, vk::createSemaphore(device, "image acquired"));
+            d.acquired.push_back(std::move(semaphore));
+        }
+        TESSERA_TRY(auto presenter, FramePresenter::create(device, *d.swapchain));
+        d.presenter.emplace(std::move(presenter));
+        TESSERA_TRY(d.ui, ui::ImGuiLayer::create(device, run.window->handle(), d.presenter->renderPass(),
+                                                 d.swapchain->imageCount()));
+        status = loop(o, run, d);
+        (void)device.waitIdle();
+        d.ui.reset();
+    }
+    // The swapchain went through the deletion queue: empty it before the surface goes.
+    TESSERA_CHECK(device.waitIdle());
+    return status;
+}
+
+}  // namespace tessera::app

@@ -1,0 +1,49 @@
+#pragma once
+// Dear ImGui over a GLFW window and a Vulkan render pass: the context, the GLFW input
+// backend and the Vulkan draw backend (Debian's 1.86, which needs a VkRenderPass). One per
+// process (ImGui's backends keep global state).
+
+#include <vulkan/vulkan.h>
+
+#include <memory>
+
+#include "tessera/core/Result.h"
+#include "tessera/vulkan/Owned.h"
+
+struct GLFWwindow;
+
+namespace tessera::vk {
+class Device;
+}
+
+namespace tessera::ui {
+
+class ImGuiLayer {
+public:
+    // `pass`: the render pass ImGui draws in (subpass 0); `imageCount`: swapchain images.
+    // Uploads the font atlas (blocking, once).
+    static Result<std::unique_ptr<ImGuiLayer>> create(vk::Device& device, GLFWwindow* window,
+                                                      VkRenderPass pass, uint32_t imageCount);
+    ~ImGuiLayer();
+    ImGuiLayer(const ImGuiLayer&) = delete;
+    ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+
+    // Starts a UI frame: build widgets between beginFrame() and render().
+    void beginFrame();
+    // Finishes the UI frame and records its draw commands (inside the render pass).
+    void render(VkCommandBuffer cmd);
+    // After a swapchain re-creation.
+    void setImageCount(uint32_t imageCount);
+
+    // Whether ImGui wants the mouse / keyboard this frame (the camera then ignores them).
+    bool wantsMouse() const;
+    bool wantsKeyboard() const;
+
+private:
+    ImGuiLayer() = default;
+    vk::Device* m_device = nullptr;
+    vk::Owned<VkDescriptorPool> m_pool;
+    bool m_context = false, m_glfw = false, m_vulkan = false;
+};
+
+}  // namespace tessera::ui

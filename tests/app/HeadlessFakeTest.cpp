@@ -1,0 +1,101 @@
+// Headless rendering through the whole program over the stand-in renderer (fake-view): the
+// numbered frames of the default path, --camera-of of an input and a held-out view, an
+// unknown name, and --video. Needs a Vulkan device (lavapipe); skips without one.
+#include "ViewerTestUtil.h"
+#include "tessera/vulkan/Instance.h"
+#include "tessera/vulkan/PhysicalDevice.h"
+
+namespace tessera::app::test {
+namespace {
+
+std::string vulkanUnavailable() {
+    vk::InstanceOptions options;
+    options.validation = vk::Validation::Off;
+    auto instance = vk::Instance::create(options);
+    if (!instance) return instance.error().message;
+    auto devices = vk::listPhysicalDevices(instance->handle(), VK_NULL_HANDLE);
+    if (!devices) return devices.error().message;
+    return devices->empty() ? "no Vulkan device" : "";
+}
+
+class HeadlessFake : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const std::string reason = vulkanUnavailable();
+        if (!reason.empty()) GTEST_SKIP() << "no Vulkan here: " << reason;
+        m_dir = scratchDir(fmt::format("headless-{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    }
+    RunResult run(std::vector<std::string> args) const {
+        args.insert(args.begin(), fixturePackage().string());
+        return runCommand(commandLine(fs::path(TESSERA_BIN_DIR) / "fake-view", args));
+    }
+    fs::path m_dir;
+};
+
+TEST_F(HeadlessFake, DefaultPathWritesNumberedFrames) {
+    const fs::path out = m_dir / "frames";
+    // Three views 2 s apart: a 4 s path, 9 frames at 2 fps.
+    const RunResult r = run({"--headless", "--out", out.string(), "--size", "40x30", "--fps", "2", "--mode", "plan"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (int i = 0; i < 9; ++i) {
+        const Png png = readPng(out / fmt::format("frame_{:04d}.png", i));
+        ASSERT_EQ(png.width, 40) << i;
+        ASSERT_EQ(png.height, 30) << i;
+    }
+    EXPECT_FALSE(fs::exists(out / "frame_0009.png"));
+    // The fake colours red by the camera's x: the walkthrough moves from view_0 to view_2.
+    EXPECT_LT(readPng(out / "frame_0000.png").at(0, 0)[0], readPng(out / "frame_0008.png").at(0, 0)[0]);
+    EXPECT_NE(r.output.find("view_x: fake decode failure"), std::string::npos) << r.output;
+}
+
+TEST_F(HeadlessFake, FreePathAndAPathFile) {
+    const RunResult free = run({"--headless", "--out", (m_dir / "free").string(), "--size", "16x12", "--fps", "1", "--path", "free"});
+    ASSERT_EQ(free.exitCode, 0) << free.output;
+    EXPECT_TRUE(fs::exists(m_dir / "free" / "frame_0004.png"));
+    const fs::path path = m_dir / "path.json";
+    std::ofstream(path) << R"({"version": 1, "keyframes": [
+        {"time": 0, "position": [0, 0, 0], "orientation": [1, 0, 0, 0], "fov_y": 60},
+        {"time": 1, "position": [2, 0, 0], "orientation": [1, 0, 0, 0], "fov_y": 40}]})";
+    const RunResult file = run({"--headless", "--out", (m_dir / "file").string(), "--size", "16x12", "--fps", "4", "--path", path.string()});
+    ASSERT_EQ(file.exitCode, 0) << file.output;
+    EXPECT_TRUE(fs::exists(m_dir / "file" / "frame_0004.png"));
+    EXPECT_FALSE(fs::exists(m_dir / "file" / "frame_0005.png"));
+}
+
+TEST_F(HeadlessFake, CameraOfRendersOneFrameAtTheViewsSize) {
+    const RunResult input = run({"--headless", "--out", (m_dir / "input").string(), "--camera-of", "view_1"});
+    ASSERT_EQ(input.exitCode, 0) << input.output;
+    const Png a = readPng(m_dir / "input" / "frame_0000.png");
+    EXPECT_EQ(a.width, 160);
+    EXPECT_EQ(a.height, 120);
+    EXPECT_EQ(a.at(0, 0)[0], 100);  // camera x = 1
+    EXPECT_FALSE(fs::exists(m_dir / "input" / "frame_0001.png"));
+    const RunResult held = run({"--headless", "--out", (m_dir / "held").string(), "--camera-of", "held_out"});
+    ASSERT_EQ(held.exitCode, 0) << held.output;
+    EXPECT_EQ(readPng(m_dir / "held" / "frame_0000.png").width, 80);
+    const RunResult sized = run({"--headless", "--out", (m_dir / "sized").string(), "--camera-of", "held_out", "--size", "20x15"});
+    ASSERT_EQ(sized.exitCode, 0) << sized.output;
+    EXPECT_EQ(readPng(m_dir / "sized" / "frame_0000.png").height, 15);
+}
+
+TEST_F(HeadlessFake, UnknownCameraOfNameListsTheNames) {
+    const RunResult r = run({"--headless", "--out", m_dir.string(), "--camera-of", "nobody"});
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    // After the device line the Vulkan layer logs: one error line naming the package.
+    EXPECT_NE(r.output.find(fmt::format("error: {}: --camera-of: no input or held-out view named 'nobody'", fixturePackage().string())),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("view_0, view_1, view_2, held_out (held out)"), std::string::npos) << r.output;
+}
+
+TEST_F(HeadlessFake, VideoThroughFfmpeg) {
+    if (!haveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+    const fs::path video = m_dir / "walk.mp4";
+    const RunResult r = run({"--headless", "--out", (m_dir / "frames").string(), "--size", "32x24", "--fps", "2", "--video", video.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    ASSERT_TRUE(fs::exists(video));
+    EXPECT_GT(fs::file_size(video), 100u);
+}
+
+}  // namespace
+}  // namespace tessera::app::test
