@@ -5,6 +5,10 @@ tessera_add_test(test_camera_path
   SOURCES CameraPathTest.cpp
   LIBS tessera::ibr)
 
+tessera_add_test(test_fly_camera
+  SOURCES FlyCameraTest.cpp
+  LIBS tessera::viewer)
+
 add_executable(fake-view FakeViewMain.cpp FakeRenderer.cpp)
 target_link_libraries(fake-view PRIVATE tessera::viewer)
 tessera_project_target(fake-view)
@@ -20,4 +24,12 @@ tessera_add_test(test_viewer_cli
 add_dependencies(test_viewer_cli fake-view)
 if(TARGET tessera-view)
   add_dependencies(test_viewer_cli tessera-view)
+endif()
+
+tessera_add_test(test_viewer_screenshot
+  SOURCES ScreenshotTest.cpp
+  LIBS tessera::renderer tessera::vulkan PkgConfig::STB)
+add_dependencies(test_viewer_screenshot fake-view)
+if(TARGET tessera-view)
+  add_dependencies(test_viewer_screenshot tessera-view)
 endif()

@@ -14,7 +14,7 @@ Result<FramePresenter> FramePresenter::create(vk::Device& device, const vk::Swap
     vk::RenderPassDesc desc;
     desc.colourFormat = swapchain.format();
     desc.colourLoad = VK_ATTACHMENT_LOAD_OP_LOAD;
-    desc.colourInitialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    desc.colourInitialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     desc.colourFinalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
     TESSERA_TRY(presenter.m_pass, vk::createRenderPass(device, desc, "viewer UI pass"));
     TESSERA_CHECK(presenter.rebuild(swapchain));
@@ -53,6 +53,13 @@ void FramePresenter::beginFrame(VkCommandBuffer cmd, const vk::Swapchain& swapch
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
     vk::transitionImage(cmd, source, colour, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    // The pass starts in COLOR_ATTACHMENT_OPTIMAL: this barrier, not the pass's external
+    // dependency (which does not cover transfer writes), orders the blit before the UI.
+    vk::imageBarrier(cmd, target, colour, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT},
+                     {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT});
 
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;

@@ -20,7 +20,7 @@ public:
     // After the swapchain was re-created (the caller waited for its frames).
     Status rebuild(const vk::Swapchain& swapchain);
 
-    // The pass ImGui draws in (initial layout TRANSFER_DST, final PRESENT_SRC).
+    // The pass ImGui draws in (initial layout COLOR_ATTACHMENT, final PRESENT_SRC).
     VkRenderPass renderPass() const { return m_pass.get(); }
 
     // Records: source (SHADER_READ_ONLY, size sourceExtent) blitted to swapchain image

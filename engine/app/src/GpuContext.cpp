@@ -8,12 +8,20 @@ Result<vk::Instance> createInstance(const GpuContextOptions& options) {
     vk::InstanceOptions instanceOptions;
     instanceOptions.appName = "tessera-view";
     instanceOptions.validation = options.validation ? vk::Validation::Require : vk::Validation::Auto;
+    instanceOptions.synchronizationValidation = options.validation;
     instanceOptions.extensions = options.instanceExtensions;
     auto instance = vk::Instance::create(instanceOptions);
     if (!instance)
         return makeError("cannot start Vulkan: {} (install the packages scripts/setup installs)",
                          instance.error().message);
     return instance;
+}
+
+void reportValidation(const vk::Instance& instance) {
+    if (!instance.validationEnabled()) return;
+    const vk::ValidationLog& log = instance.validationLog();
+    for (const std::string& message : log.messages()) logInfo("validation: {}", message);
+    logInfo("validation: {} errors, {} warnings", log.errorCount(), log.warningCount());
 }
 
 Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,

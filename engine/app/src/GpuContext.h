@@ -32,6 +32,9 @@ struct GpuContext {
 };
 
 Result<vk::Instance> createInstance(const GpuContextOptions& options);
+// When validation is on: one line with the counts, and each message (tests read them).
+void reportValidation(const vk::Instance& instance);
+
 // surface: VK_NULL_HANDLE for headless rendering.
 Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
                                                  const GpuContextOptions& options,

@@ -99,6 +99,9 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
             seconds, 1000.0 * seconds / static_cast<double>(plan.cameras.size()),
             video ? fmt::format(", video {}", o.video) : std::string());
     TESSERA_CHECK(device->waitIdle());
+    renderer.reset();
+    device.reset();
+    reportValidation(instance);
     return {};
 }
 

@@ -239,6 +239,8 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
     }
     // The swapchain went through the deletion queue: empty it before the surface goes.
     TESSERA_CHECK(device.waitIdle());
+    run.device.reset();
+    reportValidation(run.instance);
     return status;
 }
 
