@@ -33,3 +33,12 @@ add_dependencies(test_viewer_screenshot fake-view)
 if(TARGET tessera-view)
   add_dependencies(test_viewer_screenshot tessera-view)
 endif()
+
+# On a real scene (baked in the test): needs the real tessera-view, so only once the
+# renderer is merged. WHOLE: the baked scene is shared by the tests of one process.
+if(TARGET tessera-view)
+  tessera_add_test(test_viewer_scene WHOLE
+    SOURCES ViewerSceneTest.cpp
+    LIBS tessera::baker tessera::format PkgConfig::STB)
+  add_dependencies(test_viewer_scene tessera-view)
+endif()

@@ -1,0 +1,171 @@
+// tessera-view on a real (tiny) scene: a synthetic capture baked in the test, rendered by
+// the real renderer through the program. Headless: the default walkthrough's numbered
+// frames, --camera-of an input and a held-out view, modes and the label tint; windowed
+// under Xvfb: the screenshot shows the panel and, beside it, the same pixels the headless
+// run renders for that camera. All under the validation layers. Built once the renderer's
+// implementation is merged (it needs the tessera-view binary).
+#include "ViewerTestUtil.h"
+#include "pipeline/Bake.h"
+#include "synth/SynthCapture.h"
+#include "tessera/format/PackageReader.h"
+
+namespace tessera::app::test {
+namespace {
+
+struct Scene {
+    fs::path package;
+    std::string error;
+    std::vector<std::string> views;  // input view names
+    std::string heldOut;             // a held-out camera's name
+    int heldOutWidth = 0, heldOutHeight = 0;
+};
+
+const Scene& scene() {
+    static const Scene s = [] {
+        Scene out;
+        const fs::path dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "viewer-scene";
+        fs::create_directories(dir);
+        synth::SynthOptions options;
+        options.out = dir / "capture";
+        options.views = 4;
+        options.testViews = 1;
+        options.width = 192;
+        options.height = 128;
+        options.samples = 1;
+        if (auto r = synth::runSynth(options); !r) {
+            out.error = r.error().message;
+            return out;
+        }
+        out.package = dir / "scene.tpk";
+        if (auto r = baker::bakeCapture(options.out, out.package, {}); !r) {
+            out.error = r.error().message;
+            return out;
+        }
+        auto reader = format::PackageReader::open(out.package);
+        if (!reader) {
+            out.error = reader.error().message;
+            return out;
+        }
+        for (uint32_t v = 0; v < reader->viewCount(); ++v) out.views.push_back(reader->camera(v)->name);
+        const auto meta = *reader->metadata();
+        const auto& test = meta.at("test_cameras").at(0);
+        out.heldOut = test.at("name").get<std::string>();
+        out.heldOutWidth = test.at("width").get<int>();
+        out.heldOutHeight = test.at("height").get<int>();
+        return out;
+    }();
+    return s;
+}
+
+class ViewerScene : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(scene().error.empty()) << scene().error;
+        m_dir = scratchDir(fmt::format("scene-{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    }
+    static RunResult view(std::vector<std::string> args) {
+        args.insert(args.begin(), scene().package.string());
+        args.push_back("--validation");
+        return runCommand(commandLine(fs::path(TESSERA_BIN_DIR) / "tessera-view", args));
+    }
+    static void expectClean(const RunResult& r) {
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        EXPECT_NE(r.output.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.output;
+    }
+    fs::path m_dir;
+};
+
+// Standard deviation of the green channel: a rendered scene is not a flat colour.
+double spread(const Png& png) {
+    double sum = 0, sq = 0;
+    const double n = static_cast<double>(png.width) * png.height;
+    for (int y = 0; y < png.height; ++y)
+        for (int x = 0; x < png.width; ++x) {
+            const double g = png.at(x, y)[1];
+            sum += g;
+            sq += g * g;
+        }
+    return std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n)));
+}
+
+TEST_F(ViewerScene, HeadlessDefaultWalkthroughWritesEveryFrame) {
+    const RunResult r = view({"--headless", "--out", (m_dir / "walk").string(), "--size", "64x48", "--fps", "1"});
+    expectClean(r);
+    // Views 2 s apart: 2 (n - 1) s of path, one frame per second plus the first.
+    const int frames = 2 * (static_cast<int>(scene().views.size()) - 1) + 1;
+    for (int i = 0; i < frames; ++i) {
+        const Png png = readPng(m_dir / "walk" / fmt::format("frame_{:04d}.png", i));
+        ASSERT_EQ(png.width, 64) << i << "\n" << r.output;
+        ASSERT_EQ(png.height, 48) << i;
+        EXPECT_GT(spread(png), 5.0) << "frame " << i << " looks empty";
+    }
+    EXPECT_FALSE(fs::exists(m_dir / "walk" / fmt::format("frame_{:04d}.png", frames)));
+}
+
+TEST_F(ViewerScene, CameraOfHeldOutAndInputViews) {
+    const RunResult held = view({"--headless", "--out", (m_dir / "held").string(), "--camera-of", scene().heldOut});
+    expectClean(held);
+    const Png png = readPng(m_dir / "held" / "frame_0000.png");
+    EXPECT_EQ(png.width, scene().heldOutWidth);
+    EXPECT_EQ(png.height, scene().heldOutHeight);
+    EXPECT_GT(spread(png), 5.0);
+
+    const std::string& input = scene().views.at(1);
+    const RunResult plain = view({"--headless", "--out", (m_dir / "plain").string(), "--camera-of", input, "--mode", "fplan"});
+    expectClean(plain);
+    const RunResult tinted = view({"--headless", "--out", (m_dir / "tint").string(), "--camera-of", input, "--mode", "fplan", "--tint"});
+    expectClean(tinted);
+    const Png a = readPng(m_dir / "plain" / "frame_0000.png");
+    const Png b = readPng(m_dir / "tint" / "frame_0000.png");
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    EXPECT_NE(a.rgba, b.rgba) << "--tint changed nothing";
+}
+
+TEST_F(ViewerScene, ScreenshotShowsThePanelAndTheScene) {
+    if (!haveProgram("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+    constexpr int kWidth = 640, kHeight = 400;
+    const std::string size = fmt::format("{}x{}", kWidth, kHeight);
+    const fs::path shot = m_dir / "tessera-view.png";
+    const RunResult r = runCommand(fmt::format(
+        "xvfb-run -a -s {} {}", shellQuote("-screen 0 1280x800x24"),
+        commandLine(fs::path(TESSERA_BIN_DIR) / "tessera-view",
+                    {scene().package.string(), "--screenshot", shot.string(), "--size", size, "--validation"})));
+    expectClean(r);
+    const Png png = readPng(shot);
+    ASSERT_EQ(png.width, kWidth);
+    ASSERT_EQ(png.height, kHeight);
+    // The window starts at the first view of the default walkthrough: the headless run's
+    // first frame at the same size is the same camera.
+    const RunResult headless = view({"--headless", "--out", (m_dir / "walk").string(), "--size", size, "--fps", "0.01"});
+    expectClean(headless);
+    const Png reference = readPng(m_dir / "walk" / "frame_0000.png");
+    ASSERT_EQ(reference.width, kWidth);
+    double sceneDiff = 0, panelDiff = 0;
+    int sceneCount = 0, panelCount = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            double d = 0;
+            for (int c = 0; c < 3; ++c) d += std::abs(int(png.at(x, y)[c]) - int(reference.at(x, y)[c]));
+            if (x >= kWidth - 150) {
+                sceneDiff += d / 3;
+                ++sceneCount;
+            } else if (x >= 20 && x < 200 && y >= 20 && y < 200) {
+                panelDiff += d / 3;
+                ++panelCount;
+            }
+        }
+    sceneDiff /= sceneCount;
+    panelDiff /= panelCount;
+    std::cout << "mean |screenshot - headless|: beside the panel " << sceneDiff << ", in the panel " << panelDiff << "\n";
+    EXPECT_LT(sceneDiff, 3.0) << "the window does not show the rendered scene";
+    EXPECT_GT(panelDiff, 20.0) << "the panel is not drawn over the scene";
+    EXPECT_GT(spread(png), 5.0);
+
+    const fs::path artifacts = fs::path(TESSERA_TEST_OUTPUT_DIR) / "screenshots";
+    fs::create_directories(artifacts);
+    fs::copy_file(shot, artifacts / "tessera-view.png", fs::copy_options::overwrite_existing);
+    std::cout << "screenshot: " << (artifacts / "tessera-view.png").string() << "\n";
+}
+
+}  // namespace
+}  // namespace tessera::app::test
