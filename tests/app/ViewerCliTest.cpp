@@ -98,6 +98,22 @@ TEST_P(ViewerCli, HelpListsModesAndDefaults) {
         EXPECT_NE(r.output.find(needle), std::string::npos) << needle << "\n" << r.output;
 }
 
+TEST_P(ViewerCli, NoVulkanDriverSaysWhatToInstall) {
+    // The loader finds no driver at all: the message points at scripts/setup.
+    const RunResult r = runCommand("VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json " +
+                                   commandLine(m_program, {fixturePackage().string(), "--headless", "--out", m_dir.string()}));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(r.output.rfind("error: vulkan: ", 0), 0u) << r.output;
+    EXPECT_NE(r.output.find("install the packages scripts/setup installs"), std::string::npos) << r.output;
+}
+
+TEST_P(ViewerCli, NoDisplaySaysToUseHeadless) {
+    const RunResult r = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + commandLine(m_program, {fixturePackage().string()}));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_EQ(r.output.rfind("error: ", 0), 0u) << r.output;
+    EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
+}
+
 INSTANTIATE_TEST_SUITE_P(Programs, ViewerCli, ::testing::Values("tessera-view", "fake-view"),
                          [](const auto& p) { return p.param == "fake-view" ? std::string("Fake") : std::string("Real"); });
 

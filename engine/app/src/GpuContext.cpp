@@ -12,7 +12,7 @@ Result<vk::Instance> createInstance(const GpuContextOptions& options) {
     instanceOptions.extensions = options.instanceExtensions;
     auto instance = vk::Instance::create(instanceOptions);
     if (!instance)
-        return makeError("cannot start Vulkan: {} (install the packages scripts/setup installs)",
+        return makeError("vulkan: cannot start Vulkan: {} (install the packages scripts/setup installs)",
                          instance.error().message);
     return instance;
 }
@@ -30,7 +30,9 @@ Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
     vk::DeviceOptions deviceOptions;
     deviceOptions.deviceIndex = options.deviceIndex;
     deviceOptions.surface = surface;
-    TESSERA_TRY(auto device, vk::Device::create(instance, deviceOptions));
+    auto created = vk::Device::create(instance, deviceOptions);
+    if (!created) return created.error().withContext("vulkan");
+    auto device = std::move(created).value();
     logVerbose("Vulkan device: {}", device->info().name);
     return device;
 }
