@@ -5,6 +5,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 find_package(CLI11 REQUIRED)
 find_package(glfw3 REQUIRED)
 add_library(tessera_viewer
+  src/Bench.cpp
   src/FlyCamera.cpp
   src/FramePresenter.cpp
   src/GpuContext.cpp

@@ -88,6 +88,14 @@ TEST_F(HeadlessFake, UnknownCameraOfNameListsTheNames) {
     EXPECT_NE(r.output.find("view_0, view_1, view_2, held_out (held out)"), std::string::npos) << r.output;
 }
 
+TEST_F(HeadlessFake, BenchReportsEveryMode) {
+    const RunResult r = run({"--bench", "--bench-frames", "5", "--size", "64x48", "--validation"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    for (const char* mode : {"\nselective ", "\nfplan ", "\nplan ", "\nswarp "})
+        EXPECT_NE(r.output.find(mode), std::string::npos) << mode << r.output;
+    EXPECT_NE(r.output.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.output;
+}
+
 TEST_F(HeadlessFake, VideoThroughFfmpeg) {
     if (!haveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
     const fs::path video = m_dir / "walk.mp4";

@@ -121,6 +121,14 @@ TEST_F(ViewerScene, CameraOfHeldOutAndInputViews) {
     EXPECT_NE(a.rgba, b.rgba) << "--tint changed nothing";
 }
 
+TEST_F(ViewerScene, BenchRunsEveryModeCleanly) {
+    const RunResult r = view({"--bench", "--bench-frames", "4", "--size", "160x112"});
+    expectClean(r);
+    std::cout << r.output;
+    for (const char* mode : {"\nselective ", "\nfplan ", "\nplan ", "\nswarp "})
+        EXPECT_NE(r.output.find(mode), std::string::npos) << mode << r.output;
+}
+
 TEST_F(ViewerScene, ScreenshotShowsThePanelAndTheScene) {
     if (!haveProgram("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
     constexpr int kWidth = 640, kHeight = 400;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "Bench.h"
 #include "Headless.h"
 #include "SceneCameras.h"
 #include "ViewerOptions.h"
@@ -29,6 +30,7 @@ Status run(const ViewerOptions& o, const RendererFactory& factory) {
     if (!isBuiltinPath(o.path)) {
         TESSERA_TRY(path, ibr::CameraPath::load(o.path));
     }
+    if (o.bench) return runBench(o, factory);
     return o.headless ? runHeadless(o, factory, path) : runWindowed(o, factory);
 }
 

@@ -30,6 +30,13 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->capture_default_str()
         ->group(headless);
     app.add_option("--video", o.video, "Also encode the frames as an MP4 (H.264, needs ffmpeg)")->group(headless);
+    app.add_flag("--bench", o.bench,
+                 "Measure FPS and time per pass of every mode along the default walkthrough (--size, default 1280x720)")
+        ->group(headless);
+    app.add_option("--bench-frames", o.benchFrames, "Frames per mode for --bench")
+        ->check(CLI::Range(3, 100000))
+        ->capture_default_str()
+        ->group(headless);
     app.add_option("--camera-of", o.cameraOf,
                    "Render exactly the camera of the input or held-out view NAME (one frame, its size unless --size)")
         ->group(headless);
@@ -46,6 +53,12 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
 }
 
 Status validateOptions(const ViewerOptions& o) {
+    if (o.bench) {
+        if (o.headless || !o.out.empty() || !o.screenshot.empty())
+            return makeError("--bench renders on its own: drop --headless, --out and --screenshot");
+        if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
+        return {};
+    }
     if (o.headless && o.out.empty()) return makeError("--headless needs --out DIR");
     if (!o.headless && (!o.out.empty() || !o.video.empty() || !o.cameraOf.empty() || !o.path.empty()))
         return makeError("--out, --path, --video and --camera-of need --headless");

@@ -27,6 +27,8 @@ struct ViewerOptions {
     std::string video;
     std::string cameraOf;
     bool labelTint = false;
+    bool bench = false;  // --bench: FPS and time per pass of every mode
+    int benchFrames = 60;
     // Windowed.
     std::string screenshot;
     int screenshotFrames = 5;
