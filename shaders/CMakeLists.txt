@@ -2,5 +2,11 @@ tessera_add_shaders(tessera_shaders
   fullscreen.vert
   fullscreen_uv.frag
   fill.comp
+  planar.vert
+  planar.frag
+  warp.vert
+  warp.frag
+  blend.comp
+  pullpush.comp
 )
 add_library(tessera::shaders ALIAS tessera_shaders)

@@ -1,0 +1,221 @@
+// Recording one frame: uniforms, SWARP solve, the layer passes (planar batches, then warp
+// batches), the blend, pull-push hole filling, and the output's final layout.
+#include <chrono>
+#include <cstring>
+
+#include "SelectiveRenderer.h"
+#include "WarpSolve.h"
+#include "tessera/vulkan/Barriers.h"
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/OffscreenTarget.h"
+
+namespace tessera::renderer {
+namespace {
+
+gpu::vec4 row(const Eigen::Matrix<double, 3, 4>& m, int r) {
+    return {float(m(r, 0)), float(m(r, 1)), float(m(r, 2)), float(m(r, 3))};
+}
+gpu::vec4 vec(const Eigen::Vector3d& v) {
+    return {float(v.x()), float(v.y()), float(v.z()), 0.0f};
+}
+
+constexpr float kDepthTolerance = 0.05f;  // relative: fragments within 5 % of the nearest
+constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
+constexpr float kBlendViews = 2.0f;        // Chaurasia blends the two best
+
+uint32_t groups(uint32_t n) { return (n + 7) / 8; }
+
+void computeBarrier(VkCommandBuffer cmd) {
+    vk::memoryBarrier(cmd,
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT},
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT});
+}
+
+}  // namespace
+
+Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
+                                 const RenderSettings& settings, const std::vector<int>& chosen) {
+    using Clock = std::chrono::steady_clock;
+    const RendererPipelines& p = *m_pipelines;
+    FrameTargets& t = *m_targets;
+    const VkExtent2D extent = t.extent;
+    const size_t mode = size_t(settings.mode);
+
+    // Uniforms.
+    gpu::FrameUniforms u{};
+    const auto proj = camera.projectionMatrix();
+    u.novelProj0 = row(proj, 0);
+    u.novelProj1 = row(proj, 1);
+    u.novelProj2 = row(proj, 2);
+    const Eigen::Matrix3d ray = camera.rotation().transpose() * camera.Kinv();
+    u.novelRay0 = vec(ray.row(0).transpose());
+    u.novelRay1 = vec(ray.row(1).transpose());
+    u.novelRay2 = vec(ray.row(2).transpose());
+    u.novelCentre = vec(camera.centre());
+    u.viewport = {float(extent.width), float(extent.height), float(1e-3 * m_spacing),
+                  float(chosen.size())};
+    u.blend = {kDepthTolerance, kResolutionWeight, kBlendViews, settings.labelTint ? 1.0f : 0.0f};
+    m_stats.superpixelsDrawn = {};
+    std::vector<std::shared_ptr<const ViewData>> data;
+    for (size_t i = 0; i < chosen.size(); ++i) {
+        data.push_back(m_loader->get(chosen[i]));
+        const ibr::Camera& c = data.back()->camera;
+        const auto pm = c.projectionMatrix();
+        u.layers[i] = {row(pm, 0), row(pm, 1), row(pm, 2), vec(c.centre()),
+                       {float(c.width()), float(c.height()), 1.0f / float(c.width()),
+                        1.0f / float(c.height())}};
+        m_stats.superpixelsDrawn[0] += data.back()->modes[mode].fplanCount;
+        m_stats.superpixelsDrawn[1] += data.back()->modes[mode].planCount;
+    }
+    std::memcpy(m_uniforms[slot].mapped(), &u, sizeof(u));
+    TESSERA_CHECK(vk::flushMapped(m_device, m_uniforms[slot].allocation));
+
+    // SWARP: solve on worker threads, one vertex range per layer.
+    const auto solveStart = Clock::now();
+    std::vector<WarpVertex> vertices;
+    std::array<uint32_t, gpu::kMaxLayers> first{}, count{};
+    for (size_t i = 0; i < data.size(); ++i) {
+        first[i] = uint32_t(vertices.size());
+        m_stats.superpixelsDrawn[2] +=
+            solveWarps(*data[i], data[i]->modes[mode].warps, camera, vertices);
+        count[i] = uint32_t(vertices.size()) - first[i];
+    }
+    m_stats.cpuWarpSolveMs =
+        std::chrono::duration<double, std::milli>(Clock::now() - solveStart).count();
+    vk::Buffer& vb = m_warpVertices[slot];
+    const VkDeviceSize vbBytes = std::max<VkDeviceSize>(vertices.size() * sizeof(WarpVertex), 1024);
+    if (!vb.buffer || vb.size < vbBytes) {
+        vb = {};  // retired: an earlier frame of this slot has finished with it
+        TESSERA_TRY(vb, vk::createBuffer(m_device, vbBytes * 3 / 2, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                         vk::MemoryUsage::Upload, "warp vertices"));
+    }
+    if (!vertices.empty()) {
+        std::memcpy(vb.mapped(), vertices.data(), vertices.size() * sizeof(WarpVertex));
+        TESSERA_CHECK(vk::flushMapped(m_device, vb.allocation));
+    }
+
+    m_timer->beginFrame(cmd, slot);
+    m_timer->begin(cmd, kTimerTotal);
+    // The level chain and the output: first use, or last frame's compute / sampling done.
+    if (!t.initialised) {
+        for (const auto& level : t.levels)
+            vk::transitionImage(cmd, level.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                                VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
+        vk::transitionImage(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                            VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
+        t.initialised = true;
+    } else {
+        computeBarrier(cmd);
+        vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
+                         {VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                          0},
+                         {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT});
+    }
+
+    // Planar batches: every layer is cleared (the blend samples all of them).
+    std::array<VkClearValue, 3> clears{};
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderArea = {{0, 0}, extent};
+    m_timer->begin(cmd, kTimerPlanar);
+    for (size_t i = 0; i < t.layers.size(); ++i) {
+        begin.renderPass = p.clearPass.get();
+        begin.framebuffer = t.layers[i].framebuffer.get();
+        begin.clearValueCount = 3;
+        begin.pClearValues = clears.data();
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        if (i < data.size()) {
+            vk::setViewportAndScissor(cmd, extent);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.planar.get());
+            const std::array sets{m_frameSets[slot], m_gpuViews[size_t(chosen[i])]->set};
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0,
+                                    2, sets.data(), 0, nullptr);
+            const ModeBatches& b = data[i]->modes[mode];
+            const std::array<std::array<uint32_t, 3>, 2> batches{
+                {{b.fplanFirst, b.fplanCount, 1}, {b.planFirst, b.planCount, 2}}};
+            for (const auto& [firstQuad, quads, label] : batches) {
+                if (quads == 0) continue;
+                gpu::LayerPush push{{uint32_t(i), firstQuad, label, 0}};
+                vkCmdPushConstants(cmd, p.layerLayout.get(),
+                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof(push), &push);
+                vkCmdDraw(cmd, quads * 6, 1, 0, 0);
+            }
+        }
+        vkCmdEndRenderPass(cmd);
+    }
+    m_timer->end(cmd, kTimerPlanar);
+
+    // Warp batches, over what the planar batches drew.
+    m_timer->begin(cmd, kTimerWarp);
+    for (size_t i = 0; i < data.size(); ++i) {
+        if (count[i] == 0) continue;
+        begin.renderPass = p.loadPass.get();
+        begin.framebuffer = t.layers[i].framebuffer.get();
+        begin.clearValueCount = 0;
+        begin.pClearValues = nullptr;
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        vk::setViewportAndScissor(cmd, extent);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.warp.get());
+        const std::array sets{m_frameSets[slot], m_gpuViews[size_t(chosen[i])]->set};
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0, 2,
+                                sets.data(), 0, nullptr);
+        const VkBuffer buffer = vb.get();
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+        gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};
+        vkCmdPushConstants(cmd, p.layerLayout.get(),
+                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(push), &push);
+        vkCmdDraw(cmd, count[i], 1, first[i], 0);
+        vkCmdEndRenderPass(cmd);
+    }
+    m_timer->end(cmd, kTimerWarp);
+
+    // Blend into level 0.
+    m_timer->begin(cmd, kTimerBlend);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blend.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blendLayout.get(), 0, 1,
+                            &t.blendSets[slot], 0, nullptr);
+    vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
+    computeBarrier(cmd);
+    m_timer->end(cmd, kTimerBlend);
+
+    // Pull-push (or a plain resolve).
+    m_timer->begin(cmd, kTimerFill);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fill.get());
+    auto dispatch = [&](size_t level, int fillMode, VkExtent2D size) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fillLayout.get(), 0, 1,
+                                &t.fillSets[level], 0, nullptr);
+        const std::array<uint32_t, 4> push{uint32_t(fillMode), 0, 0, 0};
+        vkCmdPushConstants(cmd, p.fillLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
+                           push.data());
+        vkCmdDispatch(cmd, groups(size.width), groups(size.height), 1);
+        computeBarrier(cmd);
+    };
+    const size_t levels = t.levels.size();
+    if (settings.fillHoles && levels > 1) {
+        for (size_t i = 0; i + 1 < levels; ++i)
+            dispatch(i, gpu::kFillModePull, t.levels[i + 1].desc.extent);
+        for (size_t i = levels - 1; i-- > 1;)
+            dispatch(i, gpu::kFillModePush, t.levels[i].desc.extent);
+        dispatch(0, gpu::kFillModePushOut, extent);
+    } else {
+        dispatch(0, gpu::kFillModeResolve, extent);
+    }
+    m_timer->end(cmd, kTimerFill);
+    vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
+                     {VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
+                          VK_PIPELINE_STAGE_TRANSFER_BIT,
+                      VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT});
+    m_timer->end(cmd, kTimerTotal);
+    return {};
+}
+
+}  // namespace tessera::renderer

@@ -1,0 +1,122 @@
+#include "FrameTargets.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/Pipelines.h"
+#include "tessera/vulkan/RenderPass.h"
+
+namespace tessera::renderer {
+namespace {
+
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                const VkDescriptorImageInfo* info, uint32_t count) {
+    VkWriteDescriptorSet w{};
+    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = count;
+    w.descriptorType = type;
+    w.pImageInfo = info;
+    return w;
+}
+
+}  // namespace
+
+Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
+                                          const RendererPipelines& pipelines,
+                                          const std::vector<vk::Buffer>& uniforms) {
+    FrameTargets t;
+    t.extent = extent;
+    const VkImageUsageFlags attachment =
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    for (size_t i = 0; i < t.layers.size(); ++i) {
+        Layer& l = t.layers[i];
+        const std::string name = fmt::format("layer {}", i);
+        TESSERA_TRY(l.colour, vk::createImage(device, {extent, kLayerColourFormat, attachment},
+                                              name + " colour"));
+        TESSERA_TRY(l.depthOut, vk::createImage(device, {extent, kLayerDepthOutFormat, attachment},
+                                                name + " novel depth"));
+        TESSERA_TRY(l.depth, vk::createImage(device,
+                                             {extent, pipelines.depthFormat,
+                                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                              VK_IMAGE_ASPECT_DEPTH_BIT},
+                                             name + " depth"));
+        const std::array views{l.colour.view.get(), l.depthOut.view.get(), l.depth.view.get()};
+        TESSERA_TRY(l.framebuffer, vk::createFramebuffer(device, pipelines.clearPass.get(), views,
+                                                         extent, name + " framebuffer"));
+    }
+    VkExtent2D e = extent;
+    for (int level = 0;; ++level) {
+        TESSERA_TRY(auto image, vk::createImage(device,
+                                                {e, kLevelFormat, VK_IMAGE_USAGE_STORAGE_BIT},
+                                                fmt::format("fill level {}", level)));
+        t.levels.push_back(std::move(image));
+        if (e.width == 1 && e.height == 1) break;
+        e = {std::max(1u, (e.width + 1) / 2), std::max(1u, (e.height + 1) / 2)};
+    }
+    TESSERA_TRY(t.output, vk::createImage(device,
+                                          {extent, VK_FORMAT_R8G8B8A8_UNORM,
+                                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+                                          "renderer output"));
+
+    const auto slots = uint32_t(uniforms.size());
+    const auto levels = uint32_t(t.levels.size());
+    const std::array sizes{
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                             slots * 2 * gpu::kMaxLayers},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slots + 3 * levels}};
+    TESSERA_TRY(t.pool, vk::createDescriptorPool(device, slots + levels, sizes, "frame targets"));
+    std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
+    for (size_t i = 0; i < t.layers.size(); ++i) {
+        colours[i] = {pipelines.nearestSampler.get(), t.layers[i].colour.view.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        depths[i] = {pipelines.nearestSampler.get(), t.layers[i].depthOut.view.get(),
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    const VkDescriptorImageInfo level0{VK_NULL_HANDLE, t.levels[0].view.get(),
+                                       VK_IMAGE_LAYOUT_GENERAL};
+    for (uint32_t s = 0; s < slots; ++s) {
+        TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
+                                                        pipelines.blendSet.get()));
+        const VkDescriptorBufferInfo ubo{uniforms[s].get(), 0, sizeof(gpu::FrameUniforms)};
+        VkWriteDescriptorSet u{};
+        u.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        u.dstSet = set;
+        u.dstBinding = 0;
+        u.descriptorCount = 1;
+        u.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        u.pBufferInfo = &ubo;
+        const std::array writes{
+            u,
+            imageWrite(set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, colours.data(),
+                       gpu::kMaxLayers),
+            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, depths.data(),
+                       gpu::kMaxLayers),
+            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1)};
+        vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+        t.blendSets.push_back(set);
+    }
+    const VkDescriptorImageInfo out{VK_NULL_HANDLE, t.output.view.get(), VK_IMAGE_LAYOUT_GENERAL};
+    for (uint32_t i = 0; i < levels; ++i) {
+        TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
+                                                        pipelines.fillSet.get()));
+        const VkDescriptorImageInfo fine{VK_NULL_HANDLE, t.levels[i].view.get(),
+                                         VK_IMAGE_LAYOUT_GENERAL};
+        const VkDescriptorImageInfo coarse{VK_NULL_HANDLE,
+                                           t.levels[std::min(i + 1, levels - 1)].view.get(),
+                                           VK_IMAGE_LAYOUT_GENERAL};
+        const std::array writes{imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &fine, 1),
+                                imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &coarse, 1),
+                                imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
+        vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+        t.fillSets.push_back(set);
+    }
+    return t;
+}
+
+}  // namespace tessera::renderer

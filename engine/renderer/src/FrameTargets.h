@@ -1,0 +1,36 @@
+#pragma once
+// The per-size GPU targets of a frame, reused frame to frame and recreated when the output
+// size changes: 4 layers (colour, novel depth, depth buffer + framebuffer), the pull-push
+// level chain, the output image, and the descriptor sets of the blend (one per frame slot,
+// each with its own uniform buffer) and of the fill (one per level).
+
+#include <array>
+#include <vector>
+
+#include "RendererPipelines.h"
+#include "SharedTypes.h"
+#include "tessera/vulkan/Memory.h"
+
+namespace tessera::renderer {
+
+struct Layer {
+    vk::Image colour, depthOut, depth;
+    vk::Owned<VkFramebuffer> framebuffer;
+};
+
+struct FrameTargets {
+    VkExtent2D extent{};
+    std::array<Layer, gpu::kMaxLayers> layers;
+    std::vector<vk::Image> levels;  // level 0 at full size, each next one half
+    vk::Image output;
+    bool initialised = false;  // levels and output moved out of UNDEFINED
+    vk::Owned<VkDescriptorPool> pool;
+    std::vector<VkDescriptorSet> blendSets;  // per frame slot
+    std::vector<VkDescriptorSet> fillSets;   // per level: fine = level i, coarse = i + 1
+
+    static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent,
+                                       const RendererPipelines& pipelines,
+                                       const std::vector<vk::Buffer>& uniforms);
+};
+
+}  // namespace tessera::renderer

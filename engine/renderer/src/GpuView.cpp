@@ -1,0 +1,71 @@
+#include "GpuView.h"
+
+#include <array>
+#include <span>
+
+#include <fmt/format.h>
+
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/Pipelines.h"
+
+namespace tessera::renderer {
+
+uint64_t gpuBytesOf(const ViewData& view) {
+    return uint64_t(view.width) * view.height * 8 + view.quads.size() * sizeof(gpu::QuadRecord);
+}
+
+Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                           const ViewData& view, const RendererPipelines& pipelines) {
+    GpuView gpu;
+    const std::string name = fmt::format("view {}", view.index);
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    TESSERA_TRY(gpu.image, vk::createImage(device,
+                                           {{view.width, view.height}, VK_FORMAT_R8G8B8A8_UNORM,
+                                            usage, VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                           name + " image"));
+    TESSERA_TRY(gpu.labels, vk::createImage(device,
+                                            {{view.width, view.height}, VK_FORMAT_R32_UINT, usage,
+                                             VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                            name + " labels"));
+    const VkDeviceSize quadBytes = view.quads.size() * sizeof(gpu::QuadRecord);
+    TESSERA_TRY(gpu.quads, vk::createBuffer(device, quadBytes,
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                            vk::MemoryUsage::GpuOnly, name + " quads"));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.image, std::as_bytes(std::span(view.rgba)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.labels, std::as_bytes(std::span(view.labelIds)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    TESSERA_CHECK(staging.uploadBuffer(
+        cmd, gpu.quads, 0, std::as_bytes(std::span(view.quads)),
+        {VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT}));
+
+    const std::array sizes{VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                           VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+    TESSERA_TRY(gpu.pool, vk::createDescriptorPool(device, 1, sizes, name + " descriptors"));
+    TESSERA_TRY(gpu.set, vk::allocateDescriptorSet(device, gpu.pool.get(), pipelines.viewSet.get()));
+    const VkDescriptorImageInfo images[2] = {
+        {pipelines.linearSampler.get(), gpu.image.view.get(),
+         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+        {pipelines.nearestSampler.get(), gpu.labels.view.get(),
+         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+    const VkDescriptorBufferInfo buffer{gpu.quads.get(), 0, VK_WHOLE_SIZE};
+    std::array<VkWriteDescriptorSet, 3> writes{};
+    for (uint32_t i = 0; i < 3; ++i) {
+        writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        writes[i].dstSet = gpu.set;
+        writes[i].dstBinding = i;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = i < 2 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                         : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        if (i < 2) writes[i].pImageInfo = &images[i];
+        else writes[i].pBufferInfo = &buffer;
+    }
+    vkUpdateDescriptorSets(device.handle(), 3, writes.data(), 0, nullptr);
+    gpu.bytes = gpu.image.allocation.size + gpu.labels.allocation.size + gpu.quads.allocation.size;
+    return gpu;
+}
+
+}  // namespace tessera::renderer

@@ -1,0 +1,29 @@
+#pragma once
+// One input view resident on the GPU: its image, label map (R32UI), quad records and the
+// descriptor set the layer passes bind. Uploaded through the frame's staging ring.
+
+#include <cstdint>
+
+#include "RendererPipelines.h"
+#include "ViewData.h"
+#include "tessera/vulkan/Memory.h"
+#include "tessera/vulkan/StagingRing.h"
+
+namespace tessera::renderer {
+
+struct GpuView {
+    vk::Image image, labels;
+    vk::Buffer quads;
+    vk::Owned<VkDescriptorPool> pool;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    uint64_t bytes = 0;
+    uint64_t lastUsed = 0;  // frame counter, for LRU eviction
+};
+
+// The device bytes uploadView() will allocate for `view` (the budget check before it).
+uint64_t gpuBytesOf(const ViewData& view);
+
+Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                           const ViewData& view, const RendererPipelines& pipelines);
+
+}  // namespace tessera::renderer

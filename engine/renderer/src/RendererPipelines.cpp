@@ -1,0 +1,158 @@
+#include "RendererPipelines.h"
+
+#include <array>
+
+#include <tessera/shaders/Shaders.h>
+
+#include "SharedTypes.h"
+#include "WarpVertex.h"
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/Memory.h"
+#include "tessera/vulkan/Pipelines.h"
+#include "tessera/vulkan/RenderPass.h"
+#include "tessera/vulkan/VulkanCheck.h"
+
+namespace tessera::renderer {
+namespace {
+
+Result<vk::Owned<VkRenderPass>> createLayerPass(vk::Device& device, VkFormat depthFormat,
+                                                bool clear, const char* name) {
+    const VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    const VkImageLayout initialColour =
+        clear ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    std::array<VkAttachmentDescription, 3> a{};
+    const VkFormat formats[3] = {kLayerColourFormat, kLayerDepthOutFormat, depthFormat};
+    for (size_t i = 0; i < 3; ++i) {
+        a[i].format = formats[i];
+        a[i].samples = VK_SAMPLE_COUNT_1_BIT;
+        a[i].loadOp = load;
+        a[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        a[i].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        a[i].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        a[i].initialLayout = initialColour;
+        a[i].finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    }
+    a[2].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED
+                               : VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    a[2].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkAttachmentReference colourRefs[2] = {{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
+                                                 {1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL}};
+    const VkAttachmentReference depthRef{2, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 2;
+    subpass.pColorAttachments = colourRefs;
+    subpass.pDepthStencilAttachment = &depthRef;
+
+    const VkPipelineStageFlags attachmentStages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                                  VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                                  VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    const VkAccessFlags attachmentAccess =
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+    VkSubpassDependency deps[2]{};
+    // Before: the previous pass on these attachments and the blend that sampled them.
+    deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+    deps[0].dstSubpass = 0;
+    deps[0].srcStageMask = attachmentStages | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+    deps[0].srcAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    deps[0].dstStageMask = attachmentStages;
+    deps[0].dstAccessMask = attachmentAccess;
+    // After: the blend (compute) samples the layers, or the next layer pass loads them.
+    deps[1].srcSubpass = 0;
+    deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+    deps[1].srcStageMask = attachmentStages;
+    deps[1].srcAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | attachmentStages;
+    deps[1].dstAccessMask = VK_ACCESS_SHADER_READ_BIT | attachmentAccess;
+    VkRenderPassCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+    info.attachmentCount = 3;
+    info.pAttachments = a.data();
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 2;
+    info.pDependencies = deps;
+    VkRenderPass pass = VK_NULL_HANDLE;
+    TESSERA_VK_CHECK(vkCreateRenderPass, device.handle(), &info, nullptr, &pass);
+    return vk::Owned<VkRenderPass>(device, pass, name);
+}
+
+VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, uint32_t count,
+                                     VkShaderStageFlags stages) {
+    return VkDescriptorSetLayoutBinding{index, type, count, stages, nullptr};
+}
+
+}  // namespace
+
+Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
+    RendererPipelines p;
+    TESSERA_TRY(p.depthFormat, vk::chooseDepthFormat(device));
+    TESSERA_TRY(p.clearPass, createLayerPass(device, p.depthFormat, true, "layer clear pass"));
+    TESSERA_TRY(p.loadPass, createLayerPass(device, p.depthFormat, false, "layer load pass"));
+
+    const VkShaderStageFlags graphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
+    const std::array frameBindings{binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, graphics)};
+    TESSERA_TRY(p.frameSet, vk::createDescriptorSetLayout(device, frameBindings, "frame set"));
+    const std::array viewBindings{
+        binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
+        binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
+        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT)};
+    TESSERA_TRY(p.viewSet, vk::createDescriptorSetLayout(device, viewBindings, "view set"));
+    const std::array blendBindings{
+        binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, compute),
+        binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
+        binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
+        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+    TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
+    const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
+                                  binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
+                                  binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+    TESSERA_TRY(p.fillSet, vk::createDescriptorSetLayout(device, fillBindings, "fill set"));
+
+    const std::array layerSets{p.frameSet.get(), p.viewSet.get()};
+    const std::array layerPush{VkPushConstantRange{graphics, 0, sizeof(gpu::LayerPush)}};
+    TESSERA_TRY(p.layerLayout,
+                vk::createPipelineLayout(device, layerSets, layerPush, "layer pipeline layout"));
+    const std::array blendSets{p.blendSet.get()};
+    TESSERA_TRY(p.blendLayout, vk::createPipelineLayout(device, blendSets, {}, "blend layout"));
+    const std::array fillSets{p.fillSet.get()};
+    const std::array fillPush{VkPushConstantRange{compute, 0, 16}};
+    TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, fillPush, "fill layout"));
+
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = p.layerLayout.get();
+    desc.renderPass = p.clearPass.get();
+    desc.colourAttachments = 2;
+    desc.depthTest = true;
+    desc.depthWrite = true;
+    desc.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: near / z
+    desc.vertexSpirv = shaders::planar_vert;
+    desc.fragmentSpirv = shaders::planar_frag;
+    TESSERA_TRY(p.planar, vk::createGraphicsPipeline(device, desc, "planar pipeline"));
+    desc.vertexSpirv = shaders::warp_vert;
+    desc.fragmentSpirv = shaders::warp_frag;
+    desc.vertexBindings = {{0, sizeof(WarpVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = {
+        {0, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(WarpVertex, novel))},
+        {1, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(WarpVertex, source))},
+        {2, 0, VK_FORMAT_R32_SFLOAT, uint32_t(offsetof(WarpVertex, depth))},
+        {3, 0, VK_FORMAT_R32_UINT, uint32_t(offsetof(WarpVertex, id))}};
+    TESSERA_TRY(p.warp, vk::createGraphicsPipeline(device, desc, "warp pipeline"));
+    TESSERA_TRY(p.blend, vk::createComputePipeline(device, p.blendLayout.get(), shaders::blend_comp,
+                                                   "blend pipeline"));
+    TESSERA_TRY(p.fill, vk::createComputePipeline(device, p.fillLayout.get(),
+                                                  shaders::pullpush_comp, "pull-push pipeline"));
+    TESSERA_TRY(p.linearSampler, vk::createSampler(device, VK_FILTER_LINEAR,
+                                                   VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f,
+                                                   "linear sampler"));
+    TESSERA_TRY(p.nearestSampler, vk::createSampler(device, VK_FILTER_NEAREST,
+                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f,
+                                                    "nearest sampler"));
+    return p;
+}
+
+}  // namespace tessera::renderer

@@ -1,0 +1,36 @@
+#pragma once
+// The renderer's fixed GPU objects: the layer render passes (clear and load variants, the
+// same attachments), descriptor set layouts, pipeline layouts, pipelines and samplers.
+
+#include <vulkan/vulkan.h>
+
+#include "tessera/core/Result.h"
+#include "tessera/vulkan/Owned.h"
+
+namespace tessera::vk {
+class Device;
+}
+
+namespace tessera::renderer {
+
+// Layer attachments: 0 colour RGBA8 (rgb, label code), 1 depth R32F (novel z), 2 depth.
+inline constexpr VkFormat kLayerColourFormat = VK_FORMAT_R8G8B8A8_UNORM;
+inline constexpr VkFormat kLayerDepthOutFormat = VK_FORMAT_R32_SFLOAT;
+inline constexpr VkFormat kLevelFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+struct RendererPipelines {
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+    vk::Owned<VkRenderPass> clearPass;  // planar batches: clears, ends SHADER_READ_ONLY
+    vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
+    vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
+    vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image, 1 labels, 2 quads
+    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 level 0
+    vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output
+    vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
+    vk::Owned<VkPipeline> planar, warp, blend, fill;
+    vk::Owned<VkSampler> linearSampler, nearestSampler;
+
+    static Result<RendererPipelines> create(vk::Device& device);
+};
+
+}  // namespace tessera::renderer

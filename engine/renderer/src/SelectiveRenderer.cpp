@@ -1,0 +1,256 @@
+#include "SelectiveRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "tessera/vulkan/Commands.h"
+#include "tessera/vulkan/Device.h"
+#include "tessera/vulkan/Pipelines.h"
+#include "tessera/vulkan/Transfer.h"
+
+namespace tessera::renderer {
+namespace {
+
+constexpr VkDeviceSize kStagingBytesPerFrame = 8ull << 20;
+constexpr int kUploadsPerFrame = 2;  // a frame never stalls on more than this much copying
+
+Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reader) {
+    TESSERA_TRY(auto meta, reader.metadata());
+    std::vector<TestCamera> out;
+    if (!meta.contains("test_cameras")) return out;
+    try {
+        for (const auto& t : meta.at("test_cameras")) {
+            format::CameraRecord r;
+            r.width = t.at("width").get<uint32_t>();
+            r.height = t.at("height").get<uint32_t>();
+            r.fx = t.at("fx");
+            r.fy = t.at("fy");
+            r.cx = t.at("cx");
+            r.cy = t.at("cy");
+            r.rotation = t.at("rotation").get<std::array<double, 4>>();
+            r.translation = t.at("translation").get<std::array<double, 3>>();
+            out.push_back({t.at("name").get<std::string>(),
+                           std::filesystem::path(t.value("image", std::string())),
+                           cameraFromRecord(r)});
+        }
+    } catch (const std::exception& e) {
+        return makeError("{}: bad test_cameras metadata: {}", reader.name(), e.what());
+    }
+    return out;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::open(vk::Device& device,
+                                                 const std::filesystem::path& package,
+                                                 const RendererOptions& options) {
+    return SelectiveRenderer::create(device, package, options);
+}
+
+Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
+                                                            const std::filesystem::path& package,
+                                                            const RendererOptions& options) {
+    std::unique_ptr<SelectiveRenderer> r(new SelectiveRenderer(device));
+    r->m_options = options;
+    r->m_options.viewsPerFrame = std::clamp(options.viewsPerFrame, 1, gpu::kMaxLayers);
+    TESSERA_TRY(auto reader, format::PackageReader::open(package));
+    r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
+    for (uint32_t v = 0; v < r->m_reader->viewCount(); ++v) {
+        TESSERA_TRY(auto cam, r->m_reader->camera(v));
+        r->m_views.push_back({cam.name, cameraFromRecord(cam)});
+        r->m_poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
+    }
+    TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));
+    r->m_spacing = ibr::medianCameraSpacing(r->m_poses);
+    r->m_gpuViews.resize(r->m_views.size());
+    int threads = options.loaderThreads;
+    if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
+    r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads);
+
+    TESSERA_TRY(r->m_pipelines, RendererPipelines::create(device));
+    TESSERA_TRY(r->m_staging, vk::StagingRing::create(device, kStagingBytesPerFrame));
+    TESSERA_TRY(r->m_timer, vk::GpuTimer::create(device, kTimerPasses));
+    const uint32_t slots = device.framesInFlight();
+    const std::array sizes{VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots}};
+    TESSERA_TRY(r->m_framePool, vk::createDescriptorPool(device, slots, sizes, "frame sets"));
+    for (uint32_t s = 0; s < slots; ++s) {
+        TESSERA_TRY(auto ubo, vk::createBuffer(device, sizeof(gpu::FrameUniforms),
+                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                               vk::MemoryUsage::Upload, "frame uniforms"));
+        TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, r->m_framePool.get(),
+                                                        r->m_pipelines->frameSet.get()));
+        const VkDescriptorBufferInfo info{ubo.get(), 0, sizeof(gpu::FrameUniforms)};
+        VkWriteDescriptorSet w{};
+        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        w.dstSet = set;
+        w.dstBinding = 0;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &info;
+        vkUpdateDescriptorSets(device.handle(), 1, &w, 0, nullptr);
+        r->m_uniforms.push_back(std::move(ubo));
+        r->m_frameSets.push_back(set);
+        r->m_warpVertices.emplace_back();
+    }
+    return std::unique_ptr<Renderer>(std::move(r));
+}
+
+SelectiveRenderer::~SelectiveRenderer() {
+    m_loader.reset();  // joins the workers before the reader goes
+}
+
+std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
+                                         const std::vector<int>& candidates, int count) const {
+    ibr::ViewSelectionOptions options;
+    options.count = count;
+    options.distanceScale = m_spacing;
+    std::vector<ibr::ViewPose> poses;
+    for (int v : candidates) poses.push_back(m_poses[size_t(v)]);
+    std::vector<int> out;
+    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses, options))
+        out.push_back(candidates[size_t(i)]);
+    return out;
+}
+
+void SelectiveRenderer::prefetch(const ibr::Camera& camera) {
+    std::vector<int> all;
+    for (size_t v = 0; v < m_views.size(); ++v)
+        if (!m_loader->failed(int(v))) all.push_back(int(v));
+    // A few beyond the frame's own views, so that moving on finds them decoded.
+    m_loader->request(rank(camera, all, m_options.viewsPerFrame + 2));
+}
+
+bool SelectiveRenderer::makeRoom(uint64_t bytes, const std::vector<int>& keep) {
+    while (m_residentBytes + bytes > m_options.gpuBudgetBytes) {
+        int victim = -1;
+        for (size_t v = 0; v < m_gpuViews.size(); ++v) {
+            if (!m_gpuViews[v] || std::count(keep.begin(), keep.end(), int(v))) continue;
+            if (victim < 0 || m_gpuViews[v]->lastUsed < m_gpuViews[size_t(victim)]->lastUsed)
+                victim = int(v);
+        }
+        if (victim < 0) return false;
+        m_residentBytes -= m_gpuViews[size_t(victim)]->bytes;
+        m_gpuViews[size_t(victim)].reset();  // retired: in-flight frames keep it alive
+    }
+    return true;
+}
+
+Status SelectiveRenderer::upload(VkCommandBuffer cmd, vk::StagingRing& staging, int view) {
+    auto data = m_loader->get(view);
+    if (!data || m_gpuViews[size_t(view)]) return {};
+    TESSERA_TRY(auto gpuView, uploadView(m_device, staging, cmd, *data, *m_pipelines));
+    gpuView.lastUsed = m_frame;
+    m_residentBytes += gpuView.bytes;
+    m_gpuViews[size_t(view)] = std::move(gpuView);
+    return {};
+}
+
+Status SelectiveRenderer::waitForViews(const ibr::Camera& camera) {
+    std::vector<int> needed;
+    for (;;) {
+        std::vector<int> all;
+        for (size_t v = 0; v < m_views.size(); ++v)
+            if (!m_loader->failed(int(v))) all.push_back(int(v));
+        needed = rank(camera, all, m_options.viewsPerFrame);
+        m_loader->wait(needed);
+        if (std::none_of(needed.begin(), needed.end(), [&](int v) { return m_loader->failed(v); }))
+            break;
+    }
+    std::vector<int> missing;
+    uint64_t bytes = 0;
+    for (int v : needed)
+        if (!m_gpuViews[size_t(v)]) {
+            missing.push_back(v);
+            bytes += gpuBytesOf(*m_loader->get(v));
+        }
+    if (missing.empty()) return {};
+    // Whatever fits: with a tiny budget the nearest views come first.
+    TESSERA_TRY(auto staging, vk::StagingRing::create(m_device, bytes + (1 << 16)));
+    staging.beginFrame(0);
+    return vk::submitOnce(m_device, [&](VkCommandBuffer cmd) -> Status {
+        for (int v : missing) {
+            if (!makeRoom(gpuBytesOf(*m_loader->get(v)), needed)) break;
+            TESSERA_CHECK(upload(cmd, staging, v));
+        }
+        return {};
+    });
+}
+
+Status SelectiveRenderer::ensureTargets(VkExtent2D extent) {
+    if (m_targets && m_targets->extent.width == extent.width &&
+        m_targets->extent.height == extent.height)
+        return {};
+    m_targets.reset();
+    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms));
+    return {};
+}
+
+void SelectiveRenderer::readTimer(uint32_t slot) {
+    auto times = m_timer->read(slot);
+    if (!times) return;
+    auto ms = [&](uint32_t pass) { return (*times)[pass].value_or(0.0); };
+    m_stats.gpuPlanarMs = ms(kTimerPlanar);
+    m_stats.gpuWarpMs = ms(kTimerWarp);
+    m_stats.gpuBlendMs = ms(kTimerBlend);
+    m_stats.gpuHoleFillMs = ms(kTimerFill);
+    m_stats.gpuTotalMs = ms(kTimerTotal);
+}
+
+Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,
+                                      const RenderSettings& settings) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    if (camera.width() <= 0 || camera.height() <= 0 || camera.width() > 16384 ||
+        camera.height() > 16384)
+        return makeError("renderer: bad output size {}x{}", camera.width(), camera.height());
+    const uint32_t slot = uint32_t(m_frame % m_device.framesInFlight());
+    ++m_frame;
+    // The caller's frame ring waited for this slot's fence: its resources are free again.
+    readTimer(slot);
+    m_staging->beginFrame(slot);
+    TESSERA_CHECK(ensureTargets({uint32_t(camera.width()), uint32_t(camera.height())}));
+
+    prefetch(camera);
+    std::vector<int> all, resident;
+    for (size_t v = 0; v < m_views.size(); ++v)
+        if (!m_loader->failed(int(v))) all.push_back(int(v));
+    const std::vector<int> wanted = rank(camera, all, m_options.viewsPerFrame);
+    int uploads = 0;
+    for (int v : wanted) {
+        if (uploads >= kUploadsPerFrame || m_gpuViews[size_t(v)] || !m_loader->get(v)) continue;
+        if (!makeRoom(gpuBytesOf(*m_loader->get(v)), wanted)) break;
+        TESSERA_CHECK(upload(cmd, *m_staging, v));
+        ++uploads;
+    }
+    for (size_t v = 0; v < m_gpuViews.size(); ++v)
+        if (m_gpuViews[v]) resident.push_back(int(v));
+    const std::vector<int> chosen = rank(camera, resident, m_options.viewsPerFrame);
+    for (int v : chosen) m_gpuViews[size_t(v)]->lastUsed = m_frame;
+    const auto selected = Clock::now();
+
+    m_stats.viewsUsed = {-1, -1, -1, -1};
+    for (size_t i = 0; i < chosen.size() && i < 4; ++i) m_stats.viewsUsed[i] = chosen[i];
+    TESSERA_CHECK(record(cmd, slot, camera, settings, chosen));
+
+    m_stats.cpuSelectMs = std::chrono::duration<double, std::milli>(selected - start).count();
+    m_stats.cpuRecordMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count() -
+                          m_stats.cpuSelectMs - m_stats.cpuWarpSolveMs;
+    m_stats.residentViews = int(resident.size());
+    m_stats.pendingLoads = m_loader->pending();
+    m_stats.failedViews = int(m_loader->failures().size());
+    m_stats.gpuBytesResident = m_residentBytes;
+    return {};
+}
+
+Result<std::vector<uint8_t>> SelectiveRenderer::renderToPixels(const ibr::Camera& camera,
+                                                               const RenderSettings& settings) {
+    TESSERA_CHECK(waitForViews(camera));
+    TESSERA_CHECK(vk::submitOnce(m_device, [&](VkCommandBuffer cmd) -> Status {
+        return recordFrame(cmd, camera, settings);
+    }));
+    // The frame has finished: its timestamps can be read now.
+    readTimer(uint32_t((m_frame - 1) % m_device.framesInFlight()));
+    return vk::readbackImage(m_device, m_targets->output, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+}  // namespace tessera::renderer

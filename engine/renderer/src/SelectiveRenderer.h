@@ -1,0 +1,83 @@
+#pragma once
+// The Renderer implementation: streaming state (SelectiveRenderer.cpp) and frame recording
+// (FrameRecorder.cpp).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "FrameTargets.h"
+#include "GpuView.h"
+#include "RendererPipelines.h"
+#include "ViewLoader.h"
+#include "WarpVertex.h"
+#include "tessera/ibr/ViewSelection.h"
+#include "tessera/renderer/Renderer.h"
+#include "tessera/vulkan/GpuTimer.h"
+#include "tessera/vulkan/StagingRing.h"
+
+namespace tessera::renderer {
+
+// GPU timer passes.
+enum TimerPass : uint32_t { kTimerPlanar, kTimerWarp, kTimerBlend, kTimerFill, kTimerTotal,
+                            kTimerPasses };
+
+class SelectiveRenderer final : public Renderer {
+public:
+    static Result<std::unique_ptr<Renderer>> create(vk::Device& device,
+                                                    const std::filesystem::path& package,
+                                                    const RendererOptions& options);
+    ~SelectiveRenderer() override;
+
+    const std::vector<ViewInfo>& views() const override { return m_views; }
+    const std::vector<TestCamera>& testCameras() const override { return m_testCameras; }
+    std::vector<std::string> failedViews() const override { return m_loader->failures(); }
+    void prefetch(const ibr::Camera& camera) override;
+    Status waitForViews(const ibr::Camera& camera) override;
+    Status recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,
+                       const RenderSettings& settings) override;
+    VkImage outputImage() const override { return m_targets ? m_targets->output.get() : nullptr; }
+    VkImageView outputView() const override {
+        return m_targets ? m_targets->output.view.get() : nullptr;
+    }
+    FrameStats lastStats() const override { return m_stats; }
+    Result<std::vector<uint8_t>> renderToPixels(const ibr::Camera& camera,
+                                                const RenderSettings& settings) override;
+
+private:
+    explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
+    // The views selection ranks for `camera` among `candidates` (all views when empty).
+    std::vector<int> rank(const ibr::Camera& camera, const std::vector<int>& candidates,
+                          int count) const;
+    // Evicts least recently used views (not in `keep`) until `bytes` more fit the budget.
+    bool makeRoom(uint64_t bytes, const std::vector<int>& keep);
+    Status upload(VkCommandBuffer cmd, vk::StagingRing& staging, int view);
+    Status ensureTargets(VkExtent2D extent);
+    void readTimer(uint32_t slot);
+    Status record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
+                  const RenderSettings& settings, const std::vector<int>& chosen);
+
+    vk::Device& m_device;
+    RendererOptions m_options;
+    std::shared_ptr<const format::PackageReader> m_reader;
+    std::unique_ptr<ViewLoader> m_loader;
+    std::vector<ViewInfo> m_views;
+    std::vector<ibr::ViewPose> m_poses;
+    std::vector<TestCamera> m_testCameras;
+    double m_spacing = 1;
+    std::vector<std::optional<GpuView>> m_gpuViews;
+    uint64_t m_residentBytes = 0;
+
+    std::optional<RendererPipelines> m_pipelines;
+    std::optional<vk::StagingRing> m_staging;
+    std::optional<vk::GpuTimer> m_timer;
+    std::vector<vk::Buffer> m_uniforms;      // per slot
+    std::vector<vk::Buffer> m_warpVertices;  // per slot, grown on demand
+    vk::Owned<VkDescriptorPool> m_framePool;
+    std::vector<VkDescriptorSet> m_frameSets;  // per slot
+    std::optional<FrameTargets> m_targets;
+    uint64_t m_frame = 0;
+    FrameStats m_stats;
+};
+
+}  // namespace tessera::renderer

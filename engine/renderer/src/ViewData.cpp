@@ -1,0 +1,158 @@
+#include "ViewData.h"
+
+#include <stb_image.h>
+
+#include <cstring>
+
+#include "tessera/renderer/Renderer.h"
+
+namespace tessera::renderer {
+namespace {
+
+constexpr double kSyntheticSampleWeight = 0.5;  // as the baker (GeometryOptions)
+
+enum class Method { None, FPlan, Plan, SWarp };
+
+gpu::QuadRecord quadRecord(const std::array<std::array<float, 3>, 4>& corners, uint32_t id) {
+    gpu::QuadRecord q{};
+    gpu::vec4* out[4] = {&q.corner0, &q.corner1, &q.corner2, &q.corner3};
+    for (size_t c = 0; c < 4; ++c) *out[c] = {corners[c][0], corners[c][1], corners[c][2], 1.0f};
+    q.ids = {id, 0, 0, 0};
+    return q;
+}
+
+Method methodFor(RenderMode mode, uint8_t label, bool hasPlane, bool hasWarp) {
+    switch (mode) {
+        case RenderMode::FPlan: return Method::FPlan;
+        case RenderMode::Plan: return hasPlane ? Method::Plan : Method::FPlan;
+        case RenderMode::SWarp: return hasWarp ? Method::SWarp : Method::FPlan;
+        case RenderMode::Selective:
+            if (label == uint8_t(format::RenderLabel::Plan) && hasPlane) return Method::Plan;
+            if (label == uint8_t(format::RenderLabel::Swarp) && hasWarp) return Method::SWarp;
+            return Method::FPlan;
+    }
+    return Method::FPlan;
+}
+
+Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint32_t width,
+                                         uint32_t height, const std::string& what) {
+    int w = 0, h = 0, channels = 0;
+    stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(image.bytes.data()),
+                                            int(image.bytes.size()), &w, &h, &channels, 4);
+    if (!pixels) return makeError("{}: cannot decode the image: {}", what, stbi_failure_reason());
+    std::vector<uint8_t> rgba(pixels, pixels + size_t(w) * size_t(h) * 4);
+    stbi_image_free(pixels);
+    if (uint32_t(w) != width || uint32_t(h) != height)
+        return makeError("{}: image is {}x{}, the camera says {}x{}", what, w, h, width, height);
+    return rgba;
+}
+
+}  // namespace
+
+ibr::Camera cameraFromRecord(const format::CameraRecord& r) {
+    ibr::Intrinsics k{r.fx, r.fy, r.cx, r.cy, int(r.width), int(r.height)};
+    return ibr::Camera::fromColmap(
+        k, Eigen::Quaterniond(r.rotation[0], r.rotation[1], r.rotation[2], r.rotation[3]),
+        Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2]));
+}
+
+Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader& reader,
+                                                     uint32_t view) {
+    const std::string what = fmt::format("{}: view {}", reader.name(), view);
+    auto data = std::make_shared<ViewData>();
+    data->index = view;
+    TESSERA_TRY(auto camera, reader.camera(view));
+    data->camera = cameraFromRecord(camera);
+    data->width = camera.width;
+    data->height = camera.height;
+    TESSERA_TRY(auto image, reader.colourImage(view));
+    TESSERA_TRY(data->rgba, decodeImage(image, camera.width, camera.height, what));
+    TESSERA_TRY(auto labelMap, reader.labelMap(view));
+    if (labelMap.width != camera.width || labelMap.height != camera.height)
+        return makeError("{}: label map is {}x{}, the image {}x{}", what, labelMap.width,
+                         labelMap.height, camera.width, camera.height);
+    data->labelIds = std::move(labelMap.ids);
+    TESSERA_TRY(auto superpixels, reader.superpixels(view));
+    TESSERA_TRY(auto labels, reader.labels(view));
+    TESSERA_TRY(auto samples, reader.depthSamples(view));
+    TESSERA_TRY(auto meshes, reader.warpMeshes(view));
+    const size_t n = superpixels.size();
+    if (labels.size() != n)
+        return makeError("{}: {} labels for {} superpixels", what, labels.size(), n);
+
+    // Samples grouped by superpixel (the reader checked the ids are in range).
+    std::vector<std::vector<const format::DepthSample*>> bySuperpixel(n);
+    for (const auto& s : samples)
+        if (s.superpixel < n) bySuperpixel[s.superpixel].push_back(&s);
+
+    // Warp systems: the package mesh as a one-cell grid (locateInMesh then searches all
+    // triangles, at load time only), samples weighted as the baker weighs them.
+    std::vector<int> warpOf(n, -1);
+    for (const auto& range : meshes.ranges) {
+        if (range.superpixel >= n || range.triangleCount == 0) continue;
+        const auto& sp = superpixels[range.superpixel];
+        if (sp.flags & format::kSuperpixelNoDepth) continue;
+        ibr::WarpMesh mesh;
+        mesh.box = ibr::PixelBox::fromPixels(sp.x0, sp.y0, sp.x1 - 1, sp.y1 - 1);
+        mesh.cols = mesh.rows = 1;
+        mesh.cellWidth = std::max(1.0, mesh.box.width());
+        mesh.cellHeight = std::max(1.0, mesh.box.height());
+        mesh.cellTriangle = {-1};
+        for (uint32_t v = 0; v < range.vertexCount; ++v) {
+            const auto& p = meshes.vertices[range.firstVertex + v];
+            mesh.vertices.emplace_back(p[0], p[1]);
+        }
+        for (uint32_t t = 0; t < range.triangleCount; ++t) {
+            const auto& tri = meshes.triangles[range.firstTriangle + t];
+            mesh.triangles.push_back({tri[0] - range.firstVertex, tri[1] - range.firstVertex,
+                                      tri[2] - range.firstVertex});
+        }
+        std::vector<Eigen::Vector2d> sources;
+        std::vector<double> weights;
+        std::vector<Eigen::Vector3d> world;
+        for (const auto* s : bySuperpixel[range.superpixel]) {
+            const Eigen::Vector2d pixel(s->x, s->y);
+            sources.push_back(pixel);
+            weights.push_back((s->flags & format::kDepthSampleSynthetic) ? kSyntheticSampleWeight
+                                                                           : 1.0);
+            world.push_back(data->camera.unproject(pixel, s->depth));
+        }
+        if (sources.empty()) continue;
+        auto system = ibr::WarpSystem::build(mesh, sources, weights);
+        if (!system) continue;  // drawn as FPLAN instead, as the contract says
+        warpOf[range.superpixel] = int(data->warps.size());
+        data->warps.push_back(SuperpixelWarp{range.superpixel, std::move(system).value(),
+                                             std::move(mesh.vertices), std::move(mesh.triangles),
+                                             std::move(world)});
+    }
+
+    for (RenderMode mode : kAllModes) {
+        ModeBatches& batches = data->modes[size_t(mode)];
+        for (Method pass : {Method::FPlan, Method::Plan}) {
+            const auto first = uint32_t(data->quads.size());
+            for (size_t i = 0; i < n; ++i) {
+                const auto& sp = superpixels[i];
+                if (sp.flags & format::kSuperpixelNoDepth) continue;
+                const bool hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
+                const Method m = methodFor(mode, labels[i], hasPlane, warpOf[i] >= 0);
+                if (m != pass) continue;
+                data->quads.push_back(
+                    quadRecord(pass == Method::Plan ? sp.planQuad : sp.fplanQuad, uint32_t(i)));
+            }
+            const auto count = uint32_t(data->quads.size()) - first;
+            (pass == Method::FPlan ? batches.fplanFirst : batches.planFirst) = first;
+            (pass == Method::FPlan ? batches.fplanCount : batches.planCount) = count;
+        }
+        for (size_t i = 0; i < n; ++i) {
+            const auto& sp = superpixels[i];
+            if (sp.flags & format::kSuperpixelNoDepth) continue;
+            const bool hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
+            if (methodFor(mode, labels[i], hasPlane, warpOf[i] >= 0) == Method::SWarp)
+                batches.warps.push_back(uint32_t(warpOf[i]));
+        }
+    }
+    if (data->quads.empty()) data->quads.push_back(gpu::QuadRecord{});  // no empty buffers
+    return std::shared_ptr<const ViewData>(std::move(data));
+}
+
+}  // namespace tessera::renderer

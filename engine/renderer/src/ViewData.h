@@ -1,0 +1,54 @@
+#pragma once
+// One input view decoded on the CPU: its image (RGBA8), label map, the planar quads of every
+// mode grouped into one range per label, and per SWARP-capable superpixel a warp system
+// factored once at load (per frame only the right-hand side changes).
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "SharedTypes.h"
+#include "tessera/core/Result.h"
+#include "tessera/format/PackageReader.h"
+#include "tessera/ibr/Camera.h"
+#include "tessera/ibr/Warp.h"
+
+namespace tessera::renderer {
+
+struct SuperpixelWarp {
+    uint32_t id = 0;
+    ibr::WarpSystem system;
+    std::vector<Eigen::Vector2d> sourceVertices;           // source pixels
+    std::vector<std::array<uint32_t, 3>> triangles;        // into sourceVertices
+    std::vector<Eigen::Vector3d> worldPoints;              // the samples', for targets/depth
+};
+
+// Where one mode's draws of a view are: quad ranges per planar label, warps by index.
+struct ModeBatches {
+    uint32_t fplanFirst = 0, fplanCount = 0;
+    uint32_t planFirst = 0, planCount = 0;
+    std::vector<uint32_t> warps;  // indices into ViewData::warps
+};
+
+struct ViewData {
+    uint32_t index = 0;
+    ibr::Camera camera;
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba;        // width * height * 4
+    std::vector<uint32_t> labelIds;   // width * height
+    std::vector<gpu::QuadRecord> quads;
+    std::array<ModeBatches, 4> modes;  // by RenderMode
+    std::vector<SuperpixelWarp> warps;
+};
+
+ibr::Camera cameraFromRecord(const format::CameraRecord& record);
+
+// Decodes view `view` of the package; errors name the package, the view and the problem.
+// Thread-safe (the reader is).
+Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader& reader,
+                                                     uint32_t view);
+
+}  // namespace tessera::renderer

@@ -1,0 +1,106 @@
+#include "ViewLoader.h"
+
+#include <algorithm>
+
+#include "tessera/core/Log.h"
+
+namespace tessera::renderer {
+
+ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int threads)
+    : m_reader(std::move(reader)),
+      m_state(m_reader->viewCount(), State::Idle),
+      m_data(m_reader->viewCount()),
+      m_errors(m_reader->viewCount()) {
+    for (int i = 0; i < std::max(1, threads); ++i) m_threads.emplace_back([this] { work(); });
+}
+
+ViewLoader::~ViewLoader() {
+    {
+        std::lock_guard lock(m_mutex);
+        m_stop = true;
+    }
+    m_wake.notify_all();
+    for (auto& t : m_threads) t.join();
+}
+
+void ViewLoader::request(std::span<const int> order) {
+    {
+        std::lock_guard lock(m_mutex);
+        for (auto it = order.rbegin(); it != order.rend(); ++it) {
+            const int v = *it;
+            if (v < 0 || size_t(v) >= m_state.size()) continue;
+            if (m_state[size_t(v)] == State::Queued)
+                m_queue.erase(std::find(m_queue.begin(), m_queue.end(), v));
+            else if (m_state[size_t(v)] != State::Idle)
+                continue;
+            m_state[size_t(v)] = State::Queued;
+            m_queue.push_front(v);
+        }
+    }
+    m_wake.notify_all();
+}
+
+std::shared_ptr<const ViewData> ViewLoader::get(int view) const {
+    std::lock_guard lock(m_mutex);
+    return view >= 0 && size_t(view) < m_data.size() ? m_data[size_t(view)] : nullptr;
+}
+
+bool ViewLoader::failed(int view) const {
+    std::lock_guard lock(m_mutex);
+    return view >= 0 && size_t(view) < m_state.size() && m_state[size_t(view)] == State::Failed;
+}
+
+std::vector<std::string> ViewLoader::failures() const {
+    std::lock_guard lock(m_mutex);
+    std::vector<std::string> out;
+    for (size_t v = 0; v < m_state.size(); ++v)
+        if (m_state[v] == State::Failed) out.push_back(m_errors[v]);
+    return out;
+}
+
+int ViewLoader::pending() const {
+    std::lock_guard lock(m_mutex);
+    return int(std::count_if(m_state.begin(), m_state.end(), [](State s) {
+        return s == State::Queued || s == State::Decoding;
+    }));
+}
+
+void ViewLoader::wait(std::span<const int> views) {
+    request(views);
+    std::unique_lock lock(m_mutex);
+    m_done.wait(lock, [&] {
+        return std::all_of(views.begin(), views.end(), [&](int v) {
+            return v < 0 || size_t(v) >= m_state.size() || m_state[size_t(v)] == State::Done ||
+                   m_state[size_t(v)] == State::Failed;
+        });
+    });
+}
+
+void ViewLoader::work() {
+    for (;;) {
+        int view = -1;
+        {
+            std::unique_lock lock(m_mutex);
+            m_wake.wait(lock, [&] { return m_stop || !m_queue.empty(); });
+            if (m_stop) return;
+            view = m_queue.front();
+            m_queue.pop_front();
+            m_state[size_t(view)] = State::Decoding;
+        }
+        auto data = loadViewData(*m_reader, uint32_t(view));
+        {
+            std::lock_guard lock(m_mutex);
+            if (data) {
+                m_data[size_t(view)] = std::move(data).value();
+                m_state[size_t(view)] = State::Done;
+            } else {
+                m_errors[size_t(view)] = data.error().message;
+                m_state[size_t(view)] = State::Failed;
+                logInfo("view {} skipped: {}", view, data.error().message);
+            }
+        }
+        m_done.notify_all();
+    }
+}
+
+}  // namespace tessera::renderer

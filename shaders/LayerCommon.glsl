@@ -1,0 +1,14 @@
+// Shared by the layer passes: the frame's uniforms and the view's textures (set 1).
+#include "SharedTypes.h"
+
+layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 1, binding = 0) uniform sampler2D viewImage;
+layout(set = 1, binding = 1) uniform usampler2D viewLabels;
+layout(push_constant) uniform Push { LayerPush push; };
+
+// Clip position of a point at novel pixel (u, v) * z and camera depth z (reversed depth:
+// near / z in [0, 1], larger is nearer).
+vec4 clipFromPixelTimesDepth(vec3 p) {
+    return vec4(2.0 * p.x / frame.viewport.x - p.z, 2.0 * p.y / frame.viewport.y - p.z,
+                frame.viewport.z, p.z);
+}

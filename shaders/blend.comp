@@ -1,0 +1,101 @@
+#version 450
+// Blends the layers per pixel: a soft depth test keeps the fragments within a relative
+// tolerance of the nearest one, ULR weights (ibr/BlendWeights.h, mirrored line by line)
+// mix them. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
+#extension GL_GOOGLE_include_directive : require
+#include "SharedTypes.h"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 1) uniform sampler2D layerColour[kMaxLayers];
+layout(set = 0, binding = 2) uniform sampler2D layerDepth[kMaxLayers];
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level0;
+
+const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
+
+float blendPenalty(vec3 point, vec3 inputCentre, vec3 novelCentre, float resolutionWeight) {
+    vec3 toInput = inputCentre - point;
+    vec3 toNovel = novelCentre - point;
+    float di = length(toInput), dn = length(toNovel);
+    float angle = 0.0;
+    if (di > 0.0 && dn > 0.0) angle = acos(clamp(dot(toInput, toNovel) / (di * dn), -1.0, 1.0));
+    float resolution = di > 0.0 ? max(0.0, di - dn) / di : 0.0;
+    return angle + resolutionWeight * resolution;
+}
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, ivec2(frame.viewport.xy)))) return;
+    int count = int(frame.viewport.w);
+    vec4 colour[kMaxLayers];
+    float depth[kMaxLayers];
+    float nearest = 1e30;
+    for (int i = 0; i < kMaxLayers; ++i) {
+        colour[i] = vec4(0.0);
+        depth[i] = 1e30;
+        if (i >= count) continue;
+        colour[i] = texelFetch(layerColour[i], p, 0);
+        if (colour[i].a > 0.0) {
+            depth[i] = texelFetch(layerDepth[i], p, 0).r;
+            nearest = min(nearest, depth[i]);
+        }
+    }
+    if (nearest >= 1e30) {
+        imageStore(level0, p, vec4(0.0));
+        return;
+    }
+    vec3 pix = vec3(vec2(p) + 0.5, 1.0);
+    vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
+                    dot(frame.novelRay2.xyz, pix));
+    vec3 point = frame.novelCentre.xyz + nearest * ray;
+    float limit = nearest * (1.0 + frame.blend.x);
+    // Candidates: compacted (index order), penalties as in blendPenalty.
+    int n = 0;
+    int idx[kMaxLayers];
+    float pen[kMaxLayers];
+    for (int i = 0; i < count; ++i) {
+        if (colour[i].a > 0.0 && depth[i] <= limit) {
+            idx[n] = i;
+            pen[n] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
+                                  frame.blend.y);
+            ++n;
+        }
+    }
+    // blendWeights(pen, n, k): selection sort by (penalty, index).
+    int k = clamp(int(frame.blend.z), 1, n);
+    int order[kMaxLayers];
+    for (int i = 0; i < n; ++i) order[i] = i;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+            int a = order[i], b = order[j];
+            if (pen[b] < pen[a] || (pen[b] == pen[a] && b < a)) {
+                order[i] = b;
+                order[j] = a;
+            }
+        }
+    float thresh = k < n ? pen[order[k]] : pen[order[n - 1]] + 1e-3;
+    float w[kMaxLayers];
+    for (int i = 0; i < kMaxLayers; ++i) w[i] = 0.0;
+    float sum = 0.0;
+    for (int r = 0; r < k; ++r) {
+        int i = order[r];
+        w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
+        sum += w[i];
+    }
+    if (!(sum > 0.0)) {
+        float best = pen[order[0]];
+        for (int r = 0; r < k; ++r) {
+            int i = order[r];
+            w[i] = pen[i] == best ? 1.0 : 0.0;
+            sum += w[i];
+        }
+    }
+    vec3 rgb = vec3(0.0);
+    int bestLayer = idx[order[0]];
+    for (int i = 0; i < n; ++i) rgb += (w[i] / sum) * colour[idx[i]].rgb;
+    if (frame.blend.w > 0.5) {
+        int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
+        rgb = mix(rgb, kTint[label], 0.6);
+    }
+    imageStore(level0, p, vec4(rgb, 1.0));
+}

@@ -1,0 +1,21 @@
+#version 450
+// FPLAN / PLAN batch: 6 vertices per quad, pulled from the view's QuadRecord buffer.
+#extension GL_GOOGLE_include_directive : require
+#include "LayerCommon.glsl"
+
+layout(set = 1, binding = 2, std430) readonly buffer Quads { QuadRecord quads[]; };
+layout(location = 0) out vec3 outWorld;
+layout(location = 1) flat out uint outId;
+
+const int kCorner[6] = int[6](0, 1, 2, 0, 2, 3);
+
+void main() {
+    QuadRecord q = quads[push.params.y + uint(gl_VertexIndex / 6)];
+    int c = kCorner[gl_VertexIndex % 6];
+    vec3 x = c == 0 ? q.corner0.xyz : c == 1 ? q.corner1.xyz : c == 2 ? q.corner2.xyz : q.corner3.xyz;
+    vec4 w = vec4(x, 1.0);
+    vec3 p = vec3(dot(frame.novelProj0, w), dot(frame.novelProj1, w), dot(frame.novelProj2, w));
+    outWorld = x;
+    outId = q.ids.x;
+    gl_Position = clipFromPixelTimesDepth(p);
+}
