@@ -24,13 +24,6 @@ target_link_libraries(tessera_viewer PUBLIC tessera::ui tessera::vulkan_window t
 target_compile_definitions(tessera_viewer PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 tessera_project_target(tessera_viewer)
 
-# The program needs the renderer's implementation; until engine/renderer has sources (it is
-# an interface-only contract then), only the library and its tests are built.
-get_target_property(TESSERA_RENDERER_TYPE tessera_renderer TYPE)
-if(TESSERA_RENDERER_TYPE STREQUAL "INTERFACE_LIBRARY")
-  message(STATUS "tessera-view: the renderer has no implementation yet; the program is not built")
-else()
-  add_executable(tessera-view main.cpp)
-  target_link_libraries(tessera-view PRIVATE tessera::viewer)
-  tessera_project_target(tessera-view)
-endif()
+add_executable(tessera-view main.cpp)
+target_link_libraries(tessera-view PRIVATE tessera::viewer)
+tessera_project_target(tessera-view)

@@ -60,24 +60,3 @@ Result<std::unique_ptr<renderer::Renderer>> openFake(vk::Device& device, const s
 }
 
 }  // namespace tessera::app::test
-
-#ifdef TESSERA_TEST_MODE_NAMES
-// Until the renderer's implementation is merged, its two free functions are defined here
-// (tests only) so that the viewer library links.
-namespace tessera::renderer {
-const char* modeName(RenderMode mode) {
-    switch (mode) {
-        case RenderMode::Selective: return "selective";
-        case RenderMode::FPlan: return "fplan";
-        case RenderMode::Plan: return "plan";
-        case RenderMode::SWarp: return "swarp";
-    }
-    return "?";
-}
-Result<RenderMode> modeFromName(const std::string& name) {
-    for (RenderMode m : kAllModes)
-        if (name == modeName(m)) return m;
-    return makeError("unknown mode '{}'", name);
-}
-}  // namespace tessera::renderer
-#endif

@@ -1,7 +1,7 @@
 // tessera-view's bad-input handling, run as a program: a missing, corrupt, truncated or
 // unknown-version package and a bad path file give exit code 1 and one "error: <file>: ..."
-// line, before any GPU work. Runs the real tessera-view when it is built and fake-view (the
-// same program over a stand-in renderer) always.
+// line, before any GPU work. Runs the real tessera-view and fake-view (the same program
+// over a stand-in renderer).
 #include "format/PackageTestUtil.h"
 #include "ViewerTestUtil.h"
 
@@ -12,7 +12,7 @@ class ViewerCli : public ::testing::TestWithParam<std::string> {
 protected:
     void SetUp() override {
         m_program = fs::path(TESSERA_BIN_DIR) / GetParam();
-        if (!fs::exists(m_program)) GTEST_SKIP() << m_program << " is not built (the renderer is not merged yet)";
+        if (!fs::exists(m_program)) GTEST_FAIL() << m_program << " is not built";
         m_dir = scratchDir(fmt::format("cli-{}-{}", GetParam(), ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     }
     RunResult run(const std::vector<std::string>& args) const { return runCommand(commandLine(m_program, args)); }

@@ -2,8 +2,7 @@
 // the real renderer through the program. Headless: the default walkthrough's numbered
 // frames, --camera-of an input and a held-out view, modes and the label tint; windowed
 // under Xvfb: the screenshot shows the panel and, beside it, the same pixels the headless
-// run renders for that camera. All under the validation layers. Built once the renderer's
-// implementation is merged (it needs the tessera-view binary).
+// run renders for that camera. All under the validation layers.
 #include "ViewerTestUtil.h"
 #include "pipeline/Bake.h"
 #include "synth/SynthCapture.h"
