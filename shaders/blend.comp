@@ -49,50 +49,51 @@ void main() {
                     dot(frame.novelRay2.xyz, pix));
     vec3 point = frame.novelCentre.xyz + nearest * ray;
     float limit = nearest * (1.0 + frame.blend.x);
-    // Candidates: compacted (index order), penalties as in blendPenalty.
+    // Candidates pass the soft depth test; the others get an infinite penalty.
+    const float kNone = 1e30;
+    vec4 pen = vec4(kNone);
     int n = 0;
-    int idx[kMaxLayers];
-    float pen[kMaxLayers];
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < kMaxLayers; ++i) {
         if (colour[i].a > 0.0 && depth[i] <= limit) {
-            idx[n] = i;
-            pen[n] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
+            pen[i] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
                                   frame.blend.y);
             ++n;
         }
     }
-    // blendWeights(pen, n, k): selection sort by (penalty, index).
+    // blendWeights(pen, n, k) without sorting: a candidate's rank is the number of
+    // candidates before it in (penalty, index) order, the same order as the C++ sort.
     int k = clamp(int(frame.blend.z), 1, n);
-    int order[kMaxLayers];
-    for (int i = 0; i < n; ++i) order[i] = i;
-    for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j) {
-            int a = order[i], b = order[j];
-            if (pen[b] < pen[a] || (pen[b] == pen[a] && b < a)) {
-                order[i] = b;
-                order[j] = a;
-            }
+    ivec4 rank = ivec4(0);
+    float worst = 0.0;
+    for (int i = 0; i < kMaxLayers; ++i) {
+        if (pen[i] >= kNone) {
+            rank[i] = kMaxLayers;
+            continue;
         }
-    float thresh = k < n ? pen[order[k]] : pen[order[n - 1]] + 1e-3;
-    float w[kMaxLayers];
-    for (int i = 0; i < kMaxLayers; ++i) w[i] = 0.0;
-    float sum = 0.0;
-    for (int r = 0; r < k; ++r) {
-        int i = order[r];
-        w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
-        sum += w[i];
+        worst = max(worst, pen[i]);
+        for (int j = 0; j < kMaxLayers; ++j)
+            if (pen[j] < kNone && (pen[j] < pen[i] || (pen[j] == pen[i] && j < i))) ++rank[i];
     }
+    float thresh = worst + 1e-3;
+    float best = kNone;
+    for (int i = 0; i < kMaxLayers; ++i) {
+        if (k < n && rank[i] == k) thresh = pen[i];
+        if (rank[i] == 0) best = pen[i];
+    }
+    vec4 w = vec4(0.0);
+    for (int i = 0; i < kMaxLayers; ++i)
+        if (rank[i] < k) w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
+    float sum = w.x + w.y + w.z + w.w;
     if (!(sum > 0.0)) {
-        float best = pen[order[0]];
-        for (int r = 0; r < k; ++r) {
-            int i = order[r];
-            w[i] = pen[i] == best ? 1.0 : 0.0;
-            sum += w[i];
-        }
+        for (int i = 0; i < kMaxLayers; ++i) w[i] = rank[i] < k && pen[i] == best ? 1.0 : 0.0;
+        sum = w.x + w.y + w.z + w.w;
     }
-    vec3 rgb = vec3(0.0);
-    int bestLayer = idx[order[0]];
-    for (int i = 0; i < n; ++i) rgb += (w[i] / sum) * colour[idx[i]].rgb;
+    w /= sum;
+    vec3 rgb = w.x * colour[0].rgb + w.y * colour[1].rgb + w.z * colour[2].rgb +
+               w.w * colour[3].rgb;
+    int bestLayer = 0;
+    for (int i = 0; i < kMaxLayers; ++i)
+        if (rank[i] == 0) bestLayer = i;
     if (frame.blend.w > 0.5) {
         int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
         rgb = mix(rgb, kTint[label], 0.6);

@@ -268,35 +268,49 @@ TEST_F(RendererTest, TinyBudgetAndCorruptView) {
     for (int v : broken->lastStats().viewsUsed) EXPECT_NE(v, 1);
 }
 
-// Frame time per mode at 1280x720 (informational; validation makes it slower).
+// Frame time per mode at 1280x720 (informational), on a device of its own without the
+// validation layers (they would dominate the CPU time).
 TEST_F(RendererTest, FrameTimeAt720p) {
-    auto r = open();
-    ASSERT_TRUE(r);
-    const ibr::Camera& c = r->testCameras()[0].camera;
-    const ibr::Camera camera(c.intrinsics().scaled(1280, 720), c.rotation(), c.translation());
-    ASSERT_TRUE(r->waitForViews(camera).ok());
-    auto ring = vk::FrameRing::create(device());
-    ASSERT_TRUE(ring.ok());
-    for (RenderMode mode : renderer::kAllModes) {
-        constexpr int kFrames = 8;
-        auto start = std::chrono::steady_clock::now();
-        for (int i = 0; i < kFrames + 2; ++i) {
-            if (i == 2) start = std::chrono::steady_clock::now();
-            auto frame = ring->begin();
-            ASSERT_TRUE(frame.ok());
-            ASSERT_TRUE(r->recordFrame(frame->cmd, camera, {mode}).ok());
-            ASSERT_TRUE(ring->submit().ok());
+    vk::InstanceOptions io;
+    io.validation = vk::Validation::Off;
+    auto instance = vk::Instance::create(io);
+    ASSERT_TRUE(instance.ok());
+    auto dev = vk::Device::create(*instance, {});
+    ASSERT_TRUE(dev.ok());
+    vk::Device& d = **dev;
+    {
+        auto opened = renderer::Renderer::open(d, capture().package, {});
+        ASSERT_TRUE(opened.ok());
+        auto& r = *opened;
+        const ibr::Camera& c = r->testCameras()[0].camera;
+        const ibr::Camera camera(c.intrinsics().scaled(1280, 720), c.rotation(), c.translation());
+        ASSERT_TRUE(r->waitForViews(camera).ok());
+        auto ring = vk::FrameRing::create(d);
+        ASSERT_TRUE(ring.ok());
+        for (RenderMode mode : renderer::kAllModes) {
+            constexpr int kFrames = 8;
+            auto start = std::chrono::steady_clock::now();
+            for (int i = 0; i < kFrames + 2; ++i) {
+                if (i == 2) start = std::chrono::steady_clock::now();
+                auto frame = ring->begin();
+                ASSERT_TRUE(frame.ok());
+                ASSERT_TRUE(r->recordFrame(frame->cmd, camera, {mode}).ok());
+                ASSERT_TRUE(ring->submit().ok());
+            }
+            ASSERT_TRUE(ring->waitAll().ok());
+            const double ms = std::chrono::duration<double, std::milli>(
+                                  std::chrono::steady_clock::now() - start).count() / kFrames;
+            const auto s = r->lastStats();
+            std::printf("[ 720p ] %-9s %.1f ms/frame (%.1f FPS) gpu planar %.2f warp %.2f "
+                        "blend %.2f fill %.2f total %.2f ms, cpu warp solve %.2f record %.2f ms, "
+                        "drawn %u/%u/%u\n",
+                        renderer::modeName(mode), ms, 1000.0 / ms, s.gpuPlanarMs, s.gpuWarpMs,
+                        s.gpuBlendMs, s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs,
+                        s.cpuRecordMs, s.superpixelsDrawn[0], s.superpixelsDrawn[1],
+                        s.superpixelsDrawn[2]);
         }
-        ASSERT_TRUE(ring->waitAll().ok());
-        const double ms = std::chrono::duration<double, std::milli>(
-                              std::chrono::steady_clock::now() - start).count() / kFrames;
-        const auto s = r->lastStats();
-        std::printf("[ 720p ] %-9s %.1f ms/frame (%.1f FPS) gpu planar %.2f warp %.2f blend %.2f "
-                    "fill %.2f total %.2f ms, cpu warp solve %.2f ms, drawn %u/%u/%u\n",
-                    renderer::modeName(mode), ms, 1000.0 / ms, s.gpuPlanarMs, s.gpuWarpMs,
-                    s.gpuBlendMs, s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs,
-                    s.superpixelsDrawn[0], s.superpixelsDrawn[1], s.superpixelsDrawn[2]);
     }
+    ASSERT_TRUE(d.waitIdle().ok());
 }
 
 }  // namespace
