@@ -181,12 +181,16 @@ TEST_F(RendererTest, GoldenImages) {
     const bool update = std::getenv("TESSERA_UPDATE_GOLDEN") != nullptr;
     const fs::path goldenDir = fs::path(TESSERA_SOURCE_DIR) / "tests" / "renderer" / "golden";
     const fs::path outDir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "golden";
-    for (RenderMode mode : renderer::kAllModes) {
+    for (int variant = 0; variant < 5; ++variant) {
+        // Each mode, then the selective mode with the label tint.
+        const RenderMode mode = renderer::kAllModes[size_t(variant % 4)];
+        const bool tint = variant == 4;
         const ibr::Camera& c = r->testCameras()[0].camera;
         const ibr::Camera camera(c.intrinsics().scaled(160, 112), c.rotation(), c.translation());
-        auto out = r->renderToPixels(camera, {mode});
+        auto out = r->renderToPixels(camera, {mode, tint});
         ASSERT_TRUE(out.ok()) << out.error().message;
-        const std::string name = std::string(renderer::modeName(mode)) + ".png";
+        const std::string name =
+            std::string(renderer::modeName(mode)) + (tint ? "_tint" : "") + ".png";
         if (update) {
             writePng(goldenDir / name, 160, 112, *out);
             continue;

@@ -7,6 +7,7 @@
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
 #include "tessera/vulkan/Transfer.h"
+#include "tessera/vulkan/VulkanCheck.h"
 
 namespace tessera::renderer {
 namespace {
@@ -244,6 +245,8 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
 
 Result<std::vector<uint8_t>> SelectiveRenderer::renderToPixels(const ibr::Camera& camera,
                                                                const RenderSettings& settings) {
+    // Frames recorded through the caller's ring may still use this frame's slot.
+    TESSERA_VK_CHECK(vkQueueWaitIdle, m_device.queue());
     TESSERA_CHECK(waitForViews(camera));
     TESSERA_CHECK(vk::submitOnce(m_device, [&](VkCommandBuffer cmd) -> Status {
         return recordFrame(cmd, camera, settings);

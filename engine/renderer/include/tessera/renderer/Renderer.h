@@ -104,6 +104,9 @@ public:
     // Records a frame of `camera` (its intrinsics give the output size) into `cmd`, with
     // the views resident now. Afterwards output() holds the frame in
     // VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL (sampled by the UI or copied for readback).
+    // Call once per frame of a vk::FrameRing (device.framesInFlight() slots), after its
+    // begin(): the renderer cycles its per-frame buffers (uniforms, warp vertices, staging,
+    // timestamps) in the same order and relies on that fence wait.
     virtual Status recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,
                                const RenderSettings& settings) = 0;
     virtual VkImage outputImage() const = 0;
