@@ -1,7 +1,7 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h, mirrored line by line)
-// mix them. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
+// mix them. Counts the holes. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
@@ -10,6 +10,7 @@ layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2) uniform sampler2D layerDepth[kMaxLayers];
 layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level0;
+layout(set = 0, binding = 4, std430) buffer Holes { uint holes; };  // pixels nothing covers
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -41,6 +42,7 @@ void main() {
         }
     }
     if (nearest >= 1e30) {
+        atomicAdd(holes, 1u);
         imageStore(level0, p, vec4(0.0));
         return;
     }

@@ -168,6 +168,9 @@ TEST_F(RendererTest, SingleViewReproducesInput) {
         ASSERT_TRUE(pixels.ok()) << pixels.error().message;
         ASSERT_EQ(ref.pixels.size(), pixels->size());
         const double value = psnr(*pixels, ref.pixels);
+        // Only superpixels without depth (sky) are left out: 3.0 % measured.
+        EXPECT_LT(r->lastStats().holeFraction, 0.06) << renderer::modeName(mode);
+        EXPECT_GT(r->lastStats().holeFraction, 0.0) << "hole counter not read back";
         std::printf("[ psnr ] %-9s one view at %s: %.2f dB\n", renderer::modeName(mode),
                     input.name.c_str(), value);
         // Measured 33.5 dB for every mode: the package stores the image as JPEG.
@@ -236,6 +239,10 @@ TEST_F(RendererTest, FramesThroughRingAreValidationClean) {
     }
     ASSERT_TRUE(ring->waitAll().ok());
     EXPECT_EQ(r->lastStats().residentViews, 4);
+    // Read when the slot came round: some pixels of a novel view are holes, not most.
+    const double holes = r->lastStats().holeFraction;
+    EXPECT_GE(holes, 0.0);
+    EXPECT_LT(holes, 0.5);
 }
 
 TEST_F(RendererTest, TinyBudgetAndCorruptView) {

@@ -179,13 +179,22 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into level 0.
+    // Blend into level 0, counting the holes.
     m_timer->begin(cmd, kTimerBlend);
+    vkCmdFillBuffer(cmd, m_holeCounters[slot].get(), 0, sizeof(uint32_t), 0);
+    vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
+                      {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT},
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT});
+    m_slotPixels[slot] = uint64_t(extent.width) * extent.height;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blend.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blendLayout.get(), 0, 1,
                             &t.blendSets[slot], 0, nullptr);
     vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
     computeBarrier(cmd);
+    vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
+                      {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
     m_timer->end(cmd, kTimerBlend);
 
     // Pull-push (or a plain resolve).

@@ -27,7 +27,8 @@ VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescrip
 
 Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                           const RendererPipelines& pipelines,
-                                          const std::vector<vk::Buffer>& uniforms) {
+                                          const std::vector<vk::Buffer>& uniforms,
+                                          const std::vector<vk::Buffer>& holeCounters) {
     FrameTargets t;
     t.extent = extent;
     const VkImageUsageFlags attachment =
@@ -67,6 +68,7 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     const auto levels = uint32_t(t.levels.size());
     const std::array sizes{
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                              slots * 2 * gpu::kMaxLayers},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slots + 3 * levels}};
@@ -91,13 +93,18 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         u.descriptorCount = 1;
         u.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         u.pBufferInfo = &ubo;
+        const VkDescriptorBufferInfo counter{holeCounters[s].get(), 0, sizeof(uint32_t)};
+        VkWriteDescriptorSet h = u;
+        h.dstBinding = 4;
+        h.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        h.pBufferInfo = &counter;
         const std::array writes{
             u,
             imageWrite(set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, colours.data(),
                        gpu::kMaxLayers),
             imageWrite(set, 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, depths.data(),
                        gpu::kMaxLayers),
-            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1)};
+            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1), h};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }

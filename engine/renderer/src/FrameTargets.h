@@ -30,7 +30,8 @@ struct FrameTargets {
 
     static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent,
                                        const RendererPipelines& pipelines,
-                                       const std::vector<vk::Buffer>& uniforms);
+                                       const std::vector<vk::Buffer>& uniforms,
+                                       const std::vector<vk::Buffer>& holeCounters);
 };
 
 }  // namespace tessera::renderer

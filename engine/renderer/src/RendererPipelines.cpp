@@ -106,7 +106,8 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
         binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, compute),
         binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
         binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
-        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
+        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),

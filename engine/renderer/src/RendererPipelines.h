@@ -24,7 +24,7 @@ struct RendererPipelines {
     vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
     vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
     vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image, 1 labels, 2 quads
-    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 level 0
+    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 level 0, 4 holes
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend, fill;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
@@ -90,6 +91,12 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
         w.pBufferInfo = &info;
         vkUpdateDescriptorSets(device.handle(), 1, &w, 0, nullptr);
         r->m_uniforms.push_back(std::move(ubo));
+        TESSERA_TRY(auto holes, vk::createBuffer(device, sizeof(uint32_t),
+                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                 vk::MemoryUsage::Readback, "hole counter"));
+        r->m_holeCounters.push_back(std::move(holes));
+        r->m_slotPixels.push_back(0);
         r->m_frameSets.push_back(set);
         r->m_warpVertices.emplace_back();
     }
@@ -182,11 +189,18 @@ Status SelectiveRenderer::ensureTargets(VkExtent2D extent) {
         m_targets->extent.height == extent.height)
         return {};
     m_targets.reset();
-    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms));
+    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms,
+                                                m_holeCounters));
     return {};
 }
 
 void SelectiveRenderer::readTimer(uint32_t slot) {
+    if (m_slotPixels[slot] > 0 &&
+        vk::invalidateMapped(m_device, m_holeCounters[slot].allocation).ok()) {
+        uint32_t holes = 0;
+        std::memcpy(&holes, m_holeCounters[slot].mapped(), sizeof(holes));
+        m_stats.holeFraction = double(holes) / double(m_slotPixels[slot]);
+    }
     auto times = m_timer->read(slot);
     if (!times) return;
     auto ms = [&](uint32_t pass) { return (*times)[pass].value_or(0.0); };

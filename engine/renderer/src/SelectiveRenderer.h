@@ -72,6 +72,8 @@ private:
     std::optional<vk::StagingRing> m_staging;
     std::optional<vk::GpuTimer> m_timer;
     std::vector<vk::Buffer> m_uniforms;      // per slot
+    std::vector<vk::Buffer> m_holeCounters;  // per slot: pixels the blend left empty
+    std::vector<uint64_t> m_slotPixels;      // per slot: output pixels of its last frame
     std::vector<vk::Buffer> m_warpVertices;  // per slot, grown on demand
     vk::Owned<VkDescriptorPool> m_framePool;
     std::vector<VkDescriptorSet> m_frameSets;  // per slot
