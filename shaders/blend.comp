@@ -1,7 +1,7 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h, mirrored line by line)
-// mix them. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
+// mix them. Counts the holes. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
@@ -10,6 +10,7 @@ layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1) uniform sampler2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2) uniform sampler2D layerDepth[kMaxLayers];
 layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level0;
+layout(set = 0, binding = 4, std430) buffer Holes { uint holes; };  // pixels nothing covers
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -41,6 +42,7 @@ void main() {
         }
     }
     if (nearest >= 1e30) {
+        atomicAdd(holes, 1u);
         imageStore(level0, p, vec4(0.0));
         return;
     }
@@ -49,50 +51,51 @@ void main() {
                     dot(frame.novelRay2.xyz, pix));
     vec3 point = frame.novelCentre.xyz + nearest * ray;
     float limit = nearest * (1.0 + frame.blend.x);
-    // Candidates: compacted (index order), penalties as in blendPenalty.
+    // Candidates pass the soft depth test; the others get an infinite penalty.
+    const float kNone = 1e30;
+    vec4 pen = vec4(kNone);
     int n = 0;
-    int idx[kMaxLayers];
-    float pen[kMaxLayers];
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < kMaxLayers; ++i) {
         if (colour[i].a > 0.0 && depth[i] <= limit) {
-            idx[n] = i;
-            pen[n] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
+            pen[i] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
                                   frame.blend.y);
             ++n;
         }
     }
-    // blendWeights(pen, n, k): selection sort by (penalty, index).
+    // blendWeights(pen, n, k) without sorting: a candidate's rank is the number of
+    // candidates before it in (penalty, index) order, the same order as the C++ sort.
     int k = clamp(int(frame.blend.z), 1, n);
-    int order[kMaxLayers];
-    for (int i = 0; i < n; ++i) order[i] = i;
-    for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j) {
-            int a = order[i], b = order[j];
-            if (pen[b] < pen[a] || (pen[b] == pen[a] && b < a)) {
-                order[i] = b;
-                order[j] = a;
-            }
+    ivec4 rank = ivec4(0);
+    float worst = 0.0;
+    for (int i = 0; i < kMaxLayers; ++i) {
+        if (pen[i] >= kNone) {
+            rank[i] = kMaxLayers;
+            continue;
         }
-    float thresh = k < n ? pen[order[k]] : pen[order[n - 1]] + 1e-3;
-    float w[kMaxLayers];
-    for (int i = 0; i < kMaxLayers; ++i) w[i] = 0.0;
-    float sum = 0.0;
-    for (int r = 0; r < k; ++r) {
-        int i = order[r];
-        w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
-        sum += w[i];
+        worst = max(worst, pen[i]);
+        for (int j = 0; j < kMaxLayers; ++j)
+            if (pen[j] < kNone && (pen[j] < pen[i] || (pen[j] == pen[i] && j < i))) ++rank[i];
     }
+    float thresh = worst + 1e-3;
+    float best = kNone;
+    for (int i = 0; i < kMaxLayers; ++i) {
+        if (k < n && rank[i] == k) thresh = pen[i];
+        if (rank[i] == 0) best = pen[i];
+    }
+    vec4 w = vec4(0.0);
+    for (int i = 0; i < kMaxLayers; ++i)
+        if (rank[i] < k) w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
+    float sum = w.x + w.y + w.z + w.w;
     if (!(sum > 0.0)) {
-        float best = pen[order[0]];
-        for (int r = 0; r < k; ++r) {
-            int i = order[r];
-            w[i] = pen[i] == best ? 1.0 : 0.0;
-            sum += w[i];
-        }
+        for (int i = 0; i < kMaxLayers; ++i) w[i] = rank[i] < k && pen[i] == best ? 1.0 : 0.0;
+        sum = w.x + w.y + w.z + w.w;
     }
-    vec3 rgb = vec3(0.0);
-    int bestLayer = idx[order[0]];
-    for (int i = 0; i < n; ++i) rgb += (w[i] / sum) * colour[idx[i]].rgb;
+    w /= sum;
+    vec3 rgb = w.x * colour[0].rgb + w.y * colour[1].rgb + w.z * colour[2].rgb +
+               w.w * colour[3].rgb;
+    int bestLayer = 0;
+    for (int i = 0; i < kMaxLayers; ++i)
+        if (rank[i] == 0) bestLayer = i;
     if (frame.blend.w > 0.5) {
         int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
         rgb = mix(rgb, kTint[label], 0.6);
