@@ -1,1 +1,23 @@
-# editor: tessera-edit, built on engine/ (lands with the editor issue).
+# editor: tessera-edit, built on engine/. The label editing, overlays, picking, statistics,
+# saving and the glTF export are a pure library (tessera_editor_core, no Vulkan) that the
+# tests and tessera-bake export-gltf use; the GUI program sits on top in app/.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EDITOR_STB REQUIRED IMPORTED_TARGET stb)
+find_package(TinyGLTF REQUIRED)
+
+add_library(tessera_editor_core
+  core/src/EditorScene.cpp
+  core/src/GltfExport.cpp
+  core/src/LabelDocument.cpp
+  core/src/LabelSave.cpp
+  core/src/LabelShares.cpp
+  core/src/Overlay.cpp
+  core/src/Pick.cpp
+)
+add_library(tessera::editor_core ALIAS tessera_editor_core)
+target_include_directories(tessera_editor_core PUBLIC core/include)
+target_link_libraries(tessera_editor_core PUBLIC tessera::format tessera::ibr tessera::core
+                                          PRIVATE PkgConfig::EDITOR_STB TinyGLTF::TinyGLTF)
+tessera_project_target(tessera_editor_core)
+
+add_subdirectory(app)

@@ -4,4 +4,7 @@ target_sources(tessera_baker_lib PRIVATE
   InfoCommand.cpp
   CaptureInfoCommand.cpp
   SynthCommand.cpp
+  ExportGltfCommand.cpp
 )
+# export-gltf shares its exporter with tessera-edit (editor/core builds on engine/ only).
+target_link_libraries(tessera_baker_lib PUBLIC tessera_editor_core)

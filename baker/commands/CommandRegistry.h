@@ -26,5 +26,6 @@ Command registerInfoCommand(CLI::App& root);
 Command registerBakeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
 Command registerSynthCommand(CLI::App& root);
+Command registerExportGltfCommand(CLI::App& root);
 
 }  // namespace tessera::baker

@@ -1,0 +1,44 @@
+#include "EditorOptions.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+
+#include "tessera/core/Log.h"
+
+namespace tessera::edit {
+
+int runEditorMain(int argc, char** argv) {
+    CLI::App app{"tessera-edit " TESSERA_VERSION
+                 " — inspects and corrects the per-superpixel labels of a Tessera scene package\n"
+                 "Input view: hover a superpixel to see it, click to pin it, B toggles the brush. "
+                 "Novel view: WASD move, Q/E down/up, right mouse button looks, wheel sets the "
+                 "speed, left click picks the superpixel under the cursor. Ctrl+Z / Ctrl+Y undo / redo."};
+    EditorOptions o;
+    app.add_option("package", o.package, "Scene package (.tpk) to open");
+    app.add_option("--screenshot", o.screenshot,
+                   "Open the editor with the overlay on the first view and the novel view, render a "
+                   "few frames, save the window as a PNG and exit (tests)");
+    app.add_option("--frames", o.screenshotFrames, "Frames rendered before --screenshot saves")->check(CLI::Range(1, 1000));
+    app.add_option("--size", o.size, "Window size WxH")->capture_default_str();
+    app.add_option("--overlay-opacity", o.overlayOpacity, "Label tint opacity 0..1 at start")
+        ->check(CLI::Range(0.0f, 1.0f))->capture_default_str();
+    app.add_flag("--validation", o.validation, "Vulkan validation layers (synchronisation checks on)");
+    app.add_option("--device", o.device, "Vulkan device index");
+    app.set_version_flag("--version", "tessera-edit " TESSERA_VERSION);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    const Status status = runEditorWindow(o);
+    if (!status) {
+        std::string message = status.error().message;
+        std::replace(message.begin(), message.end(), '\n', ' ');
+        logError("{}", message);
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace tessera::edit

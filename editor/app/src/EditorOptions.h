@@ -1,0 +1,25 @@
+#pragma once
+// tessera-edit's command line, and the program's entry (parse, run, one error line).
+
+#include <optional>
+#include <string>
+
+#include "tessera/core/Result.h"
+
+namespace tessera::edit {
+
+struct EditorOptions {
+    std::string package;     // may be empty: File > Open
+    std::string screenshot;  // --screenshot FILE: render a few frames, save, exit
+    int screenshotFrames = 5;
+    std::string size = "1280x800";
+    float overlayOpacity = 0.6f;
+    bool validation = false;
+    std::optional<uint32_t> device;
+};
+
+int runEditorMain(int argc, char** argv);
+// The window's run (EditorWindow.cpp).
+Status runEditorWindow(const EditorOptions& options);
+
+}  // namespace tessera::edit

@@ -1,0 +1,412 @@
+#include "EditorPanels.h"
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tessera/editor/LabelShares.h"
+#include "tessera/editor/Pick.h"
+
+namespace tessera::edit {
+namespace {
+
+using format::RenderLabel;
+const char* const kLabelNames[3] = {"FPLAN", "PLAN", "SWARP"};
+
+ImVec4 colourOf(editor::Rgb c) { return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1.f); }
+
+ScreenRect clipRect() {
+    const ImVec2 lo = ImGui::GetWindowDrawList()->GetClipRectMin(), hi = ImGui::GetWindowDrawList()->GetClipRectMax();
+    return {lo.x, lo.y, hi.x, hi.y};
+}
+
+// The display size of a w x h image in `avail`: an integer zoom when it fits (pixel-exact
+// nearest-neighbour blits), else scaled down.
+ImVec2 fitImage(int w, int h, ImVec2 avail) {
+    if (w <= 0 || h <= 0) return {0, 0};
+    float scale = std::min(avail.x / float(w), avail.y / float(h));
+    if (scale >= 1) scale = std::floor(scale);
+    scale = std::max(scale, 0.05f);
+    return {float(w) * scale, float(h) * scale};
+}
+
+void place(std::vector<PictureRequest>& out, PictureRequest::Kind kind, uint32_t view, ImVec2 size) {
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    out.push_back({kind, view, {p.x, p.y, p.x + size.x, p.y + size.y}, clipRect()});
+}
+
+void window(const char* name, float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos({x, y}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize({w, h}, ImGuiCond_FirstUseEver);
+    ImGui::Begin(name);
+}
+
+void menuBar(EditorState& s, PanelOutput& out) {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Save", nullptr, false, s.scene != nullptr)) s.save(s.savePath, false);
+        if (ImGui::MenuItem("Export glTF", nullptr, false, s.scene != nullptr)) s.exportGltf(s.exportPath, s.currentView);
+        if (ImGui::MenuItem("Quit")) out.quit = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, s.doc.canUndo())) s.doc.undo();
+        if (ImGui::MenuItem("Redo", "Ctrl+Y", false, s.doc.canRedo())) s.doc.redo();
+        ImGui::EndMenu();
+    }
+    ImGui::TextDisabled("%s", s.status.c_str());
+    ImGui::EndMainMenuBar();
+}
+
+void viewsPanel(EditorState& s, PanelOutput& out, float h) {
+    window("Views", 0, 20, 190, h - 20);
+    for (uint32_t v = 0; s.scene && v < s.scene->viewCount(); ++v) {
+        const auto& rec = s.scene->cameraRecords()[v];
+        if (ImGui::Selectable(fmt::format("{}: {}", v, rec.name).c_str(), v == s.currentView)) s.currentView = v;
+        const float w = std::max(32.0f, ImGui::GetContentRegionAvail().x);
+        const ImVec2 size{w, w * float(rec.height) / float(std::max(1u, rec.width))};
+        // Only thumbnails on screen are requested (each is decoded and uploaded once).
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const ScreenRect clip = clipRect();
+        if (p.y + size.y >= clip.y0 && p.y <= clip.y1) place(out.pictures, PictureRequest::Kind::Thumbnail, v, size);
+        ImGui::PushID(int(v));
+        if (ImGui::InvisibleButton("thumb", size)) s.currentView = v;
+        ImGui::PopID();
+    }
+    ImGui::End();
+}
+
+std::vector<uint32_t> brushIds(const editor::ViewData& d, int cx, int cy, float radius) {
+    std::vector<uint32_t> ids;
+    const int r = int(std::ceil(radius));
+    for (int y = cy - r; y <= cy + r; ++y)
+        for (int x = cx - r; x <= cx + r; ++x)
+            if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius)
+                if (auto id = editor::superpixelAt(d.labelMap, x, y)) ids.push_back(*id);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
+void inputViewPanel(EditorState& s, PanelOutput& out) {
+    window("Input view", 190, 20, 420, 390);
+    if (!s.scene) {
+        ImGui::TextUnformatted("No package open (Package panel).");
+        ImGui::End();
+        return;
+    }
+    auto& o = s.overlay;
+    const char* kinds[] = {"labels", "real samples", "synthetic depth", "PLAN-able", "posterior margin"};
+    int kind = int(o.kind);
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::Combo("overlay", &kind, kinds, editor::kOverlayKindCount)) o.kind = editor::OverlayKind(kind);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("opacity", &o.opacity, 0, 1);
+    for (int l = 0; l < 3; ++l) {
+        ImGui::PushStyleColor(ImGuiCol_Text, colourOf(editor::kLabelColours[size_t(l)]));
+        ImGui::Checkbox(kLabelNames[l], &o.showLabel[size_t(l)]);
+        ImGui::PopStyleColor();
+        ImGui::SameLine();
+    }
+    ImGui::Checkbox("boundaries", &o.boundaries);
+    ImGui::Checkbox("brush (B)", &s.brush);
+    if (s.brush) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90);
+        ImGui::Combo("##brushlabel", &s.brushLabel, kLabelNames, 3);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90);
+        ImGui::SliderFloat("radius", &s.brushRadius, 1, 40, "%.0f px");
+    }
+    auto data = s.scene->view(s.currentView);
+    if (!data) {
+        ImGui::TextWrapped("%s", data.error().message.c_str());
+        ImGui::End();
+        return;
+    }
+    const editor::ViewData& d = **data;
+    const ImVec2 size = fitImage(d.width, d.height, ImGui::GetContentRegionAvail());
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    place(out.pictures, PictureRequest::Kind::Overlay, s.currentView, size);
+    ImGui::InvisibleButton("overlay", size);
+    s.hovered.reset();
+    if (ImGui::IsItemHovered()) {
+        const ImVec2 m = ImGui::GetIO().MousePos;
+        if (auto px = editor::imagePixelFromDisplay({origin.x, origin.y}, {size.x, size.y}, d.width, d.height, {m.x, m.y})) {
+            if (auto id = editor::superpixelAt(d.labelMap, px->x, px->y)) s.hovered = SuperpixelRef{s.currentView, *id};
+            if (s.brush && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+                if (!s.doc.inStroke()) s.doc.beginStroke();
+                for (uint32_t id : brushIds(d, px->x, px->y, s.brushRadius))
+                    (void)s.doc.paint(s.currentView, id, RenderLabel(s.brushLabel));
+            } else if (!s.brush && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && s.hovered) {
+                s.pinned = s.hovered;
+            }
+        }
+    }
+    if (s.doc.inStroke() && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        s.doc.endStroke();
+        s.labelsChangedForRenderer = true;
+    }
+    ImGui::End();
+}
+
+void inspectorPanel(EditorState& s) {
+    window("Superpixel inspector", 190, 410, 420, 390);
+    const std::optional<SuperpixelRef> ref = s.pinned ? s.pinned : s.hovered;
+    if (!s.scene || !ref) {
+        ImGui::TextUnformatted("Hover a superpixel in the input view; click to pin it.");
+        ImGui::End();
+        return;
+    }
+    auto data = s.scene->view(ref->view);
+    if (!data || ref->superpixel >= (*data)->superpixels.size()) {
+        ImGui::End();
+        return;
+    }
+    const auto& r = (*data)->superpixels[ref->superpixel];
+    const auto label = s.doc.label(ref->view, ref->superpixel);
+    ImGui::Text("view %u  superpixel %u  %s", ref->view, ref->superpixel, s.pinned ? "(pinned)" : "(hover)");
+    ImGui::SameLine();
+    ImGui::TextColored(colourOf(editor::labelColour(label)), "%s", kLabelNames[int(label)]);
+    if (s.pinned && ImGui::SmallButton("unpin")) s.pinned.reset();
+    ImGui::Text("pixels %u  box [%d,%d)-[%d,%d)", r.pixelCount, r.x0, r.y0, r.x1, r.y1);
+    ImGui::Text("samples: %u real, %u synthetic%s%s", r.realSamples, r.syntheticSamples,
+                (r.flags & format::kSuperpixelSyntheticDepth) ? "  (depth synthesised)" : "",
+                (r.flags & format::kSuperpixelSky) ? "  (sky/far)" : "");
+    ImGui::Text("FPLAN depth %.4f", r.fplanDepth);
+    if (r.flags & format::kSuperpixelHasPlane)
+        ImGui::Text("PLAN plane n=(%.3f, %.3f, %.3f) d=%.3f  inliers %.0f%%", r.planPlane[0], r.planPlane[1],
+                    r.planPlane[2], r.planPlane[3], 100.0 * r.planInlierRatio);
+    else
+        ImGui::TextUnformatted("PLAN: no plane fitted");
+    ImGui::Text("set label:");
+    for (int l = 0; l < 3; ++l) {
+        ImGui::SameLine();
+        ImGui::PushStyleColor(ImGuiCol_Button, colourOf(editor::kLabelColours[size_t(l)]));
+        if (ImGui::Button(kLabelNames[l]) && s.doc.setLabel(ref->view, ref->superpixel, RenderLabel(l)).ok())
+            s.labelsChangedForRenderer = true;
+        ImGui::PopStyleColor();
+    }
+    // The MAP decision: summed terms and the posterior per label, with a bar chart of the
+    // posteriors relative to the worst.
+    if (ImGui::BeginTable("sums", 4, ImGuiTableFlags_Borders)) {
+        for (const char* h : {"label", "sum log p_geom", "sum log p_photo", "log posterior"}) ImGui::TableSetupColumn(h);
+        ImGui::TableHeadersRow();
+        for (int l = 0; l < 3; ++l) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextColored(colourOf(editor::kLabelColours[size_t(l)]), "%s", kLabelNames[l]);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", r.likelihood[size_t(l)].logGeom);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", r.likelihood[size_t(l)].logPhoto);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", r.likelihood[size_t(l)].logPosterior);
+        }
+        ImGui::EndTable();
+    }
+    float lo = 1e30f, hi = -1e30f;
+    for (const auto& l : r.likelihood) lo = std::min(lo, l.logPosterior), hi = std::max(hi, l.logPosterior);
+    const float span = std::max(1e-6f, hi - lo);
+    for (int l = 0; l < 3; ++l) {
+        ImGui::PushStyleColor(ImGuiCol_PlotHistogram, colourOf(editor::kLabelColours[size_t(l)]));
+        ImGui::ProgressBar(0.05f + 0.95f * (r.likelihood[size_t(l)].logPosterior - lo) / span, {-1, 12}, kLabelNames[l]);
+        ImGui::PopStyleColor();
+    }
+    const auto terms = editor::EditorScene::termsOf(**data, ref->superpixel);
+    ImGui::Text("per target view (%zu):", terms.size());
+    if (ImGui::BeginTable("terms", 7, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY, {0, 140})) {
+        for (const char* h : {"view", "geom F", "geom P", "geom S", "photo F", "photo P", "photo S"})
+            ImGui::TableSetupColumn(h);
+        ImGui::TableHeadersRow();
+        for (const auto& t : terms) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::Text("%u", t.targetView);
+            for (float v : t.logGeom) ImGui::TableNextColumn(), ImGui::Text("%.2f", v);
+            for (float v : t.logPhoto) ImGui::TableNextColumn(), ImGui::Text("%.2f", v);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+void novelPanel(EditorState& s, const PanelInput& in, PanelOutput& out) {
+    window("Novel view", 610, 20, 670, 390);
+    const char* modes[] = {"selective", "fplan", "plan", "swarp"};
+    int mode = int(s.render.mode);
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::Combo("mode", &mode, modes, 4)) s.render.mode = renderer::RenderMode(mode);
+    ImGui::SameLine();
+    ImGui::Checkbox("label tint", &s.render.labelTint);
+    ImGui::SameLine();
+    ImGui::TextDisabled("left click: pick  right drag: look  WASD");
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const ImVec2 size{std::max(64.0f, std::floor(avail.x)), std::max(64.0f, std::floor(avail.y))};
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    out.novelRect = {p.x, p.y, p.x + size.x, p.y + size.y};
+    if (s.scene) place(out.pictures, PictureRequest::Kind::Novel, 0, size);
+    ImGui::InvisibleButton("novel", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    out.novelHovered = ImGui::IsItemHovered();
+    if (out.novelHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && in.novelWidth > 0) {
+        const ImVec2 m = ImGui::GetIO().MousePos;
+        out.novelClick = Eigen::Vector2d((m.x - p.x) / size.x * in.novelWidth, (m.y - p.y) / size.y * in.novelHeight);
+    }
+    ImGui::End();
+}
+
+void statisticsPanel(EditorState& s) {
+    window("Statistics", 610, 410, 330, 390);
+    if (!s.scene) {
+        ImGui::End();
+        return;
+    }
+    const editor::LabelShares shares = editor::computeLabelShares(s.doc.allLabels());
+    ImGui::Text("%% superpixels per label (Table 1), %zu edited", s.doc.changedCount());
+    if (ImGui::BeginTable("stats", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY)) {
+        ImGui::TableSetupScrollFreeze(0, 2);
+        for (const char* h : {"view", "FPLAN", "PLAN", "SWARP"}) ImGui::TableSetupColumn(h);
+        ImGui::TableHeadersRow();
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted("mean ± sd");
+        for (size_t l = 0; l < 3; ++l)
+            ImGui::TableNextColumn(), ImGui::Text("%.1f ± %.1f", shares.meanPercent[l], shares.sdPercent[l]);
+        for (size_t v = 0; v < shares.viewPercent.size(); ++v) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::Text("%zu", v);
+            for (size_t l = 0; l < 3; ++l) ImGui::TableNextColumn(), ImGui::Text("%.1f", shares.viewPercent[v][l]);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::End();
+}
+
+void packagePanel(EditorState& s) {
+    window("Package", 940, 410, 340, 170);
+    ImGui::SetNextItemWidth(230);
+    ImGui::InputText("##open", &s.openPath);
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) s.open(s.openPath);
+    if (s.scene) {
+        ImGui::SetNextItemWidth(230);
+        ImGui::InputText("##save", &s.savePath);
+        ImGui::SameLine();
+        if (ImGui::Button("Save as")) {
+            std::error_code ec;
+            if (std::filesystem::equivalent(s.savePath, s.scene->path(), ec)) s.confirmOverwrite = true;
+            else s.save(s.savePath, false);
+        }
+        ImGui::SetNextItemWidth(170);
+        ImGui::InputText("##export", &s.exportPath);
+        ImGui::SameLine();
+        if (ImGui::Button("Export glTF")) s.exportGltf(s.exportPath, s.currentView);
+        ImGui::Text("%zu superpixels edited%s", s.doc.changedCount(), s.doc.dirty() ? " (unsaved)" : "");
+    }
+    ImGui::End();
+    if (s.confirmOverwrite) ImGui::OpenPopup("Overwrite?");
+    if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s is the open package. Overwrite it?", s.savePath.c_str());
+        if (ImGui::Button("Overwrite")) {
+            s.save(s.savePath, true);
+            s.confirmOverwrite = false;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) {
+            s.confirmOverwrite = false;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+void pathPanel(EditorState& s, PanelOutput& out) {
+    window("Camera path", 940, 580, 340, 220);
+    if (ImGui::Button("Add")) s.addKeyframe(s.fly.pose());
+    ImGui::SameLine();
+    if (ImGui::Button("Move here")) s.moveKeyframe(s.fly.pose());
+    ImGui::SameLine();
+    if (ImGui::Button("Delete")) s.deleteKeyframe();
+    ImGui::SameLine();
+    if (!s.previewing) {
+        if (ImGui::Button("Preview") && s.keyframes.size() >= 2) {
+            s.previewing = true;
+            s.previewTime = s.keyframes.front().time;
+            out.pathPreviewStarted = true;
+        }
+    } else if (ImGui::Button("Stop")) {
+        s.previewing = false;
+    }
+    ImGui::SetNextItemWidth(180);
+    ImGui::InputText("##path", &s.pathFile);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) s.savePathFile();
+    ImGui::SameLine();
+    if (ImGui::Button("Load")) s.loadPathFile();
+    if (ImGui::BeginListBox("##keys", {-1, -1})) {
+        for (int i = 0; i < int(s.keyframes.size()); ++i) {
+            const auto& k = s.keyframes[size_t(i)];
+            const std::string line = fmt::format("{:5.1f} s  ({:.2f}, {:.2f}, {:.2f})  fov {:.0f}", k.time,
+                                                 k.position.x(), k.position.y(), k.position.z(), k.fovYDegrees);
+            if (ImGui::Selectable(line.c_str(), i == s.selectedKeyframe)) {
+                s.selectedKeyframe = i;
+                s.fly.jumpTo(k);
+            }
+        }
+        ImGui::EndListBox();
+    }
+    ImGui::End();
+}
+
+void errorDialog(EditorState& s) {
+    if (!s.error.empty() && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
+    if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::PushTextWrapPos(600);
+        ImGui::TextUnformatted(s.error.c_str());
+        ImGui::PopTextWrapPos();
+        if (ImGui::Button("OK")) {
+            s.error.clear();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+}  // namespace
+
+std::vector<std::optional<editor::Rgb>> overlayColours(const EditorState& s, const editor::ViewData& d, uint32_t v) {
+    std::vector<std::optional<editor::Rgb>> colours(d.superpixels.size());
+    const auto labels = s.doc.labels(v);
+    for (size_t i = 0; i < colours.size() && i < labels.size(); ++i)
+        colours[i] = editor::superpixelColour(s.overlay, RenderLabel(labels[i]), d.superpixels[i]);
+    return colours;
+}
+
+PanelOutput drawPanels(EditorState& s, const PanelInput& in) {
+    PanelOutput out;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantTextInput) {
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z) && s.doc.undo()) s.labelsChangedForRenderer = true;
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y) && s.doc.redo()) s.labelsChangedForRenderer = true;
+        if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_B)) s.brush = !s.brush;
+    }
+    menuBar(s, out);
+    viewsPanel(s, out, in.windowHeight);
+    inputViewPanel(s, out);
+    inspectorPanel(s);
+    novelPanel(s, in, out);
+    statisticsPanel(s);
+    packagePanel(s);
+    pathPanel(s, out);
+    errorDialog(s);
+    return out;
+}
+
+}  // namespace tessera::edit

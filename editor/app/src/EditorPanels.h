@@ -1,0 +1,45 @@
+#pragma once
+// tessera-edit's ImGui panels: views browser, input view with the label overlay, superpixel
+// inspector, novel view, statistics, package (open / save / export) and camera path. They
+// change EditorState and say where the window must put pictures (the GPU side draws them,
+// GpuImages.h) and what was clicked in the novel view.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "EditorState.h"
+#include "GpuImages.h"
+
+namespace tessera::edit {
+
+struct PictureRequest {
+    enum class Kind { Overlay, Thumbnail, Novel } kind = Kind::Overlay;
+    uint32_t view = 0;
+    ScreenRect rect, clip;
+};
+
+struct PanelOutput {
+    std::vector<PictureRequest> pictures;
+    // The novel view's area on screen (its render size) and what happened over it.
+    ScreenRect novelRect;
+    bool novelHovered = false;
+    std::optional<Eigen::Vector2d> novelClick;  // pixel in the novel view's image
+    bool quit = false;
+    bool pathPreviewStarted = false;
+};
+
+struct PanelInput {
+    const renderer::FrameStats* stats = nullptr;
+    float windowWidth = 0, windowHeight = 0;
+    int novelWidth = 0, novelHeight = 0;  // the size the last novel frame was rendered at
+};
+
+PanelOutput drawPanels(EditorState& state, const PanelInput& input);
+
+// The overlay's superpixel colours for the current settings.
+std::vector<std::optional<editor::Rgb>> overlayColours(const EditorState& state, const editor::ViewData& view,
+                                                       uint32_t viewIndex);
+
+}  // namespace tessera::edit

@@ -1,0 +1,421 @@
+// tessera-edit's window: GLFW + Vulkan + ImGui (as tessera-view), the renderer on the open
+// package, the pictures the panels asked for, and --screenshot.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fmt/format.h>
+#include <cstdlib>
+#include <map>
+
+#include "EditorOptions.h"
+#include "EditorPanels.h"
+#include "EditorState.h"
+#include "FramePresenter.h"
+#include "GpuContext.h"
+#include "GpuImages.h"
+#include "ImageOutput.h"
+#include "ViewerOptions.h"
+#include "tessera/core/Log.h"
+#include "tessera/editor/LabelSave.h"
+#include "tessera/editor/Pick.h"
+#include "tessera/ui/ImGuiLayer.h"
+#include "tessera/vulkan/Commands.h"
+#include "tessera/vulkan/FrameRing.h"
+#include "tessera/vulkan/window/Swapchain.h"
+#include "tessera/vulkan/window/Window.h"
+
+namespace tessera::edit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Where the layout is remembered between runs (ImGui's ini; Debian's 1.86 has no docking).
+std::string layoutFile() {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    const char* home = std::getenv("HOME");
+    std::filesystem::path dir = xdg && *xdg ? std::filesystem::path(xdg) : home ? std::filesystem::path(home) / ".config" : "";
+    if (dir.empty()) return {};
+    dir /= "tessera";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    return ec ? std::string() : (dir / "tessera-edit.ini").string();
+}
+
+std::vector<uint8_t> downscale(const editor::ViewData& d, int width, int& height) {
+    height = std::max(1, int(std::lround(double(width) * d.height / std::max(1, d.width))));
+    std::vector<uint8_t> out(size_t(width) * size_t(height) * 4);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int sx = std::min(d.width - 1, x * d.width / width), sy = std::min(d.height - 1, y * d.height / height);
+            std::memcpy(&out[(size_t(y) * size_t(width) + size_t(x)) * 4], &d.rgba[(size_t(sy) * size_t(d.width) + size_t(sx)) * 4], 4);
+        }
+    return out;
+}
+
+struct Gpu {
+    std::unique_ptr<vk::Window> window;
+    vk::Instance instance;
+    std::optional<vk::Surface> surface;
+    std::unique_ptr<vk::Device> device;
+};
+
+struct DeviceObjects {
+    std::unique_ptr<renderer::Renderer> renderer;
+    std::optional<vk::Swapchain> swapchain;
+    std::optional<vk::FrameRing> frames;
+    std::optional<app::FramePresenter> presenter;
+    std::vector<vk::Owned<VkSemaphore>> acquired;
+    std::unique_ptr<ui::ImGuiLayer> ui;
+    Canvas canvas;
+    GpuPicture overlay;
+    std::map<uint32_t, GpuPicture> thumbnails;
+    std::filesystem::path rendererPackage;  // the open package, or the preview of the edits
+};
+
+class Editor {
+public:
+    Editor(const EditorOptions& o, Gpu& gpu, DeviceObjects& d) : m_o(o), m_gpu(gpu), m_d(d) {}
+    Status run();
+
+private:
+    Status openRenderer(const std::filesystem::path& package);
+    Status refreshRendererLabels();
+    Status updateOverlay();
+    void updateCamera(double seconds, const PanelOutput& out);
+    void pickNovel(const Eigen::Vector2d& pixel);
+    std::vector<Blit> blits(const PanelOutput& out);
+
+    const EditorOptions& m_o;
+    Gpu& m_gpu;
+    DeviceObjects& m_d;
+    EditorState m_s;
+    const editor::EditorScene* m_rendererScene = nullptr;
+    uint64_t m_rendererRevision = 0;
+    struct OverlayKey {
+        const void* scene = nullptr;
+        uint32_t view = 0;
+        uint64_t revision = 0;
+        editor::OverlaySettings settings;
+        std::optional<SuperpixelRef> hovered, pinned;
+    } m_overlayKey;
+    bool m_overlayBuilt = false;
+    ibr::Camera m_novelCamera;
+    int m_novelW = 0, m_novelH = 0;
+    ScreenRect m_overlayRect;
+    double m_lookX = 0, m_lookY = 0;
+    bool m_looking = false;
+    std::string m_previewFile;
+};
+
+bool sameKey(const auto& a, const auto& b) {
+    return a.scene == b.scene && a.view == b.view && a.revision == b.revision && a.settings.kind == b.settings.kind &&
+           a.settings.opacity == b.settings.opacity && a.settings.showLabel == b.settings.showLabel &&
+           a.settings.boundaries == b.settings.boundaries && a.hovered == b.hovered && a.pinned == b.pinned;
+}
+
+Status Editor::openRenderer(const std::filesystem::path& package) {
+    TESSERA_CHECK(m_gpu.device->waitIdle());
+    m_d.renderer.reset();
+    TESSERA_TRY(m_d.renderer, renderer::Renderer::open(*m_gpu.device, package));
+    m_d.rendererPackage = package;
+    return {};
+}
+
+// The renderer reads labels from a package: after an edit, the edits are written to a
+// private preview package (only the LABELS chunks differ) and the renderer re-opened on it.
+Status Editor::refreshRendererLabels() {
+    if (m_previewFile.empty())
+        m_previewFile = (std::filesystem::temp_directory_path() / fmt::format("tessera-edit-{}.tpk", getpid())).string();
+    TESSERA_CHECK(editor::saveWithLabels(m_s.scene->reader(), m_s.scene->path(), m_s.doc.allLabels(), m_previewFile));
+    return openRenderer(m_previewFile);
+}
+
+Status Editor::updateOverlay() {
+    if (!m_s.scene) return {};
+    OverlayKey key{m_s.scene.get(), m_s.currentView, m_s.doc.revision(), m_s.overlay, m_s.hovered, m_s.pinned};
+    if (m_overlayBuilt && sameKey(key, m_overlayKey)) return {};
+    auto data = m_s.scene->view(m_s.currentView);
+    if (!data) return {};  // the panel shows the error
+    const editor::ViewData& d = **data;
+    std::vector<uint32_t> highlight;
+    if (m_s.hovered && m_s.hovered->view == m_s.currentView) highlight.push_back(m_s.hovered->superpixel);
+    if (m_s.pinned && m_s.pinned->view == m_s.currentView) highlight.push_back(m_s.pinned->superpixel);
+    const auto rgba = editor::composeOverlay(d.rgba, d.labelMap, overlayColours(m_s, d, m_s.currentView),
+                                             m_s.overlay.opacity, m_s.overlay.boundaries, highlight);
+    TESSERA_CHECK(uploadPicture(*m_gpu.device, rgba, d.width, d.height, m_d.overlay));
+    m_overlayKey = key;
+    m_overlayBuilt = true;
+    return {};
+}
+
+std::vector<Blit> Editor::blits(const PanelOutput& out) {
+    std::vector<Blit> list;
+    for (const PictureRequest& r : out.pictures) {
+        Blit b;
+        b.target = r.rect;
+        b.clip = r.clip;
+        if (r.kind == PictureRequest::Kind::Novel) {
+            if (!m_d.renderer) continue;
+            b.source = m_d.renderer->outputImage();
+            b.width = m_novelW;
+            b.height = m_novelH;
+            b.sourceIsShaderRead = true;
+            b.filter = VK_FILTER_LINEAR;
+        } else if (r.kind == PictureRequest::Kind::Overlay) {
+            if (!m_d.overlay.valid()) continue;
+            b.source = m_d.overlay.image.get();
+            b.width = m_d.overlay.width;
+            b.height = m_d.overlay.height;
+            m_overlayRect = r.rect;
+        } else {
+            GpuPicture& thumb = m_d.thumbnails[r.view];
+            if (!thumb.valid()) {
+                auto data = m_s.scene->view(r.view);
+                if (!data) continue;
+                int h = 0;
+                const auto small = downscale(**data, 160, h);
+                if (!uploadPicture(*m_gpu.device, small, 160, h, thumb)) continue;
+            }
+            b.source = thumb.image.get();
+            b.width = thumb.width;
+            b.height = thumb.height;
+            b.filter = VK_FILTER_LINEAR;
+        }
+        list.push_back(b);
+    }
+    return list;
+}
+
+void Editor::updateCamera(double seconds, const PanelOutput& out) {
+    GLFWwindow* w = m_gpu.window->handle();
+    const ImGuiIO& io = ImGui::GetIO();
+    app::FlyInput in;
+    if (!io.WantTextInput && out.novelHovered) {
+        const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS ? 1.0 : 0.0; };
+        in.forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
+        in.right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
+        in.up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
+        in.fast = held(GLFW_KEY_LEFT_SHIFT) > 0;
+        in.wheel = io.MouseWheel;
+    }
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    if (right && m_looking) {
+        in.yawPixels = x - m_lookX;
+        in.pitchPixels = y - m_lookY;
+    }
+    m_looking = right && (m_looking || out.novelHovered);
+    m_lookX = x;
+    m_lookY = y;
+    if (out.pathPreviewStarted) m_s.previewTime = m_s.keyframes.front().time;
+    if (m_s.previewing) {
+        auto path = m_s.path();
+        if (!path) {
+            m_s.previewing = false;
+        } else {
+            m_s.previewTime += seconds;
+            m_s.fly.jumpTo(path->sample(m_s.previewTime));
+            if (m_s.previewTime >= path->endTime()) m_s.previewing = false;
+        }
+    }
+    m_s.fly.update(in, seconds);
+}
+
+void Editor::pickNovel(const Eigen::Vector2d& pixel) {
+    if (!m_s.scene || !m_d.renderer) return;
+    std::vector<editor::PickView> views;
+    for (int v : m_d.renderer->lastStats().viewsUsed) {
+        if (v < 0 || uint32_t(v) >= m_s.scene->viewCount()) continue;
+        auto data = m_s.scene->view(uint32_t(v));
+        if (!data) continue;
+        views.push_back({uint32_t(v), &m_s.scene->cameras()[size_t(v)], &(*data)->labelMap, (*data)->superpixels,
+                         m_s.doc.labels(uint32_t(v))});
+    }
+    if (auto hit = editor::pickNovelPixel(m_novelCamera, pixel, views)) {
+        m_s.pinned = SuperpixelRef{hit->view, hit->superpixel};
+        m_s.currentView = hit->view;
+        m_s.status = fmt::format("picked view {} superpixel {}", hit->view, hit->superpixel);
+    } else {
+        m_s.status = "nothing under that pixel";
+    }
+}
+
+Status Editor::run() {
+    vk::Device& device = *m_gpu.device;
+    const bool screenshot = !m_o.screenshot.empty();
+    static std::string ini;  // ImGui keeps the pointer
+    if (!screenshot) {
+        ini = layoutFile();
+        ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+        if (!ini.empty()) ImGui::LoadIniSettingsFromDisk(ini.c_str());
+    }
+    m_s.overlay.opacity = m_o.overlayOpacity;
+    bool openFailed = false;
+    if (!m_o.package.empty()) {
+        openFailed = !m_s.open(m_o.package);
+        if (!openFailed) {
+            const Status r = openRenderer(m_s.scene->path());
+            if (!r) {
+                m_s.fail(r.error().message);
+                openFailed = true;
+            }
+        }
+    }
+    if (m_s.scene && m_d.renderer && !m_d.renderer->views().empty()) {
+        m_s.fly = app::FlyCamera(ibr::keyframeFromCamera(m_d.renderer->views()[0].camera, 0), 1.0);
+        m_rendererScene = m_s.scene.get();
+        m_rendererRevision = m_s.doc.revision();
+    }
+    int framesDone = 0;
+    auto last = Clock::now();
+    int novelW = 640, novelH = 360;
+    ScreenRect lastNovel{};
+    while (!m_gpu.window->shouldClose()) {
+        m_gpu.window->pollEvents();
+        if (m_gpu.window->minimised()) {
+            m_gpu.window->waitEvents();
+            continue;
+        }
+        const double seconds = std::chrono::duration<double>(Clock::now() - last).count();
+        last = Clock::now();
+
+        // A newly opened scene gets its renderer; edits reach the renderer once a stroke ends.
+        if (m_s.scene && m_s.scene.get() != m_rendererScene) {
+            if (const Status r = openRenderer(m_s.scene->path()); !r) m_s.fail(r.error().message);
+            m_rendererScene = m_s.scene.get();
+            m_rendererRevision = m_s.doc.revision();
+            if (m_d.renderer && !m_d.renderer->views().empty())
+                m_s.fly = app::FlyCamera(ibr::keyframeFromCamera(m_d.renderer->views()[0].camera, 0), 1.0);
+            m_d.thumbnails.clear();
+            m_overlayBuilt = false;
+        }
+        if (m_s.scene && m_s.doc.revision() != m_rendererRevision && !m_s.doc.inStroke()) {
+            if (const Status r = refreshRendererLabels(); !r) m_s.fail(r.error().message);
+            m_rendererRevision = m_s.doc.revision();
+        }
+
+        TESSERA_TRY(vk::Frame frame, m_d.frames->begin());
+        TESSERA_TRY(auto image, m_d.swapchain->acquire(m_d.acquired[frame.slot].get()));
+        bool recreate = !image.has_value() || m_gpu.window->takeResized();
+        if (image) {
+            const VkExtent2D extent = m_d.swapchain->extent();
+            m_d.ui->beginFrame();
+            PanelInput in;
+            in.windowWidth = float(extent.width);
+            in.windowHeight = float(extent.height);
+            in.novelWidth = m_novelW;
+            in.novelHeight = m_novelH;
+            const renderer::FrameStats stats = m_d.renderer ? m_d.renderer->lastStats() : renderer::FrameStats{};
+            in.stats = &stats;
+            const PanelOutput out = drawPanels(m_s, in);
+            if (out.novelClick) pickNovel(*out.novelClick);
+            updateCamera(seconds, out);
+            TESSERA_CHECK(updateOverlay());
+            lastNovel = out.novelRect;
+            novelW = std::max(64, int(out.novelRect.x1 - out.novelRect.x0));
+            novelH = std::max(64, int(out.novelRect.y1 - out.novelRect.y0));
+            if (m_d.renderer) {
+                m_novelCamera = m_s.fly.camera(novelW, novelH);
+                if (screenshot && framesDone == 0) TESSERA_CHECK(m_d.renderer->waitForViews(m_novelCamera));
+                m_d.renderer->prefetch(m_novelCamera);
+                renderer::RenderSettings settings = m_s.render;
+                TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, m_novelCamera, settings));
+                m_novelW = novelW;
+                m_novelH = novelH;
+            }
+            const std::vector<Blit> list = blits(out);
+            TESSERA_CHECK(m_d.canvas.record(device, frame.cmd, extent, list));
+            m_d.presenter->beginFrame(frame.cmd, *m_d.swapchain, *image, m_d.canvas.image(), extent);
+            m_d.ui->render(frame.cmd);
+            m_d.presenter->endFrame(frame.cmd);
+            const bool lastFrame = screenshot && framesDone + 1 >= m_o.screenshotFrames;
+            if (lastFrame) TESSERA_CHECK(m_d.presenter->recordScreenshot(frame.cmd, *m_d.swapchain, *image));
+            const VkSemaphore wait[] = {m_d.acquired[frame.slot].get()};
+            const VkPipelineStageFlags stages[] = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT};
+            const VkSemaphore signal[] = {m_d.swapchain->renderFinished(*image)};
+            TESSERA_CHECK(m_d.frames->submit(wait, stages, signal));
+            TESSERA_TRY(bool shown, m_d.swapchain->present(*image));
+            recreate = recreate || !shown;
+            ++framesDone;
+            if (lastFrame || out.quit) {
+                TESSERA_CHECK(m_d.frames->waitAll());
+                if (lastFrame) {
+                    TESSERA_TRY(auto pixels, m_d.presenter->screenshotPixels());
+                    TESSERA_CHECK(app::writePng(m_o.screenshot, int(extent.width), int(extent.height), pixels));
+                    logInfo("screenshot: {} ({}x{}, {} frames)", m_o.screenshot, extent.width, extent.height, framesDone);
+                    logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0,
+                            m_overlayRect.y0, m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0,
+                            m_d.overlay.width, m_d.overlay.height);
+                    logInfo("novel: at {} {} size {} {}", lastNovel.x0, lastNovel.y0, lastNovel.x1 - lastNovel.x0,
+                            lastNovel.y1 - lastNovel.y0);
+                }
+                break;
+            }
+        } else {
+            TESSERA_CHECK(m_d.frames->submit());
+        }
+        if (recreate && !m_gpu.window->minimised()) {
+            TESSERA_CHECK(m_d.frames->waitAll());
+            TESSERA_CHECK(m_d.swapchain->recreate(m_gpu.window->framebufferExtent()));
+            TESSERA_CHECK(m_d.presenter->rebuild(*m_d.swapchain));
+            m_d.ui->setImageCount(m_d.swapchain->imageCount());
+        }
+    }
+    TESSERA_CHECK(m_d.frames->waitAll());
+    if (!m_previewFile.empty()) std::filesystem::remove(m_previewFile);
+    if (openFailed && screenshot) return makeError("{}: could not be opened (the error dialog is in the screenshot)", m_o.package);
+    return {};
+}
+
+}  // namespace
+
+Status runEditorWindow(const EditorOptions& o) {
+    TESSERA_TRY(const auto size, app::parseSize(o.size));
+    Gpu gpu;
+    TESSERA_TRY(auto extensions, vk::windowInstanceExtensions());
+    vk::WindowOptions windowOptions;
+    windowOptions.title = "tessera-edit " + o.package;
+    windowOptions.width = size.first;
+    windowOptions.height = size.second;
+    TESSERA_TRY(gpu.window, vk::Window::create(windowOptions));
+    app::GpuContextOptions options;
+    options.deviceIndex = o.device;
+    options.validation = o.validation;
+    options.instanceExtensions = extensions;
+    TESSERA_TRY(gpu.instance, app::createInstance(options));
+    TESSERA_TRY(auto surface, gpu.window->createSurface(gpu.instance.handle()));
+    gpu.surface.emplace(std::move(surface));
+    TESSERA_TRY(gpu.device, app::createDevice(gpu.instance, options, gpu.surface->get()));
+    vk::Device& device = *gpu.device;
+    Status status;
+    {
+        DeviceObjects d;
+        TESSERA_TRY(auto swapchain, vk::Swapchain::create(device, gpu.surface->get(), gpu.window->framebufferExtent(), {}));
+        d.swapchain.emplace(std::move(swapchain));
+        TESSERA_TRY(auto frames, vk::FrameRing::create(device));
+        d.frames.emplace(std::move(frames));
+        for (uint32_t i = 0; i < d.frames->framesInFlight(); ++i) {
+            TESSERA_TRY(auto semaphore, vk::createSemaphore(device, "image acquired"));
+            d.acquired.push_back(std::move(semaphore));
+        }
+        TESSERA_TRY(auto presenter, app::FramePresenter::create(device, *d.swapchain));
+        d.presenter.emplace(std::move(presenter));
+        TESSERA_TRY(d.ui, ui::ImGuiLayer::create(device, gpu.window->handle(), d.presenter->renderPass(),
+                                                 d.swapchain->imageCount()));
+        Editor editor(o, gpu, d);
+        status = editor.run();
+        (void)device.waitIdle();
+        if (ImGui::GetIO().IniFilename) ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
+        d.ui.reset();
+    }
+    TESSERA_CHECK(device.waitIdle());
+    gpu.device.reset();
+    app::reportValidation(gpu.instance);
+    return status;
+}
+
+}  // namespace tessera::edit

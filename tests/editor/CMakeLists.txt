@@ -1,0 +1,13 @@
+# The editor: pure logic (label document, overlays, pick, statistics) and, on a tiny baked
+# package shared within one process, saving, reloading, the geometric pick, the glTF export
+# and tessera-edit's screenshot under Xvfb.
+tessera_add_test(test_editor_core
+  SOURCES LabelDocumentTest.cpp OverlayTest.cpp PickTest.cpp
+  LIBS tessera::editor_core)
+
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(EDITOR_TEST_STB REQUIRED IMPORTED_TARGET stb)
+tessera_add_test(test_editor_scene WHOLE
+  SOURCES EditorSceneTest.cpp EditScreenshotTest.cpp
+  LIBS tessera::editor_core tessera::baker TinyGLTF::TinyGLTF PkgConfig::EDITOR_TEST_STB)
+add_dependencies(test_editor_scene tessera-edit)
