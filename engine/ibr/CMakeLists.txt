@@ -6,6 +6,7 @@ add_library(tessera_ibr
   src/Quad.cpp
   src/WarpMesh.cpp
   src/WarpSystem.cpp
+  src/WarpPlausibility.cpp
   src/ViewSelection.cpp
   src/BlendWeights.cpp
   src/CameraPath.cpp

@@ -120,10 +120,12 @@ Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader
         if (sources.empty()) continue;
         auto system = ibr::WarpSystem::build(mesh, sources, weights);
         if (!system) continue;  // drawn as FPLAN instead, as the contract says
+        const auto sourceDepth = ibr::medianDepth(data->camera, world);
+        if (!sourceDepth) continue;
         warpOf[range.superpixel] = int(data->warps.size());
         data->warps.push_back(SuperpixelWarp{range.superpixel, std::move(system).value(),
                                              std::move(mesh.vertices), std::move(mesh.triangles),
-                                             std::move(world)});
+                                             std::move(world), *sourceDepth});
     }
 
     for (RenderMode mode : kAllModes) {

@@ -24,6 +24,7 @@ struct SuperpixelWarp {
     std::vector<Eigen::Vector2d> sourceVertices;           // source pixels
     std::vector<std::array<uint32_t, 3>> triangles;        // into sourceVertices
     std::vector<Eigen::Vector3d> worldPoints;              // the samples', for targets/depth
+    double sourceDepth = 0;  // median sample depth in the input view: the FPLAN fallback
 };
 
 // Where one mode's draws of a view are: quad ranges per planar label, warps by index.

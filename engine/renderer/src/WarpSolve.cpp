@@ -2,11 +2,31 @@
 
 #include <tbb/parallel_for.h>
 
+#include <optional>
+
+#include "tessera/ibr/WarpPlausibility.h"
+
 namespace tessera::renderer {
 namespace {
 
+// The mesh reprojected through the fronto-parallel plane at the samples' median depth
+// (FPLAN's geometry), or nothing when a vertex falls behind the novel camera.
+std::optional<std::vector<Eigen::Vector2d>> frontoMesh(const SuperpixelWarp& w,
+                                                       const ibr::Camera& source,
+                                                       const ibr::Camera& novel) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(w.sourceVertices.size());
+    for (const auto& v : w.sourceVertices) {
+        auto p = novel.project(source.unproject(v, w.sourceDepth));
+        if (!p) return std::nullopt;
+        out.push_back(*p);
+    }
+    return out;
+}
+
 // Triangles of one superpixel, or nothing when it cannot be placed in the novel view.
-std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& novel) {
+std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& source,
+                                const ibr::Camera& novel) {
     const auto depth = ibr::medianDepth(novel, w.worldPoints);
     if (!depth) return {};
     std::vector<Eigen::Vector2d> targets;
@@ -20,6 +40,12 @@ std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& nove
     }
     auto solved = w.system.solve(targets);
     if (!solved) return {};
+    // A warp that tears the mesh apart (conflicting sample depths) is drawn as the
+    // fronto-parallel mesh instead (ibr/WarpPlausibility.h).
+    if (auto fronto = frontoMesh(w, source, novel);
+        fronto && !ibr::warpIsPlausible(w.triangles, *solved, *fronto)) {
+        *solved = std::move(*fronto);
+    }
     std::vector<WarpVertex> out;
     out.reserve(w.triangles.size() * 3);
     for (const auto& tri : w.triangles)
@@ -41,7 +67,7 @@ uint32_t solveWarps(const ViewData& view, const std::vector<uint32_t>& warps,
                     const ibr::Camera& novel, std::vector<WarpVertex>& out) {
     std::vector<std::vector<WarpVertex>> results(warps.size());
     tbb::parallel_for(size_t(0), warps.size(), [&](size_t i) {
-        results[i] = warpOne(view.warps[warps[i]], novel);
+        results[i] = warpOne(view.warps[warps[i]], view.camera, novel);
     });
     uint32_t drawn = 0;
     for (const auto& r : results) {

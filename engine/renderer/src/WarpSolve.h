@@ -1,7 +1,8 @@
 #pragma once
 // The per-frame SWARP work on the CPU: for each superpixel drawn with SWARP, the targets
 // (its samples projected into the novel camera), one back-substitution with the factored
-// system, and the triangle list of the warped mesh at the superpixel's median depth.
+// system, a plausibility check (ibr/WarpPlausibility.h: a torn warp is drawn as the
+// fronto-parallel mesh) and the triangle list of the warped mesh at the superpixel's median depth.
 
 #include <cstdint>
 #include <vector>

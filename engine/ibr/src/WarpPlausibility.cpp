@@ -1,0 +1,34 @@
+#include "tessera/ibr/WarpPlausibility.h"
+
+#include <cmath>
+
+namespace tessera::ibr {
+namespace {
+
+double signedArea(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+}  // namespace
+
+bool warpIsPlausible(std::span<const std::array<std::uint32_t, 3>> triangles,
+                     std::span<const Eigen::Vector2d> warped,
+                     std::span<const Eigen::Vector2d> fronto,
+                     const WarpPlausibilityOptions& options) {
+    if (triangles.empty() || warped.size() != fronto.size()) return false;
+    double warpedArea = 0, frontoArea = 0;
+    for (const auto& t : triangles) {
+        if (t[0] >= warped.size() || t[1] >= warped.size() || t[2] >= warped.size()) return false;
+        const double w = signedArea(warped[t[0]], warped[t[1]], warped[t[2]]);
+        const double f = signedArea(fronto[t[0]], fronto[t[1]], fronto[t[2]]);
+        if (!std::isfinite(w) || !std::isfinite(f)) return false;
+        if (w * f < 0) return false;  // flipped
+        warpedArea += std::abs(w);
+        frontoArea += std::abs(f);
+    }
+    if (!(frontoArea > 0) || !(warpedArea > 0)) return false;
+    const double ratio = warpedArea / frontoArea;
+    return ratio <= options.maxAreaRatio && ratio >= 1.0 / options.maxAreaRatio;
+}
+
+}  // namespace tessera::ibr

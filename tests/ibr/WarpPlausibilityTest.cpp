@@ -1,0 +1,73 @@
+#include "tessera/ibr/Warp.h"
+#include "tessera/ibr/WarpPlausibility.h"
+
+#include <gtest/gtest.h>
+
+using namespace tessera::ibr;
+using Eigen::Vector2d;
+
+namespace {
+
+WarpMesh square() {
+    auto mesh = buildWarpMesh([](int, int) { return true; }, 0, 0, 39, 39, 10);
+    EXPECT_TRUE(mesh);
+    return *mesh;
+}
+
+std::vector<Vector2d> similarity(const std::vector<Vector2d>& v, double scale, double angle,
+                                 Vector2d shift) {
+    const Eigen::Rotation2Dd r(angle);
+    std::vector<Vector2d> out;
+    for (const auto& p : v) out.push_back(scale * (r * p) + shift);
+    return out;
+}
+
+}  // namespace
+
+TEST(WarpPlausibility, SimilaritiesWithinTheAreaBoundPass) {
+    const WarpMesh m = square();
+    const auto fronto = similarity(m.vertices, 1.0, 0.0, {5, 3});
+    EXPECT_TRUE(warpIsPlausible(m.triangles, fronto, fronto));
+    // sqrt(2) in scale is a factor 2 in area: the bound itself passes, a bit more fails.
+    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.41, 0.3, {}), fronto));
+    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.45, 0.3, {}), fronto));
+    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.71, -0.2, {}), fronto));
+    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.69, -0.2, {}), fronto));
+    WarpPlausibilityOptions loose;
+    loose.maxAreaRatio = 4;
+    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.9, 0, {}), fronto, loose));
+}
+
+TEST(WarpPlausibility, AStretchedMeshFails) {
+    // The failure it exists for: conflicting sample depths pull one side of the mesh far
+    // away; the mesh stays unflipped but its area grows by much more than any depth would.
+    const WarpMesh m = square();
+    auto stretched = m.vertices;
+    for (auto& p : stretched) p.x() *= 3.0;
+    EXPECT_FALSE(warpIsPlausible(m.triangles, stretched, m.vertices));
+}
+
+TEST(WarpPlausibility, AFlippedTriangleFails) {
+    const WarpMesh m = square();
+    auto folded = m.vertices;
+    // Move one inner vertex across its neighbours: the triangles around it flip while the
+    // total area hardly changes.
+    const size_t inner = 1 * 5 + 1;  // 5 x 5 vertices, row-major
+    ASSERT_LT(inner, folded.size());
+    folded[inner] += Vector2d(22, 22);
+    EXPECT_FALSE(warpIsPlausible(m.triangles, folded, m.vertices));
+}
+
+TEST(WarpPlausibility, BadInputIsImplausible) {
+    const WarpMesh m = square();
+    EXPECT_FALSE(warpIsPlausible({}, m.vertices, m.vertices));
+    std::vector<Vector2d> shorter(m.vertices.begin(), m.vertices.end() - 1);
+    EXPECT_FALSE(warpIsPlausible(m.triangles, shorter, m.vertices));
+    auto nan = m.vertices;
+    nan[0].x() = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(warpIsPlausible(m.triangles, nan, m.vertices));
+    std::vector<Vector2d> point(m.vertices.size(), Vector2d(1, 1));  // zero reference area
+    EXPECT_FALSE(warpIsPlausible(m.triangles, m.vertices, point));
+    std::vector<std::array<uint32_t, 3>> outOfRange{{0, 1, 9999}};
+    EXPECT_FALSE(warpIsPlausible(outOfRange, m.vertices, m.vertices));
+}
