@@ -1,0 +1,41 @@
+#pragma once
+// What `tessera-view --bench` measures, and its JSON. Per mode, the wall time of every
+// timed frame (fence to fence) and the renderer's per-pass times of the frames whose
+// timestamps came back. JSON keys: "median_ms" {mode: ms}, "p90_ms" {mode: ms},
+// "speedup_vs_swarp" (swarp median / selective median), "speedup_vs_fplan" (fplan median /
+// selective median), "pass_ms" {mode: {pass: median ms}}, "device", "size" [w, h],
+// "frames" (timed frames per mode).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace tessera::eval {
+
+struct PassSamples {
+    std::vector<double> planar, warp, blend, holes, gpuTotal, cpuSolve, cpuRecord;
+    // (name, samples) in table order.
+    std::vector<std::pair<const char*, const std::vector<double>*>> named() const;
+};
+
+struct BenchResults {
+    std::vector<std::string> modes;
+    std::vector<std::vector<double>> frameMs;  // per mode: one wall time per timed frame
+    std::vector<PassSamples> passes;           // per mode
+    std::string device;
+    int width = 0, height = 0;
+    int frames = 0;
+
+    // `numerator` median / selective median; NaN when either mode is missing.
+    double speedupOver(const std::string& numerator) const;
+};
+
+nlohmann::ordered_json benchJson(const BenchResults& results);
+
+// The text table: per mode FPS, median and p90 frame ms, and the median time per pass;
+// then the ratios.
+std::string benchTable(const BenchResults& results);
+
+}  // namespace tessera::eval

@@ -1,0 +1,77 @@
+#include "tessera/eval/BenchResults.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "tessera/eval/Statistics.h"
+
+namespace tessera::eval {
+namespace {
+
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+
+int modeIndex(const BenchResults& r, const std::string& name) {
+    const auto it = std::find(r.modes.begin(), r.modes.end(), name);
+    return it == r.modes.end() ? -1 : static_cast<int>(it - r.modes.begin());
+}
+
+}  // namespace
+
+std::vector<std::pair<const char*, const std::vector<double>*>> PassSamples::named() const {
+    return {{"planar", &planar}, {"warp", &warp},          {"blend", &blend},          {"holes", &holes},
+            {"gpu_total", &gpuTotal}, {"cpu_solve", &cpuSolve}, {"cpu_record", &cpuRecord}};
+}
+
+double BenchResults::speedupOver(const std::string& numerator) const {
+    const int sel = modeIndex(*this, "selective"), other = modeIndex(*this, numerator);
+    if (sel < 0 || other < 0) return NAN;
+    const double s = median(frameMs[static_cast<size_t>(sel)]);
+    return s > 0 ? median(frameMs[static_cast<size_t>(other)]) / s : NAN;
+}
+
+nlohmann::ordered_json benchJson(const BenchResults& r) {
+    nlohmann::ordered_json json;
+    nlohmann::ordered_json med = nlohmann::ordered_json::object(), p90 = med, passes = med;
+    for (size_t m = 0; m < r.modes.size(); ++m) {
+        med[r.modes[m]] = number(median(r.frameMs[m]));
+        p90[r.modes[m]] = number(percentile(r.frameMs[m], 90));
+        nlohmann::ordered_json pass = nlohmann::ordered_json::object();
+        if (m < r.passes.size())
+            for (const auto& [name, samples] : r.passes[m].named()) pass[name] = number(median(*samples));
+        passes[r.modes[m]] = pass;
+    }
+    json["median_ms"] = med;
+    json["p90_ms"] = p90;
+    json["speedup_vs_swarp"] = number(r.speedupOver("swarp"));
+    json["speedup_vs_fplan"] = number(r.speedupOver("fplan"));
+    json["pass_ms"] = passes;
+    json["device"] = r.device;
+    json["size"] = {r.width, r.height};
+    json["frames"] = r.frames;
+    return json;
+}
+
+std::string benchTable(const BenchResults& r) {
+    std::string out = fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n", "mode", "FPS",
+                                  "frame ms", "p90 ms", "planar", "warp", "blend", "holes", "GPU all", "solve CPU",
+                                  "rec CPU");
+    for (size_t m = 0; m < r.modes.size(); ++m) {
+        const double med = median(r.frameMs[m]);
+        out += fmt::format("{:<10} {:>8.1f} {:>9.2f} {:>8.2f}", r.modes[m], med > 0 ? 1000.0 / med : 0.0, med,
+                           percentile(r.frameMs[m], 90));
+        if (m < r.passes.size()) {
+            const auto named = r.passes[m].named();
+            for (size_t i = 0; i < named.size(); ++i)
+                out += fmt::format(" {:>{}.2f}", median(*named[i].second), named[i].first == std::string("cpu_solve") ? 9 : 8);
+        }
+        out += "\n";
+    }
+    out += fmt::format("selective/swarp frame time {:.3f} (speed-up {:.2f}x), selective/fplan {:.3f} (speed-up {:.2f}x)\n",
+                       1.0 / r.speedupOver("swarp"), r.speedupOver("swarp"), 1.0 / r.speedupOver("fplan"),
+                       r.speedupOver("fplan"));
+    return out;
+}
+
+}  // namespace tessera::eval
