@@ -6,10 +6,13 @@ find_package(CLI11 REQUIRED)
 find_package(glfw3 REQUIRED)
 add_library(tessera_viewer
   src/Bench.cpp
+  src/Eval.cpp
+  src/EvalReport.cpp
   src/FlyCamera.cpp
   src/FramePresenter.cpp
   src/GpuContext.cpp
   src/Headless.cpp
+  src/ImageInput.cpp
   src/ImageOutput.cpp
   src/SceneCameras.cpp
   src/ViewerMain.cpp
@@ -20,7 +23,7 @@ add_library(tessera_viewer
 add_library(tessera::viewer ALIAS tessera_viewer)
 target_include_directories(tessera_viewer PUBLIC src)
 target_link_libraries(tessera_viewer PUBLIC tessera::ui tessera::vulkan_window tessera::renderer
-  tessera::ibr tessera::format CLI11::CLI11 PkgConfig::STB glfw)
+  tessera::ibr tessera::format tessera::eval CLI11::CLI11 PkgConfig::STB glfw)
 target_compile_definitions(tessera_viewer PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 tessera_project_target(tessera_viewer)
 

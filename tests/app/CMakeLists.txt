@@ -18,6 +18,11 @@ tessera_add_test(test_viewer_cli
   LIBS tessera::format tessera::vulkan PkgConfig::STB)
 add_dependencies(test_viewer_cli fake-view tessera-view)
 
+# --eval's logic in-process over the stand-in renderer, with a photo of known error.
+tessera_add_test(test_viewer_eval
+  SOURCES EvalFakeTest.cpp FakeRenderer.cpp
+  LIBS tessera::viewer tessera::eval)
+
 tessera_add_test(test_viewer_screenshot
   SOURCES ScreenshotTest.cpp
   LIBS tessera::renderer tessera::vulkan PkgConfig::STB)

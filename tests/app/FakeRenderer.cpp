@@ -5,14 +5,14 @@
 
 namespace tessera::app::test {
 
-FakeRenderer::FakeRenderer(vk::Device& device) : m_device(&device) {
+FakeRenderer::FakeRenderer(vk::Device& device, std::filesystem::path heldOutImage) : m_device(&device) {
     for (int i = 0; i < 3; ++i) {
         const ibr::Intrinsics in{100, 100, 80, 60, 160, 120};
         const Eigen::Vector3d centre(i, 0, 0);
         m_views.push_back({"view_" + std::to_string(i), ibr::Camera(in, Eigen::Matrix3d::Identity(), -centre)});
     }
     const ibr::Intrinsics in{50, 50, 40, 30, 80, 60};
-    m_tests.push_back({"held_out", "held_out.png", ibr::Camera(in, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0, 0))});
+    m_tests.push_back({"held_out", std::move(heldOutImage), ibr::Camera(in, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0, 0))});
     m_stats.viewsUsed = {0, 1, 2, -1};
     m_stats.superpixelsDrawn = {10, 20, 30};
     m_stats.residentViews = 3;
@@ -39,6 +39,10 @@ Status FakeRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,
 }
 
 Result<std::vector<uint8_t>> FakeRenderer::renderToPixels(const ibr::Camera& camera, const renderer::RenderSettings&) {
+    return pixelsFor(camera);
+}
+
+std::vector<uint8_t> FakeRenderer::pixelsFor(const ibr::Camera& camera) {
     const int w = camera.width(), h = camera.height();
     std::vector<uint8_t> pixels(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
     // Red follows the camera's x so frames along a path differ.

@@ -12,7 +12,8 @@ namespace tessera::app::test {
 
 class FakeRenderer : public renderer::Renderer {
 public:
-    explicit FakeRenderer(vk::Device& device);
+    // heldOutImage: the photo the held-out camera records (--eval reads it).
+    explicit FakeRenderer(vk::Device& device, std::filesystem::path heldOutImage = "held_out.png");
 
     const std::vector<renderer::ViewInfo>& views() const override { return m_views; }
     const std::vector<renderer::TestCamera>& testCameras() const override { return m_tests; }
@@ -29,6 +30,9 @@ public:
 
     // The colour recordFrame() clears to (what a screenshot must show outside the panel).
     static constexpr uint8_t kSceneRgb[3] = {40, 160, 90};
+    // What renderToPixels() gives for `camera` (any mode): red from the camera's x, a green
+    // ramp left to right and a blue ramp top to bottom.
+    static std::vector<uint8_t> pixelsFor(const ibr::Camera& camera);
 
 private:
     vk::Device* m_device;

@@ -1,6 +1,8 @@
 // Headless rendering through the whole program over the stand-in renderer (fake-view): the
 // numbered frames of the default path, --camera-of of an input and a held-out view, an
 // unknown name, and --video. Needs a Vulkan device (lavapipe); skips without one.
+#include <nlohmann/json.hpp>
+
 #include "ViewerTestUtil.h"
 #include "tessera/vulkan/Instance.h"
 #include "tessera/vulkan/PhysicalDevice.h"
@@ -94,6 +96,35 @@ TEST_F(HeadlessFake, BenchReportsEveryMode) {
     for (const char* mode : {"\nselective ", "\nfplan ", "\nplan ", "\nswarp "})
         EXPECT_NE(r.output.find(mode), std::string::npos) << mode << r.output;
     EXPECT_NE(r.output.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.output;
+}
+
+TEST_F(HeadlessFake, BenchWritesJsonAndPlot) {
+    const fs::path json = m_dir / "bench.json";
+    const RunResult r = run({"--bench", "--frames", "3", "--size", "64x48", "--json", json.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const char* key : {"median_ms", "p90_ms", "speedup_vs_swarp", "device", "size", "frames"})
+        EXPECT_TRUE(j.contains(key)) << key << "\n" << j.dump(2);
+    EXPECT_EQ(j["frames"], 3);
+    EXPECT_EQ(j["size"], nlohmann::json({64, 48}));
+    for (const char* mode : {"selective", "fplan", "plan", "swarp"}) {
+        EXPECT_GT(j["median_ms"][mode].get<double>(), 0) << mode;
+        EXPECT_GE(j["p90_ms"][mode].get<double>(), j["median_ms"][mode].get<double>()) << mode;
+    }
+    EXPECT_NE(r.output.find("selective/swarp"), std::string::npos) << r.output;
+    // The box plot goes beside the JSON unless --plot says where.
+    EXPECT_GT(readPng(m_dir / "bench.png").width, 0) << r.output;
+    const RunResult plot = run({"--bench", "--frames", "3", "--size", "32x24", "--plot", (m_dir / "box.png").string()});
+    ASSERT_EQ(plot.exitCode, 0) << plot.output;
+    EXPECT_GT(readPng(m_dir / "box.png").width, 0) << plot.output;
+}
+
+TEST_F(HeadlessFake, EvalNamesTheMissingPhoto) {
+    // The fake's held-out camera records held_out.png, which is not beside the fixture.
+    const RunResult r = run({"--eval"});
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("held_out.png: no such image file"), std::string::npos) << r.output;
 }
 
 TEST_F(HeadlessFake, VideoThroughFfmpeg) {

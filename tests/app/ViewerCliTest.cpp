@@ -85,6 +85,19 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
     const RunResult size = run({fixturePackage().string(), "--headless", "--out", m_dir.string(), "--size", "12by4"});
     EXPECT_EQ(size.exitCode, 1) << size.output;
     EXPECT_NE(size.output.find("--size: expected WxH"), std::string::npos) << size.output;
+    const std::string pkg = fixturePackage().string();
+    const std::vector<std::pair<std::vector<std::string>, std::string>> pairs{
+        {{pkg, "--report", m_dir.string()}, "--report DIR goes with --eval"},
+        {{pkg, "--json", "x.json"}, "--json FILE goes with --eval or --bench"},
+        {{pkg, "--bench", "--plot", "x.png", "--eval"}, "use either --eval or --bench"},
+        {{pkg, "--plot", "x.png"}, "--plot FILE goes with --bench"},
+        {{pkg, "--eval", "--size", "64x48"}, "--eval renders each held-out camera at its photo's size"},
+        {{pkg, "--eval", "--headless", "--out", m_dir.string()}, "--eval renders the held-out cameras on its own"}};
+    for (const auto& [args, message] : pairs) {
+        const RunResult r = run(args);
+        EXPECT_EQ(r.exitCode, 1) << r.output;
+        EXPECT_NE(r.output.find(message), std::string::npos) << message << "\n" << r.output;
+    }
     const RunResult mode = run({fixturePackage().string(), "--mode", "photo"});
     EXPECT_NE(mode.exitCode, 0) << mode.output;
     EXPECT_NE(mode.output.find("--mode"), std::string::npos) << mode.output;
@@ -94,6 +107,7 @@ TEST_P(ViewerCli, HelpListsModesAndDefaults) {
     const RunResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (const char* needle : {"--headless", "--path", "--camera-of", "--screenshot", "--video", "--gpu-budget",
+                               "--eval", "--report", "--json", "--bench", "--frames",
                                "selective", "1024", "WASD", "F1"})
         EXPECT_NE(r.output.find(needle), std::string::npos) << needle << "\n" << r.output;
 }

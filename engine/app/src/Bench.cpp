@@ -1,33 +1,53 @@
 #include "Bench.h"
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 
+#include "ImageOutput.h"
 #include "SceneCameras.h"
+#include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+#include "tessera/eval/BenchResults.h"
+#include "tessera/eval/Plot.h"
 #include "tessera/vulkan/FrameRing.h"
 
 namespace tessera::app {
 namespace {
 
-struct ModeTimes {
-    double wallMs = 0;  // per frame, submission to completion, frames in flight overlapping
-    renderer::FrameStats sum;
-    int frames = 0;
-};
+// The renderer reads a frame's GPU timestamps when its ring slot comes round again, so the
+// GPU times in lastStats() after recording frame k are those of frame k - framesInFlight;
+// the CPU times are frame k's own.
+void addCpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
+    p.cpuSolve.push_back(s.cpuWarpSolveMs);
+    p.cpuRecord.push_back(s.cpuRecordMs);
+}
 
-void accumulate(renderer::FrameStats& sum, const renderer::FrameStats& s) {
-    sum.gpuPlanarMs += s.gpuPlanarMs;
-    sum.gpuWarpMs += s.gpuWarpMs;
-    sum.gpuBlendMs += s.gpuBlendMs;
-    sum.gpuHoleFillMs += s.gpuHoleFillMs;
-    sum.gpuTotalMs += s.gpuTotalMs;
-    sum.cpuSelectMs += s.cpuSelectMs;
-    sum.cpuWarpSolveMs += s.cpuWarpSolveMs;
-    sum.cpuRecordMs += s.cpuRecordMs;
+void addGpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
+    p.planar.push_back(s.gpuPlanarMs);
+    p.warp.push_back(s.gpuWarpMs);
+    p.blend.push_back(s.gpuBlendMs);
+    p.holes.push_back(s.gpuHoleFillMs);
+    p.gpuTotal.push_back(s.gpuTotalMs);
+}
+
+Status writeBenchPlot(const std::string& path, const eval::BenchResults& r) {
+    eval::BoxPlot plot;
+    plot.title = fmt::format("frame time per mode, {}x{}, {} frames each", r.width, r.height, r.frames);
+    plot.yLabel = "frame ms";
+    for (size_t m = 0; m < r.modes.size(); ++m) plot.groups.push_back({r.modes[m], eval::paletteColour(m), r.frameMs[m]});
+    const eval::Image image = eval::renderBoxPlot(plot);
+    return writePng(path, image.width, image.height, image.pixels);
 }
 
 }  // namespace
+
+std::string benchPlotPath(const ViewerOptions& o) {
+    if (!o.plot.empty()) return o.plot;
+    if (o.json.empty()) return {};
+    return std::filesystem::path(o.json).replace_extension(".png").string();
+}
 
 Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     std::pair<int, int> size{1280, 720};
@@ -46,6 +66,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     if (!path) return path.error().withContext(o.package);
     TESSERA_TRY(vk::FrameRing ring, vk::FrameRing::create(*device));
     std::optional<vk::FrameRing> frames(std::move(ring));  // destroyed before the device
+    const size_t inFlight = frames->framesInFlight();
 
     const int count = o.benchFrames;
     std::vector<ibr::Camera> cameras;
@@ -55,34 +76,66 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     // Every view the path needs is resident before timing starts.
     for (const ibr::Camera& camera : cameras) TESSERA_CHECK(renderer->waitForViews(camera));
 
-    logInfo("{}: {} frames per mode at {}x{} on {}", o.package, count, size.first, size.second, device->info().name);
-    logInfo("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}", "mode", "FPS", "frame ms", "planar",
-            "warp", "blend", "holes", "GPU all", "solve CPU", "rec CPU");
-    for (renderer::RenderMode mode : renderer::kAllModes) {
+    eval::BenchResults results;
+    for (renderer::RenderMode mode : renderer::kAllModes) results.modes.push_back(renderer::modeName(mode));
+    results.frameMs.resize(results.modes.size());
+    results.passes.resize(results.modes.size());
+    results.device = device->info().name;
+    results.width = size.first;
+    results.height = size.second;
+    results.frames = count;
+    logInfo("{}: {} frames per mode at {}x{} on {}, modes interleaved", o.package, count, size.first, size.second,
+            results.device);
+
+    // Which mode each frame begun so far rendered (-1: warm-up or flush, not counted).
+    std::vector<int> frameMode;
+    auto renderOne = [&](const ibr::Camera& camera, size_t mode, bool timed) -> Status {
         renderer::RenderSettings settings;
-        settings.mode = mode;
-        ModeTimes t;
-        // One warm-up frame per mode (pipelines, caches), then the timed ones.
-        for (int pass = 0; pass < 2; ++pass) {
-            const auto start = std::chrono::steady_clock::now();
-            const int n = pass == 0 ? 1 : count;
-            for (int i = 0; i < n; ++i) {
-                TESSERA_TRY(vk::Frame frame, frames->begin());
-                if (pass == 1 && i >= 2) accumulate(t.sum, renderer->lastStats());  // read one ring turn late
-                TESSERA_CHECK(renderer->recordFrame(frame.cmd, cameras[static_cast<size_t>(i)], settings));
-                TESSERA_CHECK(frames->submit());
-            }
-            TESSERA_CHECK(frames->waitAll());
-            if (pass == 1) {
-                t.frames = std::max(1, n - 2);
-                t.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / n;
-            }
+        settings.mode = renderer::kAllModes[mode];
+        const auto start = std::chrono::steady_clock::now();
+        TESSERA_TRY(vk::Frame frame, frames->begin());
+        TESSERA_CHECK(renderer->recordFrame(frame.cmd, camera, settings));
+        TESSERA_CHECK(frames->submit());
+        TESSERA_CHECK(frames->waitAll());
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const renderer::FrameStats stats = renderer->lastStats();
+        frameMode.push_back(timed ? static_cast<int>(mode) : -1);
+        if (timed) {
+            results.frameMs[mode].push_back(ms);
+            addCpuTimes(results.passes[mode], stats);
         }
-        const double k = 1.0 / t.frames;
-        logInfo("{:<10} {:>8.1f} {:>9.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f} {:>9.2f} {:>8.2f}",
-                renderer::modeName(mode), 1000.0 / t.wallMs, t.wallMs, t.sum.gpuPlanarMs * k, t.sum.gpuWarpMs * k,
-                t.sum.gpuBlendMs * k, t.sum.gpuHoleFillMs * k, t.sum.gpuTotalMs * k, t.sum.cpuWarpSolveMs * k,
-                t.sum.cpuRecordMs * k);
+        if (frameMode.size() > inFlight) {
+            const int earlier = frameMode[frameMode.size() - 1 - inFlight];
+            if (earlier >= 0) addGpuTimes(results.passes[static_cast<size_t>(earlier)], stats);
+        }
+        return {};
+    };
+
+    const size_t modes = results.modes.size();
+    // Warm-up: pipelines, caches and clocks settle; a few frames of every mode.
+    const int warmUp = std::min(count, std::max(3, static_cast<int>(inFlight) * 2));
+    for (int i = 0; i < warmUp; ++i)
+        for (size_t m = 0; m < modes; ++m) TESSERA_CHECK(renderOne(cameras[static_cast<size_t>(i)], m, false));
+    Progress progress("bench", static_cast<uint64_t>(count) * modes, "frames");
+    for (int i = 0; i < count; ++i)
+        for (size_t m = 0; m < modes; ++m) {
+            TESSERA_CHECK(renderOne(cameras[static_cast<size_t>(i)], m, true));
+            progress.advance();
+        }
+    // A ring turn more, so that the last timed frames' GPU times come back too.
+    for (size_t f = 0; f < inFlight; ++f) TESSERA_CHECK(renderOne(cameras.back(), f % modes, false));
+    progress.finish();
+
+    std::string table = eval::benchTable(results);
+    table.pop_back();  // logInfo ends the line
+    logInfo("{}", table);
+    if (!o.json.empty()) {
+        TESSERA_CHECK(writeTextFileAtomic(o.json, eval::benchJson(results).dump(2) + "\n"));
+        logInfo("wrote {}", o.json);
+    }
+    if (const std::string plot = benchPlotPath(o); !plot.empty()) {
+        TESSERA_CHECK(writeBenchPlot(plot, results));
+        logInfo("wrote {}", plot);
     }
     TESSERA_CHECK(device->waitIdle());
     frames.reset();

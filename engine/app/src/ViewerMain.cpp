@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "Bench.h"
+#include "Eval.h"
 #include "Headless.h"
 #include "SceneCameras.h"
 #include "ViewerOptions.h"
@@ -31,6 +32,7 @@ Status run(const ViewerOptions& o, const RendererFactory& factory) {
         TESSERA_TRY(path, ibr::CameraPath::load(o.path));
     }
     if (o.bench) return runBench(o, factory);
+    if (o.eval) return runEval(o, factory);
     return o.headless ? runHeadless(o, factory, path) : runWindowed(o, factory);
 }
 

@@ -30,17 +30,33 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->capture_default_str()
         ->group(headless);
     app.add_option("--video", o.video, "Also encode the frames as an MP4 (H.264, needs ffmpeg)")->group(headless);
-    app.add_flag("--bench", o.bench,
-                 "Measure FPS and time per pass of every mode along the default walkthrough (--size, default 1280x720)")
-        ->group(headless);
-    app.add_option("--bench-frames", o.benchFrames, "Frames per mode for --bench")
-        ->check(CLI::Range(3, 100000))
-        ->capture_default_str()
-        ->group(headless);
     app.add_option("--camera-of", o.cameraOf,
                    "Render exactly the camera of the input or held-out view NAME (one frame, its size unless --size)")
         ->group(headless);
 
+    const char* measure = "Evaluation and benchmark";
+    app.add_flag("--eval", o.eval,
+                 "Render every held-out camera of the package in every mode at its photo's size and compare with "
+                 "the photo: PSNR, SSIM and hole-filled fraction per view and mode, their means, the frame time")
+        ->group(measure);
+    app.add_option("--report", o.report,
+                   "With --eval: write per view an image sheet (photo, each mode, label tint, error heat map), "
+                   "a PSNR plot and index.html into DIR")
+        ->group(measure);
+    app.add_flag("--bench", o.bench,
+                 "Time every mode along the default walkthrough, modes interleaved frame by frame after a "
+                 "warm-up: median and p90 frame time, time per pass, selective/swarp and selective/fplan "
+                 "(--size, default 1280x720)")
+        ->group(measure);
+    app.add_option("--frames,--bench-frames", o.benchFrames, "Timed frames per mode for --bench")
+        ->check(CLI::Range(3, 100000))
+        ->capture_default_str()
+        ->group(measure);
+    app.add_option("--json", o.json, "Write the numbers of --eval or --bench to this JSON file (for scripts)")
+        ->group(measure);
+    app.add_option("--plot", o.plot,
+                   "With --bench: the PNG box plot of the frame times (default: the --json path with .png)")
+        ->group(measure);
     const char* window = "Window";
     app.add_option("--screenshot", o.screenshot,
                    "Open the window, render a few frames with the debug panel, save the last as PNG, exit")
@@ -53,6 +69,18 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
 }
 
 Status validateOptions(const ViewerOptions& o) {
+    if (!o.report.empty() && !o.eval) return makeError("--report DIR goes with --eval");
+    if (!o.json.empty() && !o.eval && !o.bench) return makeError("--json FILE goes with --eval or --bench");
+    if (!o.plot.empty() && !o.bench) return makeError("--plot FILE goes with --bench");
+    if (o.eval) {
+        if (o.bench) return makeError("use either --eval or --bench, not both");
+        if (o.headless || !o.out.empty() || !o.screenshot.empty() || !o.video.empty() || !o.cameraOf.empty() ||
+            !o.path.empty())
+            return makeError("--eval renders the held-out cameras on its own: drop --headless, --out, --path, "
+                             "--video, --camera-of and --screenshot");
+        if (!o.size.empty()) return makeError("--eval renders each held-out camera at its photo's size: drop --size");
+        return {};
+    }
     if (o.bench) {
         if (o.headless || !o.out.empty() || !o.screenshot.empty())
             return makeError("--bench renders on its own: drop --headless, --out and --screenshot");

@@ -28,7 +28,12 @@ struct ViewerOptions {
     std::string cameraOf;
     bool labelTint = false;
     bool bench = false;  // --bench: FPS and time per pass of every mode
-    int benchFrames = 60;
+    int benchFrames = 60;  // --frames (alias --bench-frames)
+    std::string plot;      // --plot: the bench's box plot PNG (default: beside --json)
+    // Evaluation.
+    bool eval = false;   // --eval: every held-out camera in every mode against its photo
+    std::string json;    // --json: the numbers of --eval or --bench for scripts
+    std::string report;  // --report DIR: image sheets, a PSNR plot and index.html (--eval)
     // Windowed.
     std::string screenshot;
     int screenshotFrames = 5;

@@ -1,0 +1,123 @@
+#include "Eval.h"
+
+#include <chrono>
+#include <optional>
+
+#include "EvalReport.h"
+#include "ImageInput.h"
+#include "tessera/core/FileIO.h"
+#include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
+#include "tessera/eval/ImageMetrics.h"
+
+namespace tessera::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The photo recorded for a held-out camera: absolute in packages made by tessera-bake; a
+// relative one is taken relative to the package's folder.
+fs::path photoPath(const std::string& package, const renderer::TestCamera& test) {
+    if (test.image.empty() || test.image.is_absolute()) return test.image;
+    return fs::path(package).parent_path() / test.image;
+}
+
+// Every photo is read and checked before anything is rendered.
+Result<std::vector<eval::Image>> readPhotos(const std::string& package, const renderer::Renderer& renderer) {
+    std::vector<eval::Image> photos;
+    for (const renderer::TestCamera& test : renderer.testCameras()) {
+        const fs::path path = photoPath(package, test);
+        if (path.empty()) return makeError("{}: held-out view '{}' records no photo", package, test.name);
+        TESSERA_TRY(eval::Image photo, readImage(path));
+        if (photo.width != test.camera.width() || photo.height != test.camera.height())
+            return makeError("{}: the held-out photo is {}x{} but its camera ('{}' in {}) is {}x{}", path.string(),
+                             photo.width, photo.height, test.name, package, test.camera.width(), test.camera.height());
+        photos.push_back(std::move(photo));
+    }
+    return photos;
+}
+
+}  // namespace
+
+Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
+    GpuContextOptions gpu;
+    gpu.deviceIndex = o.device;
+    gpu.validation = o.validation;
+    TESSERA_TRY(vk::Instance instance, createInstance(gpu));
+    TESSERA_TRY(auto device, createDevice(instance, gpu, VK_NULL_HANDLE));
+    renderer::RendererOptions rendererOptions;
+    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
+    TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
+    const auto& tests = renderer->testCameras();
+    if (tests.empty())
+        return makeError("{}: the package records no held-out cameras (bake a synthetic capture, or a real one "
+                         "with --holdout)",
+                         o.package);
+    TESSERA_TRY(std::vector<eval::Image> photos, readPhotos(o.package, *renderer));
+    std::optional<EvalReport> report;
+    if (!o.report.empty()) {
+        TESSERA_TRY(auto created, EvalReport::create(o.report, o.package));
+        report.emplace(std::move(created));
+    }
+
+    eval::EvalResults results;
+    for (renderer::RenderMode mode : renderer::kAllModes) results.modes.push_back(renderer::modeName(mode));
+    results.device = device->info().name;
+    results.width = tests.front().camera.width();
+    results.height = tests.front().camera.height();
+    logInfo("{}: {} held-out view(s), {} modes, on {}", o.package, tests.size(), results.modes.size(), results.device);
+
+    Progress progress("eval", tests.size() * renderer::kAllModes.size(), "renders");
+    for (size_t t = 0; t < tests.size(); ++t) {
+        const renderer::TestCamera& test = tests[t];
+        eval::EvalResults::View view{test.name, {}, {}, {}, {}};
+        ViewImages images;
+        // Streaming is not what is measured: the views are resident before the clock starts.
+        TESSERA_CHECK(renderer->waitForViews(test.camera));
+        for (renderer::RenderMode mode : renderer::kAllModes) {
+            renderer::RenderSettings settings;
+            settings.mode = mode;
+            const auto start = std::chrono::steady_clock::now();
+            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, settings));
+            view.frameMs.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            view.coverage.push_back(renderer->lastStats().holeFraction);
+            const eval::Image render(test.camera.width(), test.camera.height(), std::move(pixels));
+            TESSERA_TRY(double p, eval::psnr(render, photos[t]));
+            TESSERA_TRY(double s, eval::ssim(render, photos[t]));
+            view.psnr.push_back(p);
+            view.ssim.push_back(s);
+            if (report) images.renders.push_back(render);
+            progress.advance();
+        }
+        results.views.push_back(std::move(view));
+        if (report) {
+            renderer::RenderSettings tint;
+            tint.labelTint = true;
+            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, tint));
+            images.tinted = eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));
+            images.photo = std::move(photos[t]);
+            TESSERA_CHECK(report->addView(results, t, images));
+        }
+    }
+    progress.finish();
+    for (const std::string& failure : renderer->failedViews()) logInfo("warning: skipped view: {}", failure);
+    std::string table = eval::evalTable(results);
+    table.pop_back();  // logInfo ends the line
+    logInfo("{}", table);
+    if (!o.json.empty()) {
+        TESSERA_CHECK(writeTextFileAtomic(o.json, eval::evalJson(results).dump(2) + "\n"));
+        logInfo("wrote {}", o.json);
+    }
+    if (report) {
+        TESSERA_CHECK(report->finish(results));
+        logInfo("wrote the report to {}", (report->dir() / "index.html").string());
+    }
+    TESSERA_CHECK(device->waitIdle());
+    renderer.reset();
+    device.reset();
+    reportValidation(instance);
+    return {};
+}
+
+}  // namespace tessera::app

@@ -1,0 +1,86 @@
+#include "EvalReport.h"
+
+#include <fmt/format.h>
+
+#include "ImageOutput.h"
+#include "tessera/core/FileIO.h"
+#include "tessera/eval/HtmlReport.h"
+#include "tessera/eval/ImageMetrics.h"
+#include "tessera/eval/ImageSheet.h"
+#include "tessera/eval/Plot.h"
+
+namespace tessera::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+Status writeImage(const fs::path& path, const eval::Image& image) {
+    return writePng(path, image.width, image.height, image.pixels);
+}
+
+std::string stem(const std::string& name) { return fs::path(name).stem().string(); }
+
+}  // namespace
+
+std::string sheetFileName(size_t index, const std::string& viewName) {
+    std::string safe;
+    for (char c : stem(viewName)) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+        safe += ok ? c : '_';
+    }
+    return fmt::format("sheet_{:02d}_{}.png", index, safe);
+}
+
+Result<EvalReport> EvalReport::create(const fs::path& dir, std::string package) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) return makeError("{}: cannot create the report folder: {}", dir.string(), ec.message());
+    EvalReport report;
+    report.m_dir = dir;
+    report.m_package = std::move(package);
+    return report;
+}
+
+Status EvalReport::addView(const eval::EvalResults& results, size_t index, const ViewImages& images) {
+    const eval::EvalResults::View& view = results.views.at(index);
+    std::vector<eval::Tile> tiles;
+    tiles.push_back({"ground truth", images.photo});
+    size_t selective = 0;
+    for (size_t m = 0; m < results.modes.size() && m < images.renders.size(); ++m) {
+        tiles.push_back({fmt::format("{} {:.2f} dB {:.3f}", results.modes[m], view.psnr[m], view.ssim[m]),
+                         images.renders[m]});
+        if (results.modes[m] == "selective") selective = m;
+    }
+    if (!images.tinted.empty()) tiles.push_back({"selective, label tint", images.tinted});
+    if (selective < images.renders.size()) {
+        TESSERA_TRY(eval::Image heat, eval::errorHeatMap(images.renders[selective], images.photo));
+        tiles.push_back({"selective |error|", std::move(heat)});
+        const eval::Image& tile = tiles.back().image;
+        tiles.push_back({"error scale", eval::heatLegend(std::min(tile.width, 480), std::min(tile.height, 200))});
+    }
+    const std::string name = sheetFileName(index, view.name);
+    const eval::Image sheet =
+        eval::composeSheet(fmt::format("{} ({}x{})", view.name, images.photo.width, images.photo.height), tiles);
+    TESSERA_CHECK(writeImage(m_dir / name, sheet));
+    if (m_sheets.size() <= index) m_sheets.resize(index + 1);
+    m_sheets[index] = name;
+    return {};
+}
+
+Status EvalReport::finish(const eval::EvalResults& results) {
+    eval::LinePlot plot;
+    plot.title = fmt::format("PSNR per held-out view ({} views)", results.views.size());
+    plot.yLabel = "PSNR (dB)";
+    for (const auto& v : results.views) plot.categories.push_back(stem(v.name));
+    for (size_t m = 0; m < results.modes.size(); ++m) {
+        eval::Series s{results.modes[m], eval::paletteColour(m), {}};
+        for (const auto& v : results.views) s.values.push_back(v.psnr[m]);
+        plot.series.push_back(std::move(s));
+    }
+    TESSERA_CHECK(writeImage(m_dir / "psnr.png", eval::renderLinePlot(plot)));
+    TESSERA_CHECK(writeTextFileAtomic(m_dir / "eval.json", eval::evalJson(results).dump(2) + "\n"));
+    eval::ReportFiles files{"psnr.png", m_sheets, "eval.json"};
+    return writeTextFileAtomic(m_dir / "index.html", eval::evalHtml(results, m_package, files));
+}
+
+}  // namespace tessera::app
