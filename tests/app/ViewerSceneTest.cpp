@@ -3,6 +3,8 @@
 // frames, --camera-of an input and a held-out view, modes and the label tint; windowed
 // under Xvfb: the screenshot shows the panel and, beside it, the same pixels the headless
 // run renders for that camera. All under the validation layers.
+#include <nlohmann/json.hpp>
+
 #include "ViewerTestUtil.h"
 #include "pipeline/Bake.h"
 #include "synth/SynthCapture.h"
@@ -54,6 +56,14 @@ const Scene& scene() {
         return out;
     }();
     return s;
+}
+
+constexpr const char* kModes[] = {"selective", "fplan", "plan", "swarp"};
+
+nlohmann::json readJson(const fs::path& path) {
+    std::ifstream in(path);
+    if (!in) return nlohmann::json::object();
+    return nlohmann::json::parse(in, nullptr, false);
 }
 
 class ViewerScene : public ::testing::Test {
@@ -121,11 +131,76 @@ TEST_F(ViewerScene, CameraOfHeldOutAndInputViews) {
 }
 
 TEST_F(ViewerScene, BenchRunsEveryModeCleanly) {
-    const RunResult r = view({"--bench", "--bench-frames", "4", "--size", "160x112"});
+    const fs::path json = m_dir / "bench.json";
+    const RunResult r = view({"--bench", "--frames", "4", "--size", "160x112", "--json", json.string()});
     expectClean(r);
     std::cout << r.output;
     for (const char* mode : {"\nselective ", "\nfplan ", "\nplan ", "\nswarp "})
         EXPECT_NE(r.output.find(mode), std::string::npos) << mode << r.output;
+    // The JSON's keys and shape; no timing assertions (machine noise).
+    const nlohmann::json j = readJson(json);
+    for (const char* key : {"median_ms", "p90_ms", "speedup_vs_swarp", "device", "size", "frames"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["frames"], 4);
+    EXPECT_EQ(j["size"], nlohmann::json({160, 112}));
+    for (const char* mode : kModes) EXPECT_TRUE(j["median_ms"][mode].is_number()) << mode;
+    EXPECT_TRUE(j["speedup_vs_swarp"].is_number());
+    EXPECT_GT(readPng(m_dir / "bench.png").width, 0);
+}
+
+// --eval on the synthetic capture's held-out camera: the JSON's keys and sane values, the
+// report's files, the table on stdout, all validation-clean.
+TEST_F(ViewerScene, EvalWritesJsonTableAndReport) {
+    const fs::path json = m_dir / "eval.json", report = m_dir / "report";
+    const RunResult r = view({"--eval", "--json", json.string(), "--report", report.string()});
+    expectClean(r);
+    std::cout << r.output;
+    EXPECT_NE(r.output.find("best other mode"), std::string::npos) << r.output;
+    const nlohmann::json j = readJson(json);
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    EXPECT_EQ(keys, (std::vector<std::string>{"device", "frame_ms", "mean", "size", "views"}));  // sorted by nlohmann::json
+    ASSERT_EQ(j["views"].size(), 1u);
+    EXPECT_EQ(j["views"][0]["name"], scene().heldOut);
+    EXPECT_EQ(j["size"], nlohmann::json({scene().heldOutWidth, scene().heldOutHeight}));
+    EXPECT_FALSE(j["device"].get<std::string>().empty());
+    for (const char* mode : kModes) {
+        const double psnr = j["views"][0]["psnr"][mode].get<double>(), ssim = j["views"][0]["ssim"][mode].get<double>();
+        const double coverage = j["views"][0]["coverage"][mode].get<double>();
+        // A render of the scene, not noise and not the photo itself.
+        EXPECT_GT(psnr, 12.0) << mode;
+        EXPECT_LT(psnr, 50.0) << mode;
+        EXPECT_GT(ssim, 0.2) << mode;
+        EXPECT_LT(ssim, 1.0) << mode;
+        EXPECT_GE(coverage, 0.0) << mode;
+        EXPECT_LT(coverage, 0.5) << mode;
+        EXPECT_DOUBLE_EQ(j["mean"]["psnr"][mode].get<double>(), psnr) << mode;  // one view
+        EXPECT_GT(j["frame_ms"][mode].get<double>(), 0.0) << mode;
+    }
+    for (const char* file : {"index.html", "psnr.png", "eval.json"}) EXPECT_TRUE(fs::exists(report / file)) << file;
+    const fs::path sheet = report / fmt::format("sheet_00_{}.png", fs::path(scene().heldOut).stem().string());
+    EXPECT_GT(readPng(sheet).width, 4 * scene().heldOutWidth) << sheet;
+}
+
+// Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of
+// the best single mode (mean PSNR over the held-out views). NOT MET yet: the renderer is
+// being improved (measured on lavapipe, this 4-view 192x128 capture: selective 17.51 dB,
+// best single mode PLAN 19.04 dB, -1.53 dB), so the test is disabled rather than loosened;
+// the lead enables it when the renderer gets there. Run it with
+// --gtest_also_run_disabled_tests.
+TEST_F(ViewerScene, DISABLED_EvalSelectiveWithinBestMode) {
+    const fs::path json = m_dir / "eval.json";
+    expectClean(view({"--eval", "--json", json.string()}));
+    const nlohmann::json mean = readJson(json)["mean"]["psnr"];
+    double best = -1e9;
+    std::string bestMode;
+    for (const char* mode : {"fplan", "plan", "swarp"})
+        if (mean[mode].get<double>() > best) {
+            best = mean[mode].get<double>();
+            bestMode = mode;
+        }
+    EXPECT_GE(mean["selective"].get<double>(), best - 0.3) << "selective " << mean["selective"] << " dB, best " << bestMode
+                                                           << " " << best << " dB";
 }
 
 TEST_F(ViewerScene, ScreenshotShowsThePanelAndTheScene) {

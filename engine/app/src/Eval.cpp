@@ -67,6 +67,9 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
     results.height = tests.front().camera.height();
     logInfo("{}: {} held-out view(s), {} modes, on {}", o.package, tests.size(), results.modes.size(), results.device);
 
+    // One untimed render first: the output targets and the first use of the pipelines are
+    // not part of any mode's frame time.
+    TESSERA_CHECK(renderer->renderToPixels(tests.front().camera, {}));
     Progress progress("eval", tests.size() * renderer::kAllModes.size(), "renders");
     for (size_t t = 0; t < tests.size(); ++t) {
         const renderer::TestCamera& test = tests[t];

@@ -44,19 +44,19 @@ Result<EvalReport> EvalReport::create(const fs::path& dir, std::string package) 
 Status EvalReport::addView(const eval::EvalResults& results, size_t index, const ViewImages& images) {
     const eval::EvalResults::View& view = results.views.at(index);
     std::vector<eval::Tile> tiles;
-    tiles.push_back({"ground truth", images.photo});
+    tiles.push_back({"ground truth\n(held-out photo)", images.photo});
     size_t selective = 0;
     for (size_t m = 0; m < results.modes.size() && m < images.renders.size(); ++m) {
-        tiles.push_back({fmt::format("{} {:.2f} dB {:.3f}", results.modes[m], view.psnr[m], view.ssim[m]),
+        tiles.push_back({fmt::format("{}\n{:.2f} dB SSIM {:.3f}", results.modes[m], view.psnr[m], view.ssim[m]),
                          images.renders[m]});
         if (results.modes[m] == "selective") selective = m;
     }
-    if (!images.tinted.empty()) tiles.push_back({"selective, label tint", images.tinted});
+    if (!images.tinted.empty()) tiles.push_back({"selective\nlabel tint", images.tinted});
     if (selective < images.renders.size()) {
         TESSERA_TRY(eval::Image heat, eval::errorHeatMap(images.renders[selective], images.photo));
-        tiles.push_back({"selective |error|", std::move(heat)});
+        tiles.push_back({"selective\nerror", std::move(heat)});
         const eval::Image& tile = tiles.back().image;
-        tiles.push_back({"error scale", eval::heatLegend(std::min(tile.width, 480), std::min(tile.height, 200))});
+        tiles.push_back({"error\nscale", eval::heatLegend(std::min(tile.width, 480), std::min(tile.height, 200))});
     }
     const std::string name = sheetFileName(index, view.name);
     const eval::Image sheet =

@@ -15,7 +15,7 @@ namespace {
 constexpr Rgba kInk{30, 30, 30, 255};
 constexpr Rgba kGrid{225, 225, 225, 255};
 constexpr int kFont = 2;  // text scale
-constexpr int kLeft = 90, kRight = 30, kTop = 56, kBottom = 70;
+constexpr int kLeft = 90, kRight = 30, kTop = 68, kBottom = 70;
 
 // The plotting area and the y mapping shared by both kinds of plot.
 struct Frame {
@@ -51,8 +51,8 @@ Frame drawAxes(Canvas& c, const std::string& title, const std::string& yLabel, d
     lo = std::min(lo, ticks.front());
     hi = std::max(hi, ticks.back());
     Frame f{kLeft, kTop, c.width() - kRight, c.height() - kBottom, lo, hi};
-    c.text((c.width() - Canvas::textWidth(title, kFont)) / 2, 12, title, kInk, kFont);
-    c.text(8, kTop - 26, yLabel, kInk, kFont);
+    c.text((c.width() - Canvas::textWidth(title, kFont)) / 2, 8, title, kInk, kFont);
+    c.text(8, kTop - 30, yLabel, kInk, kFont);
     for (double t : ticks) {
         if (t < lo - 1e-12 || t > hi + 1e-12) continue;
         const int y = static_cast<int>(std::lround(f.toY(t)));

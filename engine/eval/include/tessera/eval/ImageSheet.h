@@ -10,7 +10,7 @@
 namespace tessera::eval {
 
 struct Tile {
-    std::string caption;  // e.g. "selective 24.1 dB 0.812"
+    std::string caption;  // one or more lines ("selective\n24.10 dB 0.812")
     Image image;
 };
 
