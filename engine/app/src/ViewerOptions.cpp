@@ -36,12 +36,14 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
 
     const char* measure = "Evaluation and benchmark";
     app.add_flag("--eval", o.eval,
-                 "Render every held-out camera of the package in every mode at its photo's size and compare with "
-                 "the photo: PSNR, SSIM and hole-filled fraction per view and mode, their means, the frame time")
+                 "Render every held-out camera of the package in every mode at its camera's size (its photo must "
+                 "have that size) and compare with the photo: PSNR, SSIM and hole-filled fraction per view and "
+                 "mode, their means, the median frame time")
         ->group(measure);
     app.add_option("--report", o.report,
                    "With --eval: write per view an image sheet (photo, each mode, label tint, error heat map), "
                    "a PSNR plot and index.html into DIR")
+        ->option_text("DIR")
         ->group(measure);
     app.add_flag("--bench", o.bench,
                  "Time every mode along the default walkthrough, modes interleaved frame by frame after a "
@@ -53,9 +55,11 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->capture_default_str()
         ->group(measure);
     app.add_option("--json", o.json, "Write the numbers of --eval or --bench to this JSON file (for scripts)")
+        ->option_text("FILE")
         ->group(measure);
     app.add_option("--plot", o.plot,
                    "With --bench: the PNG box plot of the frame times (default: the --json path with .png)")
+        ->option_text("FILE")
         ->group(measure);
     const char* window = "Window";
     app.add_option("--screenshot", o.screenshot,
