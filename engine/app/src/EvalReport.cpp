@@ -4,6 +4,7 @@
 
 #include "ImageOutput.h"
 #include "tessera/core/FileIO.h"
+#include "tessera/eval/Canvas.h"
 #include "tessera/eval/HtmlReport.h"
 #include "tessera/eval/ImageMetrics.h"
 #include "tessera/eval/ImageSheet.h"
@@ -13,6 +14,8 @@ namespace tessera::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr int kMaxTileWidth = 480;  // sheets of large photos stay a few MB
 
 Status writeImage(const fs::path& path, const eval::Image& image) {
     return writePng(path, image.width, image.height, image.pixels);
@@ -55,12 +58,14 @@ Status EvalReport::addView(const eval::EvalResults& results, size_t index, const
     if (selective < images.renders.size()) {
         TESSERA_TRY(eval::Image heat, eval::errorHeatMap(images.renders[selective], images.photo));
         tiles.push_back({"selective\nerror", std::move(heat)});
-        const eval::Image& tile = tiles.back().image;
-        tiles.push_back({"error\nscale", eval::heatLegend(std::min(tile.width, 480), std::min(tile.height, 200))});
+        // The legend as large as the other tiles will be once the sheet shrinks them.
+        const eval::Image shrunk = eval::shrinkToWidth(tiles.back().image, kMaxTileWidth);
+        tiles.push_back({"error\nscale", eval::heatLegend(shrunk.width, std::min(shrunk.height, 200))});
     }
     const std::string name = sheetFileName(index, view.name);
     const eval::Image sheet =
-        eval::composeSheet(fmt::format("{} ({}x{})", view.name, images.photo.width, images.photo.height), tiles);
+        eval::composeSheet(fmt::format("{} ({}x{})", view.name, images.photo.width, images.photo.height), tiles,
+                           4, kMaxTileWidth);
     TESSERA_CHECK(writeImage(m_dir / name, sheet));
     if (m_sheets.size() <= index) m_sheets.resize(index + 1);
     m_sheets[index] = name;

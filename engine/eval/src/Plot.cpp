@@ -168,8 +168,12 @@ Image renderBoxPlot(const BoxPlot& p) {
         c.fillRect(xi - half, static_cast<int>(std::lround(f.toY(b.median))) - 1, 2 * half, 3, g.colour);
         for (double v : finite)
             if (v < b.whiskerLow || v > b.whiskerHigh) c.dot(x, f.toY(v), 3, g.colour);
-        const std::string label = fmt::format("{:.2f}", b.median);
-        c.text(xi + half + 6, static_cast<int>(std::lround(f.toY(b.median))) - 8, label, g.colour, kFont);
+        // The median, above the box's top whisker (or its highest outlier).
+        const int decimals = b.median >= 100 ? 0 : b.median >= 10 ? 1 : 2;
+        const std::string label = fmt::format("{:.{}f}", b.median, decimals);
+        const int labelY = static_cast<int>(std::lround(f.toY(b.max))) - Canvas::textHeight(kFont) - 6;
+        c.text(xi - Canvas::textWidth(label, kFont) / 2, std::max(f.y0 - Canvas::textHeight(kFont), labelY), label,
+               g.colour, kFont);
     }
     return c.release();
 }
