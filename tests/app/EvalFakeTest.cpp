@@ -40,25 +40,31 @@ protected:
     void SetUp() override {
         const std::string reason = vulkanUnavailable();
         if (!reason.empty()) GTEST_SKIP() << "no Vulkan here: " << reason;
-        m_dir = scratchDir(fmt::format("eval-{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        m_dir = scratchDir(fmt::format(
+            "eval-{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     }
     // Runs tessera-view's program with a fake whose held-out photo is `photo`.
     int view(const fs::path& photo, std::vector<std::string> args) const {
         args.insert(args.begin(), {"tessera-view", fixturePackage().string(), "--eval", "-q"});
         std::vector<const char*> argv;
         for (const auto& a : args) argv.push_back(a.c_str());
-        return runViewer(static_cast<int>(argv.size()), argv.data(),
-                         [photo](vk::Device& device, const fs::path&, const renderer::RendererOptions&) {
-                             return Result<std::unique_ptr<renderer::Renderer>>(
-                                 std::unique_ptr<renderer::Renderer>(new FakeRenderer(device, photo)));
-                         });
+        return runViewer(
+            static_cast<int>(argv.size()), argv.data(),
+            [photo](vk::Device& device, const fs::path&, const renderer::RendererOptions&) {
+                return Result<std::unique_ptr<renderer::Renderer>>(
+                    std::unique_ptr<renderer::Renderer>(new FakeRenderer(device, photo)));
+            });
     }
     // The fake's render of its held-out camera with red raised by `redOffset`, as a PNG.
-    fs::path writePhoto(const std::string& name, int redOffset, int width = 80, int height = 60) const {
+    fs::path writePhoto(const std::string& name, int redOffset, int width = 80,
+                        int height = 60) const {
         ibr::Camera camera = heldOutCamera();
-        if (width != 80) camera = ibr::Camera(camera.intrinsics().scaled(width, height), camera.rotation(), camera.translation());
+        if (width != 80)
+            camera = ibr::Camera(camera.intrinsics().scaled(width, height), camera.rotation(),
+                                 camera.translation());
         std::vector<uint8_t> pixels = FakeRenderer::pixelsFor(camera);
-        for (size_t i = 0; i < pixels.size(); i += 4) pixels[i] = static_cast<uint8_t>(pixels[i] + redOffset);
+        for (size_t i = 0; i < pixels.size(); i += 4)
+            pixels[i] = static_cast<uint8_t>(pixels[i] + redOffset);
         const fs::path path = m_dir / name;
         stbi_write_png(path.string().c_str(), width, height, 4, pixels.data(), width * 4);
         return path;
@@ -92,7 +98,8 @@ TEST_F(EvalFake, JsonTableAndReportHoldTheKnownScores) {
         EXPECT_NEAR(j["mean"]["psnr"][mode].get<double>(), expectedPsnr, 1e-9) << mode;
         EXPECT_NEAR(j["views"][0]["ssim"][mode].get<double>(), expectedSsim, 1e-12) << mode;
         EXPECT_LT(j["views"][0]["ssim"][mode].get<double>(), 1.0) << mode;
-        EXPECT_DOUBLE_EQ(j["views"][0]["coverage"][mode].get<double>(), 0.0) << mode;  // the fake has no holes
+        EXPECT_DOUBLE_EQ(j["views"][0]["coverage"][mode].get<double>(), 0.0)
+            << mode;  // the fake has no holes
         EXPECT_GT(j["frame_ms"][mode].get<double>(), 0.0) << mode;
     }
 
@@ -103,7 +110,8 @@ TEST_F(EvalFake, JsonTableAndReportHoldTheKnownScores) {
     EXPECT_GT(sheet.height, 2 * 60);
     EXPECT_GT(readPng(report / "psnr.png").width, 0);
     std::ifstream html(report / "index.html");
-    const std::string text((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+    const std::string text((std::istreambuf_iterator<char>(html)),
+                           std::istreambuf_iterator<char>());
     EXPECT_NE(text.find(fmt::format("{:.2f}", expectedPsnr)), std::string::npos);
     EXPECT_NE(text.find("sheet_00_held_out.png"), std::string::npos);
 }
@@ -112,12 +120,15 @@ TEST_F(EvalFake, MissingOrMisSizedPhotoIsAClearError) {
     testing::internal::CaptureStderr();
     testing::internal::CaptureStdout();
     const int missing = view(m_dir / "nowhere.png", {});
-    const int wrongSize = view(writePhoto("small.png", 0, 40, 30), {"--json", (m_dir / "x.json").string()});
-    const std::string output = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
+    const int wrongSize =
+        view(writePhoto("small.png", 0, 40, 30), {"--json", (m_dir / "x.json").string()});
+    const std::string output =
+        testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
     EXPECT_EQ(missing, 1);
     EXPECT_NE(output.find("nowhere.png: no such image file"), std::string::npos) << output;
     EXPECT_EQ(wrongSize, 1);
-    EXPECT_NE(output.find("small.png: the held-out photo is 40x30 but its camera ('held_out'"), std::string::npos)
+    EXPECT_NE(output.find("small.png: the held-out photo is 40x30 but its camera ('held_out'"),
+              std::string::npos)
         << output;
     EXPECT_FALSE(fs::exists(m_dir / "x.json")) << "no JSON on failure";
 }

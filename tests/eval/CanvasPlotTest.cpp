@@ -101,7 +101,8 @@ TEST(Plot, LinePlotDrawsHigherValuesHigher) {
     ASSERT_EQ(img.width, p.width);
     ASSERT_EQ(img.height, p.height);
     const int plotBottom = img.height - 70;  // above the legend
-    const double yHigh = meanRowOf(img, high, 0, plotBottom), yLow = meanRowOf(img, low, 0, plotBottom);
+    const double yHigh = meanRowOf(img, high, 0, plotBottom),
+                 yLow = meanRowOf(img, low, 0, plotBottom);
     ASSERT_GT(yHigh, 0);
     ASSERT_GT(yLow, 0);
     EXPECT_LT(yHigh, yLow);
@@ -114,9 +115,10 @@ TEST(Plot, LinePlotDrawsHigherValuesHigher) {
 
 TEST(Plot, BoxPlotPlacesEachDistribution) {
     const Rgba slow{200, 0, 0, 255}, fast{0, 0, 200, 255};
-    const BoxPlot p{"frame time per mode",
-                    "frame ms",
-                    {{"slow", slow, {50, 52, 51, 53, 49, 80}}, {"fast", fast, {10, 11, 12, 9, 10, 10}}}};
+    const BoxPlot p{
+        "frame time per mode",
+        "frame ms",
+        {{"slow", slow, {50, 52, 51, 53, 49, 80}}, {"fast", fast, {10, 11, 12, 9, 10, 10}}}};
     const Image img = renderBoxPlot(p);
     const int bottom = img.height - 70;
     const double ySlow = meanRowOf(img, slow, 0, bottom, 0, img.width / 2 + 20);

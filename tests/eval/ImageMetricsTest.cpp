@@ -86,7 +86,8 @@ TEST(ImageMetrics, HeatMapScale) {
         for (int c = 0; c < 3; ++c) EXPECT_EQ(heat.at(x, 0)[c], 255) << x;
     // Brighter for larger errors.
     auto brightness = [](Rgba c) { return c.r + c.g + c.b; };
-    for (double t = 0.1; t <= 1.0; t += 0.1) EXPECT_GT(brightness(heatColour(t)), brightness(heatColour(t - 0.1)));
+    for (double t = 0.1; t <= 1.0; t += 0.1)
+        EXPECT_GT(brightness(heatColour(t)), brightness(heatColour(t - 0.1)));
 }
 
 }  // namespace

@@ -30,10 +30,11 @@ void expectAgreement(const Image& a, const Image& b, const std::string& what) {
     const double expectedSsim = (ssimCv[0] + ssimCv[1] + ssimCv[2]) / 3.0;
     const double ours = *ssim(a, b);
     EXPECT_NEAR(ours, expectedSsim, 1e-3) << what;
-    const cv::Scalar psnrCv = cv::quality::QualityPSNR::compute(ma.reshape(1), mb.reshape(1), cv::noArray());
+    const cv::Scalar psnrCv =
+        cv::quality::QualityPSNR::compute(ma.reshape(1), mb.reshape(1), cv::noArray());
     EXPECT_NEAR(*psnr(a, b), psnrCv[0], 1e-3) << what;
-    std::printf("[ metrics ] %-22s SSIM %.6f (OpenCV %.6f)  PSNR %.4f dB (OpenCV %.4f)\n", what.c_str(), ours,
-                expectedSsim, *psnr(a, b), psnrCv[0]);
+    std::printf("[ metrics ] %-22s SSIM %.6f (OpenCV %.6f)  PSNR %.4f dB (OpenCV %.4f)\n",
+                what.c_str(), ours, expectedSsim, *psnr(a, b), psnrCv[0]);
 }
 
 TEST(OpenCvAgreement, SsimAndPsnrMatchTheQualityModule) {

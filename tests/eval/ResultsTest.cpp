@@ -27,9 +27,21 @@ EvalResults sampleEval() {
     r.device = "llvmpipe (LLVM 15.0.6, 256 bits)";
     r.width = 320;
     r.height = 224;
-    r.views.push_back({"test_000.png", {21, 20, 22, 19}, {0.7, 0.6, 0.75, 0.5}, {0.01, 0.02, 0.03, 0.04}, {5, 4, 6, 9}});
-    r.views.push_back({"test_<1>.png", {23, 22, 24, 21}, {0.8, 0.7, 0.85, 0.6}, {0.0, 0.01, 0.02, 0.03}, {7, 2, 8, 11}});
-    r.views.push_back({"test_002.png", {22, 21, 23, 20}, {0.9, 0.8, 0.95, 0.7}, {0.0, 0.0, 0.0, 0.0}, {6, 3, 7, 10}});
+    r.views.push_back({"test_000.png",
+                       {21, 20, 22, 19},
+                       {0.7, 0.6, 0.75, 0.5},
+                       {0.01, 0.02, 0.03, 0.04},
+                       {5, 4, 6, 9}});
+    r.views.push_back({"test_<1>.png",
+                       {23, 22, 24, 21},
+                       {0.8, 0.7, 0.85, 0.6},
+                       {0.0, 0.01, 0.02, 0.03},
+                       {7, 2, 8, 11}});
+    r.views.push_back({"test_002.png",
+                       {22, 21, 23, 20},
+                       {0.9, 0.8, 0.95, 0.7},
+                       {0.0, 0.0, 0.0, 0.0},
+                       {6, 3, 7, 10}});
     return r;
 }
 
@@ -40,7 +52,9 @@ TEST(EvalResults, JsonHasExactlyTheIssuesKeys) {
     for (const auto& v : j["views"]) {
         EXPECT_EQ(keysOf(v), (std::set<std::string>{"name", "psnr", "ssim", "coverage"}));
         for (const char* metric : {"psnr", "ssim", "coverage"})
-            EXPECT_EQ(keysOf(v[metric]), (std::set<std::string>{"selective", "fplan", "plan", "swarp"})) << metric;
+            EXPECT_EQ(keysOf(v[metric]),
+                      (std::set<std::string>{"selective", "fplan", "plan", "swarp"}))
+                << metric;
     }
     EXPECT_EQ(keysOf(j["mean"]), (std::set<std::string>{"psnr", "ssim"}));
     EXPECT_EQ(j["views"][1]["name"], "test_<1>.png");
@@ -74,13 +88,16 @@ TEST(EvalResults, BestModeAndTable) {
     EXPECT_EQ(r.modes[static_cast<size_t>(r.bestMode())], "plan");
     const std::string table = evalTable(r);
     EXPECT_NE(table.find("mean"), std::string::npos) << table;
-    EXPECT_NE(table.find("selective 22.00 dB, best other mode plan 23.00 dB: -1.00 dB"), std::string::npos) << table;
+    EXPECT_NE(table.find("selective 22.00 dB, best other mode plan 23.00 dB: -1.00 dB"),
+              std::string::npos)
+        << table;
     EXPECT_NE(table.find("test_000.png"), std::string::npos) << table;
 }
 
 TEST(EvalResults, HtmlShowsNumbersAndImagesEscaped) {
     const EvalResults r = sampleEval();
-    const std::string html = evalHtml(r, "street & co.tpk", {"psnr.png", {"a.png", "b.png", "c.png"}, "eval.json"});
+    const std::string html =
+        evalHtml(r, "street & co.tpk", {"psnr.png", {"a.png", "b.png", "c.png"}, "eval.json"});
     EXPECT_NE(html.find("street &amp; co.tpk"), std::string::npos);
     EXPECT_NE(html.find("test_&lt;1&gt;.png"), std::string::npos);
     EXPECT_EQ(html.find("test_<1>"), std::string::npos);

@@ -17,8 +17,10 @@ inline Image texturedImage(int w, int h, uint32_t seed) {
         for (int x = 0; x < w; ++x) {
             uint8_t* p = img.at(x, y);
             const int checker = ((x / 7 + y / 5) % 2) * 60;
-            p[0] = static_cast<uint8_t>(std::clamp(40 + 150 * x / std::max(1, w - 1) + noise(rng), 0, 255));
-            p[1] = static_cast<uint8_t>(std::clamp(30 + checker + 100 * y / std::max(1, h - 1) + noise(rng), 0, 255));
+            p[0] = static_cast<uint8_t>(
+                std::clamp(40 + 150 * x / std::max(1, w - 1) + noise(rng), 0, 255));
+            p[1] = static_cast<uint8_t>(
+                std::clamp(30 + checker + 100 * y / std::max(1, h - 1) + noise(rng), 0, 255));
             p[2] = static_cast<uint8_t>(std::clamp(200 - checker + noise(rng), 0, 255));
             p[3] = 255;
         }
@@ -30,7 +32,9 @@ inline Image addNoise(const Image& in, int amplitude, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> noise(-amplitude, amplitude);
     for (size_t i = 0; i < out.pixels.size(); ++i)
-        if (i % 4 != 3) out.pixels[i] = static_cast<uint8_t>(std::clamp(int(out.pixels[i]) + noise(rng), 0, 255));
+        if (i % 4 != 3)
+            out.pixels[i] =
+                static_cast<uint8_t>(std::clamp(int(out.pixels[i]) + noise(rng), 0, 255));
     return out;
 }
 

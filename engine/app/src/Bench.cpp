@@ -34,9 +34,11 @@ void addGpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
 
 Status writeBenchPlot(const std::string& path, const eval::BenchResults& r) {
     eval::BoxPlot plot;
-    plot.title = fmt::format("frame time per mode, {}x{}, {} frames each", r.width, r.height, r.frames);
+    plot.title =
+        fmt::format("frame time per mode, {}x{}, {} frames each", r.width, r.height, r.frames);
     plot.yLabel = "frame ms";
-    for (size_t m = 0; m < r.modes.size(); ++m) plot.groups.push_back({r.modes[m], eval::paletteColour(m), r.frameMs[m]});
+    for (size_t m = 0; m < r.modes.size(); ++m)
+        plot.groups.push_back({r.modes[m], eval::paletteColour(m), r.frameMs[m]});
     const eval::Image image = eval::renderBoxPlot(plot);
     return writePng(path, image.width, image.height, image.pixels);
 }
@@ -71,21 +73,23 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     const int count = o.benchFrames;
     std::vector<ibr::Camera> cameras;
     for (int i = 0; i < count; ++i)
-        cameras.push_back(path->cameraAt(path->startTime() + path->duration() * i / std::max(1, count - 1),
-                                         size.first, size.second));
+        cameras.push_back(
+            path->cameraAt(path->startTime() + path->duration() * i / std::max(1, count - 1),
+                           size.first, size.second));
     // Every view the path needs is resident before timing starts.
     for (const ibr::Camera& camera : cameras) TESSERA_CHECK(renderer->waitForViews(camera));
 
     eval::BenchResults results;
-    for (renderer::RenderMode mode : renderer::kAllModes) results.modes.push_back(renderer::modeName(mode));
+    for (renderer::RenderMode mode : renderer::kAllModes)
+        results.modes.push_back(renderer::modeName(mode));
     results.frameMs.resize(results.modes.size());
     results.passes.resize(results.modes.size());
     results.device = device->info().name;
     results.width = size.first;
     results.height = size.second;
     results.frames = count;
-    logInfo("{}: {} frames per mode at {}x{} on {}, modes interleaved", o.package, count, size.first, size.second,
-            results.device);
+    logInfo("{}: {} frames per mode at {}x{} on {}, modes interleaved", o.package, count,
+            size.first, size.second, results.device);
 
     // Which mode each frame begun so far rendered (-1: warm-up or flush, not counted).
     std::vector<int> frameMode;
@@ -97,7 +101,9 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
         TESSERA_CHECK(renderer->recordFrame(frame.cmd, camera, settings));
         TESSERA_CHECK(frames->submit());
         TESSERA_CHECK(frames->waitAll());
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
         const renderer::FrameStats stats = renderer->lastStats();
         frameMode.push_back(timed ? static_cast<int>(mode) : -1);
         if (timed) {
@@ -115,7 +121,8 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     // Warm-up: pipelines, caches and clocks settle; a few frames of every mode.
     const int warmUp = std::min(count, std::max(3, static_cast<int>(inFlight) * 2));
     for (int i = 0; i < warmUp; ++i)
-        for (size_t m = 0; m < modes; ++m) TESSERA_CHECK(renderOne(cameras[static_cast<size_t>(i)], m, false));
+        for (size_t m = 0; m < modes; ++m)
+            TESSERA_CHECK(renderOne(cameras[static_cast<size_t>(i)], m, false));
     Progress progress("bench", static_cast<uint64_t>(count) * modes, "frames");
     for (int i = 0; i < count; ++i)
         for (size_t m = 0; m < modes; ++m) {
@@ -123,7 +130,8 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
             progress.advance();
         }
     // A ring turn more, so that the last timed frames' GPU times come back too.
-    for (size_t f = 0; f < inFlight; ++f) TESSERA_CHECK(renderOne(cameras.back(), f % modes, false));
+    for (size_t f = 0; f < inFlight; ++f)
+        TESSERA_CHECK(renderOne(cameras.back(), f % modes, false));
     progress.finish();
 
     std::string table = eval::benchTable(results);

@@ -23,15 +23,18 @@ fs::path photoPath(const std::string& package, const renderer::TestCamera& test)
 }
 
 // Every photo is read and checked before anything is rendered.
-Result<std::vector<eval::Image>> readPhotos(const std::string& package, const renderer::Renderer& renderer) {
+Result<std::vector<eval::Image>> readPhotos(const std::string& package,
+                                            const renderer::Renderer& renderer) {
     std::vector<eval::Image> photos;
     for (const renderer::TestCamera& test : renderer.testCameras()) {
         const fs::path path = photoPath(package, test);
-        if (path.empty()) return makeError("{}: held-out view '{}' records no photo", package, test.name);
+        if (path.empty())
+            return makeError("{}: held-out view '{}' records no photo", package, test.name);
         TESSERA_TRY(eval::Image photo, readImage(path));
         if (photo.width != test.camera.width() || photo.height != test.camera.height())
-            return makeError("{}: the held-out photo is {}x{} but its camera ('{}' in {}) is {}x{}", path.string(),
-                             photo.width, photo.height, test.name, package, test.camera.width(), test.camera.height());
+            return makeError("{}: the held-out photo is {}x{} but its camera ('{}' in {}) is {}x{}",
+                             path.string(), photo.width, photo.height, test.name, package,
+                             test.camera.width(), test.camera.height());
         photos.push_back(std::move(photo));
     }
     return photos;
@@ -50,9 +53,10 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
     TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
     const auto& tests = renderer->testCameras();
     if (tests.empty())
-        return makeError("{}: the package records no held-out cameras (bake a synthetic capture, or a real one "
-                         "with --holdout)",
-                         o.package);
+        return makeError(
+            "{}: the package records no held-out cameras (bake a synthetic capture, or a real one "
+            "with --holdout)",
+            o.package);
     TESSERA_TRY(std::vector<eval::Image> photos, readPhotos(o.package, *renderer));
     std::optional<EvalReport> report;
     if (!o.report.empty()) {
@@ -61,11 +65,13 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
     }
 
     eval::EvalResults results;
-    for (renderer::RenderMode mode : renderer::kAllModes) results.modes.push_back(renderer::modeName(mode));
+    for (renderer::RenderMode mode : renderer::kAllModes)
+        results.modes.push_back(renderer::modeName(mode));
     results.device = device->info().name;
     results.width = tests.front().camera.width();
     results.height = tests.front().camera.height();
-    logInfo("{}: {} held-out view(s), {} modes, on {}", o.package, tests.size(), results.modes.size(), results.device);
+    logInfo("{}: {} held-out view(s), {} modes, on {}", o.package, tests.size(),
+            results.modes.size(), results.device);
 
     // One untimed render first: the output targets and the first use of the pipelines are
     // not part of any mode's frame time.
@@ -81,9 +87,11 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             renderer::RenderSettings settings;
             settings.mode = mode;
             const auto start = std::chrono::steady_clock::now();
-            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, settings));
+            TESSERA_TRY(std::vector<uint8_t> pixels,
+                        renderer->renderToPixels(test.camera, settings));
             view.frameMs.push_back(
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
             view.coverage.push_back(renderer->lastStats().holeFraction);
             const eval::Image render(test.camera.width(), test.camera.height(), std::move(pixels));
             TESSERA_TRY(double p, eval::psnr(render, photos[t]));
@@ -98,13 +106,15 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             renderer::RenderSettings tint;
             tint.labelTint = true;
             TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, tint));
-            images.tinted = eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));
+            images.tinted =
+                eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));
             images.photo = std::move(photos[t]);
             TESSERA_CHECK(report->addView(results, t, images));
         }
     }
     progress.finish();
-    for (const std::string& failure : renderer->failedViews()) logInfo("warning: skipped view: {}", failure);
+    for (const std::string& failure : renderer->failedViews())
+        logInfo("warning: skipped view: {}", failure);
     std::string table = eval::evalTable(results);
     table.pop_back();  // logInfo ends the line
     logInfo("{}", table);

@@ -21,14 +21,17 @@ Status writeImage(const fs::path& path, const eval::Image& image) {
     return writePng(path, image.width, image.height, image.pixels);
 }
 
-std::string stem(const std::string& name) { return fs::path(name).stem().string(); }
+std::string stem(const std::string& name) {
+    return fs::path(name).stem().string();
+}
 
 }  // namespace
 
 std::string sheetFileName(size_t index, const std::string& viewName) {
     std::string safe;
     for (char c : stem(viewName)) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '_';
         safe += ok ? c : '_';
     }
     return fmt::format("sheet_{:02d}_{}.png", index, safe);
@@ -44,14 +47,16 @@ Result<EvalReport> EvalReport::create(const fs::path& dir, std::string package) 
     return report;
 }
 
-Status EvalReport::addView(const eval::EvalResults& results, size_t index, const ViewImages& images) {
+Status EvalReport::addView(const eval::EvalResults& results, size_t index,
+                           const ViewImages& images) {
     const eval::EvalResults::View& view = results.views.at(index);
     std::vector<eval::Tile> tiles;
     tiles.push_back({"ground truth\n(held-out photo)", images.photo});
     size_t selective = 0;
     for (size_t m = 0; m < results.modes.size() && m < images.renders.size(); ++m) {
-        tiles.push_back({fmt::format("{}\n{:.2f} dB SSIM {:.3f}", results.modes[m], view.psnr[m], view.ssim[m]),
-                         images.renders[m]});
+        tiles.push_back(
+            {fmt::format("{}\n{:.2f} dB SSIM {:.3f}", results.modes[m], view.psnr[m], view.ssim[m]),
+             images.renders[m]});
         if (results.modes[m] == "selective") selective = m;
     }
     if (!images.tinted.empty()) tiles.push_back({"selective\nlabel tint", images.tinted});
@@ -60,12 +65,13 @@ Status EvalReport::addView(const eval::EvalResults& results, size_t index, const
         tiles.push_back({"selective\nerror", std::move(heat)});
         // The legend as large as the other tiles will be once the sheet shrinks them.
         const eval::Image shrunk = eval::shrinkToWidth(tiles.back().image, kMaxTileWidth);
-        tiles.push_back({"error\nscale", eval::heatLegend(shrunk.width, std::min(shrunk.height, 200))});
+        tiles.push_back(
+            {"error\nscale", eval::heatLegend(shrunk.width, std::min(shrunk.height, 200))});
     }
     const std::string name = sheetFileName(index, view.name);
-    const eval::Image sheet =
-        eval::composeSheet(fmt::format("{} ({}x{})", view.name, images.photo.width, images.photo.height), tiles,
-                           4, kMaxTileWidth);
+    const eval::Image sheet = eval::composeSheet(
+        fmt::format("{} ({}x{})", view.name, images.photo.width, images.photo.height), tiles, 4,
+        kMaxTileWidth);
     TESSERA_CHECK(writeImage(m_dir / name, sheet));
     if (m_sheets.size() <= index) m_sheets.resize(index + 1);
     m_sheets[index] = name;

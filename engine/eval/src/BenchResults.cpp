@@ -10,7 +10,9 @@
 namespace tessera::eval {
 namespace {
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 int modeIndex(const BenchResults& r, const std::string& name) {
     const auto it = std::find(r.modes.begin(), r.modes.end(), name);
@@ -20,8 +22,9 @@ int modeIndex(const BenchResults& r, const std::string& name) {
 }  // namespace
 
 std::vector<std::pair<const char*, const std::vector<double>*>> PassSamples::named() const {
-    return {{"planar", &planar}, {"warp", &warp},          {"blend", &blend},          {"holes", &holes},
-            {"gpu_total", &gpuTotal}, {"cpu_solve", &cpuSolve}, {"cpu_record", &cpuRecord}};
+    return {{"planar", &planar},       {"warp", &warp},          {"blend", &blend},
+            {"holes", &holes},         {"gpu_total", &gpuTotal}, {"cpu_solve", &cpuSolve},
+            {"cpu_record", &cpuRecord}};
 }
 
 double BenchResults::speedupOver(const std::string& numerator) const {
@@ -39,7 +42,8 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
         p90[r.modes[m]] = number(percentile(r.frameMs[m], 90));
         nlohmann::ordered_json pass = nlohmann::ordered_json::object();
         if (m < r.passes.size())
-            for (const auto& [name, samples] : r.passes[m].named()) pass[name] = number(median(*samples));
+            for (const auto& [name, samples] : r.passes[m].named())
+                pass[name] = number(median(*samples));
         passes[r.modes[m]] = pass;
     }
     json["median_ms"] = med;
@@ -54,23 +58,27 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
 }
 
 std::string benchTable(const BenchResults& r) {
-    std::string out = fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n", "mode", "FPS",
-                                  "frame ms", "p90 ms", "planar", "warp", "blend", "holes", "GPU all", "solve CPU",
-                                  "rec CPU");
+    std::string out =
+        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n", "mode",
+                    "FPS", "frame ms", "p90 ms", "planar", "warp", "blend", "holes", "GPU all",
+                    "solve CPU", "rec CPU");
     for (size_t m = 0; m < r.modes.size(); ++m) {
         const double med = median(r.frameMs[m]);
-        out += fmt::format("{:<10} {:>8.1f} {:>9.2f} {:>8.2f}", r.modes[m], med > 0 ? 1000.0 / med : 0.0, med,
-                           percentile(r.frameMs[m], 90));
+        out += fmt::format("{:<10} {:>8.1f} {:>9.2f} {:>8.2f}", r.modes[m],
+                           med > 0 ? 1000.0 / med : 0.0, med, percentile(r.frameMs[m], 90));
         if (m < r.passes.size()) {
             const auto named = r.passes[m].named();
             for (size_t i = 0; i < named.size(); ++i)
-                out += fmt::format(" {:>{}.2f}", median(*named[i].second), named[i].first == std::string("cpu_solve") ? 9 : 8);
+                out += fmt::format(" {:>{}.2f}", median(*named[i].second),
+                                   named[i].first == std::string("cpu_solve") ? 9 : 8);
         }
         out += "\n";
     }
-    out += fmt::format("selective/swarp frame time {:.3f} (speed-up {:.2f}x), selective/fplan {:.3f} (speed-up {:.2f}x)\n",
-                       1.0 / r.speedupOver("swarp"), r.speedupOver("swarp"), 1.0 / r.speedupOver("fplan"),
-                       r.speedupOver("fplan"));
+    out += fmt::format(
+        "selective/swarp frame time {:.3f} (speed-up {:.2f}x), selective/fplan {:.3f} (speed-up "
+        "{:.2f}x)\n",
+        1.0 / r.speedupOver("swarp"), r.speedupOver("swarp"), 1.0 / r.speedupOver("fplan"),
+        r.speedupOver("fplan"));
     return out;
 }
 

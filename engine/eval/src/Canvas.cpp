@@ -42,7 +42,8 @@ void Canvas::strokeRect(int x, int y, int w, int h, Rgba c, int t) {
 
 void Canvas::line(double x0, double y0, double x1, double y1, Rgba c, int thickness) {
     // Square stamps along the segment, one per pixel of its longer extent.
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))));
     const int half = thickness / 2;
     for (int i = 0; i <= steps; ++i) {
         const double t = static_cast<double>(i) / steps;
@@ -79,10 +80,14 @@ void Canvas::text(int x, int y, std::string_view text, Rgba c, int scale) {
     for (int q = 0; q < count; ++q) {
         const FontVertex& a = quads[static_cast<size_t>(q) * 4];
         const FontVertex& b = quads[static_cast<size_t>(q) * 4 + 2];  // the opposite corner
-        const int qx0 = static_cast<int>(std::lround(std::min(a.x, b.x) * static_cast<float>(scale)));
-        const int qy0 = static_cast<int>(std::lround(std::min(a.y, b.y) * static_cast<float>(scale)));
-        const int qx1 = static_cast<int>(std::lround(std::max(a.x, b.x) * static_cast<float>(scale)));
-        const int qy1 = static_cast<int>(std::lround(std::max(a.y, b.y) * static_cast<float>(scale)));
+        const int qx0 =
+            static_cast<int>(std::lround(std::min(a.x, b.x) * static_cast<float>(scale)));
+        const int qy0 =
+            static_cast<int>(std::lround(std::min(a.y, b.y) * static_cast<float>(scale)));
+        const int qx1 =
+            static_cast<int>(std::lround(std::max(a.x, b.x) * static_cast<float>(scale)));
+        const int qy1 =
+            static_cast<int>(std::lround(std::max(a.y, b.y) * static_cast<float>(scale)));
         fillRect(x + qx0, y + qy0, qx1 - qx0, qy1 - qy0, c);
     }
 }
@@ -92,7 +97,9 @@ int Canvas::textWidth(std::string_view text, int scale) {
     return stb_easy_font_width(copy.data()) * scale;
 }
 
-int Canvas::textHeight(int scale) { return 12 * scale; }  // a line of stb_easy_font
+int Canvas::textHeight(int scale) {
+    return 12 * scale;
+}  // a line of stb_easy_font
 
 Image shrinkToWidth(const Image& image, int maxWidth) {
     if (image.width <= maxWidth || maxWidth < 1) return image;

@@ -19,33 +19,47 @@ std::vector<double> column(const EvalResults& r, Member member, size_t mode) {
     return values;
 }
 
-std::vector<double> perMode(const EvalResults& r, Member member, double (*reduce)(std::span<const double>)) {
+std::vector<double> perMode(const EvalResults& r, Member member,
+                            double (*reduce)(std::span<const double>)) {
     std::vector<double> out;
     for (size_t m = 0; m < r.modes.size(); ++m) out.push_back(reduce(column(r, member, m)));
     return out;
 }
 
-double medianOf(std::span<const double> s) { return median(s); }
+double medianOf(std::span<const double> s) {
+    return median(s);
+}
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
-nlohmann::ordered_json byMode(const std::vector<std::string>& modes, const std::vector<double>& values) {
+nlohmann::ordered_json byMode(const std::vector<std::string>& modes,
+                              const std::vector<double>& values) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
-    for (size_t m = 0; m < modes.size(); ++m) out[modes[m]] = number(m < values.size() ? values[m] : NAN);
+    for (size_t m = 0; m < modes.size(); ++m)
+        out[modes[m]] = number(m < values.size() ? values[m] : NAN);
     return out;
 }
 
 }  // namespace
 
-std::vector<double> EvalResults::meanPsnr() const { return perMode(*this, &View::psnr, &mean); }
-std::vector<double> EvalResults::meanSsim() const { return perMode(*this, &View::ssim, &mean); }
-std::vector<double> EvalResults::medianFrameMs() const { return perMode(*this, &View::frameMs, &medianOf); }
+std::vector<double> EvalResults::meanPsnr() const {
+    return perMode(*this, &View::psnr, &mean);
+}
+std::vector<double> EvalResults::meanSsim() const {
+    return perMode(*this, &View::ssim, &mean);
+}
+std::vector<double> EvalResults::medianFrameMs() const {
+    return perMode(*this, &View::frameMs, &medianOf);
+}
 
 int EvalResults::bestMode(const std::string& exclude) const {
     const std::vector<double> means = meanPsnr();
     int best = -1;
     for (size_t m = 0; m < modes.size(); ++m)
-        if (modes[m] != exclude && (best < 0 || means[m] > means[static_cast<size_t>(best)])) best = static_cast<int>(m);
+        if (modes[m] != exclude && (best < 0 || means[m] > means[static_cast<size_t>(best)]))
+            best = static_cast<int>(m);
     return best;
 }
 
@@ -57,7 +71,8 @@ nlohmann::ordered_json evalJson(const EvalResults& r) {
                                  {"psnr", byMode(r.modes, v.psnr)},
                                  {"ssim", byMode(r.modes, v.ssim)},
                                  {"coverage", byMode(r.modes, v.coverage)}});
-    json["mean"] = {{"psnr", byMode(r.modes, r.meanPsnr())}, {"ssim", byMode(r.modes, r.meanSsim())}};
+    json["mean"] = {{"psnr", byMode(r.modes, r.meanPsnr())},
+                    {"ssim", byMode(r.modes, r.meanSsim())}};
     json["frame_ms"] = byMode(r.modes, r.medianFrameMs());
     json["device"] = r.device;
     json["size"] = {r.width, r.height};
@@ -68,10 +83,13 @@ std::string evalTable(const EvalResults& r) {
     std::string out = fmt::format("{:<16}", "PSNR dB / SSIM");
     for (const auto& m : r.modes) out += fmt::format(" {:>15}", m);
     out += "\n";
-    auto row = [&](const std::string& name, const std::vector<double>& psnr, const std::vector<double>& ssim) {
-        std::string line = fmt::format("{:<16}", name.size() > 16 ? name.substr(0, 15) + "~" : name);
+    auto row = [&](const std::string& name, const std::vector<double>& psnr,
+                   const std::vector<double>& ssim) {
+        std::string line =
+            fmt::format("{:<16}", name.size() > 16 ? name.substr(0, 15) + "~" : name);
         for (size_t m = 0; m < r.modes.size(); ++m)
-            line += fmt::format(" {:>8.2f} {:>6.3f}", m < psnr.size() ? psnr[m] : NAN, m < ssim.size() ? ssim[m] : NAN);
+            line += fmt::format(" {:>8.2f} {:>6.3f}", m < psnr.size() ? psnr[m] : NAN,
+                                m < ssim.size() ? ssim[m] : NAN);
         return line + "\n";
     };
     for (const auto& v : r.views) out += row(v.name, v.psnr, v.ssim);
@@ -80,7 +98,8 @@ std::string evalTable(const EvalResults& r) {
     std::string ms = fmt::format("{:<16}", "frame ms (med)");
     const std::vector<double> frame = r.medianFrameMs();
     for (size_t m = 0; m < r.modes.size(); ++m) {
-        holes += fmt::format(" {:>15.2f}", 100.0 * mean(column(r, &EvalResults::View::coverage, m)));
+        holes +=
+            fmt::format(" {:>15.2f}", 100.0 * mean(column(r, &EvalResults::View::coverage, m)));
         ms += fmt::format(" {:>15.2f}", frame[m]);
     }
     out += holes + "\n" + ms + "\n";

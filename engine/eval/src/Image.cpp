@@ -14,7 +14,8 @@ Image::Image(int w, int h, Rgba fill) : width(w), height(h) {
     }
 }
 
-Image::Image(int w, int h, std::vector<uint8_t> rgba) : width(w), height(h), pixels(std::move(rgba)) {
+Image::Image(int w, int h, std::vector<uint8_t> rgba)
+    : width(w), height(h), pixels(std::move(rgba)) {
     assert(pixels.size() == static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
 }
 

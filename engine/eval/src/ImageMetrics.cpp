@@ -11,7 +11,8 @@ namespace {
 Status checkSameSize(const Image& a, const Image& b) {
     if (a.empty() || b.empty()) return makeError("image metrics: empty image");
     if (a.width != b.width || a.height != b.height)
-        return makeError("image metrics: sizes differ ({}x{} and {}x{})", a.width, a.height, b.width, b.height);
+        return makeError("image metrics: sizes differ ({}x{} and {}x{})", a.width, a.height,
+                         b.width, b.height);
     return {};
 }
 
@@ -41,11 +42,17 @@ std::array<double, 2 * kRadius + 1> gaussianKernel() {
 struct Plane {
     int w = 0, h = 0;
     std::vector<double> v;
-    double& at(int x, int y) { return v[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]; }
-    double at(int x, int y) const { return v[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)]; }
+    double& at(int x, int y) {
+        return v[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
+    }
+    double at(int x, int y) const {
+        return v[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)];
+    }
 };
 
-Plane makePlane(int w, int h) { return {w, h, std::vector<double>(static_cast<size_t>(w) * static_cast<size_t>(h))}; }
+Plane makePlane(int w, int h) {
+    return {w, h, std::vector<double>(static_cast<size_t>(w) * static_cast<size_t>(h))};
+}
 
 // Separable Gaussian blur, rows then columns, borders reflected.
 Plane blur(const Plane& in) {
@@ -70,7 +77,8 @@ Plane blur(const Plane& in) {
 
 double channelSsim(const Image& a, const Image& b, int channel) {
     const int w = a.width, h = a.height;
-    Plane x = makePlane(w, h), y = makePlane(w, h), xx = makePlane(w, h), yy = makePlane(w, h), xy = makePlane(w, h);
+    Plane x = makePlane(w, h), y = makePlane(w, h), xx = makePlane(w, h), yy = makePlane(w, h),
+          xy = makePlane(w, h);
     for (int r = 0; r < h; ++r)
         for (int c = 0; c < w; ++c) {
             const double p = a.at(c, r)[channel], q = b.at(c, r)[channel];
@@ -86,7 +94,8 @@ double channelSsim(const Image& a, const Image& b, int channel) {
     for (size_t i = 0; i < mx.v.size(); ++i) {
         const double m1 = mx.v[i], m2 = my.v[i];
         const double s1 = mxx.v[i] - m1 * m1, s2 = myy.v[i] - m2 * m2, s12 = mxy.v[i] - m1 * m2;
-        sum += ((2 * m1 * m2 + kC1) * (2 * s12 + kC2)) / ((m1 * m1 + m2 * m2 + kC1) * (s1 + s2 + kC2));
+        sum +=
+            ((2 * m1 * m2 + kC1) * (2 * s12 + kC2)) / ((m1 * m1 + m2 * m2 + kC1) * (s1 + s2 + kC2));
     }
     return sum / static_cast<double>(mx.v.size());
 }
@@ -113,12 +122,14 @@ Result<double> ssim(const Image& a, const Image& b) {
 
 Rgba heatColour(double t) {
     // Piecewise linear through black, purple, red, yellow, white.
-    static constexpr std::array<std::array<double, 3>, 5> kStops{{
-        {0, 0, 0}, {110, 20, 140}, {220, 40, 30}, {250, 210, 40}, {255, 255, 255}}};
+    static constexpr std::array<std::array<double, 3>, 5> kStops{
+        {{0, 0, 0}, {110, 20, 140}, {220, 40, 30}, {250, 210, 40}, {255, 255, 255}}};
     t = std::clamp(t, 0.0, 1.0) * (kStops.size() - 1);
     const size_t i = std::min(static_cast<size_t>(t), kStops.size() - 2);
     const double f = t - static_cast<double>(i);
-    auto mix = [&](size_t c) { return static_cast<uint8_t>(std::lround(kStops[i][c] * (1 - f) + kStops[i + 1][c] * f)); };
+    auto mix = [&](size_t c) {
+        return static_cast<uint8_t>(std::lround(kStops[i][c] * (1 - f) + kStops[i + 1][c] * f));
+    };
     return {mix(0), mix(1), mix(2), 255};
 }
 
@@ -129,7 +140,8 @@ Result<Image> errorHeatMap(const Image& a, const Image& b) {
         for (int x = 0; x < a.width; ++x) {
             const uint8_t* p = a.at(x, y);
             const uint8_t* q = b.at(x, y);
-            const double e = (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2])) / 3.0;
+            const double e =
+                (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2])) / 3.0;
             const Rgba c = heatColour(e / kHeatMapMaxError);
             uint8_t* o = out.at(x, y);
             o[0] = c.r;

@@ -31,7 +31,8 @@ std::vector<std::string> captionLines(const std::string& caption, int width, int
 
 }  // namespace
 
-Image composeSheet(const std::string& title, const std::vector<Tile>& tiles, int columns, int maxTileWidth) {
+Image composeSheet(const std::string& title, const std::vector<Tile>& tiles, int columns,
+                   int maxTileWidth) {
     std::vector<Image> shrunk;
     int tileW = 1, tileH = 1;
     size_t captionRows = 1;
@@ -58,7 +59,8 @@ Image composeSheet(const std::string& title, const std::vector<Tile>& tiles, int
         const int x = kGap + col * (tileW + kGap);
         const int y = titleH + row * (captionH + tileH + kGap);
         const std::vector<std::string> lines = captionLines(tiles[i].caption, tileW, scale);
-        for (size_t l = 0; l < lines.size(); ++l) c.text(x, y + static_cast<int>(l) * lineH, lines[l], kInk, scale);
+        for (size_t l = 0; l < lines.size(); ++l)
+            c.text(x, y + static_cast<int>(l) * lineH, lines[l], kInk, scale);
         c.paste(shrunk[i], x, y + captionH);
     }
     return c.release();
@@ -66,8 +68,10 @@ Image composeSheet(const std::string& title, const std::vector<Tile>& tiles, int
 
 Image heatLegend(int width, int height) {
     Canvas c(width, height);
-    const int barX = 10, barW = std::max(1, width - 20), barY = height / 3, barH = std::max(4, height / 6);
-    for (int x = 0; x < barW; ++x) c.fillRect(barX + x, barY, 1, barH, heatColour(static_cast<double>(x) / barW));
+    const int barX = 10, barW = std::max(1, width - 20), barY = height / 3,
+              barH = std::max(4, height / 6);
+    for (int x = 0; x < barW; ++x)
+        c.fillRect(barX + x, barY, 1, barH, heatColour(static_cast<double>(x) / barW));
     c.text(barX, barY - Canvas::textHeight(kFont) - 4, "mean RGB error", kInk, kFont);
     const std::string high = fmt::format("{:.0f}+", kHeatMapMaxError);
     c.text(barX, barY + barH + 6, "0", kInk, kFont);

@@ -25,7 +25,8 @@ struct Frame {
 };
 
 std::string tickLabel(double v, double step) {
-    const int decimals = step >= 1 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step))));
+    const int decimals =
+        step >= 1 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step))));
     return fmt::format("{:.{}f}", v, decimals);
 }
 
@@ -44,7 +45,8 @@ std::pair<double, double> valueRange(const std::vector<const std::vector<double>
     return {lo - pad, hi + pad};
 }
 
-Frame drawAxes(Canvas& c, const std::string& title, const std::string& yLabel, double lo, double hi) {
+Frame drawAxes(Canvas& c, const std::string& title, const std::string& yLabel, double lo,
+               double hi) {
     const std::vector<double> ticks = niceTicks(lo, hi);
     // The axis spans whole ticks so that every tick is labelled.
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
@@ -59,7 +61,8 @@ Frame drawAxes(Canvas& c, const std::string& title, const std::string& yLabel, d
         c.fillRect(f.x0, y, f.x1 - f.x0, 1, kGrid);
         c.fillRect(f.x0 - 6, y, 6, 1, kInk);
         const std::string label = tickLabel(t, step);
-        c.text(f.x0 - 10 - Canvas::textWidth(label, kFont), y - Canvas::textHeight(kFont) / 3, label, kInk, kFont);
+        c.text(f.x0 - 10 - Canvas::textWidth(label, kFont), y - Canvas::textHeight(kFont) / 3,
+               label, kInk, kFont);
     }
     c.fillRect(f.x0, f.y0, 2, f.y1 - f.y0 + 1, kInk);
     c.fillRect(f.x0, f.y1, f.x1 - f.x0, 2, kInk);
@@ -69,7 +72,8 @@ Frame drawAxes(Canvas& c, const std::string& title, const std::string& yLabel, d
 // Category labels under the x axis, centred on x; long labels are shortened to fit.
 void categoryLabel(Canvas& c, const Frame& f, double x, double slot, std::string label) {
     const int maxWidth = std::max(12, static_cast<int>(slot) - 4);
-    while (label.size() > 3 && Canvas::textWidth(label, kFont) > maxWidth) label = label.substr(0, label.size() - 3) + "..";
+    while (label.size() > 3 && Canvas::textWidth(label, kFont) > maxWidth)
+        label = label.substr(0, label.size() - 3) + "..";
     const int w = Canvas::textWidth(label, kFont);
     c.fillRect(static_cast<int>(x), f.y1, 1, 7, kInk);
     c.text(static_cast<int>(x) - w / 2, f.y1 + 12, label, kInk, kFont);
@@ -100,7 +104,8 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
             break;
         }
     std::vector<double> ticks;
-    for (double t = std::floor(lo / step) * step; t <= hi + step * 0.5 && ticks.size() < 100; t += step)
+    for (double t = std::floor(lo / step) * step; t <= hi + step * 0.5 && ticks.size() < 100;
+         t += step)
         ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
     // The last tick reaches hi, the first is at most lo.
     if (ticks.back() < hi) ticks.push_back(ticks.back() + step);
@@ -108,8 +113,9 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
 }
 
 Rgba paletteColour(size_t index) {
-    static constexpr Rgba kColours[] = {{214, 39, 40, 255},  {31, 119, 180, 255}, {44, 160, 44, 255},
-                                        {255, 127, 14, 255}, {148, 103, 189, 255}, {140, 86, 75, 255}};
+    static constexpr Rgba kColours[] = {{214, 39, 40, 255},   {31, 119, 180, 255},
+                                        {44, 160, 44, 255},   {255, 127, 14, 255},
+                                        {148, 103, 189, 255}, {140, 86, 75, 255}};
     return kColours[index % std::size(kColours)];
 }
 
@@ -122,7 +128,8 @@ Image renderLinePlot(const LinePlot& p) {
     const size_t n = std::max<size_t>(1, p.categories.size());
     const double slot = static_cast<double>(f.x1 - f.x0) / static_cast<double>(n);
     auto xOf = [&](size_t i) { return f.x0 + slot * (static_cast<double>(i) + 0.5); };
-    for (size_t i = 0; i < p.categories.size(); ++i) categoryLabel(c, f, xOf(i), slot, p.categories[i]);
+    for (size_t i = 0; i < p.categories.size(); ++i)
+        categoryLabel(c, f, xOf(i), slot, p.categories[i]);
     for (const Series& s : p.series) {
         for (size_t i = 0; i + 1 < s.values.size(); ++i)
             if (std::isfinite(s.values[i]) && std::isfinite(s.values[i + 1]))
@@ -157,23 +164,27 @@ Image renderBoxPlot(const BoxPlot& p) {
         const int bottom = static_cast<int>(std::lround(f.toY(b.q1)));
         c.line(x, f.toY(b.whiskerHigh), x, top, kInk, 2);
         c.line(x, bottom, x, f.toY(b.whiskerLow), kInk, 2);
-        c.fillRect(xi - half / 2, static_cast<int>(std::lround(f.toY(b.whiskerHigh))), half, 2, kInk);
-        c.fillRect(xi - half / 2, static_cast<int>(std::lround(f.toY(b.whiskerLow))), half, 2, kInk);
+        c.fillRect(xi - half / 2, static_cast<int>(std::lround(f.toY(b.whiskerHigh))), half, 2,
+                   kInk);
+        c.fillRect(xi - half / 2, static_cast<int>(std::lround(f.toY(b.whiskerLow))), half, 2,
+                   kInk);
         Rgba light = g.colour;
         light.r = static_cast<uint8_t>((light.r + 255 * 2) / 3);
         light.g = static_cast<uint8_t>((light.g + 255 * 2) / 3);
         light.b = static_cast<uint8_t>((light.b + 255 * 2) / 3);
         c.fillRect(xi - half, top, 2 * half, std::max(2, bottom - top), light);
         c.strokeRect(xi - half, top, 2 * half, std::max(2, bottom - top), g.colour, 2);
-        c.fillRect(xi - half, static_cast<int>(std::lround(f.toY(b.median))) - 1, 2 * half, 3, g.colour);
+        c.fillRect(xi - half, static_cast<int>(std::lround(f.toY(b.median))) - 1, 2 * half, 3,
+                   g.colour);
         for (double v : finite)
             if (v < b.whiskerLow || v > b.whiskerHigh) c.dot(x, f.toY(v), 3, g.colour);
         // The median, above the box's top whisker (or its highest outlier).
         const int decimals = b.median >= 100 ? 0 : b.median >= 10 ? 1 : 2;
         const std::string label = fmt::format("{:.{}f}", b.median, decimals);
-        const int labelY = static_cast<int>(std::lround(f.toY(b.max))) - Canvas::textHeight(kFont) - 6;
-        c.text(xi - Canvas::textWidth(label, kFont) / 2, std::max(f.y0 - Canvas::textHeight(kFont), labelY), label,
-               g.colour, kFont);
+        const int labelY =
+            static_cast<int>(std::lround(f.toY(b.max))) - Canvas::textHeight(kFont) - 6;
+        c.text(xi - Canvas::textWidth(label, kFont) / 2,
+               std::max(f.y0 - Canvas::textHeight(kFont), labelY), label, g.colour, kFont);
     }
     return c.release();
 }

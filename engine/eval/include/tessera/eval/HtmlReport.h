@@ -15,7 +15,8 @@ struct ReportFiles {
     std::string json;                 // the JSON beside the report, if any
 };
 
-std::string evalHtml(const EvalResults& results, const std::string& package, const ReportFiles& files);
+std::string evalHtml(const EvalResults& results, const std::string& package,
+                     const ReportFiles& files);
 
 // &, <, >, " and ' escaped for HTML text and attribute values.
 std::string htmlEscape(const std::string& text);

@@ -8,7 +8,9 @@ namespace tessera::eval {
 
 // p in [0, 100]; 0 for no samples.
 double percentile(std::span<const double> samples, double p);
-inline double median(std::span<const double> samples) { return percentile(samples, 50); }
+inline double median(std::span<const double> samples) {
+    return percentile(samples, 50);
+}
 double mean(std::span<const double> samples);
 
 // Tukey's box plot: quartiles, and whiskers at the furthest samples within 1.5 IQR.
