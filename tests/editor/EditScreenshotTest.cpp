@@ -23,13 +23,13 @@ namespace fs = std::filesystem;
 namespace tessera::editor {
 namespace {
 
-struct Run {
+struct CommandResult {
     int exitCode = -1;
     std::string output;
 };
 
-Run run(const std::string& command) {
-    Run r;
+CommandResult run(const std::string& command) {
+    CommandResult r;
     FILE* pipe = popen((command + " 2>&1").c_str(), "r");
     if (!pipe) return r;
     char buffer[4096];
@@ -70,7 +70,7 @@ TEST(EditScreenshot, OverlayCarriesThePackagesLabelColours) {
     fs::create_directories(dir);
     const fs::path shot = dir / "editor.png";
     fs::remove(shot);
-    const Run r = run(editCommand(testPackage().package, shot));
+    const CommandResult r = run(editCommand(testPackage().package, shot));
     if (r.output.find("no Vulkan device") != std::string::npos) GTEST_SKIP() << r.output;
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.output;
@@ -142,7 +142,7 @@ TEST(EditScreenshot, BadPackageShowsAnErrorAndKeepsRunning) {
     std::ofstream(bad) << "this is not a scene package";
     const fs::path shot = dir / "error.png";
     fs::remove(shot);
-    const Run r = run(editCommand(bad, shot));
+    const CommandResult r = run(editCommand(bad, shot));
     if (r.output.find("no Vulkan device") != std::string::npos) GTEST_SKIP() << r.output;
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("corrupt.tpk"), std::string::npos) << r.output;

@@ -125,17 +125,18 @@ TEST_F(EditorScene_, PickAtAnInputCameraFindsThePixelsSuperpixel) {
     const ViewData& d = **data;
     const PickView pv{v, &m_scene->cameras()[v], &d.labelMap, d.superpixels, m_scene->storedLabels()[v]};
     int tried = 0, found = 0;
-    for (size_t s = 0; s < d.superpixels.size(); s += 7) {
+    // Every superpixel (the tiny test package has a few dozen per view).
+    for (size_t s = 0; s < d.superpixels.size(); ++s) {
         const auto& r = d.superpixels[s];
         // A pixel of the superpixel: the first in its box that carries its id.
-        for (int y = r.y0; y < r.y1 && tried <= int(s / 7); ++y)
-            for (int x = r.x0; x < r.x1; ++x)
+        bool done = false;
+        for (int y = r.y0; y < r.y1 && !done; ++y)
+            for (int x = r.x0; x < r.x1 && !done; ++x)
                 if (d.labelMap.ids[size_t(y) * d.labelMap.width + size_t(x)] == s) {
                     ++tried;
                     const auto hit = pickNovelPixel(m_scene->cameras()[v], {x + 0.5, y + 0.5}, std::span(&pv, 1));
                     found += hit && hit->superpixel == s ? 1 : 0;
-                    y = r.y1;
-                    break;
+                    done = true;
                 }
     }
     ASSERT_GT(tried, 10);

@@ -39,10 +39,13 @@ void place(std::vector<PictureRequest>& out, PictureRequest::Kind kind, uint32_t
     out.push_back({kind, view, {p.x, p.y, p.x + size.x, p.y + size.y}, clipRect()});
 }
 
-void window(const char* name, float x, float y, float w, float h) {
+// Windows showing pictures draw no background: the pictures are blitted onto the canvas
+// under the UI, and ImGui's (nearly opaque) window background would otherwise dim them. The
+// canvas is cleared to a dark grey, so such a window still has a plain background.
+void window(const char* name, float x, float y, float w, float h, bool showsPictures = false) {
     ImGui::SetNextWindowPos({x, y}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize({w, h}, ImGuiCond_FirstUseEver);
-    ImGui::Begin(name);
+    ImGui::Begin(name, nullptr, showsPictures ? ImGuiWindowFlags_NoBackground : ImGuiWindowFlags_None);
 }
 
 void menuBar(EditorState& s, PanelOutput& out) {
@@ -63,7 +66,7 @@ void menuBar(EditorState& s, PanelOutput& out) {
 }
 
 void viewsPanel(EditorState& s, PanelOutput& out, float h) {
-    window("Views", 0, 20, 190, h - 20);
+    window("Views", 0, 20, 190, h - 20, true);
     for (uint32_t v = 0; s.scene && v < s.scene->viewCount(); ++v) {
         const auto& rec = s.scene->cameraRecords()[v];
         if (ImGui::Selectable(fmt::format("{}: {}", v, rec.name).c_str(), v == s.currentView)) s.currentView = v;
@@ -93,7 +96,7 @@ std::vector<uint32_t> brushIds(const editor::ViewData& d, int cx, int cy, float 
 }
 
 void inputViewPanel(EditorState& s, PanelOutput& out) {
-    window("Input view", 190, 20, 420, 390);
+    window("Input view", 190, 20, 420, 390, true);
     if (!s.scene) {
         ImGui::TextUnformatted("No package open (Package panel).");
         ImGui::End();
@@ -237,7 +240,7 @@ void inspectorPanel(EditorState& s) {
 }
 
 void novelPanel(EditorState& s, const PanelInput& in, PanelOutput& out) {
-    window("Novel view", 610, 20, 670, 390);
+    window("Novel view", 610, 20, 670, 390, true);
     const char* modes[] = {"selective", "fplan", "plan", "swarp"};
     int mode = int(s.render.mode);
     ImGui::SetNextItemWidth(110);
