@@ -183,12 +183,10 @@ TEST_F(ViewerScene, EvalWritesJsonTableAndReport) {
 }
 
 // Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of
-// the best single mode (mean PSNR over the held-out views). NOT MET yet: the renderer is
-// being improved (measured on lavapipe, this 4-view 192x128 capture: selective 17.51 dB,
-// best single mode PLAN 19.04 dB, -1.53 dB), so the test is disabled rather than loosened;
-// the lead enables it when the renderer gets there. Run it with
-// --gtest_also_run_disabled_tests.
-TEST_F(ViewerScene, DISABLED_EvalSelectiveWithinBestMode) {
+// the best single mode (mean PSNR over the held-out views). Measured on lavapipe, this 4-view
+// 192x128 capture: selective 19.21 dB, best single mode PLAN 19.04 dB (+0.17 dB); before
+// the SWARP plausibility check (ibr/WarpPlausibility.h) it was -1.53 dB.
+TEST_F(ViewerScene, EvalSelectiveWithinBestMode) {
     const fs::path json = m_dir / "eval.json";
     expectClean(view({"--eval", "--json", json.string()}));
     const nlohmann::json mean = readJson(json)["mean"]["psnr"];

@@ -147,9 +147,9 @@ TEST_F(RendererTest, ModesAgainstGroundTruth) {
 }
 
 // Issue 4's criterion: selective within 0.3 dB of the best single mode on average over the
-// test cameras. NOT MET yet (measured: selective 21.1 dB, best single mode PLAN 22.1 dB), so
-// it is disabled rather than loosened; run with --gtest_also_run_disabled_tests.
-TEST_F(RendererTest, DISABLED_SelectiveWithinBestSingleMode) {
+// test cameras. Measured: selective 22.27 dB, best single mode PLAN 22.12 dB (before the SWARP
+// plausibility check, ibr/WarpPlausibility.h: 21.12 dB, -1.0 dB).
+TEST_F(RendererTest, SelectiveWithinBestSingleMode) {
     ASSERT_GE(s_selectiveGap, -100.0) << "run ModesAgainstGroundTruth first";
     EXPECT_LE(s_selectiveGap, 0.3);
 }
