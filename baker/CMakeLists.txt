@@ -9,7 +9,8 @@ add_library(tessera::baker ALIAS tessera_baker_lib)
 target_include_directories(tessera_baker_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_baker_lib PUBLIC
   tessera::core tessera::format tessera::ibr
-  CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb ${OpenCV_LIBS})
+  CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb ${OpenCV_LIBS}
+  PkgConfig::EXIF)
 target_compile_definitions(tessera_baker_lib PUBLIC
   TESSERA_ASSETS_DIR="${TESSERA_ASSETS_DIR}"
   TESSERA_VERSION="${PROJECT_VERSION}")
@@ -20,6 +21,8 @@ add_subdirectory(synth)
 add_subdirectory(commands)
 add_subdirectory(stages)
 add_subdirectory(pipeline)
+add_subdirectory(capture)
+add_subdirectory(densify)
 
 add_executable(tessera-bake main.cpp)
 target_link_libraries(tessera-bake PRIVATE tessera::baker)

@@ -2,3 +2,4 @@
 
 add_subdirectory(ibr)
 add_subdirectory(bake)
+add_subdirectory(densify)

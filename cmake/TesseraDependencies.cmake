@@ -10,6 +10,8 @@ find_package(TBB REQUIRED)
 find_package(draco REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# EXIF focal lengths of photos for `tessera-bake capture` (baker only).
+pkg_check_modules(EXIF REQUIRED IMPORTED_TARGET libexif)
 
 # Debian's draco config exports `draco::draco` on some versions and `draco` on others.
 if(TARGET draco::draco)

@@ -4,4 +4,6 @@ target_sources(tessera_baker_lib PRIVATE
   InfoCommand.cpp
   CaptureInfoCommand.cpp
   SynthCommand.cpp
+  CaptureCommand.cpp
+  DensifyCommand.cpp
 )

@@ -26,5 +26,7 @@ Command registerInfoCommand(CLI::App& root);
 Command registerBakeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
 Command registerSynthCommand(CLI::App& root);
+Command registerCaptureCommand(CLI::App& root);
+Command registerDensifyCommand(CLI::App& root);
 
 }  // namespace tessera::baker

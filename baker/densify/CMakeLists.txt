@@ -1,0 +1,11 @@
+# CPU densification: plane-sweep depth maps (ZNCC), geometric consistency, fusion into
+# points with visibility (dense/points.ply + .vis).
+target_sources(tessera_baker_lib PRIVATE
+  NeighbourSelection.cpp
+  PlaneSweep.cpp
+  ConsistencyFilter.cpp
+  Fusion.cpp
+  DenseCloudWriter.cpp
+  DepthAccuracy.cpp
+  Densify.cpp
+)

@@ -1,0 +1,31 @@
+#pragma once
+// Accuracy of depth maps against a synthetic capture's ground truth (gt/depth/<image>.tiff,
+// camera-z metres, sky = 0): median relative depth error over the pixels given a depth, and
+// completeness, the share of surface (non-sky) pixels given one.
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "densify/DepthMap.h"
+#include "tessera/core/Result.h"
+
+namespace tessera::densify {
+
+struct DepthAccuracy {
+    double medianRelativeError = 0;
+    double within1Percent = 0;  // share of estimated pixels with relative error below 1 %
+    double completeness = 0;
+    size_t estimatedPixels = 0;
+    size_t surfacePixels = 0;
+};
+
+// Compares one map with a ground-truth depth image (resized to the map by nearest sampling).
+DepthAccuracy compareDepth(const cv::Mat& estimate, const cv::Mat& truth);
+
+// Over every view whose ground truth exists in `gtDepthDir`; nullopt when none does.
+Result<std::optional<DepthAccuracy>> compareWithGroundTruth(
+    const std::filesystem::path& gtDepthDir, const std::vector<StereoView>& views,
+    const std::vector<DepthMap>& maps);
+
+}  // namespace tessera::densify

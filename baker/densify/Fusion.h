@@ -1,0 +1,35 @@
+#pragma once
+// Fusion of the filtered depth maps into points with visibility: each kept pixel (on a grid
+// of `step` pixels) and the neighbour pixels that agree with it become one point, the mean
+// of their back-projections, visible in all of those views. Pixels merged into a point are
+// not emitted again by their own view.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "densify/ConsistencyFilter.h"
+
+namespace tessera::densify {
+
+struct FusedPoint {
+    Eigen::Vector3f position;
+    std::array<uint8_t, 3> rgb{0, 0, 0};
+    std::vector<uint32_t> visibleIn;  // .vis indices (StereoView::visIndex), sorted
+};
+
+struct FusionOptions {
+    int step = 2;  // emit at most one point per step x step working pixels of a view
+};
+
+struct FusionResult {
+    std::vector<FusedPoint> points;
+    // Distances (original-image pixels) between each fused point's projection and the
+    // pixel it was measured at, one per (point, view): the reprojection error.
+    std::vector<float> reprojectionErrors;
+};
+
+FusionResult fuseDepthMaps(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps,
+                           const ConsistencyOptions& consistency, const FusionOptions& options);
+
+}  // namespace tessera::densify

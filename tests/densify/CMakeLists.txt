@@ -1,0 +1,3 @@
+tessera_add_test(test_densify WHOLE
+  SOURCES DensifyTest.cpp
+  LIBS tessera::baker)

@@ -1,0 +1,130 @@
+// `tessera-bake densify` on a small synthetic capture, checked against its ground-truth
+// depth: accuracy and completeness of the depth maps, the density and reprojection error of
+// the fused points, and that the bake imports them. One process: the capture and its
+// densification are made once.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "densify/DenseCloudWriter.h"
+#include "densify/Densify.h"
+#include "pipeline/CaptureImport.h"
+#include "pipeline/DensePoints.h"
+#include "synth/SynthCapture.h"
+#include "tessera/core/Progress.h"
+
+namespace fs = std::filesystem;
+using namespace tessera;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "densify" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+struct Densified {
+    fs::path capture;
+    densify::DensifySummary summary;
+};
+
+const Densified& densified() {
+    static const Densified d = [] {
+        Progress::setQuiet(true);
+        Densified out;
+        out.capture = scratch("synthetic") / "capture";
+        synth::SynthOptions s;
+        s.out = out.capture;
+        s.views = 6;
+        s.testViews = 1;
+        s.width = 240;
+        s.height = 160;
+        s.samples = 2;
+        auto synth = synth::runSynth(s);
+        if (!synth) throw std::runtime_error(synth.error().message);
+        densify::DensifyOptions o;
+        o.capture = out.capture;
+        o.maxSize = 0;
+        auto r = densify::runDensify(o);
+        if (!r) throw std::runtime_error(r.error().message);
+        out.summary = *r;
+        return out;
+    }();
+    return d;
+}
+
+}  // namespace
+
+TEST(Densify, DepthMapsMatchTheGroundTruth) {
+    const auto& s = densified().summary;
+    ASSERT_TRUE(s.filteredAccuracy);
+    ASSERT_TRUE(s.rawAccuracy);
+    // The consistency filter must remove errors, not only pixels.
+    EXPECT_LT(s.filteredAccuracy->medianRelativeError, s.rawAccuracy->medianRelativeError);
+    // Measured: 0.0085 median (0.021 before filtering), 53 % within 1 %, 33 % complete
+    // (surface pixels, plaster and foliage included).
+    EXPECT_LT(s.filteredAccuracy->medianRelativeError, 0.015);
+    EXPECT_GT(s.filteredAccuracy->within1Percent, 0.4);
+    EXPECT_GT(s.filteredAccuracy->completeness, 0.25);
+}
+
+TEST(Densify, FusedPointsAreDenseAndReprojectWithinAPixel) {
+    const auto& s = densified().summary;
+    EXPECT_EQ(s.views, 6u);
+    // The synthetic capture's own points already imitate multi-view stereo (tens of
+    // thousands per view), so density is checked per pixel here and against the real
+    // captures' SfM points in the README: most surface pixels on the 2x2 fusion grid give a
+    // point, i.e. observations >= 2 views x 1/4 of the pixels x completeness.
+    const double pixels = 6.0 * 240 * 160;
+    EXPECT_GT(static_cast<double>(s.denseObservations), 0.1 * pixels);
+    EXPECT_LE(s.medianReprojectionError, 1.0);
+    EXPECT_GT(s.medianReprojectionError, 0.0);  // fused from several views: not exact
+}
+
+TEST(Densify, TheCloudReadsBackAndTheBakeImportsIt) {
+    const auto& d = densified();
+    auto points = baker::readDensePoints(d.capture / "dense" / "points.ply");
+    ASSERT_TRUE(points.ok()) << points.error().message;
+    EXPECT_EQ(points->size(), d.summary.densePoints);
+    for (const auto& p : *points) {
+        ASSERT_GE(p.visibleIn.size(), 2u);  // the view and an agreeing neighbour
+        for (uint32_t i : p.visibleIn) ASSERT_LT(i, 6u);
+    }
+    baker::ImportOptions sparseOnly;
+    sparseOnly.useDense = false;
+    auto without = baker::importCapture(d.capture, sparseOnly);
+    auto with = baker::importCapture(d.capture, baker::ImportOptions{});
+    ASSERT_TRUE(without.ok() && with.ok());
+    size_t sparseObs = 0, denseObs = 0;
+    for (const auto& v : without->views) sparseObs += v.observations.size();
+    for (const auto& v : with->views) denseObs += v.observations.size();
+    EXPECT_GT(denseObs, sparseObs + d.summary.denseObservations / 2);
+}
+
+TEST(Densify, HeldOutViewsAreLeftOutOfTheStereo) {
+    const auto& d = densified();
+    densify::DensifyOptions o;
+    o.capture = d.capture;
+    o.maxSize = 120;
+    o.holdout = "every8";
+    o.out = scratch("holdout") / "points.ply";
+    auto r = densify::runDensify(o);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->views, 5u);
+    auto points = baker::readDensePoints(o.out);
+    ASSERT_TRUE(points.ok()) << points.error().message;
+    for (const auto& p : *points)
+        for (uint32_t i : p.visibleIn) ASSERT_NE(i, 0u);  // the first image by id is held out
+}
+
+TEST(Densify, ReportsACaptureWithoutAModel) {
+    const fs::path dir = scratch("empty");
+    fs::create_directories(dir / "images");
+    densify::DensifyOptions o;
+    o.capture = dir;
+    auto r = densify::runDensify(o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("sparse"), std::string::npos) << r.error().message;
+}
