@@ -5,6 +5,8 @@ target_sources(tessera_baker_lib PRIVATE
   CaptureInfoCommand.cpp
   SynthCommand.cpp
   ExportGltfCommand.cpp
+  CaptureCommand.cpp
+  DensifyCommand.cpp
 )
 # export-gltf shares its exporter with tessera-edit (editor/core builds on engine/ only).
 target_link_libraries(tessera_baker_lib PUBLIC tessera_editor_core)

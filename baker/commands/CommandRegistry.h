@@ -27,5 +27,7 @@ Command registerBakeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
 Command registerSynthCommand(CLI::App& root);
 Command registerExportGltfCommand(CLI::App& root);
+Command registerCaptureCommand(CLI::App& root);
+Command registerDensifyCommand(CLI::App& root);
 
 }  // namespace tessera::baker
