@@ -4,7 +4,8 @@
 // each frame a canvas of the window's size is cleared, the renderer's output and CPU images
 // (uploaded once per change) are blitted into the screen rectangles the panels reserved
 // (clipped to their windows), and the canvas goes to the swapchain through the viewer's
-// FramePresenter. ImGui windows then draw over it, so one on top of an image hides it.
+// FramePresenter. ImGui windows then draw over it, so one on top of an image hides it; the
+// windows that show pictures draw no background of their own (it would dim their pictures).
 
 #include <vulkan/vulkan.h>
 
