@@ -31,16 +31,17 @@ void main() {
     vec4 colour[kMaxLayers];
     float depth[kMaxLayers];
     float nearest = 1e30;
-    for (int i = 0; i < kMaxLayers; ++i) {
-        colour[i] = vec4(0.0);
-        depth[i] = 1e30;
-        if (i >= count) continue;
-        colour[i] = texelFetch(layerColour[i], p, 0);
-        if (colour[i].a > 0.0) {
-            depth[i] = texelFetch(layerDepth[i], p, 0).r;
-            nearest = min(nearest, depth[i]);
-        }
-    }
+    // Constant descriptor indices: a loop index into the sampler arrays makes lavapipe take
+    // its generic (dynamically indexed) texture path, several times slower per fetch.
+    colour[0] = count > 0 ? texelFetch(layerColour[0], p, 0) : vec4(0.0);
+    colour[1] = count > 1 ? texelFetch(layerColour[1], p, 0) : vec4(0.0);
+    colour[2] = count > 2 ? texelFetch(layerColour[2], p, 0) : vec4(0.0);
+    colour[3] = count > 3 ? texelFetch(layerColour[3], p, 0) : vec4(0.0);
+    depth[0] = colour[0].a > 0.0 ? texelFetch(layerDepth[0], p, 0).r : 1e30;
+    depth[1] = colour[1].a > 0.0 ? texelFetch(layerDepth[1], p, 0).r : 1e30;
+    depth[2] = colour[2].a > 0.0 ? texelFetch(layerDepth[2], p, 0).r : 1e30;
+    depth[3] = colour[3].a > 0.0 ? texelFetch(layerDepth[3], p, 0).r : 1e30;
+    for (int i = 0; i < kMaxLayers; ++i) nearest = min(nearest, depth[i]);
     if (nearest >= 1e30) {
         atomicAdd(holes, 1u);
         imageStore(level0, p, vec4(0.0));
