@@ -130,6 +130,35 @@ TEST_F(ViewerScene, CameraOfHeldOutAndInputViews) {
     EXPECT_NE(a.rgba, b.rgba) << "--tint changed nothing";
 }
 
+// The debug panel is never in headless output unless asked; with --panel it covers the top
+// left and leaves the rest of the frame exactly as rendered.
+TEST_F(ViewerScene, HeadlessPanelOnlyWhenAsked) {
+    const std::string& input = scene().views.at(0);
+    const std::vector<std::string> common{"--headless", "--camera-of", input, "--size", "640x400"};
+    auto args = [&](const char* out, bool panel) {
+        std::vector<std::string> a = common;
+        a.insert(a.end(), {"--out", (m_dir / out).string()});
+        if (panel) a.push_back("--panel");
+        return a;
+    };
+    expectClean(view(args("plain", false)));
+    expectClean(view(args("panel", true)));
+    const Png a = readPng(m_dir / "plain" / "frame_0000.png");
+    const Png b = readPng(m_dir / "panel" / "frame_0000.png");
+    ASSERT_EQ(a.width, 640);
+    ASSERT_EQ(b.width, 640);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    int changedTopLeft = 0, changedRight = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const bool differs = !std::equal(a.at(x, y), a.at(x, y) + 3, b.at(x, y));
+            if (x < 300 && y < 150) changedTopLeft += differs;
+            if (x >= 460) changedRight += differs;
+        }
+    EXPECT_GT(changedTopLeft, 300 * 150 * 8 / 10) << "the panel is missing";
+    EXPECT_EQ(changedRight, 0) << "the panel changed pixels outside its window";
+}
+
 TEST_F(ViewerScene, BenchRunsEveryModeCleanly) {
     const fs::path json = m_dir / "bench.json";
     const RunResult r = view({"--bench", "--frames", "4", "--size", "160x112", "--json", json.string()});

@@ -1,7 +1,9 @@
 #include "Headless.h"
 
+#include <chrono>
 #include <filesystem>
 
+#include "HeadlessPanel.h"
 #include "ImageOutput.h"
 #include "SceneCameras.h"
 #include "tessera/core/Log.h"
@@ -85,9 +87,31 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     settings.labelTint = o.labelTint;
     logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
             plan.width, plan.height, o.mode, o.out);
+    std::unique_ptr<HeadlessPanel> panel;
+    ui::FrameTimeGraph frameTimes;
+    ui::PanelState panelState;
+    panelState.settings = settings;
+    if (o.panel) {
+        TESSERA_TRY(panel, HeadlessPanel::create(*device, uint32_t(plan.width), uint32_t(plan.height),
+                                                 1.0 / o.fps));
+    }
     Progress progress("frames", plan.cameras.size(), "frames");
     for (size_t i = 0; i < plan.cameras.size(); ++i) {
+        const auto frameStart = std::chrono::steady_clock::now();
         TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(plan.cameras[i], settings));
+        if (panel) {
+            frameTimes.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                                     frameStart)
+                               .count());
+            ui::PanelInput input;
+            input.frameTimes = &frameTimes;
+            input.stats = renderer->lastStats();
+            input.views = &renderer->views();
+            input.failedViews = renderer->failedViews();
+            input.gpuBudgetBytes = o.gpuBudgetMb << 20;
+            input.cameraPosition = plan.cameras[i].centre();
+            TESSERA_CHECK(panel->drawOver(pixels, input, panelState));
+        }
         TESSERA_CHECK(writePng(out / frameFileName(static_cast<int>(i)), plan.width, plan.height, pixels));
         if (video) TESSERA_CHECK(video->addFrame(pixels));
         progress.advance();
@@ -99,6 +123,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
             seconds, 1000.0 * seconds / static_cast<double>(plan.cameras.size()),
             video ? fmt::format(", video {}", o.video) : std::string());
     TESSERA_CHECK(device->waitIdle());
+    panel.reset();
     renderer.reset();
     device.reset();
     reportValidation(instance);

@@ -22,6 +22,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                    "'free' (leaves the input path sideways); default: 'default'")
         ->group(headless);
     app.add_option("--out", o.out, "Output folder for frame_0000.png ... (headless)")->group(headless);
+    app.add_flag("--panel", o.panel,
+                 "Draw the debug panel over the headless frames (never there unless asked)")
+        ->group(headless);
     app.add_option("--size", o.size,
                    "Output size WxH (headless default: the first input view's size; window default: 1280x720)")
         ->group(headless);

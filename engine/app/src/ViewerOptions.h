@@ -27,6 +27,7 @@ struct ViewerOptions {
     std::string video;
     std::string cameraOf;
     bool labelTint = false;
+    bool panel = false;  // --panel: the debug panel over headless frames
     bool bench = false;  // --bench: FPS and time per pass of every mode
     int benchFrames = 60;  // --frames (alias --bench-frames)
     std::string plot;      // --plot: the bench's box plot PNG (default: beside --json)

@@ -4,6 +4,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 
+#include <algorithm>
 #include <array>
 
 #include "tessera/core/Log.h"
@@ -47,9 +48,11 @@ Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(vk::Device& device, GLFWw
     io.IniFilename = nullptr;  // no imgui.ini next to the user's files
     ImGui::StyleColorsDark();
 
-    if (!ImGui_ImplGlfw_InitForVulkan(window, /*install_callbacks=*/true))
-        return makeError("ImGui: the GLFW backend failed to initialise");
-    layer->m_glfw = true;
+    if (window) {
+        if (!ImGui_ImplGlfw_InitForVulkan(window, /*install_callbacks=*/true))
+            return makeError("ImGui: the GLFW backend failed to initialise");
+        layer->m_glfw = true;
+    }
 
     ImGui_ImplVulkan_InitInfo info{};
     info.Instance = device.instance();
@@ -86,7 +89,13 @@ ImGuiLayer::~ImGuiLayer() {
 
 void ImGuiLayer::beginFrame() {
     ImGui_ImplVulkan_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    if (m_glfw) {
+        ImGui_ImplGlfw_NewFrame();
+    } else {
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(m_width, m_height);
+        io.DeltaTime = m_frameSeconds;
+    }
     ImGui::NewFrame();
 }
 
@@ -95,8 +104,16 @@ void ImGuiLayer::render(VkCommandBuffer cmd) {
     ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
 }
 
+void ImGuiLayer::discardFrame() { ImGui::EndFrame(); }
+
 void ImGuiLayer::setImageCount(uint32_t imageCount) {
     ImGui_ImplVulkan_SetMinImageCount(std::max(2u, imageCount));
+}
+
+void ImGuiLayer::setDisplaySize(uint32_t width, uint32_t height, double frameSeconds) {
+    m_width = float(std::max(1u, width));
+    m_height = float(std::max(1u, height));
+    m_frameSeconds = frameSeconds > 0 ? float(frameSeconds) : 1.0f / 30.0f;
 }
 
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }

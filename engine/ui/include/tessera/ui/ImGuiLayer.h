@@ -21,7 +21,8 @@ namespace tessera::ui {
 class ImGuiLayer {
 public:
     // `pass`: the render pass ImGui draws in (subpass 0); `imageCount`: swapchain images.
-    // Uploads the font atlas (blocking, once).
+    // Uploads the font atlas (blocking, once). `window` may be null (headless output): there
+    // is no input then, and the display size comes from setDisplaySize().
     static Result<std::unique_ptr<ImGuiLayer>> create(vk::Device& device, GLFWwindow* window,
                                                       VkRenderPass pass, uint32_t imageCount);
     ~ImGuiLayer();
@@ -32,8 +33,14 @@ public:
     void beginFrame();
     // Finishes the UI frame and records its draw commands (inside the render pass).
     void render(VkCommandBuffer cmd);
+    // Finishes the UI frame without drawing it. ImGui sizes auto-resized windows in their
+    // first frame and shows them from the second: one-shot output (headless) runs a
+    // discarded frame first.
+    void discardFrame();
     // After a swapchain re-creation.
     void setImageCount(uint32_t imageCount);
+    // Without a window: the size of the image the UI is drawn over, and the time per frame.
+    void setDisplaySize(uint32_t width, uint32_t height, double frameSeconds);
 
     // Whether ImGui wants the mouse / keyboard this frame (the camera then ignores them).
     bool wantsMouse() const;
@@ -44,6 +51,7 @@ private:
     vk::Device* m_device = nullptr;
     vk::Owned<VkDescriptorPool> m_pool;
     bool m_context = false, m_glfw = false, m_vulkan = false;
+    float m_width = 1, m_height = 1, m_frameSeconds = 1.0f / 30.0f;
 };
 
 }  // namespace tessera::ui
