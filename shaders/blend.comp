@@ -1,16 +1,23 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h, mirrored line by line)
-// mix them. Counts the holes. Writes premultiplied colour with alpha 1 where covered, 0 where nothing is.
+// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes, and
+// writes the first pull-push level (half size) from its tile in shared memory, so the full-size
+// premultiplied level is never stored. Storage images, not samplers: on lavapipe an imageLoad
+// costs about a sixth of a texelFetch through a sampler.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 16, local_size_y = 16) in;
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1) uniform sampler2D layerColour[kMaxLayers];
-layout(set = 0, binding = 2) uniform sampler2D layerDepth[kMaxLayers];
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level0;
+layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
+layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
+layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level1;  // half size
 layout(set = 0, binding = 4, std430) buffer Holes { uint holes; };  // pixels nothing covers
+layout(set = 0, binding = 5, rgba8) uniform writeonly image2D outputImage;
+
+shared vec4 tile[16][16];  // premultiplied colour, alpha = coverage (0 or 1)
+shared uint tileHoles;
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -24,29 +31,24 @@ float blendPenalty(vec3 point, vec3 inputCentre, vec3 novelCentre, float resolut
     return angle + resolutionWeight * resolution;
 }
 
-void main() {
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(p, ivec2(frame.viewport.xy)))) return;
+// The blended colour of pixel p, alpha 1; alpha 0 where no layer covers it.
+vec4 blendPixel(ivec2 p) {
     int count = int(frame.viewport.w);
     vec4 colour[kMaxLayers];
     float depth[kMaxLayers];
     float nearest = 1e30;
-    // Constant descriptor indices: a loop index into the sampler arrays makes lavapipe take
-    // its generic (dynamically indexed) texture path, several times slower per fetch.
-    colour[0] = count > 0 ? texelFetch(layerColour[0], p, 0) : vec4(0.0);
-    colour[1] = count > 1 ? texelFetch(layerColour[1], p, 0) : vec4(0.0);
-    colour[2] = count > 2 ? texelFetch(layerColour[2], p, 0) : vec4(0.0);
-    colour[3] = count > 3 ? texelFetch(layerColour[3], p, 0) : vec4(0.0);
-    depth[0] = colour[0].a > 0.0 ? texelFetch(layerDepth[0], p, 0).r : 1e30;
-    depth[1] = colour[1].a > 0.0 ? texelFetch(layerDepth[1], p, 0).r : 1e30;
-    depth[2] = colour[2].a > 0.0 ? texelFetch(layerDepth[2], p, 0).r : 1e30;
-    depth[3] = colour[3].a > 0.0 ? texelFetch(layerDepth[3], p, 0).r : 1e30;
+    // Constant descriptor indices: a loop index into the image arrays makes lavapipe take
+    // its generic (dynamically indexed) path, several times slower per load.
+    colour[0] = count > 0 ? imageLoad(layerColour[0], p) : vec4(0.0);
+    colour[1] = count > 1 ? imageLoad(layerColour[1], p) : vec4(0.0);
+    colour[2] = count > 2 ? imageLoad(layerColour[2], p) : vec4(0.0);
+    colour[3] = count > 3 ? imageLoad(layerColour[3], p) : vec4(0.0);
+    depth[0] = colour[0].a > 0.0 ? imageLoad(layerDepth[0], p).r : 1e30;
+    depth[1] = colour[1].a > 0.0 ? imageLoad(layerDepth[1], p).r : 1e30;
+    depth[2] = colour[2].a > 0.0 ? imageLoad(layerDepth[2], p).r : 1e30;
+    depth[3] = colour[3].a > 0.0 ? imageLoad(layerDepth[3], p).r : 1e30;
     for (int i = 0; i < kMaxLayers; ++i) nearest = min(nearest, depth[i]);
-    if (nearest >= 1e30) {
-        atomicAdd(holes, 1u);
-        imageStore(level0, p, vec4(0.0));
-        return;
-    }
+    if (nearest >= 1e30) return vec4(0.0);
     vec3 pix = vec3(vec2(p) + 0.5, 1.0);
     vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
                     dot(frame.novelRay2.xyz, pix));
@@ -101,5 +103,39 @@ void main() {
         int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
         rgb = mix(rgb, kTint[label], 0.6);
     }
-    imageStore(level0, p, vec4(rgb, 1.0));
+    return vec4(rgb, 1.0);
+}
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 l = ivec2(gl_LocalInvocationID.xy);
+    ivec2 size = ivec2(frame.viewport.xy);
+    if (l == ivec2(0)) tileHoles = 0u;
+    barrier();
+    // Every invocation reaches the barriers; those outside the image only skip the work.
+    bool inside = all(lessThan(p, size));
+    vec4 c = inside ? blendPixel(p) : vec4(0.0);
+    if (inside) {
+        imageStore(outputImage, p, c);
+        if (c.a == 0.0) atomicAdd(tileHoles, 1u);
+    }
+    tile[l.y][l.x] = c;
+    barrier();
+    if (l == ivec2(0) && tileHoles > 0u) atomicAdd(holes, tileHoles);
+    // Pull the half-size level: the 2x2 texels below, the image's last row and column
+    // repeated at an odd size (as pullpush.comp's pull does for the coarser levels).
+    if (all(lessThan(l, ivec2(8)))) {
+        ivec2 q = ivec2(gl_WorkGroupID.xy) * 8 + l;
+        if (all(lessThan(q, (size + 1) / 2))) {
+            ivec2 last = min(ivec2(15), size - 1 - ivec2(gl_WorkGroupID.xy) * 16);
+            vec4 sum = vec4(0.0);
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    ivec2 t = min(2 * l + ivec2(dx, dy), last);
+                    sum += tile[t.y][t.x];
+                }
+            float a = min(1.0, sum.a);
+            imageStore(level1, q, sum.a > 0.0 ? vec4(sum.rgb * (a / sum.a), a) : vec4(0.0));
+        }
+    }
 }

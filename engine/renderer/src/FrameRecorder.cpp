@@ -26,7 +26,7 @@ constexpr float kDepthTolerance = 0.3f;
 constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
 constexpr float kBlendViews = 2.0f;        // Chaurasia blends the two best
 
-uint32_t groups(uint32_t n) { return (n + 7) / 8; }
+uint32_t groups(uint32_t n) { return (n + 15) / 16; }  // 16x16 workgroups
 
 void computeBarrier(VkCommandBuffer cmd) {
     vk::memoryBarrier(cmd,
@@ -179,7 +179,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into level 0, counting the holes.
+    // Blend into the output and the first (half-size) level, counting the holes.
     m_timer->begin(cmd, kTimerBlend);
     vkCmdFillBuffer(cmd, m_holeCounters[slot].get(), 0, sizeof(uint32_t), 0);
     vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
@@ -197,12 +197,12 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                       {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
     m_timer->end(cmd, kTimerBlend);
 
-    // Pull-push (or a plain resolve).
+    // Pull-push: pull up the levels, push down to level 0, then fill the output's holes.
     m_timer->begin(cmd, kTimerFill);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fill.get());
-    auto dispatch = [&](size_t level, int fillMode, VkExtent2D size) {
+    auto dispatch = [&](VkDescriptorSet set, int fillMode, VkExtent2D size) {
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fillLayout.get(), 0, 1,
-                                &t.fillSets[level], 0, nullptr);
+                                &set, 0, nullptr);
         const std::array<uint32_t, 4> push{uint32_t(fillMode), 0, 0, 0};
         vkCmdPushConstants(cmd, p.fillLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                            push.data());
@@ -210,14 +210,12 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         computeBarrier(cmd);
     };
     const size_t levels = t.levels.size();
-    if (settings.fillHoles && levels > 1) {
+    if (settings.fillHoles) {
         for (size_t i = 0; i + 1 < levels; ++i)
-            dispatch(i, gpu::kFillModePull, t.levels[i + 1].desc.extent);
-        for (size_t i = levels - 1; i-- > 1;)
-            dispatch(i, gpu::kFillModePush, t.levels[i].desc.extent);
-        dispatch(0, gpu::kFillModePushOut, extent);
-    } else {
-        dispatch(0, gpu::kFillModeResolve, extent);
+            dispatch(t.fillSets[i], gpu::kFillModePull, t.levels[i + 1].desc.extent);
+        for (size_t i = levels - 1; i-- > 0;)
+            dispatch(t.fillSets[i], gpu::kFillModePush, t.levels[i].desc.extent);
+        dispatch(t.outputFillSet, gpu::kFillModeOutput, extent);
     }
     m_timer->end(cmd, kTimerFill);
     vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,

@@ -32,7 +32,7 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     FrameTargets t;
     t.extent = extent;
     const VkImageUsageFlags attachment =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
     for (size_t i = 0; i < t.layers.size(); ++i) {
         Layer& l = t.layers[i];
         const std::string name = fmt::format("layer {}", i);
@@ -49,7 +49,7 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         TESSERA_TRY(l.framebuffer, vk::createFramebuffer(device, pipelines.clearPass.get(), views,
                                                          extent, name + " framebuffer"));
     }
-    VkExtent2D e = extent;
+    VkExtent2D e = {std::max(1u, (extent.width + 1) / 2), std::max(1u, (extent.height + 1) / 2)};
     for (int level = 0;; ++level) {
         TESSERA_TRY(auto image, vk::createImage(device,
                                                 {e, kLevelFormat, VK_IMAGE_USAGE_STORAGE_BIT},
@@ -69,19 +69,18 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     const std::array sizes{
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
-        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                             slots * 2 * gpu::kMaxLayers},
-        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slots + 3 * levels}};
-    TESSERA_TRY(t.pool, vk::createDescriptorPool(device, slots + levels, sizes, "frame targets"));
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                             slots * (2 * gpu::kMaxLayers + 2) + 3 * (levels + 1)}};
+    TESSERA_TRY(t.pool,
+                vk::createDescriptorPool(device, slots + levels + 1, sizes, "frame targets"));
     std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
     for (size_t i = 0; i < t.layers.size(); ++i) {
-        colours[i] = {pipelines.nearestSampler.get(), t.layers[i].colour.view.get(),
-                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        depths[i] = {pipelines.nearestSampler.get(), t.layers[i].depthOut.view.get(),
-                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        colours[i] = {VK_NULL_HANDLE, t.layers[i].colour.view.get(), VK_IMAGE_LAYOUT_GENERAL};
+        depths[i] = {VK_NULL_HANDLE, t.layers[i].depthOut.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     }
     const VkDescriptorImageInfo level0{VK_NULL_HANDLE, t.levels[0].view.get(),
                                        VK_IMAGE_LAYOUT_GENERAL};
+    const VkDescriptorImageInfo out{VK_NULL_HANDLE, t.output.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     for (uint32_t s = 0; s < slots; ++s) {
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
                                                         pipelines.blendSet.get()));
@@ -100,28 +99,32 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         h.pBufferInfo = &counter;
         const std::array writes{
             u,
-            imageWrite(set, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, colours.data(),
-                       gpu::kMaxLayers),
-            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, depths.data(),
-                       gpu::kMaxLayers),
-            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1), h};
+            imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
+            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers),
+            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1), h,
+            imageWrite(set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }
-    const VkDescriptorImageInfo out{VK_NULL_HANDLE, t.output.view.get(), VK_IMAGE_LAYOUT_GENERAL};
-    for (uint32_t i = 0; i < levels; ++i) {
+    // Sets 0 .. levels - 1: fine = level i, coarse = level i + 1; the last: coarse = level 0
+    // for the output pass.
+    for (uint32_t i = 0; i <= levels; ++i) {
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
                                                         pipelines.fillSet.get()));
-        const VkDescriptorImageInfo fine{VK_NULL_HANDLE, t.levels[i].view.get(),
+        const uint32_t fineLevel = i < levels ? i : 0;
+        const uint32_t coarseLevel = i < levels ? std::min(i + 1, levels - 1) : 0;
+        const VkDescriptorImageInfo fine{VK_NULL_HANDLE, t.levels[fineLevel].view.get(),
                                          VK_IMAGE_LAYOUT_GENERAL};
-        const VkDescriptorImageInfo coarse{VK_NULL_HANDLE,
-                                           t.levels[std::min(i + 1, levels - 1)].view.get(),
+        const VkDescriptorImageInfo coarse{VK_NULL_HANDLE, t.levels[coarseLevel].view.get(),
                                            VK_IMAGE_LAYOUT_GENERAL};
         const std::array writes{imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &fine, 1),
                                 imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &coarse, 1),
                                 imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
-        t.fillSets.push_back(set);
+        if (i < levels)
+            t.fillSets.push_back(set);
+        else
+            t.outputFillSet = set;
     }
     return t;
 }

@@ -21,12 +21,13 @@ struct Layer {
 struct FrameTargets {
     VkExtent2D extent{};
     std::array<Layer, gpu::kMaxLayers> layers;
-    std::vector<vk::Image> levels;  // level 0 at full size, each next one half
+    std::vector<vk::Image> levels;  // pull-push levels: 0 at half size, each next one half
     vk::Image output;
     bool initialised = false;  // levels and output moved out of UNDEFINED
     vk::Owned<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> blendSets;  // per frame slot
     std::vector<VkDescriptorSet> fillSets;   // per level: fine = level i, coarse = i + 1
+    VkDescriptorSet outputFillSet = VK_NULL_HANDLE;  // coarse = level 0, the output
 
     static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent,
                                        const RendererPipelines& pipelines,

@@ -18,8 +18,9 @@ namespace {
 Result<vk::Owned<VkRenderPass>> createLayerPass(vk::Device& device, VkFormat depthFormat,
                                                 bool clear, const char* name) {
     const VkAttachmentLoadOp load = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    // The blend reads the colour and novel-depth attachments as storage images: GENERAL.
     const VkImageLayout initialColour =
-        clear ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        clear ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_GENERAL;
     std::array<VkAttachmentDescription, 3> a{};
     const VkFormat formats[3] = {kLayerColourFormat, kLayerDepthOutFormat, depthFormat};
     for (size_t i = 0; i < 3; ++i) {
@@ -30,7 +31,7 @@ Result<vk::Owned<VkRenderPass>> createLayerPass(vk::Device& device, VkFormat dep
         a[i].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
         a[i].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
         a[i].initialLayout = initialColour;
-        a[i].finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        a[i].finalLayout = VK_IMAGE_LAYOUT_GENERAL;
     }
     a[2].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED
                                : VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
@@ -59,7 +60,7 @@ Result<vk::Owned<VkRenderPass>> createLayerPass(vk::Device& device, VkFormat dep
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     deps[0].dstStageMask = attachmentStages;
     deps[0].dstAccessMask = attachmentAccess;
-    // After: the blend (compute) samples the layers, or the next layer pass loads them.
+    // After: the blend (compute) loads the layers, or the next layer pass loads them.
     deps[1].srcSubpass = 0;
     deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
     deps[1].srcStageMask = attachmentStages;
@@ -104,10 +105,11 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.viewSet, vk::createDescriptorSetLayout(device, viewBindings, "view set"));
     const std::array blendBindings{
         binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, compute),
-        binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
-        binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, gpu::kMaxLayers, compute),
+        binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
+        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
         binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
-        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
+        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute),
+        binding(5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),

@@ -20,11 +20,11 @@ inline constexpr VkFormat kLevelFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 struct RendererPipelines {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
-    vk::Owned<VkRenderPass> clearPass;  // planar batches: clears, ends SHADER_READ_ONLY
+    vk::Owned<VkRenderPass> clearPass;  // planar batches: clears, ends GENERAL (blend loads)
     vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
     vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
     vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image, 1 labels, 2 quads
-    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 level 0, 4 holes
+    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 half level, 4 holes, 5 output
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend, fill;
