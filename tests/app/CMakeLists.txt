@@ -14,13 +14,13 @@ target_link_libraries(fake-view PRIVATE tessera::viewer)
 tessera_project_target(fake-view)
 
 tessera_add_test(test_viewer_cli
-  SOURCES ViewerCliTest.cpp HeadlessFakeTest.cpp
+  SOURCES ViewerCliTest.cpp HeadlessFakeTest.cpp ../vulkan/VulkanFixture.cpp
   LIBS tessera::format tessera::vulkan PkgConfig::STB)
 add_dependencies(test_viewer_cli fake-view tessera-view)
 
 # --eval's logic in-process over the stand-in renderer, with a photo of known error.
 tessera_add_test(test_viewer_eval
-  SOURCES EvalFakeTest.cpp FakeRenderer.cpp
+  SOURCES EvalFakeTest.cpp FakeRenderer.cpp ../vulkan/VulkanFixture.cpp
   LIBS tessera::viewer tessera::eval)
 
 tessera_add_test(test_viewer_screenshot

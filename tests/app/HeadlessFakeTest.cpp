@@ -4,26 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include "ViewerTestUtil.h"
-#include "tessera/vulkan/Instance.h"
-#include "tessera/vulkan/PhysicalDevice.h"
+#include "vulkan/VulkanFixture.h"
 
 namespace tessera::app::test {
 namespace {
 
-std::string vulkanUnavailable() {
-    vk::InstanceOptions options;
-    options.validation = vk::Validation::Off;
-    auto instance = vk::Instance::create(options);
-    if (!instance) return instance.error().message;
-    auto devices = vk::listPhysicalDevices(instance->handle(), VK_NULL_HANDLE);
-    if (!devices) return devices.error().message;
-    return devices->empty() ? "no Vulkan device" : "";
-}
-
 class HeadlessFake : public ::testing::Test {
 protected:
     void SetUp() override {
-        const std::string reason = vulkanUnavailable();
+        const std::string reason = vk::test::vulkanUnavailableReason();
         if (!reason.empty()) GTEST_SKIP() << "no Vulkan here: " << reason;
         m_dir = scratchDir(fmt::format("headless-{}", ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     }

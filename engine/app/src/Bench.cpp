@@ -56,14 +56,9 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     if (!o.size.empty()) {
         TESSERA_TRY(size, parseSize(o.size));
     }
-    GpuContextOptions gpu;
-    gpu.deviceIndex = o.device;
-    gpu.validation = o.validation;
-    TESSERA_TRY(vk::Instance instance, createInstance(gpu));
-    TESSERA_TRY(auto device, createDevice(instance, gpu, VK_NULL_HANDLE));
-    renderer::RendererOptions rendererOptions;
-    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
-    TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
+    TESSERA_TRY(HeadlessGpu gpu, HeadlessGpu::open(o, factory));
+    const std::unique_ptr<vk::Device>& device = gpu.device;
+    const std::unique_ptr<renderer::Renderer>& renderer = gpu.renderer;
     auto path = builtinPath(*renderer, "default");
     if (!path) return path.error().withContext(o.package);
     TESSERA_TRY(vk::FrameRing ring, vk::FrameRing::create(*device));
@@ -147,10 +142,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     }
     TESSERA_CHECK(device->waitIdle());
     frames.reset();
-    renderer.reset();
-    device.reset();
-    reportValidation(instance);
-    return {};
+    return gpu.close();
 }
 
 }  // namespace tessera::app

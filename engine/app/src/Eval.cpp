@@ -43,14 +43,9 @@ Result<std::vector<eval::Image>> readPhotos(const std::string& package,
 }  // namespace
 
 Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
-    GpuContextOptions gpu;
-    gpu.deviceIndex = o.device;
-    gpu.validation = o.validation;
-    TESSERA_TRY(vk::Instance instance, createInstance(gpu));
-    TESSERA_TRY(auto device, createDevice(instance, gpu, VK_NULL_HANDLE));
-    renderer::RendererOptions rendererOptions;
-    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
-    TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
+    TESSERA_TRY(HeadlessGpu gpu, HeadlessGpu::open(o, factory));
+    const std::unique_ptr<vk::Device>& device = gpu.device;
+    const std::unique_ptr<renderer::Renderer>& renderer = gpu.renderer;
     const auto& tests = renderer->testCameras();
     if (tests.empty())
         return makeError(
@@ -126,11 +121,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         TESSERA_CHECK(report->finish(results));
         logInfo("wrote the report to {}", (report->dir() / "index.html").string());
     }
-    TESSERA_CHECK(device->waitIdle());
-    renderer.reset();
-    device.reset();
-    reportValidation(instance);
-    return {};
+    return gpu.close();
 }
 
 }  // namespace tessera::app

@@ -1,5 +1,6 @@
 #include "GpuContext.h"
 
+#include "ViewerOptions.h"
 #include "tessera/core/Log.h"
 
 namespace tessera::app {
@@ -35,6 +36,27 @@ Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
     auto device = std::move(created).value();
     logVerbose("Vulkan device: {}", device->info().name);
     return device;
+}
+
+Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFactory& factory) {
+    GpuContextOptions options;
+    options.deviceIndex = o.device;
+    options.validation = o.validation;
+    HeadlessGpu gpu;
+    TESSERA_TRY(gpu.instance, createInstance(options));
+    TESSERA_TRY(gpu.device, createDevice(gpu.instance, options, VK_NULL_HANDLE));
+    renderer::RendererOptions rendererOptions;
+    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
+    TESSERA_TRY(gpu.renderer, factory(*gpu.device, o.package, rendererOptions));
+    return gpu;
+}
+
+Status HeadlessGpu::close() {
+    if (device) TESSERA_CHECK(device->waitIdle());
+    renderer.reset();
+    device.reset();
+    reportValidation(instance);
+    return {};
 }
 
 }  // namespace tessera::app

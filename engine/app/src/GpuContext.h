@@ -26,11 +26,6 @@ struct GpuContextOptions {
     std::vector<std::string> instanceExtensions;  // the window's surface extensions
 };
 
-struct GpuContext {
-    vk::Instance instance;
-    std::unique_ptr<vk::Device> device;
-};
-
 Result<vk::Instance> createInstance(const GpuContextOptions& options);
 // When validation is on: one line with the counts, and each message (tests read them).
 void reportValidation(const vk::Instance& instance);
@@ -39,5 +34,20 @@ void reportValidation(const vk::Instance& instance);
 Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
                                                  const GpuContextOptions& options,
                                                  VkSurfaceKHR surface);
+
+struct ViewerOptions;
+
+// The instance, device and renderer of a run without a window (frames, eval, bench), opened
+// from the viewer's options and closed in order.
+struct HeadlessGpu {
+    vk::Instance instance;
+    std::unique_ptr<vk::Device> device;
+    std::unique_ptr<renderer::Renderer> renderer;
+
+    static Result<HeadlessGpu> open(const ViewerOptions& o, const RendererFactory& factory);
+    // Waits for the device, destroys the renderer and the device, then reports validation
+    // (so the counts include teardown). What the caller made on the device must be gone.
+    Status close();
+};
 
 }  // namespace tessera::app

@@ -59,14 +59,9 @@ Result<FramePlan> planFrames(const ViewerOptions& o, const renderer::Renderer& r
 
 Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
                    const std::optional<ibr::CameraPath>& path) {
-    GpuContextOptions gpu;
-    gpu.deviceIndex = o.device;
-    gpu.validation = o.validation;
-    TESSERA_TRY(vk::Instance instance, createInstance(gpu));
-    TESSERA_TRY(auto device, createDevice(instance, gpu, VK_NULL_HANDLE));
-    renderer::RendererOptions rendererOptions;
-    rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
-    TESSERA_TRY(auto renderer, factory(*device, o.package, rendererOptions));
+    TESSERA_TRY(HeadlessGpu gpu, HeadlessGpu::open(o, factory));
+    const std::unique_ptr<vk::Device>& device = gpu.device;
+    const std::unique_ptr<renderer::Renderer>& renderer = gpu.renderer;
 
     auto planned = planFrames(o, *renderer, path);
     if (!planned) return planned.error().withContext(o.package);
@@ -124,10 +119,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
             video ? fmt::format(", video {}", o.video) : std::string());
     TESSERA_CHECK(device->waitIdle());
     panel.reset();
-    renderer.reset();
-    device.reset();
-    reportValidation(instance);
-    return {};
+    return gpu.close();
 }
 
 }  // namespace tessera::app
