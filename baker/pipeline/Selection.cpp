@@ -250,16 +250,9 @@ struct Evaluator {
         if (!solved) return failed(j, s, Label::SWarp);
         // As the runtime draws it: an implausible warp becomes the fronto-parallel mesh
         // (ibr/WarpPlausibility.h), so the selection scores what will be seen.
-        std::vector<Eigen::Vector2d> fronto;
-        for (const auto& vertex : g.mesh.vertices) {
-            auto q = target.project(vj.view->camera.unproject(vertex, g.fplanDepth));
-            if (!q) break;
-            fronto.push_back(*q);
-        }
-        if (fronto.size() == g.mesh.vertices.size() &&
-            !ibr::warpIsPlausible(g.mesh.triangles, *solved, fronto))
-            *solved = std::move(fronto);
-        const std::vector<Eigen::Vector2d>& v = *solved;
+        const std::vector<Eigen::Vector2d> v =
+            ibr::plausibleWarp(g.mesh.triangles, g.mesh.vertices, vj.view->camera, g.fplanDepth,
+                               target, std::move(*solved));
         const auto& tris = g.mesh.triangles;
         auto through = [&](const ibr::MeshLocation& loc) {
             const auto& t = tris[loc.triangle];

@@ -1,3 +1,4 @@
+#include "TestCameras.h"
 #include "tessera/ibr/Warp.h"
 #include "tessera/ibr/WarpPlausibility.h"
 
@@ -5,6 +6,7 @@
 
 using namespace tessera::ibr;
 using Eigen::Vector2d;
+using Eigen::Vector3d;
 
 namespace {
 
@@ -70,4 +72,36 @@ TEST(WarpPlausibility, BadInputIsImplausible) {
     EXPECT_FALSE(warpIsPlausible(m.triangles, m.vertices, point));
     std::vector<std::array<uint32_t, 3>> outOfRange{{0, 1, 9999}};
     EXPECT_FALSE(warpIsPlausible(outOfRange, m.vertices, m.vertices));
+}
+
+TEST(WarpPlausibility, FrontoParallelMeshIsThePlaneSeenFromTheTarget) {
+    // A source camera looking down +z and a target one unit to its right: at depth 5 every
+    // vertex moves left by fx * 1 / 5 = 100 pixels, nothing else.
+    const Camera source = test::lookAt(Vector3d(0, 0, 0), Vector3d(0, 0, 5));
+    const Camera target = test::lookAt(Vector3d(1, 0, 0), Vector3d(1, 0, 5));
+    const WarpMesh m = square();
+    const auto fronto = frontoParallelMesh(m.vertices, source, 5.0, target);
+    ASSERT_EQ(fronto.size(), m.vertices.size());
+    for (size_t i = 0; i < fronto.size(); ++i)
+        EXPECT_LT((fronto[i] - (m.vertices[i] - Vector2d(100, 0))).norm(), 1e-9) << i;
+    // A target that looks away sees none of it.
+    const Camera away = test::lookAt(Vector3d(0, 0, 0), Vector3d(0, 0, -5));
+    EXPECT_TRUE(frontoParallelMesh(m.vertices, source, 5.0, away).empty());
+}
+
+TEST(WarpPlausibility, PlausibleWarpKeepsAGoodWarpAndReplacesATornOne) {
+    const Camera source = test::lookAt(Vector3d(0, 0, 0), Vector3d(0, 0, 5));
+    const Camera target = test::lookAt(Vector3d(1, 0, 0), Vector3d(1, 0, 5));
+    const WarpMesh m = square();
+    const auto fronto = frontoParallelMesh(m.vertices, source, 5.0, target);
+    // Slightly off the plane (a 5 % scale): plausible, drawn as solved.
+    const auto good = similarity(fronto, 1.05, 0.0, {});
+    EXPECT_EQ(plausibleWarp(m.triangles, m.vertices, source, 5.0, target, good), good);
+    // Torn apart (3x wider): the fronto-parallel mesh is drawn.
+    auto torn = fronto;
+    for (auto& p : torn) p.x() *= 3.0;
+    EXPECT_EQ(plausibleWarp(m.triangles, m.vertices, source, 5.0, target, torn), fronto);
+    // No fronto-parallel mesh to fall back on (the target looks away): the warp stays.
+    const Camera away = test::lookAt(Vector3d(0, 0, 0), Vector3d(0, 0, -5));
+    EXPECT_EQ(plausibleWarp(m.triangles, m.vertices, source, 5.0, away, torn), torn);
 }

@@ -31,4 +31,30 @@ bool warpIsPlausible(std::span<const std::array<std::uint32_t, 3>> triangles,
     return ratio <= options.maxAreaRatio && ratio >= 1.0 / options.maxAreaRatio;
 }
 
+std::vector<Eigen::Vector2d> frontoParallelMesh(std::span<const Eigen::Vector2d> sourceVertices,
+                                                const Camera& source, double depth,
+                                                const Camera& target) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(sourceVertices.size());
+    for (const Eigen::Vector2d& v : sourceVertices) {
+        auto p = target.project(source.unproject(v, depth));
+        if (!p) return {};
+        out.push_back(*p);
+    }
+    return out;
+}
+
+std::vector<Eigen::Vector2d> plausibleWarp(std::span<const std::array<std::uint32_t, 3>> triangles,
+                                           std::span<const Eigen::Vector2d> sourceVertices,
+                                           const Camera& source, double frontoDepth,
+                                           const Camera& target,
+                                           std::vector<Eigen::Vector2d> warped,
+                                           const WarpPlausibilityOptions& options) {
+    std::vector<Eigen::Vector2d> fronto =
+        frontoParallelMesh(sourceVertices, source, frontoDepth, target);
+    if (fronto.empty() || fronto.size() != warped.size()) return warped;
+    return warpIsPlausible(triangles, warped, fronto, options) ? std::move(warped)
+                                                               : std::move(fronto);
+}
+
 }  // namespace tessera::ibr

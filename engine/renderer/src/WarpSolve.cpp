@@ -2,27 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
-#include <optional>
-
 #include "tessera/ibr/WarpPlausibility.h"
 
 namespace tessera::renderer {
 namespace {
-
-// The mesh reprojected through the fronto-parallel plane at the samples' median depth
-// (FPLAN's geometry), or nothing when a vertex falls behind the novel camera.
-std::optional<std::vector<Eigen::Vector2d>> frontoMesh(const SuperpixelWarp& w,
-                                                       const ibr::Camera& source,
-                                                       const ibr::Camera& novel) {
-    std::vector<Eigen::Vector2d> out;
-    out.reserve(w.sourceVertices.size());
-    for (const auto& v : w.sourceVertices) {
-        auto p = novel.project(source.unproject(v, w.sourceDepth));
-        if (!p) return std::nullopt;
-        out.push_back(*p);
-    }
-    return out;
-}
 
 // Triangles of one superpixel, or nothing when it cannot be placed in the novel view.
 std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& source,
@@ -42,15 +25,13 @@ std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& sour
     if (!solved) return {};
     // A warp that tears the mesh apart (conflicting sample depths) is drawn as the
     // fronto-parallel mesh instead (ibr/WarpPlausibility.h).
-    if (auto fronto = frontoMesh(w, source, novel);
-        fronto && !ibr::warpIsPlausible(w.triangles, *solved, *fronto)) {
-        *solved = std::move(*fronto);
-    }
+    const std::vector<Eigen::Vector2d> mesh = ibr::plausibleWarp(
+        w.triangles, w.sourceVertices, source, w.sourceDepth, novel, std::move(*solved));
     std::vector<WarpVertex> out;
     out.reserve(w.triangles.size() * 3);
     for (const auto& tri : w.triangles)
         for (uint32_t v : tri) {
-            const Eigen::Vector2d& p = (*solved)[v];
+            const Eigen::Vector2d& p = mesh[v];
             const Eigen::Vector2d& s = w.sourceVertices[v];
             if (!p.allFinite()) return {};
             out.push_back(WarpVertex{{float(p.x()), float(p.y())},

@@ -14,6 +14,9 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
+
+#include "tessera/ibr/Camera.h"
 
 namespace tessera::ibr {
 
@@ -29,5 +32,22 @@ bool warpIsPlausible(std::span<const std::array<std::uint32_t, 3>> triangles,
                      std::span<const Eigen::Vector2d> warped,
                      std::span<const Eigen::Vector2d> fronto,
                      const WarpPlausibilityOptions& options = {});
+
+// The mesh as FPLAN would draw it in `target`: every source-image vertex through the
+// fronto-parallel plane at `depth` in `source`. Empty when a vertex falls behind `target`.
+std::vector<Eigen::Vector2d> frontoParallelMesh(std::span<const Eigen::Vector2d> sourceVertices,
+                                                const Camera& source, double depth,
+                                                const Camera& target);
+
+// What to draw for a solved warp: `warped` itself when plausible against the
+// fronto-parallel mesh, else that mesh; `warped` too when the fronto-parallel mesh does not
+// exist (a vertex behind `target`), as there is nothing better to draw. The runtime and the
+// baker's scoring both call this, so the labels score exactly what is drawn.
+std::vector<Eigen::Vector2d> plausibleWarp(std::span<const std::array<std::uint32_t, 3>> triangles,
+                                           std::span<const Eigen::Vector2d> sourceVertices,
+                                           const Camera& source, double frontoDepth,
+                                           const Camera& target,
+                                           std::vector<Eigen::Vector2d> warped,
+                                           const WarpPlausibilityOptions& options = {});
 
 }  // namespace tessera::ibr
