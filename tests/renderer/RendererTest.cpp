@@ -281,7 +281,10 @@ TEST_F(RendererTest, TinyBudgetAndCorruptView) {
 
 // Frame time per mode at 1280x720 (informational), on a device of its own without the
 // validation layers (they would dominate the CPU time).
-TEST_F(RendererTest, FrameTimeAt720p) {
+// Every mode renders a 1280x720 frame through the frame ring and reports what it drew, per
+// label, as the mode implies. Frame times belong to `tessera-view --bench` (a benchmark, not a
+// timed test); this only prints them.
+TEST_F(RendererTest, EveryModeRenders720pAndCountsWhatItDrew) {
     vk::InstanceOptions io;
     io.validation = vk::Validation::Off;
     auto instance = vk::Instance::create(io);
@@ -299,26 +302,31 @@ TEST_F(RendererTest, FrameTimeAt720p) {
         auto ring = vk::FrameRing::create(d);
         ASSERT_TRUE(ring.ok());
         for (RenderMode mode : renderer::kAllModes) {
-            constexpr int kFrames = 8;
-            auto start = std::chrono::steady_clock::now();
-            for (int i = 0; i < kFrames + 2; ++i) {
-                if (i == 2) start = std::chrono::steady_clock::now();
+            // The ring's slots: the stats read back are of a frame that used this mode.
+            for (size_t i = 0; i <= ring->framesInFlight(); ++i) {
                 auto frame = ring->begin();
                 ASSERT_TRUE(frame.ok());
                 ASSERT_TRUE(r->recordFrame(frame->cmd, camera, {mode}).ok());
                 ASSERT_TRUE(ring->submit().ok());
             }
             ASSERT_TRUE(ring->waitAll().ok());
-            const double ms = std::chrono::duration<double, std::milli>(
-                                  std::chrono::steady_clock::now() - start).count() / kFrames;
             const auto s = r->lastStats();
-            std::printf("[ 720p ] %-9s %.1f ms/frame (%.1f FPS) gpu planar %.2f warp %.2f "
-                        "blend %.2f fill %.2f total %.2f ms, cpu warp solve %.2f record %.2f ms, "
-                        "drawn %u/%u/%u\n",
-                        renderer::modeName(mode), ms, 1000.0 / ms, s.gpuPlanarMs, s.gpuWarpMs,
-                        s.gpuBlendMs, s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs,
-                        s.cpuRecordMs, s.superpixelsDrawn[0], s.superpixelsDrawn[1],
-                        s.superpixelsDrawn[2]);
+            std::printf("[ 720p ] %-9s gpu planar %.2f warp %.2f blend %.2f fill %.2f total %.2f ms, "
+                        "cpu warp solve %.2f record %.2f ms, drawn %u/%u/%u\n",
+                        renderer::modeName(mode), s.gpuPlanarMs, s.gpuWarpMs, s.gpuBlendMs,
+                        s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs, s.cpuRecordMs,
+                        s.superpixelsDrawn[0], s.superpixelsDrawn[1], s.superpixelsDrawn[2]);
+            const auto& n = s.superpixelsDrawn;
+            switch (mode) {
+                case RenderMode::FPlan: EXPECT_GT(n[0], 0u); EXPECT_EQ(n[1] + n[2], 0u); break;
+                case RenderMode::Plan: EXPECT_GT(n[0] + n[1], 0u); EXPECT_EQ(n[2], 0u); break;
+                case RenderMode::SWarp: EXPECT_GT(n[2], 0u); EXPECT_EQ(n[0] + n[1], 0u); break;
+                case RenderMode::Selective:
+                    EXPECT_GT(n[0], 0u);
+                    EXPECT_GT(n[1], 0u);
+                    EXPECT_GT(n[2], 0u);
+                    break;
+            }
         }
     }
     ASSERT_TRUE(d.waitIdle().ok());
