@@ -89,6 +89,15 @@ VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, uint
 }  // namespace
 
 Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
+    // blend.comp and pullpush.comp run 16x16 workgroups (the blend pulls its tile in shared
+    // memory); Vulkan only promises 128 invocations, every desktop GPU and lavapipe give 1024.
+    constexpr uint32_t kWorkgroupInvocations = 16 * 16;
+    const VkPhysicalDeviceLimits& limits = device.properties().limits;
+    if (limits.maxComputeWorkGroupInvocations < kWorkgroupInvocations ||
+        limits.maxComputeWorkGroupSize[0] < 16 || limits.maxComputeWorkGroupSize[1] < 16)
+        return makeError("{}: compute workgroups of 16x16 invocations are not supported (at most "
+                         "{}); the renderer needs them",
+                         device.info().name, limits.maxComputeWorkGroupInvocations);
     RendererPipelines p;
     TESSERA_TRY(p.depthFormat, vk::chooseDepthFormat(device));
     TESSERA_TRY(p.clearPass, createLayerPass(device, p.depthFormat, true, "layer clear pass"));
