@@ -30,14 +30,29 @@ TEST(WarpPlausibility, SimilaritiesWithinTheAreaBoundPass) {
     const WarpMesh m = square();
     const auto fronto = similarity(m.vertices, 1.0, 0.0, {5, 3});
     EXPECT_TRUE(warpIsPlausible(m.triangles, fronto, fronto));
-    // sqrt(2) in scale is a factor 2 in area: the bound itself passes, a bit more fails.
-    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.41, 0.3, {}), fronto));
-    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.45, 0.3, {}), fronto));
-    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.71, -0.2, {}), fronto));
-    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.69, -0.2, {}), fronto));
+    // The default bound is 1.5 in area, 1.2247 in scale: just inside passes, just outside fails.
+    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.22, 0.3, {}), fronto));
+    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.23, 0.3, {}), fronto));
+    EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.82, -0.2, {}), fronto));
+    EXPECT_FALSE(warpIsPlausible(m.triangles, similarity(m.vertices, 0.81, -0.2, {}), fronto));
     WarpPlausibilityOptions loose;
-    loose.maxAreaRatio = 4;
+    loose.maxTriangleAreaRatio = 4;
     EXPECT_TRUE(warpIsPlausible(m.triangles, similarity(m.vertices, 1.9, 0, {}), fronto, loose));
+}
+
+TEST(WarpPlausibility, ATornMeshFailsThoughItsTotalAreaHardlyChanges) {
+    // A superpixel straddling a silhouette: the vertices of one column follow the far
+    // surface, the rest the near one. The cells between them stretch to 4x their width
+    // while the mesh as a whole grows by under 2x, which a bound on the total area passed.
+    const WarpMesh m = square();  // 5 x 5 vertices 10 pixels apart
+    auto torn = m.vertices;
+    for (auto& p : torn)
+        if (p.x() < 5) p.x() -= 30;
+    EXPECT_FALSE(warpIsPlausible(m.triangles, torn, m.vertices));
+    // Bending it gently (a few percent per cell) is what warps are for.
+    auto bent = m.vertices;
+    for (auto& p : bent) p.x() += 0.002 * p.x() * p.x();
+    EXPECT_TRUE(warpIsPlausible(m.triangles, bent, m.vertices));
 }
 
 TEST(WarpPlausibility, AStretchedMeshFails) {
@@ -68,7 +83,7 @@ TEST(WarpPlausibility, BadInputIsImplausible) {
     auto nan = m.vertices;
     nan[0].x() = std::numeric_limits<double>::quiet_NaN();
     EXPECT_FALSE(warpIsPlausible(m.triangles, nan, m.vertices));
-    std::vector<Vector2d> point(m.vertices.size(), Vector2d(1, 1));  // zero reference area
+    std::vector<Vector2d> point(m.vertices.size(), Vector2d(1, 1));  // zero reference areas
     EXPECT_FALSE(warpIsPlausible(m.triangles, m.vertices, point));
     std::vector<std::array<uint32_t, 3>> outOfRange{{0, 1, 9999}};
     EXPECT_FALSE(warpIsPlausible(outOfRange, m.vertices, m.vertices));

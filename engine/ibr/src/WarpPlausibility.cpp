@@ -16,19 +16,17 @@ bool warpIsPlausible(std::span<const std::array<std::uint32_t, 3>> triangles,
                      std::span<const Eigen::Vector2d> fronto,
                      const WarpPlausibilityOptions& options) {
     if (triangles.empty() || warped.size() != fronto.size()) return false;
-    double warpedArea = 0, frontoArea = 0;
+    const double bound = options.maxTriangleAreaRatio;
     for (const auto& t : triangles) {
         if (t[0] >= warped.size() || t[1] >= warped.size() || t[2] >= warped.size()) return false;
         const double w = signedArea(warped[t[0]], warped[t[1]], warped[t[2]]);
         const double f = signedArea(fronto[t[0]], fronto[t[1]], fronto[t[2]]);
         if (!std::isfinite(w) || !std::isfinite(f)) return false;
-        if (w * f < 0) return false;  // flipped
-        warpedArea += std::abs(w);
-        frontoArea += std::abs(f);
+        if (!(std::abs(f) > 0) || w * f <= 0) return false;  // degenerate, or flipped
+        const double ratio = std::abs(w) / std::abs(f);
+        if (ratio > bound || ratio * bound < 1.0) return false;
     }
-    if (!(frontoArea > 0) || !(warpedArea > 0)) return false;
-    const double ratio = warpedArea / frontoArea;
-    return ratio <= options.maxAreaRatio && ratio >= 1.0 / options.maxAreaRatio;
+    return true;
 }
 
 std::vector<Eigen::Vector2d> frontoParallelMesh(std::span<const Eigen::Vector2d> sourceVertices,

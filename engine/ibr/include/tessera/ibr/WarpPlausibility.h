@@ -1,13 +1,17 @@
 #pragma once
 // Guarding SWARP against its one catastrophic failure: a superpixel whose depth samples lie
 // at two depths (foliage with the facade seen through it, a sky superpixel that caught a few
-// leaves) gets conflicting targets, and the least-squares warp resolves the conflict by
-// stretching the whole mesh, far beyond what any single depth would do. Measured on the
-// synthetic street: a handful of such superpixels smear across the sky and cost selective
-// rendering most of a decibel. The check compares the warp with the fronto-parallel
-// reprojection of the same mesh (FPLAN's geometry): a warp that flips a triangle or changes
-// the mesh's area by more than a factor of `maxAreaRatio` relative to it is implausible,
-// and the caller draws the fronto-parallel mesh instead.
+// leaves, a superpixel straddling a tree trunk's silhouette) gets conflicting targets, and the
+// least-squares warp resolves the conflict by stretching the mesh between them, far beyond
+// what any single surface would do. Measured on the synthetic street: a handful of such
+// superpixels smear across the sky and cost selective rendering most of a decibel, and
+// trunk-coloured slivers bent onto the wall behind cost another 0.06 dB. The check compares
+// the warp with the fronto-parallel reprojection of the same mesh (FPLAN's geometry): a warp
+// that flips a triangle, or changes any triangle's area by more than a factor of
+// `maxTriangleAreaRatio` relative to it, is implausible, and the caller draws the
+// fronto-parallel mesh instead. A warp may bend a superpixel (that is what it is for: small
+// triangles of a slanted or curved surface change area by a few percent between nearby
+// views), not tear it.
 
 #include <Eigen/Core>
 
@@ -21,13 +25,16 @@
 namespace tessera::ibr {
 
 struct WarpPlausibilityOptions {
-    double maxAreaRatio = 2.0;  // warped area / fronto-parallel area, and its inverse
+    // Per triangle: warped area / fronto-parallel area, and its inverse. Selective PSNR on
+    // the synthetic street's 8 held-out views, baked and drawn with the bound: 3 -> 23.60 dB,
+    // 2 -> 23.61, 1.5 -> 23.66, 1.25 -> 23.67 (the whole mesh's area within 2x: 23.58).
+    double maxTriangleAreaRatio = 1.5;
 };
 
 // warped and fronto: the mesh's vertices in the target image, by the warp and by the
-// fronto-parallel plane. True when no triangle flips (relative to `fronto`) and the total
-// area ratio stays within the bound. Empty meshes and degenerate reference areas are
-// implausible (nothing sensible to draw from the warp).
+// fronto-parallel plane. True when no triangle flips (relative to `fronto`) and every
+// triangle's area ratio stays within the bound. Empty meshes and degenerate reference
+// triangles are implausible (nothing sensible to draw from the warp).
 bool warpIsPlausible(std::span<const std::array<std::uint32_t, 3>> triangles,
                      std::span<const Eigen::Vector2d> warped,
                      std::span<const Eigen::Vector2d> fronto,
