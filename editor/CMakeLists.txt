@@ -1,13 +1,11 @@
 # editor: tessera-edit, built on engine/. The label editing, overlays, picking, statistics,
-# saving and the glTF export are a pure library (tessera_editor_core, no Vulkan) that the
-# tests and tessera-bake export-gltf use; the GUI program sits on top in app/.
+# saving are a pure library (tessera_editor_core, no Vulkan) that the tests use; the glTF
+# export it offers is engine/export's (shared with tessera-bake). The GUI sits on top in app/.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EDITOR_STB REQUIRED IMPORTED_TARGET stb)
-find_package(TinyGLTF REQUIRED)
 
 add_library(tessera_editor_core
   core/src/EditorScene.cpp
-  core/src/GltfExport.cpp
   core/src/LabelDocument.cpp
   core/src/LabelSave.cpp
   core/src/LabelShares.cpp
@@ -16,8 +14,8 @@ add_library(tessera_editor_core
 )
 add_library(tessera::editor_core ALIAS tessera_editor_core)
 target_include_directories(tessera_editor_core PUBLIC core/include)
-target_link_libraries(tessera_editor_core PUBLIC tessera::format tessera::ibr tessera::core
-                                          PRIVATE PkgConfig::EDITOR_STB TinyGLTF::TinyGLTF)
+target_link_libraries(tessera_editor_core PUBLIC tessera::format tessera::ibr tessera::export tessera::core
+                                          PRIVATE PkgConfig::EDITOR_STB)
 tessera_project_target(tessera_editor_core)
 
 add_subdirectory(app)

@@ -8,5 +8,5 @@ target_sources(tessera_baker_lib PRIVATE
   CaptureCommand.cpp
   DensifyCommand.cpp
 )
-# export-gltf shares its exporter with tessera-edit (editor/core builds on engine/ only).
-target_link_libraries(tessera_baker_lib PUBLIC tessera_editor_core)
+# export-gltf shares its exporter with tessera-edit: engine/export.
+target_link_libraries(tessera_baker_lib PUBLIC tessera::export)

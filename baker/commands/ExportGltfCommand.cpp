@@ -1,7 +1,7 @@
 // `tessera-bake export-gltf PKG OUT.glb [--view N]`: one view's planar quads and SWARP
 // meshes at its input camera as a glTF 2.0 binary, textured with the input image and the
-// superpixel masks, one material per label (editor/core GltfExport, shared with
-// tessera-edit's File > Export glTF).
+// superpixel masks, one material per label (engine/export, shared with tessera-edit's
+// File > Export glTF).
 #include <fmt/format.h>
 
 #include <memory>
@@ -9,8 +9,8 @@
 
 #include "commands/CommandRegistry.h"
 #include "tessera/core/Log.h"
-#include "tessera/editor/EditorScene.h"
-#include "tessera/editor/GltfExport.h"
+#include "tessera/export/GltfExport.h"
+#include "tessera/format/PackageReader.h"
 
 namespace tessera::baker {
 
@@ -27,16 +27,16 @@ Command registerExportGltfCommand(CLI::App& root) {
     app->add_option("out", options->out, "Output file (.glb)")->required();
     app->add_option("--view", options->view, "Input view index (default 0)");
     return Command{app, [options]() -> Status {
-                       TESSERA_TRY(const auto scene, editor::EditorScene::open(options->package));
-                       if (options->view >= scene->viewCount())
+                       TESSERA_TRY(const auto reader, format::PackageReader::open(options->package));
+                       if (options->view >= reader.viewCount())
                            return makeError("{}: no view {} (the package has {})", options->package,
-                                            options->view, scene->viewCount());
+                                            options->view, reader.viewCount());
+                       TESSERA_TRY(const auto camera, reader.camera(options->view));
                        TESSERA_TRY(const auto stats,
-                                   editor::exportViewGltf(*scene, options->view,
-                                                          scene->storedLabels()[options->view], options->out));
+                                   exporter::exportPackageViewGltf(reader, options->view, {}, options->out));
                        logInfo("{}: view {} ({}): {} FPLAN, {} PLAN, {} SWARP superpixels, {} triangles, "
                                "atlas {}x{}, {} bytes",
-                               options->out, options->view, scene->cameraRecords()[options->view].name,
+                               options->out, options->view, camera.name,
                                stats.superpixels[0], stats.superpixels[1], stats.superpixels[2], stats.triangles,
                                stats.atlasWidth, stats.atlasHeight, stats.bytes);
                        return {};

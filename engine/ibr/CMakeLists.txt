@@ -10,6 +10,7 @@ add_library(tessera_ibr
   src/ViewSelection.cpp
   src/BlendWeights.cpp
   src/CameraPath.cpp
+  src/PackageCamera.cpp
 )
 add_library(tessera::ibr ALIAS tessera_ibr)
 target_include_directories(tessera_ibr PUBLIC include)

@@ -11,7 +11,7 @@
 
 #include "EditorTestPackage.h"
 #include "tessera/editor/EditorScene.h"
-#include "tessera/editor/GltfExport.h"
+#include "tessera/export/GltfExport.h"
 #include "tessera/editor/LabelDocument.h"
 #include "tessera/editor/LabelSave.h"
 #include "tessera/editor/Pick.h"
@@ -147,7 +147,7 @@ TEST_F(EditorScene_, PickAtAnInputCameraFindsThePixelsSuperpixel) {
 
 TEST_F(EditorScene_, GltfExportHoldsEveryLabelledSuperpixel) {
     const fs::path out = testPackage().dir / "view0.glb";
-    auto stats = exportViewGltf(*m_scene, 0, m_scene->storedLabels()[0], out);
+    auto stats = exporter::exportPackageViewGltf(m_scene->reader(), 0, m_scene->storedLabels()[0], out);
     ASSERT_TRUE(stats.ok()) << stats.error().message;
     std::array<uint32_t, 3> counts{};
     for (uint8_t l : m_scene->storedLabels()[0]) ++counts[l];
@@ -176,7 +176,7 @@ TEST_F(EditorScene_, GltfExportHoldsEveryLabelledSuperpixel) {
     EXPECT_EQ(triangles, stats->triangles);
 
     // Bad input: a view that does not exist.
-    EXPECT_FALSE(exportViewGltf(*m_scene, 99, {}, testPackage().dir / "bad.glb").ok());
+    EXPECT_FALSE(exporter::exportPackageViewGltf(m_scene->reader(), 99, {}, testPackage().dir / "bad.glb").ok());
     EXPECT_FALSE(fs::exists(testPackage().dir / "bad.glb"));
 }
 

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "tessera/core/Log.h"
-#include "tessera/editor/GltfExport.h"
+#include "tessera/export/GltfExport.h"
 #include "tessera/editor/LabelSave.h"
 
 namespace tessera::edit {
@@ -56,7 +56,7 @@ bool EditorState::save(const std::string& path, bool confirmed) {
 
 bool EditorState::exportGltf(const std::string& path, uint32_t view) {
     if (!scene || view >= scene->viewCount()) return false;
-    auto stats = editor::exportViewGltf(*scene, view, doc.labels(view), path);
+    auto stats = exporter::exportPackageViewGltf(scene->reader(), view, doc.labels(view), path);
     if (!stats) {
         fail(stats.error().message);
         return false;

@@ -4,19 +4,11 @@
 
 #include <algorithm>
 
+#include "tessera/ibr/PackageCamera.h"
+
 namespace tessera::editor {
 
-ibr::Camera cameraFromRecord(const format::CameraRecord& r) {
-    ibr::Intrinsics k;
-    k.fx = r.fx;
-    k.fy = r.fy;
-    k.cx = r.cx;
-    k.cy = r.cy;
-    k.width = static_cast<int>(r.width);
-    k.height = static_cast<int>(r.height);
-    const Eigen::Quaterniond q(r.rotation[0], r.rotation[1], r.rotation[2], r.rotation[3]);
-    return ibr::Camera::fromColmap(k, q, Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2]));
-}
+ibr::Camera cameraFromRecord(const format::CameraRecord& r) { return ibr::cameraFromRecord(r); }
 
 Result<std::unique_ptr<EditorScene>> EditorScene::open(const std::filesystem::path& path) {
     TESSERA_TRY(auto reader, format::PackageReader::open(path));

@@ -9,16 +9,15 @@
 #include <span>
 #include <vector>
 
+#include "tessera/format/LabelColours.h"
 #include "tessera/format/PackageTypes.h"
 
 namespace tessera::editor {
 
 using Rgb = std::array<uint8_t, 3>;
 
-// FPLAN dark red, PLAN medium red, SWARP blue: the renderer's kTint (shaders/blend.comp)
-// in 8 bits.
-inline constexpr std::array<Rgb, format::kLabelCount> kLabelColours{
-    Rgb{115, 0, 0}, Rgb{217, 64, 64}, Rgb{26, 77, 242}};
+// FPLAN dark red, PLAN medium red, SWARP blue: the renderer's label tint in 8 bits.
+inline constexpr std::array<Rgb, format::kLabelCount> kLabelColours = format::kLabelColoursRgb8;
 inline constexpr Rgb kBoundaryColour{255, 255, 255};
 inline constexpr Rgb kHighlightColour{255, 230, 0};
 

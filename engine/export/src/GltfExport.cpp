@@ -1,5 +1,6 @@
-#include "tessera/editor/GltfExport.h"
+#include "tessera/export/GltfExport.h"
 
+#include <stb_image.h>
 #include <stb_image_write.h>
 #include <tiny_gltf.h>
 
@@ -9,10 +10,11 @@
 #include <sstream>
 
 #include "tessera/core/FileIO.h"
-#include "tessera/editor/Overlay.h"
+#include "tessera/format/LabelColours.h"
+#include "tessera/ibr/PackageCamera.h"
 #include "tessera/ibr/Quad.h"
 
-namespace tessera::editor {
+namespace tessera::exporter {
 namespace {
 
 constexpr int kGrid = 4;       // quads are exported as kGrid x kGrid cells
@@ -24,7 +26,7 @@ struct Rect {
 };
 
 // Shelf packing of the superpixels' bounding boxes (tallest first) into rows of a fixed width.
-std::vector<Rect> packAtlas(const std::vector<format::SuperpixelRecord>& sps, int& width, int& height) {
+std::vector<Rect> packAtlas(std::span<const format::SuperpixelRecord> sps, int& width, int& height) {
     double area = 0;
     int widest = 1;
     for (const auto& r : sps) {
@@ -152,38 +154,42 @@ void appendPng(void* context, void* data, int size) {
 
 }  // namespace
 
-Result<GltfExportStats> exportViewGltf(const EditorScene& scene, uint32_t view, std::span<const uint8_t> labels,
-                                       const std::filesystem::path& out) {
-    const std::string name = scene.path().string();
-    TESSERA_TRY(const ViewData* data, scene.view(view));
-    if (labels.size() != data->superpixels.size())
-        return makeError("{}: view {}: {} labels for {} superpixels", name, view, labels.size(), data->superpixels.size());
-    TESSERA_TRY(const auto meshes, scene.reader().warpMeshes(view));
-    std::vector<const format::WarpMeshRange*> meshOf(data->superpixels.size(), nullptr);
+Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::filesystem::path& out) {
+    const std::string& name = in.source;
+    const uint32_t view = in.index;
+    const size_t pixels = size_t(std::max(0, in.width)) * size_t(std::max(0, in.height));
+    if (in.rgba.size() != pixels * 4 || in.labelIds.size() != pixels)
+        return makeError("{}: view {}: the image or label map is not {}x{}", name, view, in.width, in.height);
+    if (in.labels.size() != in.superpixels.size())
+        return makeError("{}: view {}: {} labels for {} superpixels", name, view, in.labels.size(), in.superpixels.size());
+    if (!in.meshes) return makeError("{}: view {}: no warp meshes given", name, view);
+    const format::WarpMeshes& meshes = *in.meshes;
+    const auto& labels = in.labels;
+    std::vector<const format::WarpMeshRange*> meshOf(in.superpixels.size(), nullptr);
     for (const auto& range : meshes.ranges)
         if (range.superpixel < meshOf.size() && range.vertexCount > 0) meshOf[range.superpixel] = &range;
 
     GltfExportStats stats;
-    const auto rects = packAtlas(data->superpixels, stats.atlasWidth, stats.atlasHeight);
+    const auto rects = packAtlas(in.superpixels, stats.atlasWidth, stats.atlasHeight);
     // The atlas: each superpixel's box of the input image, alpha = its mask.
     std::vector<uint8_t> atlas(size_t(stats.atlasWidth) * size_t(stats.atlasHeight) * 4, 0);
-    const int w = data->width;
-    for (size_t s = 0; s < data->superpixels.size(); ++s) {
-        const auto& r = data->superpixels[s];
+    const int w = in.width;
+    for (size_t s = 0; s < in.superpixels.size(); ++s) {
+        const auto& r = in.superpixels[s];
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x) {
                 const size_t src = size_t(y) * size_t(w) + size_t(x);
                 const size_t dst = (size_t(rects[s].y + y - r.y0) * size_t(stats.atlasWidth) + size_t(rects[s].x + x - r.x0)) * 4;
-                std::memcpy(&atlas[dst], &data->rgba[src * 4], 3);
-                atlas[dst + 3] = data->labelMap.ids[src] == s ? 255 : 0;
+                std::memcpy(&atlas[dst], &in.rgba[src * 4], 3);
+                atlas[dst + 3] = in.labelIds[src] == s ? 255 : 0;
             }
     }
 
-    const ibr::Camera& camera = scene.cameras()[view];
+    const ibr::Camera& camera = in.camera;
     const Builder builder{camera, stats.atlasWidth, stats.atlasHeight};
     std::array<Primitive, 3> prims;
-    for (size_t s = 0; s < data->superpixels.size(); ++s) {
-        const auto& r = data->superpixels[s];
+    for (size_t s = 0; s < in.superpixels.size(); ++s) {
+        const auto& r = in.superpixels[s];
         if (r.pixelCount == 0) continue;
         const auto label = std::min<uint8_t>(labels[s], 2);
         bool done = false;
@@ -224,11 +230,11 @@ Result<GltfExportStats> exportViewGltf(const EditorScene& scene, uint32_t view, 
     model.textures.push_back(texture);
 
     tinygltf::Scene gltfScene;
-    gltfScene.name = scene.cameraRecords()[view].name;
+    gltfScene.name = in.name;
     for (size_t l = 0; l < prims.size(); ++l) {
         tinygltf::Material material;
         material.name = kLabelNames[l];
-        const Rgb c = kLabelColours[l];
+        const auto& c = format::kLabelColoursRgb8[l];
         const auto tint = [](uint8_t v) { return 0.75 + 0.25 * double(v) / 255.0; };
         material.pbrMetallicRoughness.baseColorFactor = {tint(c[0]), tint(c[1]), tint(c[2]), 1.0};
         material.pbrMetallicRoughness.baseColorTexture.index = 0;
@@ -282,4 +288,44 @@ Result<GltfExportStats> exportViewGltf(const EditorScene& scene, uint32_t view, 
     return stats;
 }
 
-}  // namespace tessera::editor
+Result<GltfExportStats> exportPackageViewGltf(const format::PackageReader& reader, uint32_t view,
+                                              std::span<const uint8_t> labels,
+                                              const std::filesystem::path& out) {
+    if (view >= reader.viewCount())
+        return makeError("{}: no view {} (the package has {})", reader.name(), view, reader.viewCount());
+    TESSERA_TRY(const auto record, reader.camera(view));
+    TESSERA_TRY(const auto image, reader.colourImage(view));
+    int w = 0, h = 0, channels = 0;
+    stbi_uc* decoded = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(image.bytes.data()),
+                                             static_cast<int>(image.bytes.size()), &w, &h, &channels, 4);
+    if (!decoded)
+        return makeError("{}: view {}: the colour image does not decode ({})", reader.name(), view, stbi_failure_reason());
+    const std::vector<uint8_t> rgba(decoded, decoded + size_t(w) * size_t(h) * 4);
+    stbi_image_free(decoded);
+    TESSERA_TRY(const auto labelMap, reader.labelMap(view));
+    if (int(labelMap.width) != w || int(labelMap.height) != h)
+        return makeError("{}: view {}: the label map is {}x{}, the image {}x{}", reader.name(), view, labelMap.width,
+                         labelMap.height, w, h);
+    TESSERA_TRY(const auto superpixels, reader.superpixels(view));
+    TESSERA_TRY(const auto meshes, reader.warpMeshes(view));
+    std::vector<uint8_t> stored;
+    if (labels.empty()) {
+        TESSERA_TRY(stored, reader.labels(view));
+        labels = stored;
+    }
+    GltfViewInput in;
+    in.source = reader.name();
+    in.index = view;
+    in.name = record.name;
+    in.camera = ibr::cameraFromRecord(record);
+    in.width = w;
+    in.height = h;
+    in.rgba = rgba;
+    in.labelIds = labelMap.ids;
+    in.superpixels = superpixels;
+    in.meshes = &meshes;
+    in.labels = labels;
+    return exportViewGltf(in, out);
+}
+
+}  // namespace tessera::exporter
