@@ -1,7 +1,8 @@
 # Renderer tests: a small synthetic capture baked once per process, rendered headless on
-# whatever Vulkan device exists (lavapipe in CI) with the validation layers on.
+# whatever Vulkan device exists (lavapipe in CI) with the validation layers on. The relabel
+# test saves packages with new labels as the editor does (editor_core LabelSave).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB_TEST REQUIRED IMPORTED_TARGET stb)
 tessera_add_test(test_renderer WHOLE
-  SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp
-  LIBS tessera::renderer tessera::baker tessera::vulkan PkgConfig::STB_TEST)
+  SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp RelabelTest.cpp
+  LIBS tessera::renderer tessera::baker tessera::vulkan tessera::editor_core PkgConfig::STB_TEST)

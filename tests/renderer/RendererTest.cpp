@@ -11,8 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "pipeline/Bake.h"
-#include "synth/SynthCapture.h"
+#include "RendererTestCapture.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/renderer/Renderer.h"
@@ -25,33 +24,7 @@ using renderer::RenderMode;
 
 namespace {
 
-struct Capture {
-    fs::path dir, package;
-    std::string error;
-};
-
-// Synth + bake once per process.
-const Capture& capture() {
-    static const Capture c = [] {
-        Capture out;
-        out.dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "capture";
-        out.package = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "scene.tpk";
-        synth::SynthOptions s;
-        s.out = out.dir;
-        s.views = 6;
-        s.testViews = 3;
-        s.width = 320;
-        s.height = 224;
-        s.samples = 2;
-        if (auto r = synth::runSynth(s); !r) {
-            out.error = r.error().message;
-            return out;
-        }
-        if (auto r = baker::bakeCapture(out.dir, out.package, {}); !r) out.error = r.error().message;
-        return out;
-    }();
-    return c;
-}
+const RendererCapture& capture() { return rendererCapture(); }
 
 struct Rgba {
     int width = 0, height = 0;

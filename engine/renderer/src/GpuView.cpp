@@ -14,30 +14,17 @@ uint64_t gpuBytesOf(const ViewData& view) {
     return uint64_t(view.width) * view.height * 8 + view.quads.size() * sizeof(gpu::QuadRecord);
 }
 
-Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
-                           const ViewData& view, const RendererPipelines& pipelines) {
-    GpuView gpu;
+namespace {
+
+// The quad buffer and the descriptor set over the image, labels and quads.
+Status createQuadsAndSet(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                         const ViewData& view, const RendererPipelines& pipelines, GpuView& gpu) {
     const std::string name = fmt::format("view {}", view.index);
-    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    TESSERA_TRY(gpu.image, vk::createImage(device,
-                                           {{view.width, view.height}, VK_FORMAT_R8G8B8A8_UNORM,
-                                            usage, VK_IMAGE_ASPECT_COLOR_BIT, 1},
-                                           name + " image"));
-    TESSERA_TRY(gpu.labels, vk::createImage(device,
-                                            {{view.width, view.height}, VK_FORMAT_R32_UINT, usage,
-                                             VK_IMAGE_ASPECT_COLOR_BIT, 1},
-                                            name + " labels"));
     const VkDeviceSize quadBytes = view.quads.size() * sizeof(gpu::QuadRecord);
     TESSERA_TRY(gpu.quads, vk::createBuffer(device, quadBytes,
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                             vk::MemoryUsage::GpuOnly, name + " quads"));
-    TESSERA_CHECK(staging.uploadImage(cmd, gpu.image, std::as_bytes(std::span(view.rgba)),
-                                      VK_IMAGE_LAYOUT_UNDEFINED,
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-    TESSERA_CHECK(staging.uploadImage(cmd, gpu.labels, std::as_bytes(std::span(view.labelIds)),
-                                      VK_IMAGE_LAYOUT_UNDEFINED,
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     TESSERA_CHECK(staging.uploadBuffer(
         cmd, gpu.quads, 0, std::as_bytes(std::span(view.quads)),
         {VK_PIPELINE_STAGE_VERTEX_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT}));
@@ -65,6 +52,40 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
     }
     vkUpdateDescriptorSets(device.handle(), 3, writes.data(), 0, nullptr);
     gpu.bytes = gpu.image.allocation.size + gpu.labels.allocation.size + gpu.quads.allocation.size;
+    return {};
+}
+
+}  // namespace
+
+Status replaceQuads(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                    const ViewData& view, const RendererPipelines& pipelines, GpuView& gpu) {
+    // The set goes before its pool, the pool and buffer into the device's retirement queue.
+    gpu.set = VK_NULL_HANDLE;
+    gpu.pool = {};
+    gpu.quads = {};
+    return createQuadsAndSet(device, staging, cmd, view, pipelines, gpu);
+}
+
+Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                           const ViewData& view, const RendererPipelines& pipelines) {
+    GpuView gpu;
+    const std::string name = fmt::format("view {}", view.index);
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    TESSERA_TRY(gpu.image, vk::createImage(device,
+                                           {{view.width, view.height}, VK_FORMAT_R8G8B8A8_UNORM,
+                                            usage, VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                           name + " image"));
+    TESSERA_TRY(gpu.labels, vk::createImage(device,
+                                            {{view.width, view.height}, VK_FORMAT_R32_UINT, usage,
+                                             VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                            name + " labels"));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.image, std::as_bytes(std::span(view.rgba)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.labels, std::as_bytes(std::span(view.labelIds)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    TESSERA_CHECK(createQuadsAndSet(device, staging, cmd, view, pipelines, gpu));
     return gpu;
 }
 

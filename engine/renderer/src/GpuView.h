@@ -23,6 +23,11 @@ struct GpuView {
 // The device bytes uploadView() will allocate for `view` (the budget check before it).
 uint64_t gpuBytesOf(const ViewData& view);
 
+// After new labels (the quad records changed): a new quad buffer and descriptor set, the
+// old ones retired (frames in flight still read them). Records the upload into `cmd`.
+Status replaceQuads(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                    const ViewData& view, const RendererPipelines& pipelines, GpuView& gpu);
+
 Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
                            const ViewData& view, const RendererPipelines& pipelines);
 

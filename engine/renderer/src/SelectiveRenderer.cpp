@@ -65,6 +65,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));
     r->m_spacing = ibr::medianCameraSpacing(r->m_poses);
     r->m_gpuViews.resize(r->m_views.size());
+    r->m_relabelled.resize(r->m_views.size(), false);
     int threads = options.loaderThreads;
     if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
     r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads);
@@ -150,6 +151,36 @@ Status SelectiveRenderer::upload(VkCommandBuffer cmd, vk::StagingRing& staging, 
     gpuView.lastUsed = m_frame;
     m_residentBytes += gpuView.bytes;
     m_gpuViews[size_t(view)] = std::move(gpuView);
+    m_relabelled[size_t(view)] = false;  // uploaded from the current labels
+    return {};
+}
+
+Status SelectiveRenderer::setViewLabels(uint32_t view, std::span<const uint8_t> labels) {
+    if (view >= m_views.size())
+        return makeError("{}: no view {} (the package has {})", m_reader->name(), view,
+                         m_views.size());
+    // The stored count, for a view not decoded yet (the LABELS chunk is small).
+    size_t stored = 0;
+    if (!m_loader->get(int(view))) {
+        TESSERA_TRY(auto packageLabels, m_reader->labels(view));
+        stored = packageLabels.size();
+    }
+    TESSERA_CHECK(m_loader->setLabels(int(view), labels, stored));
+    m_relabelled[view] = true;
+    return {};
+}
+
+Status SelectiveRenderer::refreshRelabelled(VkCommandBuffer cmd) {
+    for (size_t v = 0; v < m_gpuViews.size(); ++v) {
+        if (!m_relabelled[v]) continue;
+        m_relabelled[v] = false;
+        if (!m_gpuViews[v]) continue;  // uploaded from the new labels when it is needed
+        auto data = m_loader->get(int(v));
+        if (!data) continue;
+        m_residentBytes -= m_gpuViews[v]->bytes;
+        TESSERA_CHECK(replaceQuads(m_device, *m_staging, cmd, *data, *m_pipelines, *m_gpuViews[v]));
+        m_residentBytes += m_gpuViews[v]->bytes;
+    }
     return {};
 }
 
@@ -224,6 +255,7 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     readTimer(slot);
     m_staging->beginFrame(slot);
     TESSERA_CHECK(ensureTargets({uint32_t(camera.width()), uint32_t(camera.height())}));
+    TESSERA_CHECK(refreshRelabelled(cmd));
 
     prefetch(camera);
     std::vector<int> all, resident;

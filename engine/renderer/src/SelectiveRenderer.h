@@ -43,6 +43,7 @@ public:
     FrameStats lastStats() const override { return m_stats; }
     Result<std::vector<uint8_t>> renderToPixels(const ibr::Camera& camera,
                                                 const RenderSettings& settings) override;
+    Status setViewLabels(uint32_t view, std::span<const uint8_t> labels) override;
 
 private:
     explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
@@ -52,6 +53,8 @@ private:
     // Evicts least recently used views (not in `keep`) until `bytes` more fit the budget.
     bool makeRoom(uint64_t bytes, const std::vector<int>& keep);
     Status upload(VkCommandBuffer cmd, vk::StagingRing& staging, int view);
+    // Resident views whose labels changed get their new quad records (into `cmd`).
+    Status refreshRelabelled(VkCommandBuffer cmd);
     Status ensureTargets(VkExtent2D extent);
     void readTimer(uint32_t slot);
     Status record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
@@ -67,6 +70,7 @@ private:
     double m_spacing = 1;
     std::vector<std::optional<GpuView>> m_gpuViews;
     uint64_t m_residentBytes = 0;
+    std::vector<bool> m_relabelled;  // per view: resident quads are older than its labels
 
     std::optional<RendererPipelines> m_pipelines;
     std::optional<vk::StagingRing> m_staging;

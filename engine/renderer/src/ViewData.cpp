@@ -56,8 +56,8 @@ ibr::Camera cameraFromRecord(const format::CameraRecord& r) {
         Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2]));
 }
 
-Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader& reader,
-                                                     uint32_t view) {
+Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
+                                               const std::vector<uint8_t>* labelsOverride) {
     const std::string what = fmt::format("{}: view {}", reader.name(), view);
     auto data = std::make_shared<ViewData>();
     data->index = view;
@@ -73,7 +73,12 @@ Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader
                          labelMap.height, camera.width, camera.height);
     data->labelIds = std::move(labelMap.ids);
     TESSERA_TRY(auto superpixels, reader.superpixels(view));
-    TESSERA_TRY(auto labels, reader.labels(view));
+    std::vector<uint8_t> labels;
+    if (labelsOverride) {
+        labels = *labelsOverride;
+    } else {
+        TESSERA_TRY(labels, reader.labels(view));
+    }
     TESSERA_TRY(auto samples, reader.depthSamples(view));
     TESSERA_TRY(auto meshes, reader.warpMeshes(view));
     const size_t n = superpixels.size();
@@ -128,33 +133,57 @@ Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader
                                              std::move(world), *sourceDepth});
     }
 
+    data->draws.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const auto& sp = superpixels[i];
+        SuperpixelDraw& d = data->draws[i];
+        d.hasDepth = (sp.flags & format::kSuperpixelNoDepth) == 0;
+        d.hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
+        d.warp = warpOf[i];
+        d.fplanQuad = sp.fplanQuad;
+        d.planQuad = sp.planQuad;
+    }
+    rebuildBatches(*data, labels);
+    return data;
+}
+
+Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const std::string& what) {
+    if (labels.size() != superpixels)
+        return makeError("{}: {} labels for {} superpixels", what, labels.size(), superpixels);
+    for (size_t i = 0; i < labels.size(); ++i)
+        if (labels[i] >= format::kLabelCount)
+            return makeError("{}: superpixel {} has label {} (not FPLAN, PLAN or SWARP)", what, i,
+                             int(labels[i]));
+    return {};
+}
+
+void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
+    data.labels.assign(labels.begin(), labels.end());
+    data.quads.clear();
+    const size_t n = data.draws.size();
     for (RenderMode mode : kAllModes) {
-        ModeBatches& batches = data->modes[size_t(mode)];
+        ModeBatches& batches = data.modes[size_t(mode)];
+        batches = {};
         for (Method pass : {Method::FPlan, Method::Plan}) {
-            const auto first = uint32_t(data->quads.size());
+            const auto first = uint32_t(data.quads.size());
             for (size_t i = 0; i < n; ++i) {
-                const auto& sp = superpixels[i];
-                if (sp.flags & format::kSuperpixelNoDepth) continue;
-                const bool hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
-                const Method m = methodFor(mode, labels[i], hasPlane, warpOf[i] >= 0);
-                if (m != pass) continue;
-                data->quads.push_back(
-                    quadRecord(pass == Method::Plan ? sp.planQuad : sp.fplanQuad, uint32_t(i)));
+                const SuperpixelDraw& d = data.draws[i];
+                if (!d.hasDepth) continue;
+                if (methodFor(mode, data.labels[i], d.hasPlane, d.warp >= 0) != pass) continue;
+                data.quads.push_back(
+                    quadRecord(pass == Method::Plan ? d.planQuad : d.fplanQuad, uint32_t(i)));
             }
-            const auto count = uint32_t(data->quads.size()) - first;
+            const auto count = uint32_t(data.quads.size()) - first;
             (pass == Method::FPlan ? batches.fplanFirst : batches.planFirst) = first;
             (pass == Method::FPlan ? batches.fplanCount : batches.planCount) = count;
         }
         for (size_t i = 0; i < n; ++i) {
-            const auto& sp = superpixels[i];
-            if (sp.flags & format::kSuperpixelNoDepth) continue;
-            const bool hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
-            if (methodFor(mode, labels[i], hasPlane, warpOf[i] >= 0) == Method::SWarp)
-                batches.warps.push_back(uint32_t(warpOf[i]));
+            const SuperpixelDraw& d = data.draws[i];
+            if (d.hasDepth && methodFor(mode, data.labels[i], d.hasPlane, d.warp >= 0) == Method::SWarp)
+                batches.warps.push_back(uint32_t(d.warp));
         }
     }
-    if (data->quads.empty()) data->quads.push_back(gpu::QuadRecord{});  // no empty buffers
-    return std::shared_ptr<const ViewData>(std::move(data));
+    if (data.quads.empty()) data.quads.push_back(gpu::QuadRecord{});  // no empty buffers
 }
 
 }  // namespace tessera::renderer

@@ -1,11 +1,15 @@
 #pragma once
 // One input view decoded on the CPU: its image (RGBA8), label map, the planar quads of every
 // mode grouped into one range per label, and per SWARP-capable superpixel a warp system
-// factored once at load (per frame only the right-hand side changes).
+// factored once at load (per frame only the right-hand side changes). The labels only choose
+// which batch each superpixel goes in: new labels (an editor's) rebuild the batches and the
+// quad records, nothing else (rebuildBatches).
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -34,6 +38,14 @@ struct ModeBatches {
     std::vector<uint32_t> warps;  // indices into ViewData::warps
 };
 
+// What a superpixel can be drawn with, whatever its label.
+struct SuperpixelDraw {
+    bool hasDepth = false;  // false: never drawn (no depth at all)
+    bool hasPlane = false;
+    int warp = -1;          // index into ViewData::warps, -1: no warp system
+    std::array<std::array<float, 3>, 4> fplanQuad{}, planQuad{};
+};
+
 struct ViewData {
     uint32_t index = 0;
     ibr::Camera camera;
@@ -43,13 +55,21 @@ struct ViewData {
     std::vector<gpu::QuadRecord> quads;
     std::array<ModeBatches, 4> modes;  // by RenderMode
     std::vector<SuperpixelWarp> warps;
+    std::vector<SuperpixelDraw> draws;  // per superpixel
+    std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
 };
 
 ibr::Camera cameraFromRecord(const format::CameraRecord& record);
 
 // Decodes view `view` of the package; errors name the package, the view and the problem.
-// Thread-safe (the reader is).
-Result<std::shared_ptr<const ViewData>> loadViewData(const format::PackageReader& reader,
-                                                     uint32_t view);
+// `labels`, when given, replace the package's (one per superpixel). Thread-safe (the reader is).
+Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
+                                               const std::vector<uint8_t>* labels = nullptr);
+
+// Checks `labels`: one per superpixel of a view of `superpixels`, each a RenderLabel; `what`
+// names the view in the error.
+Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const std::string& what);
+// Sets the view's labels and rebuilds its quad records and per-mode batches from them.
+void rebuildBatches(ViewData& view, std::span<const uint8_t> labels);
 
 }  // namespace tessera::renderer

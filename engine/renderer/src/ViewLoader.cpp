@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "tessera/core/Log.h"
 
 namespace tessera::renderer {
@@ -10,7 +12,9 @@ ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int 
     : m_reader(std::move(reader)),
       m_state(m_reader->viewCount(), State::Idle),
       m_data(m_reader->viewCount()),
-      m_errors(m_reader->viewCount()) {
+      m_errors(m_reader->viewCount()),
+      m_labels(m_reader->viewCount()),
+      m_labelGeneration(m_reader->viewCount(), 0) {
     for (int i = 0; i < std::max(1, threads); ++i) m_threads.emplace_back([this] { work(); });
 }
 
@@ -76,9 +80,27 @@ void ViewLoader::wait(std::span<const int> views) {
     });
 }
 
+Status ViewLoader::setLabels(int view, std::span<const uint8_t> labels, size_t stored) {
+    std::lock_guard lock(m_mutex);
+    if (view < 0 || size_t(view) >= m_state.size())
+        return makeError("{}: no view {}", m_reader->name(), view);
+    const std::string what = fmt::format("{}: view {}", m_reader->name(), view);
+    std::shared_ptr<ViewData>& data = m_data[size_t(view)];
+    TESSERA_CHECK(checkLabels(data ? data->draws.size() : stored, labels, what));
+    if (data) {
+        if (data.use_count() > 1) data = std::make_shared<ViewData>(*data);
+        rebuildBatches(*data, labels);
+    }
+    m_labels[size_t(view)] = std::vector<uint8_t>(labels.begin(), labels.end());
+    ++m_labelGeneration[size_t(view)];
+    return {};
+}
+
 void ViewLoader::work() {
     for (;;) {
         int view = -1;
+        std::optional<std::vector<uint8_t>> labels;
+        uint64_t generation = 0;
         {
             std::unique_lock lock(m_mutex);
             m_wake.wait(lock, [&] { return m_stop || !m_queue.empty(); });
@@ -86,10 +108,15 @@ void ViewLoader::work() {
             view = m_queue.front();
             m_queue.pop_front();
             m_state[size_t(view)] = State::Decoding;
+            labels = m_labels[size_t(view)];
+            generation = m_labelGeneration[size_t(view)];
         }
-        auto data = loadViewData(*m_reader, uint32_t(view));
+        auto data = loadViewData(*m_reader, uint32_t(view), labels ? &*labels : nullptr);
         {
             std::lock_guard lock(m_mutex);
+            // Labels set while it decoded: the batches follow the newest.
+            if (data && m_labelGeneration[size_t(view)] != generation)
+                rebuildBatches(**data, *m_labels[size_t(view)]);
             if (data) {
                 m_data[size_t(view)] = std::move(data).value();
                 m_state[size_t(view)] = State::Done;

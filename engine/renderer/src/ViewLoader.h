@@ -1,12 +1,15 @@
 #pragma once
 // CPU side of streaming: decodes views on worker threads, on demand, nearest first. Decoded
 // views are kept (they are small next to their GPU copies and SWARP needs them every
-// frame); failures are remembered with their reason and never retried.
+// frame); failures are remembered with their reason and never retried. Labels set by
+// setLabels() replace the package's: in a decoded view at once (its batches rebuilt), in a
+// view decoded later when it is.
 
 #include <condition_variable>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <string>
 #include <thread>
@@ -32,6 +35,9 @@ public:
     int pending() const;
     // Blocks until each of `views` is decoded or has failed.
     void wait(std::span<const int> views);
+    // Replaces the view's labels (checked against its superpixel count and the label range;
+    // `stored` is the package's label count, for a view not decoded yet).
+    Status setLabels(int view, std::span<const uint8_t> labels, size_t stored);
 
 private:
     enum class State { Idle, Queued, Decoding, Done, Failed };
@@ -42,8 +48,12 @@ private:
     std::condition_variable m_wake, m_done;
     std::deque<int> m_queue;
     std::vector<State> m_state;
-    std::vector<std::shared_ptr<const ViewData>> m_data;
+    // Mutable here, shared as const: setLabels() edits a view in place when no frame holds
+    // it (use_count 1 under the lock), else replaces it with an edited copy.
+    std::vector<std::shared_ptr<ViewData>> m_data;
     std::vector<std::string> m_errors;
+    std::vector<std::optional<std::vector<uint8_t>>> m_labels;  // set labels, per view
+    std::vector<uint64_t> m_labelGeneration;                    // bumped by each setLabels
     bool m_stop = false;
     std::vector<std::thread> m_threads;
 };

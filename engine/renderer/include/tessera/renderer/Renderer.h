@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,17 @@ public:
     virtual VkImage outputImage() const = 0;
     virtual VkImageView outputView() const = 0;
     virtual FrameStats lastStats() const = 0;
+
+    // Replaces view `view`'s labels (one per superpixel, as the package's LABELS chunk: an
+    // editor's edits). Only the view's per-label batches are rebuilt (its image, label map and
+    // warp systems stay; a resident view gets a new quad buffer in the next recordFrame), so
+    // the next frame draws and tints with them. Errors name the view: bad index, count or
+    // label value (nothing changes then).
+    // (Stand-in renderers in tests keep the default: they cannot.)
+    virtual Status setViewLabels(uint32_t view, std::span<const uint8_t> labels) {
+        (void)labels;
+        return makeError("renderer: view {}: this renderer cannot take new labels", view);
+    }
 
     // Convenience for headless use: waits for the views, records, submits, waits, reads back
     // tightly packed RGBA8 (width * height * 4 bytes, rows top to bottom).
