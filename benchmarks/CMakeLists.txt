@@ -3,3 +3,4 @@
 add_subdirectory(ibr)
 add_subdirectory(bake)
 add_subdirectory(densify)
+add_subdirectory(edit)

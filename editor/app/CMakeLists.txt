@@ -8,6 +8,8 @@ add_executable(tessera-edit
   src/EditorState.cpp
   src/EditorWindow.cpp
   src/GpuImages.cpp
+  src/Replay.cpp
+  src/StateDump.cpp
 )
 target_include_directories(tessera-edit PRIVATE src)
 target_link_libraries(tessera-edit PRIVATE tessera::editor_core tessera::viewer tessera::ui CLI11::CLI11)

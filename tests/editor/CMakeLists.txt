@@ -1,6 +1,6 @@
 # The editor: pure logic (label document, overlays, pick, statistics) and, on a tiny baked
 # package shared within one process, saving, reloading, the geometric pick, the glTF export
-# and tessera-edit's screenshot under Xvfb.
+# and tessera-edit under Xvfb: its screenshot, and a replay of real input through the GUI.
 tessera_add_test(test_editor_core
   SOURCES LabelDocumentTest.cpp OverlayTest.cpp PickTest.cpp
   LIBS tessera::editor_core)
@@ -8,6 +8,6 @@ tessera_add_test(test_editor_core
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(EDITOR_TEST_STB REQUIRED IMPORTED_TARGET stb)
 tessera_add_test(test_editor_scene WHOLE
-  SOURCES EditorSceneTest.cpp EditScreenshotTest.cpp
+  SOURCES EditorSceneTest.cpp EditScreenshotTest.cpp EditReplayTest.cpp
   LIBS tessera::editor_core tessera::baker TinyGLTF::TinyGLTF PkgConfig::EDITOR_TEST_STB)
 add_dependencies(test_editor_scene tessera-edit)

@@ -4,16 +4,16 @@
 // the label the package gives that superpixel; the novel view must show a rendered scene;
 // the run must be clean under the validation layers. A bad package gives an error line and
 // a screenshot of the still-running editor with its error dialog, and exit status 1.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sys/wait.h>
 
+#include "EditorProcess.h"
 #include "EditorTestPackage.h"
 #include "tessera/editor/EditorScene.h"
 #include "tessera/editor/Overlay.h"
@@ -23,45 +23,11 @@ namespace fs = std::filesystem;
 namespace tessera::editor {
 namespace {
 
-struct CommandResult {
-    int exitCode = -1;
-    std::string output;
-};
-
-CommandResult run(const std::string& command) {
-    CommandResult r;
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    size_t n = 0;
-    while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-bool haveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
-
 std::string editCommand(const fs::path& package, const fs::path& shot) {
-    return "xvfb-run -a -s '-screen 0 1280x800x24' '" + (fs::path(TESSERA_BIN_DIR) / "tessera-edit").string() + "' '" +
-           package.string() + "' --screenshot '" + shot.string() + "' --size 1280x800 --overlay-opacity 1 --validation";
+    return editorCommand(fmt::format("'{}' --screenshot '{}' --overlay-opacity 1", package.string(), shot.string()));
 }
 
-struct Png {
-    int w = 0, h = 0;
-    std::vector<uint8_t> rgba;
-    const uint8_t* at(int x, int y) const { return &rgba[(size_t(y) * size_t(w) + size_t(x)) * 4]; }
-};
-
-Png readPng(const fs::path& path) {
-    Png png;
-    int c = 0;
-    unsigned char* data = stbi_load(path.string().c_str(), &png.w, &png.h, &c, 4);
-    if (!data) return png;
-    png.rgba.assign(data, data + size_t(png.w) * size_t(png.h) * 4);
-    stbi_image_free(data);
-    return png;
-}
+CommandResult run(const std::string& command) { return runCommand(command); }
 
 TEST(EditScreenshot, OverlayCarriesThePackagesLabelColours) {
     if (!haveXvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";

@@ -12,6 +12,8 @@ struct EditorOptions {
     std::string package;     // may be empty: File > Open
     std::string screenshot;  // --screenshot FILE: render a few frames, save, exit
     int screenshotFrames = 5;
+    std::string replay;      // --replay FILE: scripted input (Replay.h), then exit
+    std::string dumpState;   // --dump-state FILE: the editor state as JSON at exit
     std::string size = "1280x800";
     float overlayOpacity = 0.6f;
     bool validation = false;

@@ -18,6 +18,12 @@ using format::RenderLabel;
 const char* const kLabelNames[3] = {"FPLAN", "PLAN", "SWARP"};
 
 ImVec4 colourOf(editor::Rgb c) { return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1.f); }
+// A label's colour for text on the dark theme: FPLAN's dark red is unreadable as it is, so
+// text gets the colour lifted halfway to white (swatches, buttons and bars keep the real one).
+ImVec4 textColourOf(editor::Rgb c) {
+    const ImVec4 v = colourOf(c);
+    return ImVec4(0.5f + 0.5f * v.x, 0.5f + 0.5f * v.y, 0.5f + 0.5f * v.z, 1.f);
+}
 
 ScreenRect clipRect() {
     const ImVec2 lo = ImGui::GetWindowDrawList()->GetClipRectMin(), hi = ImGui::GetWindowDrawList()->GetClipRectMax();
@@ -32,6 +38,12 @@ ImVec2 fitImage(int w, int h, ImVec2 avail) {
     if (scale >= 1) scale = std::floor(scale);
     scale = std::max(scale, 0.05f);
     return {float(w) * scale, float(h) * scale};
+}
+
+// Records where the last widget was drawn under `id` (the replay's widget targets).
+void name(PanelOutput& out, const std::string& id) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    out.targets.widgets[id] = {lo.x, lo.y, hi.x, hi.y};
 }
 
 void place(std::vector<PictureRequest>& out, PictureRequest::Kind kind, uint32_t view, ImVec2 size) {
@@ -78,6 +90,7 @@ void viewsPanel(EditorState& s, PanelOutput& out, float h) {
         if (p.y + size.y >= clip.y0 && p.y <= clip.y1) place(out.pictures, PictureRequest::Kind::Thumbnail, v, size);
         ImGui::PushID(int(v));
         if (ImGui::InvisibleButton("thumb", size)) s.currentView = v;
+        name(out, fmt::format("views.{}", v));
         ImGui::PopID();
     }
     ImGui::End();
@@ -111,17 +124,18 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("opacity", &o.opacity, 0, 1);
     for (int l = 0; l < 3; ++l) {
-        ImGui::PushStyleColor(ImGuiCol_Text, colourOf(editor::kLabelColours[size_t(l)]));
+        ImGui::PushStyleColor(ImGuiCol_Text, textColourOf(editor::kLabelColours[size_t(l)]));
         ImGui::Checkbox(kLabelNames[l], &o.showLabel[size_t(l)]);
         ImGui::PopStyleColor();
         ImGui::SameLine();
     }
     ImGui::Checkbox("boundaries", &o.boundaries);
     ImGui::Checkbox("brush (B)", &s.brush);
+    name(out, "input.brush");
     if (s.brush) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
-        ImGui::Combo("##brushlabel", &s.brushLabel, kLabelNames, 3);
+        ImGui::Combo("label (1/2/3)", &s.brushLabel, kLabelNames, 3);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
         ImGui::SliderFloat("radius", &s.brushRadius, 1, 40, "%.0f px");
@@ -136,6 +150,7 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
     const ImVec2 size = fitImage(d.width, d.height, ImGui::GetContentRegionAvail());
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     place(out.pictures, PictureRequest::Kind::Overlay, s.currentView, size);
+    out.targets.images["overlay"] = {{origin.x, origin.y, origin.x + size.x, origin.y + size.y}, d.width, d.height};
     ImGui::InvisibleButton("overlay", size);
     s.hovered.reset();
     if (ImGui::IsItemHovered()) {
@@ -151,14 +166,11 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
             }
         }
     }
-    if (s.doc.inStroke() && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-        s.doc.endStroke();
-        s.labelsChangedForRenderer = true;
-    }
+    if (s.doc.inStroke() && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) s.doc.endStroke();
     ImGui::End();
 }
 
-void inspectorPanel(EditorState& s) {
+void inspectorPanel(EditorState& s, PanelOutput& out) {
     window("Superpixel inspector", 190, 410, 420, 390);
     const std::optional<SuperpixelRef> ref = s.pinned ? s.pinned : s.hovered;
     if (!s.scene || !ref) {
@@ -175,8 +187,11 @@ void inspectorPanel(EditorState& s) {
     const auto label = s.doc.label(ref->view, ref->superpixel);
     ImGui::Text("view %u  superpixel %u  %s", ref->view, ref->superpixel, s.pinned ? "(pinned)" : "(hover)");
     ImGui::SameLine();
-    ImGui::TextColored(colourOf(editor::labelColour(label)), "%s", kLabelNames[int(label)]);
-    if (s.pinned && ImGui::SmallButton("unpin")) s.pinned.reset();
+    ImGui::TextColored(textColourOf(editor::labelColour(label)), "%s", kLabelNames[int(label)]);
+    if (s.pinned) {
+        if (ImGui::SmallButton("unpin")) s.pinned.reset();
+        name(out, "inspector.unpin");
+    }
     ImGui::Text("pixels %u  box [%d,%d)-[%d,%d)", r.pixelCount, r.x0, r.y0, r.x1, r.y1);
     ImGui::Text("samples: %u real, %u synthetic%s%s", r.realSamples, r.syntheticSamples,
                 (r.flags & format::kSuperpixelSyntheticDepth) ? "  (depth synthesised)" : "",
@@ -191,8 +206,9 @@ void inspectorPanel(EditorState& s) {
     for (int l = 0; l < 3; ++l) {
         ImGui::SameLine();
         ImGui::PushStyleColor(ImGuiCol_Button, colourOf(editor::kLabelColours[size_t(l)]));
-        if (ImGui::Button(kLabelNames[l]) && s.doc.setLabel(ref->view, ref->superpixel, RenderLabel(l)).ok())
-            s.labelsChangedForRenderer = true;
+        const std::string button = fmt::format("{} ({})##set{}", kLabelNames[l], l + 1, l);
+        if (ImGui::Button(button.c_str())) (void)s.doc.setLabel(ref->view, ref->superpixel, RenderLabel(l));
+        name(out, std::string("inspector.") + kLabelNames[l]);
         ImGui::PopStyleColor();
     }
     // The MAP decision: summed terms and the posterior per label, with a bar chart of the
@@ -203,7 +219,7 @@ void inspectorPanel(EditorState& s) {
         for (int l = 0; l < 3; ++l) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextColored(colourOf(editor::kLabelColours[size_t(l)]), "%s", kLabelNames[l]);
+            ImGui::TextColored(textColourOf(editor::kLabelColours[size_t(l)]), "%s", kLabelNames[l]);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", r.likelihood[size_t(l)].logGeom);
             ImGui::TableNextColumn();
@@ -254,11 +270,17 @@ void novelPanel(EditorState& s, const PanelInput& in, PanelOutput& out) {
     const ImVec2 p = ImGui::GetCursorScreenPos();
     out.novelRect = {p.x, p.y, p.x + size.x, p.y + size.y};
     if (s.scene) place(out.pictures, PictureRequest::Kind::Novel, 0, size);
+    out.targets.images["novel"] = {out.novelRect, in.novelWidth, in.novelHeight};
     ImGui::InvisibleButton("novel", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     out.novelHovered = ImGui::IsItemHovered();
     if (out.novelHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && in.novelWidth > 0) {
         const ImVec2 m = ImGui::GetIO().MousePos;
-        out.novelClick = Eigen::Vector2d((m.x - p.x) / size.x * in.novelWidth, (m.y - p.y) / size.y * in.novelHeight);
+        // The centre of the frame pixel under the mouse (ImGui's mouse positions are whole
+        // screen pixels, the corners of the frame's pixels when it is shown 1:1).
+        const double x = std::floor((m.x - p.x) / size.x * float(in.novelWidth));
+        const double y = std::floor((m.y - p.y) / size.y * float(in.novelHeight));
+        out.novelClick = Eigen::Vector2d(std::clamp(x, 0.0, in.novelWidth - 1.0) + 0.5,
+                                         std::clamp(y, 0.0, in.novelHeight - 1.0) + 0.5);
     }
     ImGui::End();
 }
@@ -291,25 +313,31 @@ void statisticsPanel(EditorState& s) {
     ImGui::End();
 }
 
-void packagePanel(EditorState& s) {
+void packagePanel(EditorState& s, PanelOutput& out) {
     window("Package", 940, 410, 340, 170);
     ImGui::SetNextItemWidth(230);
     ImGui::InputText("##open", &s.openPath);
+    name(out, "package.open-path");
     ImGui::SameLine();
     if (ImGui::Button("Open")) s.open(s.openPath);
+    name(out, "package.open");
     if (s.scene) {
         ImGui::SetNextItemWidth(230);
         ImGui::InputText("##save", &s.savePath);
+        name(out, "package.save-path");
         ImGui::SameLine();
         if (ImGui::Button("Save as")) {
             std::error_code ec;
             if (std::filesystem::equivalent(s.savePath, s.scene->path(), ec)) s.confirmOverwrite = true;
             else s.save(s.savePath, false);
         }
+        name(out, "package.save-as");
         ImGui::SetNextItemWidth(170);
         ImGui::InputText("##export", &s.exportPath);
+        name(out, "package.export-path");
         ImGui::SameLine();
         if (ImGui::Button("Export glTF")) s.exportGltf(s.exportPath, s.currentView);
+        name(out, "package.export");
         ImGui::Text("%zu superpixels edited%s", s.doc.changedCount(), s.doc.dirty() ? " (unsaved)" : "");
     }
     ImGui::End();
@@ -321,11 +349,14 @@ void packagePanel(EditorState& s) {
             s.confirmOverwrite = false;
             ImGui::CloseCurrentPopup();
         }
+        name(out, "package.overwrite");
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) {
             s.confirmOverwrite = false;
+            s.status = "not saved: " + s.savePath + " is the open package";
             ImGui::CloseCurrentPopup();
         }
+        name(out, "package.cancel");
         ImGui::EndPopup();
     }
 }
@@ -333,10 +364,13 @@ void packagePanel(EditorState& s) {
 void pathPanel(EditorState& s, PanelOutput& out) {
     window("Camera path", 940, 580, 340, 220);
     if (ImGui::Button("Add")) s.addKeyframe(s.fly.pose());
+    name(out, "path.add");
     ImGui::SameLine();
     if (ImGui::Button("Move here")) s.moveKeyframe(s.fly.pose());
+    name(out, "path.move");
     ImGui::SameLine();
     if (ImGui::Button("Delete")) s.deleteKeyframe();
+    name(out, "path.delete");
     ImGui::SameLine();
     if (!s.previewing) {
         if (ImGui::Button("Preview") && s.keyframes.size() >= 2) {
@@ -349,26 +383,32 @@ void pathPanel(EditorState& s, PanelOutput& out) {
     }
     ImGui::SetNextItemWidth(180);
     ImGui::InputText("##path", &s.pathFile);
+    name(out, "path.file");
     ImGui::SameLine();
     if (ImGui::Button("Save")) s.savePathFile();
+    name(out, "path.save");
     ImGui::SameLine();
     if (ImGui::Button("Load")) s.loadPathFile();
+    name(out, "path.load");
     if (ImGui::BeginListBox("##keys", {-1, -1})) {
         for (int i = 0; i < int(s.keyframes.size()); ++i) {
             const auto& k = s.keyframes[size_t(i)];
             const std::string line = fmt::format("{:5.1f} s  ({:.2f}, {:.2f}, {:.2f})  fov {:.0f}", k.time,
                                                  k.position.x(), k.position.y(), k.position.z(), k.fovYDegrees);
+            ImGui::PushID(i);
             if (ImGui::Selectable(line.c_str(), i == s.selectedKeyframe)) {
                 s.selectedKeyframe = i;
                 s.fly.jumpTo(k);
             }
+            ImGui::PopID();
+            name(out, fmt::format("path.key.{}", i));
         }
         ImGui::EndListBox();
     }
     ImGui::End();
 }
 
-void errorDialog(EditorState& s) {
+void errorDialog(EditorState& s, PanelOutput& out) {
     if (!s.error.empty() && !ImGui::IsPopupOpen("Error")) ImGui::OpenPopup("Error");
     if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::PushTextWrapPos(600);
@@ -378,6 +418,7 @@ void errorDialog(EditorState& s) {
             s.error.clear();
             ImGui::CloseCurrentPopup();
         }
+        name(out, "error.ok");
         ImGui::EndPopup();
     }
 }
@@ -396,19 +437,24 @@ PanelOutput drawPanels(EditorState& s, const PanelInput& in) {
     PanelOutput out;
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.WantTextInput) {
-        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z) && s.doc.undo()) s.labelsChangedForRenderer = true;
-        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y) && s.doc.redo()) s.labelsChangedForRenderer = true;
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) s.doc.undo();
+        if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) s.doc.redo();
         if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_B)) s.brush = !s.brush;
+        for (int l = 0; l < 3 && s.scene; ++l) {
+            if (io.KeyCtrl || !ImGui::IsKeyPressed(GLFW_KEY_1 + l)) continue;
+            if (s.brush) s.brushLabel = l;
+            else if (s.pinned) (void)s.doc.setLabel(s.pinned->view, s.pinned->superpixel, RenderLabel(l));
+        }
     }
     menuBar(s, out);
     viewsPanel(s, out, in.windowHeight);
     inputViewPanel(s, out);
-    inspectorPanel(s);
+    inspectorPanel(s, out);
     novelPanel(s, in, out);
     statisticsPanel(s);
-    packagePanel(s);
+    packagePanel(s, out);
     pathPanel(s, out);
-    errorDialog(s);
+    errorDialog(s, out);
     return out;
 }
 

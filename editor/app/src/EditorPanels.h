@@ -2,7 +2,10 @@
 // tessera-edit's ImGui panels: views browser, input view with the label overlay, superpixel
 // inspector, novel view, statistics, package (open / save / export) and camera path. They
 // change EditorState and say where the window must put pictures (the GPU side draws them,
-// GpuImages.h) and what was clicked in the novel view.
+// GpuImages.h), what was clicked in the novel view, and where their widgets are (named, for
+// --replay). Shortcuts (not while typing): B brush on/off; 1 / 2 / 3 set the pinned
+// superpixel to FPLAN / PLAN / SWARP, or with the brush on choose the brush's label;
+// Ctrl+Z / Ctrl+Y undo / redo.
 
 #include <optional>
 #include <vector>
@@ -11,6 +14,7 @@
 
 #include "EditorState.h"
 #include "GpuImages.h"
+#include "Replay.h"
 
 namespace tessera::edit {
 
@@ -28,6 +32,8 @@ struct PanelOutput {
     std::optional<Eigen::Vector2d> novelClick;  // pixel in the novel view's image
     bool quit = false;
     bool pathPreviewStarted = false;
+    // Where the named widgets and the images were drawn (a replay aims at them).
+    ScreenTargets targets;
 };
 
 struct PanelInput {

@@ -33,7 +33,7 @@ bool EditorState::open(const std::string& path) {
     openPath = path;
     savePath = path.size() > 4 && path.ends_with(".tpk") ? path.substr(0, path.size() - 4) + "-edited.tpk" : path + ".edited.tpk";
     exportPath = "view.glb";
-    labelsChangedForRenderer = false;
+    lastPick.reset();
     status = fmt::format("opened {} ({} views)", path, scene->viewCount());
     return true;
 }

@@ -4,6 +4,8 @@
 // being edited, the dialogs' messages. The window (EditorWindow.cpp) owns the GPU side.
 
 #include <memory>
+
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,14 @@ namespace tessera::edit {
 struct SuperpixelRef {
     uint32_t view = 0, superpixel = 0;
     bool operator==(const SuperpixelRef&) const = default;
+};
+
+// A click in the novel view and what it found.
+struct NovelPick {
+    Eigen::Vector2d pixel{0, 0};  // in the novel frame
+    ibr::Camera camera;           // the novel view's camera then
+    std::vector<uint32_t> views;  // the input views the renderer had used
+    std::optional<SuperpixelRef> hit;
 };
 
 struct EditorState {
@@ -46,7 +56,9 @@ struct EditorState {
     std::string error;       // shown in the error dialog, then cleared
     std::string status;      // the last action's result, in the status line
     bool confirmOverwrite = false;
-    bool labelsChangedForRenderer = false;  // the renderer's package must be refreshed
+    double rendererRefreshMs = 0;           // the last hand-over of labels to the renderer
+    int rendererRefreshViews = 0;           // and how many views it changed
+    std::optional<NovelPick> lastPick;
 
     // Opens a package: on failure the error dialog shows and the current scene stays.
     bool open(const std::string& path);

@@ -1,9 +1,9 @@
 // tessera-edit's window: GLFW + Vulkan + ImGui (as tessera-view), the renderer on the open
-// package, the pictures the panels asked for, and --screenshot.
+// package, the pictures the panels asked for, --screenshot, --replay and --dump-state.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fmt/format.h>
@@ -17,12 +17,14 @@
 #include "GpuContext.h"
 #include "GpuImages.h"
 #include "ImageOutput.h"
+#include "Replay.h"
+#include "StateDump.h"
 #include "ViewerOptions.h"
 #include "tessera/core/Log.h"
-#include "tessera/editor/LabelSave.h"
 #include "tessera/editor/Pick.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
+#include "tessera/vulkan/VulkanCheck.h"
 #include "tessera/vulkan/FrameRing.h"
 #include "tessera/vulkan/window/Swapchain.h"
 #include "tessera/vulkan/window/Window.h"
@@ -72,7 +74,7 @@ struct DeviceObjects {
     Canvas canvas;
     GpuPicture overlay;
     std::map<uint32_t, GpuPicture> thumbnails;
-    std::filesystem::path rendererPackage;  // the open package, or the preview of the edits
+    std::filesystem::path rendererPackage;  // the open package
 };
 
 class Editor {
@@ -87,6 +89,32 @@ private:
     void updateCamera(double seconds, const PanelOutput& out);
     void pickNovel(const Eigen::Vector2d& pixel);
     std::vector<Blit> blits(const PanelOutput& out);
+    // Whether the novel view must be rendered again: the camera, the settings or the labels
+    // changed, or views the frame wants were still streaming in. An idle editor renders nothing.
+    bool novelNeedsFrame(const renderer::RenderSettings& settings) const {
+        const NovelKey& k = m_novelKey;
+        if (k.renderer != m_d.renderer.get() || k.revision != m_rendererRevision) return true;
+        if (k.settings.mode != settings.mode || k.settings.labelTint != settings.labelTint ||
+            k.settings.fillHoles != settings.fillHoles)
+            return true;
+        const ibr::Camera& a = k.camera;
+        const ibr::Camera& b = m_novelCamera;
+        if (a.width() != b.width() || a.height() != b.height() || a.rotation() != b.rotation() ||
+            a.translation() != b.translation() || a.intrinsics().fx != b.intrinsics().fx ||
+            a.intrinsics().fy != b.intrinsics().fy)
+            return true;
+        const renderer::FrameStats stats = m_d.renderer->lastStats();
+        const int wanted = std::min<int>(4, int(m_d.renderer->views().size()) - stats.failedViews);
+        const int used = int(std::count_if(stats.viewsUsed.begin(), stats.viewsUsed.end(), [](int v) { return v >= 0; }));
+        return stats.pendingLoads > 0 || used < wanted;
+    }
+    DumpContext dumpContext(int frame) const {
+        DumpContext c;
+        c.frame = frame;
+        c.novelCamera = m_d.renderer ? &m_novelCamera : nullptr;
+        if (m_d.renderer) c.viewsUsed = m_d.renderer->lastStats().viewsUsed;
+        return c;
+    }
 
     const EditorOptions& m_o;
     Gpu& m_gpu;
@@ -107,7 +135,15 @@ private:
     ScreenRect m_overlayRect;
     double m_lookX = 0, m_lookY = 0;
     bool m_looking = false;
-    std::string m_previewFile;
+    std::vector<std::vector<uint8_t>> m_rendererLabels;  // what the renderer draws with
+    ScreenTargets m_targets;  // the last frame's widgets and images (for the replay)
+    struct NovelKey {
+        const renderer::Renderer* renderer = nullptr;
+        ibr::Camera camera;
+        renderer::RenderSettings settings;
+        uint64_t revision = 0;
+    } m_novelKey;  // what the novel view's last frame showed
+    bool m_novelSkipped = false;
 };
 
 bool sameKey(const auto& a, const auto& b) {
@@ -121,16 +157,27 @@ Status Editor::openRenderer(const std::filesystem::path& package) {
     m_d.renderer.reset();
     TESSERA_TRY(m_d.renderer, renderer::Renderer::open(*m_gpu.device, package));
     m_d.rendererPackage = package;
+    m_rendererLabels = m_s.scene ? m_s.scene->storedLabels() : std::vector<std::vector<uint8_t>>{};
     return {};
 }
 
-// The renderer reads labels from a package: after an edit, the edits are written to a
-// private preview package (only the LABELS chunks differ) and the renderer re-opened on it.
+// After an edit: the views whose labels differ from the renderer's get theirs in place
+// (Renderer::setViewLabels rebuilds only those views' batches), so the next frame shows it.
 Status Editor::refreshRendererLabels() {
-    if (m_previewFile.empty())
-        m_previewFile = (std::filesystem::temp_directory_path() / fmt::format("tessera-edit-{}.tpk", getpid())).string();
-    TESSERA_CHECK(editor::saveWithLabels(m_s.scene->reader(), m_s.scene->path(), m_s.doc.allLabels(), m_previewFile));
-    return openRenderer(m_previewFile);
+    if (!m_d.renderer) return {};
+    const auto start = Clock::now();
+    const auto& labels = m_s.doc.allLabels();
+    m_rendererLabels.resize(labels.size());
+    int views = 0;
+    for (size_t v = 0; v < labels.size(); ++v) {
+        if (m_rendererLabels[v] == labels[v]) continue;
+        TESSERA_CHECK(m_d.renderer->setViewLabels(uint32_t(v), labels[v]));
+        m_rendererLabels[v] = labels[v];
+        ++views;
+    }
+    m_s.rendererRefreshMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    m_s.rendererRefreshViews = views;
+    return {};
 }
 
 Status Editor::updateOverlay() {
@@ -190,20 +237,19 @@ std::vector<Blit> Editor::blits(const PanelOutput& out) {
 }
 
 void Editor::updateCamera(double seconds, const PanelOutput& out) {
-    GLFWwindow* w = m_gpu.window->handle();
     const ImGuiIO& io = ImGui::GetIO();
     app::FlyInput in;
     if (!io.WantTextInput && out.novelHovered) {
-        const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS ? 1.0 : 0.0; };
+        // Through ImGui's input state (the GLFW backend fills it; a replay writes it).
+    const auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0 : 0.0; };
         in.forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
         in.right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
         in.up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
         in.fast = held(GLFW_KEY_LEFT_SHIFT) > 0;
         in.wheel = io.MouseWheel;
     }
-    double x = 0, y = 0;
-    glfwGetCursorPos(w, &x, &y);
-    const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    const double x = io.MousePos.x, y = io.MousePos.y;
+    const bool right = io.MouseDown[ImGuiMouseButton_Right];
     if (right && m_looking) {
         in.yawPixels = x - m_lookX;
         in.pitchPixels = y - m_lookY;
@@ -235,7 +281,12 @@ void Editor::pickNovel(const Eigen::Vector2d& pixel) {
         views.push_back({uint32_t(v), &m_s.scene->cameras()[size_t(v)], &(*data)->labelMap, (*data)->superpixels,
                          m_s.doc.labels(uint32_t(v))});
     }
-    if (auto hit = editor::pickNovelPixel(m_novelCamera, pixel, views)) {
+    NovelPick pick{pixel, m_novelCamera, {}, std::nullopt};
+    for (const auto& v : views) pick.views.push_back(v.index);
+    const auto hit = editor::pickNovelPixel(m_novelCamera, pixel, views);
+    if (hit) pick.hit = SuperpixelRef{hit->view, hit->superpixel};
+    m_s.lastPick = pick;
+    if (hit) {
         m_s.pinned = SuperpixelRef{hit->view, hit->superpixel};
         m_s.currentView = hit->view;
         m_s.status = fmt::format("picked view {} superpixel {}", hit->view, hit->superpixel);
@@ -247,8 +298,15 @@ void Editor::pickNovel(const Eigen::Vector2d& pixel) {
 Status Editor::run() {
     vk::Device& device = *m_gpu.device;
     const bool screenshot = !m_o.screenshot.empty();
+    std::optional<ReplayPlayer> player;
+    if (!m_o.replay.empty()) {
+        TESSERA_TRY(auto events, loadReplay(m_o.replay));
+        player.emplace(std::move(events));
+    }
+    // Scripted runs: a fixed layout (no ini) and every frame with its views resident.
+    const bool scripted = screenshot || player.has_value();
     static std::string ini;  // ImGui keeps the pointer
-    if (!screenshot) {
+    if (!scripted) {
         ini = layoutFile();
         ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
         if (!ini.empty()) ImGui::LoadIniSettingsFromDisk(ini.c_str());
@@ -293,17 +351,20 @@ Status Editor::run() {
             m_d.thumbnails.clear();
             m_overlayBuilt = false;
         }
-        if (m_s.scene && m_s.doc.revision() != m_rendererRevision && !m_s.doc.inStroke()) {
-            if (const Status r = refreshRendererLabels(); !r) m_s.fail(r.error().message);
-            m_rendererRevision = m_s.doc.revision();
-        }
 
         TESSERA_TRY(vk::Frame frame, m_d.frames->begin());
         TESSERA_TRY(auto image, m_d.swapchain->acquire(m_d.acquired[frame.slot].get()));
         bool recreate = !image.has_value() || m_gpu.window->takeResized();
         if (image) {
             const VkExtent2D extent = m_d.swapchain->extent();
-            m_d.ui->beginFrame();
+            ReplayRequests requests;
+            Status replayed;
+            m_d.ui->beginFrame([&] {
+                if (!player) return;
+                auto step = player->step(framesDone, m_targets);
+                if (step) requests = std::move(step).value();
+                else replayed = step.error();
+            });
             PanelInput in;
             in.windowWidth = float(extent.width);
             in.windowHeight = float(extent.height);
@@ -312,7 +373,14 @@ Status Editor::run() {
             const renderer::FrameStats stats = m_d.renderer ? m_d.renderer->lastStats() : renderer::FrameStats{};
             in.stats = &stats;
             const PanelOutput out = drawPanels(m_s, in);
+            m_targets = out.targets;
             if (out.novelClick) pickNovel(*out.novelClick);
+            // An edit reaches the renderer as soon as it is complete (a stroke when it ends),
+            // in time for this frame.
+            if (m_s.scene && m_s.doc.revision() != m_rendererRevision && !m_s.doc.inStroke()) {
+                if (const Status r = refreshRendererLabels(); !r) m_s.fail(r.error().message);
+                m_rendererRevision = m_s.doc.revision();
+            }
             updateCamera(seconds, out);
             TESSERA_CHECK(updateOverlay());
             lastNovel = out.novelRect;
@@ -320,10 +388,19 @@ Status Editor::run() {
             novelH = std::max(64, int(out.novelRect.y1 - out.novelRect.y0));
             if (m_d.renderer) {
                 m_novelCamera = m_s.fly.camera(novelW, novelH);
-                if (screenshot && framesDone == 0) TESSERA_CHECK(m_d.renderer->waitForViews(m_novelCamera));
+                if (scripted) TESSERA_CHECK(m_d.renderer->waitForViews(m_novelCamera));
                 m_d.renderer->prefetch(m_novelCamera);
-                renderer::RenderSettings settings = m_s.render;
-                TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, m_novelCamera, settings));
+                const renderer::RenderSettings settings = m_s.render;
+                if (novelNeedsFrame(settings)) {
+                    // The renderer cycles its per-frame buffers with the frame ring's slots:
+                    // after frames without it, nothing of it may still be in flight.
+                    if (m_novelSkipped) TESSERA_VK_CHECK(vkQueueWaitIdle, device.queue());
+                    m_novelSkipped = false;
+                    TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, m_novelCamera, settings));
+                    m_novelKey = {m_d.renderer.get(), m_novelCamera, settings, m_rendererRevision};
+                } else {
+                    m_novelSkipped = true;  // the last frame is still in the output image
+                }
                 m_novelW = novelW;
                 m_novelH = novelH;
             }
@@ -332,8 +409,11 @@ Status Editor::run() {
             m_d.presenter->beginFrame(frame.cmd, *m_d.swapchain, *image, m_d.canvas.image(), extent);
             m_d.ui->render(frame.cmd);
             m_d.presenter->endFrame(frame.cmd);
-            const bool lastFrame = screenshot && framesDone + 1 >= m_o.screenshotFrames;
-            if (lastFrame) TESSERA_CHECK(m_d.presenter->recordScreenshot(frame.cmd, *m_d.swapchain, *image));
+            const bool lastFrame = player ? (player->finished() || !replayed.ok())
+                                          : screenshot && framesDone + 1 >= m_o.screenshotFrames;
+            std::string shot = requests.screenshot;
+            if (lastFrame && screenshot) shot = m_o.screenshot;
+            if (!shot.empty()) TESSERA_CHECK(m_d.presenter->recordScreenshot(frame.cmd, *m_d.swapchain, *image));
             const VkSemaphore wait[] = {m_d.acquired[frame.slot].get()};
             const VkPipelineStageFlags stages[] = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT};
             const VkSemaphore signal[] = {m_d.swapchain->renderFinished(*image)};
@@ -341,12 +421,20 @@ Status Editor::run() {
             TESSERA_TRY(bool shown, m_d.swapchain->present(*image));
             recreate = recreate || !shown;
             ++framesDone;
+            if (!requests.dump.empty()) TESSERA_CHECK(writeStateJson(requests.dump, m_s, dumpContext(framesDone)));
+            if (!shot.empty()) {
+                TESSERA_CHECK(m_d.frames->waitAll());
+                TESSERA_TRY(auto pixels, m_d.presenter->screenshotPixels());
+                TESSERA_CHECK(app::writePng(shot, int(extent.width), int(extent.height), pixels));
+                logInfo("screenshot: {} ({}x{}, {} frames)", shot, extent.width, extent.height, framesDone);
+            }
+            if (!replayed) {
+                TESSERA_CHECK(m_d.frames->waitAll());
+                return replayed;
+            }
             if (lastFrame || out.quit) {
                 TESSERA_CHECK(m_d.frames->waitAll());
-                if (lastFrame) {
-                    TESSERA_TRY(auto pixels, m_d.presenter->screenshotPixels());
-                    TESSERA_CHECK(app::writePng(m_o.screenshot, int(extent.width), int(extent.height), pixels));
-                    logInfo("screenshot: {} ({}x{}, {} frames)", m_o.screenshot, extent.width, extent.height, framesDone);
+                if (lastFrame && screenshot) {
                     logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0,
                             m_overlayRect.y0, m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0,
                             m_d.overlay.width, m_d.overlay.height);
@@ -366,7 +454,7 @@ Status Editor::run() {
         }
     }
     TESSERA_CHECK(m_d.frames->waitAll());
-    if (!m_previewFile.empty()) std::filesystem::remove(m_previewFile);
+    if (!m_o.dumpState.empty()) TESSERA_CHECK(writeStateJson(m_o.dumpState, m_s, dumpContext(framesDone)));
     if (openFailed && screenshot) return makeError("{}: could not be opened (the error dialog is in the screenshot)", m_o.package);
     return {};
 }

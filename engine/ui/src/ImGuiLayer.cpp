@@ -87,7 +87,9 @@ ImGuiLayer::~ImGuiLayer() {
     if (m_context) ImGui::DestroyContext();
 }
 
-void ImGuiLayer::beginFrame() {
+void ImGuiLayer::beginFrame() { beginFrame({}); }
+
+void ImGuiLayer::beginFrame(const std::function<void()>& input) {
     ImGui_ImplVulkan_NewFrame();
     if (m_glfw) {
         ImGui_ImplGlfw_NewFrame();
@@ -96,6 +98,7 @@ void ImGuiLayer::beginFrame() {
         io.DisplaySize = ImVec2(m_width, m_height);
         io.DeltaTime = m_frameSeconds;
     }
+    if (input) input();
     ImGui::NewFrame();
 }
 

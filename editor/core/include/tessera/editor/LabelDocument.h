@@ -45,6 +45,8 @@ public:
     bool canRedo() const { return !m_redo.empty(); }
     bool undo();
     bool redo();
+    size_t undoDepth() const { return m_undo.size(); }
+    size_t redoDepth() const { return m_redo.size(); }
 
     // Whether the labels differ from the last saved (or loaded) state.
     bool dirty() const;

@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <functional>
 #include <memory>
 
 #include "tessera/core/Result.h"
@@ -31,6 +32,10 @@ public:
 
     // Starts a UI frame: build widgets between beginFrame() and render().
     void beginFrame();
+    // The same, with `input` run after the backend has read the window's input and before
+    // ImGui::NewFrame(): a scripted replay (tessera-edit --replay) sets ImGuiIO's mouse and
+    // keys there, so the frame sees them as it would a user's.
+    void beginFrame(const std::function<void()>& input);
     // Finishes the UI frame and records its draw commands (inside the render pass).
     void render(VkCommandBuffer cmd);
     // Finishes the UI frame without drawing it. ImGui sizes auto-resized windows in their

@@ -1,0 +1,29 @@
+#pragma once
+// tessera-edit --dump-state FILE (and a replay's "dump" events): what the editor shows and
+// holds, as JSON, for tests driving the GUI — the hovered and pinned superpixels and what
+// the inspector shows, every label that differs from the package's, the undo and redo
+// depths, the keyframes, the status and error lines, the open dialog, the last novel-view
+// pick (with the camera and views it used) and the last hand-over of labels to the renderer.
+
+#include <array>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "EditorState.h"
+
+namespace tessera::edit {
+
+struct DumpContext {
+    int frame = 0;
+    const ibr::Camera* novelCamera = nullptr;  // the novel view's camera this frame
+    std::array<int, 4> viewsUsed{-1, -1, -1, -1};
+};
+
+nlohmann::json stateJson(const EditorState& state, const DumpContext& context);
+// Written atomically; errors name the file.
+Status writeStateJson(const std::filesystem::path& file, const EditorState& state, const DumpContext& context);
+
+nlohmann::json cameraJson(const ibr::Camera& camera);
+
+}  // namespace tessera::edit
