@@ -4,7 +4,7 @@
 //           open a renderer on it (its views decoded and uploaded again);
 //   after:  Renderer::setViewLabels on the views that changed, then the frame.
 // Each edit moves the labels of the views the frame uses on by one. Prints milliseconds
-// (median of --repeats) and the frame alone for reference.
+// (median of --repeats).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -56,34 +56,35 @@ Status run(const std::string& packagePath, int repeats, const std::string& size)
             for (uint8_t& l : labels[v]) l = uint8_t((l + 1) % 3);
     };
 
-    std::vector<double> frame, before, after;
-    for (int i = 0; i < repeats; ++i) {
-        const auto t = Clock::now();
-        TESSERA_CHECK(r->renderToPixels(camera, tinted));
-        frame.push_back(msSince(t));
-    }
+    // Each edit is handed over both ways, so that both frames draw the same labels.
+    std::vector<double> save, reopen, before, handOver, after;
     const fs::path preview = fs::temp_directory_path() / "bench-relabel-preview.tpk";
     for (int i = 0; i < repeats; ++i) {
         edit();
-        const auto t = Clock::now();
+        auto t = Clock::now();
         TESSERA_CHECK(editor::saveWithLabels(reader, packagePath, labels, preview));
+        save.push_back(msSince(t));
+        const auto opened = Clock::now();
         TESSERA_TRY(auto reopened, renderer::Renderer::open(*device, preview));
         TESSERA_CHECK(reopened->renderToPixels(camera, tinted));
+        reopen.push_back(msSince(opened));
         before.push_back(msSince(t));
-    }
-    fs::remove(preview);
-    for (int i = 0; i < repeats; ++i) {
-        edit();
-        const auto t = Clock::now();
+        reopened.reset();
+
+        t = Clock::now();
         for (uint32_t v : used) TESSERA_CHECK(r->setViewLabels(v, labels[v]));
+        handOver.push_back(msSince(t));
         TESSERA_CHECK(r->renderToPixels(camera, tinted));
         after.push_back(msSince(t));
     }
+    fs::remove(preview);
     fmt::print("{}: {} views, frame {}x{} using views", packagePath, reader.viewCount(), camera.width(), camera.height());
     for (uint32_t v : used) fmt::print(" {}", v);
-    fmt::print("\n  frame alone:                        {:8.1f} ms (median of {})\n", median(frame), repeats);
-    fmt::print("  edit -> frame, preview package:     {:8.1f} ms\n", median(before));
-    fmt::print("  edit -> frame, setViewLabels:       {:8.1f} ms\n", median(after));
+    fmt::print("\n  edit -> frame, preview package:  {:8.1f} ms  (save {:.1f}, open + frame {:.1f})\n", median(before),
+               median(save), median(reopen));
+    fmt::print("  edit -> frame, setViewLabels:    {:8.1f} ms  (setViewLabels on {} views {:.2f})\n", median(after),
+               used.size(), median(handOver));
+    fmt::print("  (medians of {} edits)\n", repeats);
     return {};
 }
 

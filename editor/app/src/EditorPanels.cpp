@@ -138,7 +138,7 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
         ImGui::Combo("label (1/2/3)", &s.brushLabel, kLabelNames, 3);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
-        ImGui::SliderFloat("radius", &s.brushRadius, 1, 40, "%.0f px");
+        ImGui::SliderFloat("##radius", &s.brushRadius, 1, 40, "radius %.0f px");
     }
     auto data = s.scene->view(s.currentView);
     if (!data) {
