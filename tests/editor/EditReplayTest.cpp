@@ -127,7 +127,6 @@ TEST(EditReplay, GuiInteractionsDoWhatTheySay) {
     };
 
     Json e = Json::array();
-    e.push_back({{"wait", 2}});
     e.push_back({{"move", overlayPx(hx, hy)}});
     e.push_back(dump("hover"));
     e.push_back({{"click", overlayPx(hx, hy)}});
@@ -152,13 +151,13 @@ TEST(EditReplay, GuiInteractionsDoWhatTheySay) {
     e.push_back({{"click", widget("path.add")}});
     for (const char* key : {"w", "d"}) {
         e.push_back(novelMove);
-        e.push_back({{"key", key}, {"hold", 5}});
+        e.push_back({{"key", key}, {"hold", 2}});
         e.push_back({{"click", widget("path.add")}});
     }
     e.push_back(dump("keys3"));
     e.push_back({{"click", widget("path.key.0")}});
     e.push_back(novelMove);
-    e.push_back({{"key", "s"}, {"hold", 5}});
+    e.push_back({{"key", "s"}, {"hold", 2}});
     e.push_back({{"click", widget("path.move")}});
     e.push_back({{"click", widget("path.key.1")}});
     e.push_back({{"click", widget("path.delete")}});
@@ -171,12 +170,10 @@ TEST(EditReplay, GuiInteractionsDoWhatTheySay) {
     e.push_back(dump("saved"));
     typeInto(e, "package.save-path", package.string());
     e.push_back({{"click", widget("package.save-as")}});
-    e.push_back({{"wait", 2}});
     e.push_back(dump("overwrite"));
     e.push_back({{"click", widget("package.cancel")}});
     typeInto(e, "package.save-path", unwritable.string());
     e.push_back({{"click", widget("package.save-as")}});
-    e.push_back({{"wait", 2}});
     e.push_back(dump("unwritable"));
     e.push_back({{"click", widget("error.ok")}});
     const fs::path script = dir / "script.json";

@@ -148,9 +148,14 @@ std::optional<Eigen::Vector2d> ReplayPlayer::resolve(const ReplayTarget& t, cons
     switch (t.kind) {
         case ReplayTarget::Kind::Screen: return t.point;
         case ReplayTarget::Kind::Widget: {
+            // Only once it has stayed put for a frame: a window placed or auto-sized in its
+            // first frame (a popup) is drawn, and takes input, where it is from the second.
             const auto it = targets.widgets.find(t.name);
-            if (it == targets.widgets.end()) return std::nullopt;
+            const auto was = m_previous.widgets.find(t.name);
+            if (it == targets.widgets.end() || was == m_previous.widgets.end()) return std::nullopt;
             const ScreenRect& r = it->second;
+            const ScreenRect& p = was->second;
+            if (r.x0 != p.x0 || r.y0 != p.y0 || r.x1 != p.x1 || r.y1 != p.y1) return std::nullopt;
             return Eigen::Vector2d((r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2);
         }
         case ReplayTarget::Kind::Image: {
@@ -175,6 +180,12 @@ void ReplayPlayer::apply() {
 }
 
 Result<ReplayRequests> ReplayPlayer::step(int frame, const ScreenTargets& targets) {
+    Result<ReplayRequests> result = play(frame, targets);
+    m_previous = targets;
+    return result;
+}
+
+Result<ReplayRequests> ReplayPlayer::play(int frame, const ScreenTargets& targets) {
     ReplayRequests requests;
     ImGuiIO& io = ImGui::GetIO();
     if (m_next >= m_events.size() || m_events[m_next].frame > frame) {

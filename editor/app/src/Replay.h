@@ -19,7 +19,9 @@
 // Targets: {"panel": "overlay" | "novel", "image_px": [x, y]} — a pixel of the input view's
 // image or of the novel view's frame; {"widget": NAME} — the centre of a named widget (the
 // panels name theirs: "package.save-as", "path.add", "inspector.PLAN", ...); {"screen": [x, y]}.
-// A target not on screen yet (a popup's button) is waited for, up to 60 frames.
+// A widget is aimed at once it has been in the same place for two frames (a popup's button
+// is placed in its window's second frame); a target not on screen yet is waited for, up to
+// 60 frames.
 
 #include <filesystem>
 #include <map>
@@ -79,10 +81,12 @@ public:
     bool finished() const { return m_next >= m_events.size(); }
 
 private:
+    Result<ReplayRequests> play(int frame, const ScreenTargets& targets);
     std::optional<Eigen::Vector2d> resolve(const ReplayTarget& target, const ScreenTargets& targets) const;
     void apply();
 
     std::vector<ReplayEvent> m_events;
+    ScreenTargets m_previous;  // the frame before's, to see that a widget stays put
     size_t m_next = 0;
     int m_substep = 0;   // frames spent on the current event
     int m_waited = 0;    // frames its target has been missing
