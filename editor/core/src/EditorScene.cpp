@@ -8,8 +8,6 @@
 
 namespace tessera::editor {
 
-ibr::Camera cameraFromRecord(const format::CameraRecord& r) { return ibr::cameraFromRecord(r); }
-
 Result<std::unique_ptr<EditorScene>> EditorScene::open(const std::filesystem::path& path) {
     TESSERA_TRY(auto reader, format::PackageReader::open(path));
     std::unique_ptr<EditorScene> scene(new EditorScene(std::move(reader)));
@@ -17,7 +15,7 @@ Result<std::unique_ptr<EditorScene>> EditorScene::open(const std::filesystem::pa
     for (uint32_t v = 0; v < scene->m_reader.viewCount(); ++v) {
         TESSERA_TRY(auto record, scene->m_reader.camera(v));
         TESSERA_TRY(auto labels, scene->m_reader.labels(v));
-        scene->m_cameras.push_back(cameraFromRecord(record));
+        scene->m_cameras.push_back(ibr::cameraFromRecord(record));
         scene->m_records.push_back(std::move(record));
         scene->m_labels.push_back(std::move(labels));
     }

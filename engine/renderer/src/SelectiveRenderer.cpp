@@ -33,7 +33,7 @@ Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reade
             r.translation = t.at("translation").get<std::array<double, 3>>();
             out.push_back({t.at("name").get<std::string>(),
                            std::filesystem::path(t.value("image", std::string())),
-                           cameraFromRecord(r)});
+                           ibr::cameraFromRecord(r)});
         }
     } catch (const std::exception& e) {
         return makeError("{}: bad test_cameras metadata: {}", reader.name(), e.what());
@@ -59,7 +59,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
     for (uint32_t v = 0; v < r->m_reader->viewCount(); ++v) {
         TESSERA_TRY(auto cam, r->m_reader->camera(v));
-        r->m_views.push_back({cam.name, cameraFromRecord(cam)});
+        r->m_views.push_back({cam.name, ibr::cameraFromRecord(cam)});
         r->m_poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
     }
     TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));

@@ -49,20 +49,13 @@ Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint3
 
 }  // namespace
 
-ibr::Camera cameraFromRecord(const format::CameraRecord& r) {
-    ibr::Intrinsics k{r.fx, r.fy, r.cx, r.cy, int(r.width), int(r.height)};
-    return ibr::Camera::fromColmap(
-        k, Eigen::Quaterniond(r.rotation[0], r.rotation[1], r.rotation[2], r.rotation[3]),
-        Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2]));
-}
-
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
                                                const std::vector<uint8_t>* labelsOverride) {
     const std::string what = fmt::format("{}: view {}", reader.name(), view);
     auto data = std::make_shared<ViewData>();
     data->index = view;
     TESSERA_TRY(auto camera, reader.camera(view));
-    data->camera = cameraFromRecord(camera);
+    data->camera = ibr::cameraFromRecord(camera);
     data->width = camera.width;
     data->height = camera.height;
     TESSERA_TRY(auto image, reader.colourImage(view));

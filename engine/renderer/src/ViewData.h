@@ -18,6 +18,7 @@
 #include "tessera/core/Result.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/ibr/Camera.h"
+#include "tessera/ibr/PackageCamera.h"
 #include "tessera/ibr/Warp.h"
 
 namespace tessera::renderer {
@@ -58,8 +59,6 @@ struct ViewData {
     std::vector<SuperpixelDraw> draws;  // per superpixel
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
 };
-
-ibr::Camera cameraFromRecord(const format::CameraRecord& record);
 
 // Decodes view `view` of the package; errors name the package, the view and the problem.
 // `labels`, when given, replace the package's (one per superpixel). Thread-safe (the reader is).

@@ -55,6 +55,4 @@ private:
     mutable std::vector<std::optional<Error>> m_viewErrors;
 };
 
-ibr::Camera cameraFromRecord(const format::CameraRecord& record);
-
 }  // namespace tessera::editor
