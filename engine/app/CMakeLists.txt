@@ -11,6 +11,7 @@ add_library(tessera_viewer
   src/FlyCamera.cpp
   src/FramePresenter.cpp
   src/GpuContext.cpp
+  src/WindowedGpu.cpp
   src/Headless.cpp
   src/HeadlessPanel.cpp
   src/ImageInput.cpp

@@ -20,6 +20,7 @@
 #include "Replay.h"
 #include "StateDump.h"
 #include "ViewerOptions.h"
+#include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/editor/Pick.h"
 #include "tessera/ui/ImGuiLayer.h"
@@ -57,12 +58,7 @@ std::vector<uint8_t> downscale(const editor::ViewData& d, int width, int& height
     return out;
 }
 
-struct Gpu {
-    std::unique_ptr<vk::Window> window;
-    vk::Instance instance;
-    std::optional<vk::Surface> surface;
-    std::unique_ptr<vk::Device> device;
-};
+using Gpu = app::WindowedGpu;
 
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
@@ -463,21 +459,10 @@ Status Editor::run() {
 
 Status runEditorWindow(const EditorOptions& o) {
     TESSERA_TRY(const auto size, app::parseSize(o.size));
-    Gpu gpu;
-    TESSERA_TRY(auto extensions, vk::windowInstanceExtensions());
-    vk::WindowOptions windowOptions;
-    windowOptions.title = "tessera-edit " + o.package;
-    windowOptions.width = size.first;
-    windowOptions.height = size.second;
-    TESSERA_TRY(gpu.window, vk::Window::create(windowOptions));
     app::GpuContextOptions options;
     options.deviceIndex = o.device;
     options.validation = o.validation;
-    options.instanceExtensions = extensions;
-    TESSERA_TRY(gpu.instance, app::createInstance(options));
-    TESSERA_TRY(auto surface, gpu.window->createSurface(gpu.instance.handle()));
-    gpu.surface.emplace(std::move(surface));
-    TESSERA_TRY(gpu.device, app::createDevice(gpu.instance, options, gpu.surface->get()));
+    TESSERA_TRY(Gpu gpu, Gpu::open("tessera-edit " + o.package, size, options));
     vk::Device& device = *gpu.device;
     Status status;
     {

@@ -8,6 +8,7 @@
 #include "FramePresenter.h"
 #include "ImageOutput.h"
 #include "ViewerSession.h"
+#include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/ui/DebugPanel.h"
 #include "tessera/ui/FrameTimeGraph.h"
@@ -65,13 +66,6 @@ FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
     return in;
 }
 
-struct WindowedRun {
-    std::unique_ptr<vk::Window> window;
-    vk::Instance instance;
-    std::optional<vk::Surface> surface;
-    std::unique_ptr<vk::Device> device;
-};
-
 // Everything that lives on the device, destroyed before it.
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
@@ -91,7 +85,7 @@ Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
     return {};
 }
 
-Status loop(const ViewerOptions& o, WindowedRun& run, DeviceObjects& d) {
+Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     vk::Device& device = *run.device;
     renderer::RenderSettings settings;
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
@@ -197,21 +191,10 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
     if (!o.size.empty()) {
         TESSERA_TRY(size, parseSize(o.size));
     }
-    WindowedRun run;
-    TESSERA_TRY(auto extensions, vk::windowInstanceExtensions());
-    vk::WindowOptions windowOptions;
-    windowOptions.title = "tessera-view " + o.package;
-    windowOptions.width = size.first;
-    windowOptions.height = size.second;
-    TESSERA_TRY(run.window, vk::Window::create(windowOptions));
     GpuContextOptions gpu;
     gpu.deviceIndex = o.device;
     gpu.validation = o.validation;
-    gpu.instanceExtensions = extensions;
-    TESSERA_TRY(run.instance, createInstance(gpu));
-    TESSERA_TRY(auto surface, run.window->createSurface(run.instance.handle()));
-    run.surface.emplace(std::move(surface));
-    TESSERA_TRY(run.device, createDevice(run.instance, gpu, run.surface->get()));
+    TESSERA_TRY(WindowedGpu run, WindowedGpu::open("tessera-view " + o.package, size, gpu));
     vk::Device& device = *run.device;
 
     Status status;
