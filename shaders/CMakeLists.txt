@@ -7,6 +7,9 @@ tessera_add_shaders(tessera_shaders
   warp.vert
   warp.frag
   blend.comp
-  pullpush.comp
+  fill_pull.comp
+  fill_pull_output.comp
+  fill_push.comp
+  fill_output.comp
 )
 add_library(tessera::shaders ALIAS tessera_shaders)

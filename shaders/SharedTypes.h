@@ -15,9 +15,6 @@ using uvec4 = std::array<uint32_t, 4>;
 #endif
 
 TESSERA_CONST kMaxLayers = 4;
-TESSERA_CONST kFillModePull = 0;
-TESSERA_CONST kFillModePush = 1;
-TESSERA_CONST kFillModeOutput = 2;  // the output's holes from the half-size level
 
 // One input view as a layer sees it: world -> its pixels (rows of K [R | t]).
 struct LayerCamera {

@@ -1,10 +1,11 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
-// tolerance of the nearest one, ULR weights (ibr/BlendWeights.h, mirrored line by line)
-// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes, and
-// writes the first pull-push level (half size) from its tile in shared memory, so the full-size
-// premultiplied level is never stored. Storage images, not samplers: on lavapipe an imageLoad
-// costs about a sixth of a texelFetch through a sampler.
+// tolerance of the nearest one, ULR weights (ibr/BlendWeights.h: the same ranks and weights)
+// mix them. Writes the output (alpha 1 where covered, 0 at holes) and counts the holes;
+// pullpush.comp pulls its first level from the output. Storage images, not samplers: on
+// lavapipe an imageLoad costs about a sixth of a texelFetch through a sampler. No shared
+// memory and no barrier: on lavapipe a barrier turns the shader into coroutines, and pulling
+// the half-size level from a shared tile cost 43 of the 123 ms this pass took at 1280x720.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
@@ -12,12 +13,8 @@ layout(local_size_x = 16, local_size_y = 16) in;
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
-layout(set = 0, binding = 3, rgba16f) uniform writeonly image2D level1;  // half size
-layout(set = 0, binding = 4, std430) buffer Holes { uint holes; };  // pixels nothing covers
-layout(set = 0, binding = 5, rgba8) uniform writeonly image2D outputImage;
-
-shared vec4 tile[16][16];  // premultiplied colour, alpha = coverage (0 or 1)
-shared uint tileHoles;
+layout(set = 0, binding = 3, std430) buffer Holes { uint holes; };  // pixels nothing covers
+layout(set = 0, binding = 4, rgba8) uniform writeonly image2D outputImage;
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -29,6 +26,12 @@ float blendPenalty(vec3 point, vec3 inputCentre, vec3 novelCentre, float resolut
     if (di > 0.0 && dn > 0.0) angle = acos(clamp(dot(toInput, toNovel) / (di * dn), -1.0, 1.0));
     float resolution = di > 0.0 ? max(0.0, di - dn) / di : 0.0;
     return angle + resolutionWeight * resolution;
+}
+
+// 1 where candidate j (penalty pj) ranks before each candidate in (penalty, index) order.
+vec4 before(float pj, int j, vec4 pen) {
+    vec4 tie = vec4(equal(vec4(pj), pen)) * vec4(greaterThan(ivec4(0, 1, 2, 3), ivec4(j)));
+    return min(vec4(lessThan(vec4(pj), pen)) + tie, vec4(1.0));
 }
 
 // The blended colour of pixel p, alpha 1; alpha 0 where no layer covers it.
@@ -54,51 +57,44 @@ vec4 blendPixel(ivec2 p) {
                     dot(frame.novelRay2.xyz, pix));
     vec3 point = frame.novelCentre.xyz + nearest * ray;
     float limit = nearest * (1.0 + frame.blend.x);
-    // Candidates pass the soft depth test; the others get an infinite penalty.
+    // Candidates pass the soft depth test; the others get an infinite penalty. Written as
+    // vector selects, not branches and indexed loops: on lavapipe that halves the blend.
     const float kNone = 1e30;
-    vec4 pen = vec4(kNone);
-    int n = 0;
-    for (int i = 0; i < kMaxLayers; ++i) {
-        if (colour[i].a > 0.0 && depth[i] <= limit) {
-            pen[i] = blendPenalty(point, frame.layers[i].centre.xyz, frame.novelCentre.xyz,
-                                  frame.blend.y);
-            ++n;
-        }
-    }
+    bvec4 valid = bvec4(colour[0].a > 0.0 && depth[0] <= limit, colour[1].a > 0.0 && depth[1] <= limit,
+                        colour[2].a > 0.0 && depth[2] <= limit, colour[3].a > 0.0 && depth[3] <= limit);
+    vec4 pen = vec4(blendPenalty(point, frame.layers[0].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
+                    blendPenalty(point, frame.layers[1].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
+                    blendPenalty(point, frame.layers[2].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
+                    blendPenalty(point, frame.layers[3].centre.xyz, frame.novelCentre.xyz, frame.blend.y));
+    pen = mix(vec4(kNone), pen, valid);
+    vec4 validF = vec4(valid);
+    int n = int(dot(validF, vec4(1.0)));
     // blendWeights(pen, n, k) without sorting: a candidate's rank is the number of
     // candidates before it in (penalty, index) order, the same order as the C++ sort.
     int k = clamp(int(frame.blend.z), 1, n);
+    const ivec4 index = ivec4(0, 1, 2, 3);
     ivec4 rank = ivec4(0);
-    float worst = 0.0;
-    for (int i = 0; i < kMaxLayers; ++i) {
-        if (pen[i] >= kNone) {
-            rank[i] = kMaxLayers;
-            continue;
-        }
-        worst = max(worst, pen[i]);
-        for (int j = 0; j < kMaxLayers; ++j)
-            if (pen[j] < kNone && (pen[j] < pen[i] || (pen[j] == pen[i] && j < i))) ++rank[i];
-    }
-    float thresh = worst + 1e-3;
-    float best = kNone;
-    for (int i = 0; i < kMaxLayers; ++i) {
-        if (k < n && rank[i] == k) thresh = pen[i];
-        if (rank[i] == 0) best = pen[i];
-    }
-    vec4 w = vec4(0.0);
-    for (int i = 0; i < kMaxLayers; ++i)
-        if (rank[i] < k) w[i] = thresh > 0.0 ? max(0.0, 1.0 - pen[i] / thresh) : 0.0;
+    rank += ivec4(before(pen.x, 0, pen)) * int(valid.x);
+    rank += ivec4(before(pen.y, 1, pen)) * int(valid.y);
+    rank += ivec4(before(pen.z, 2, pen)) * int(valid.z);
+    rank += ivec4(before(pen.w, 3, pen)) * int(valid.w);
+    rank = mix(ivec4(kMaxLayers), rank, valid);
+    vec4 penValid = pen * validF;  // 0 for the others
+    float worst = max(max(penValid.x, penValid.y), max(penValid.z, penValid.w));
+    vec4 atK = vec4(equal(rank, ivec4(k)));
+    float thresh = k < n ? dot(atK, penValid) : worst + 1e-3;
+    float best = dot(vec4(equal(rank, ivec4(0))), penValid);
+    vec4 chosen = vec4(lessThan(rank, ivec4(k)));
+    vec4 w = thresh > 0.0 ? chosen * max(vec4(0.0), 1.0 - penValid / thresh) : vec4(0.0);
     float sum = w.x + w.y + w.z + w.w;
     if (!(sum > 0.0)) {
-        for (int i = 0; i < kMaxLayers; ++i) w[i] = rank[i] < k && pen[i] == best ? 1.0 : 0.0;
+        w = chosen * vec4(equal(pen, vec4(best)));
         sum = w.x + w.y + w.z + w.w;
     }
     w /= sum;
     vec3 rgb = w.x * colour[0].rgb + w.y * colour[1].rgb + w.z * colour[2].rgb +
                w.w * colour[3].rgb;
-    int bestLayer = 0;
-    for (int i = 0; i < kMaxLayers; ++i)
-        if (rank[i] == 0) bestLayer = i;
+    int bestLayer = rank.y == 0 ? 1 : rank.z == 0 ? 2 : rank.w == 0 ? 3 : 0;
     if (frame.blend.w > 0.5) {
         int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
         rgb = mix(rgb, kTint[label], 0.6);
@@ -108,34 +104,8 @@ vec4 blendPixel(ivec2 p) {
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    ivec2 l = ivec2(gl_LocalInvocationID.xy);
-    ivec2 size = ivec2(frame.viewport.xy);
-    if (l == ivec2(0)) tileHoles = 0u;
-    barrier();
-    // Every invocation reaches the barriers; those outside the image only skip the work.
-    bool inside = all(lessThan(p, size));
-    vec4 c = inside ? blendPixel(p) : vec4(0.0);
-    if (inside) {
-        imageStore(outputImage, p, c);
-        if (c.a == 0.0) atomicAdd(tileHoles, 1u);
-    }
-    tile[l.y][l.x] = c;
-    barrier();
-    if (l == ivec2(0) && tileHoles > 0u) atomicAdd(holes, tileHoles);
-    // Pull the half-size level: the 2x2 texels below, the image's last row and column
-    // repeated at an odd size (as pullpush.comp's pull does for the coarser levels).
-    if (all(lessThan(l, ivec2(8)))) {
-        ivec2 q = ivec2(gl_WorkGroupID.xy) * 8 + l;
-        if (all(lessThan(q, (size + 1) / 2))) {
-            ivec2 last = min(ivec2(15), size - 1 - ivec2(gl_WorkGroupID.xy) * 16);
-            vec4 sum = vec4(0.0);
-            for (int dy = 0; dy < 2; ++dy)
-                for (int dx = 0; dx < 2; ++dx) {
-                    ivec2 t = min(2 * l + ivec2(dx, dy), last);
-                    sum += tile[t.y][t.x];
-                }
-            float a = min(1.0, sum.a);
-            imageStore(level1, q, sum.a > 0.0 ? vec4(sum.rgb * (a / sum.a), a) : vec4(0.0));
-        }
-    }
+    if (any(greaterThanEqual(p, ivec2(frame.viewport.xy)))) return;
+    vec4 c = blendPixel(p);
+    imageStore(outputImage, p, c);
+    if (c.a == 0.0) atomicAdd(holes, 1u);
 }

@@ -179,7 +179,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into the output and the first (half-size) level, counting the holes.
+    // Blend into the output, counting the holes.
     m_timer->begin(cmd, kTimerBlend);
     vkCmdFillBuffer(cmd, m_holeCounters[slot].get(), 0, sizeof(uint32_t), 0);
     vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
@@ -197,25 +197,25 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                       {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
     m_timer->end(cmd, kTimerBlend);
 
-    // Pull-push: pull up the levels, push down to level 0, then fill the output's holes.
+    // Pull-push: pull level 0 from the output and up the levels, push down to level 0, then
+    // fill the output's holes.
     m_timer->begin(cmd, kTimerFill);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fill.get());
-    auto dispatch = [&](VkDescriptorSet set, int fillMode, VkExtent2D size) {
+    auto dispatch = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set,
+                        VkExtent2D size) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fillLayout.get(), 0, 1,
                                 &set, 0, nullptr);
-        const std::array<uint32_t, 4> push{uint32_t(fillMode), 0, 0, 0};
-        vkCmdPushConstants(cmd, p.fillLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
-                           push.data());
         vkCmdDispatch(cmd, groups(size.width), groups(size.height), 1);
         computeBarrier(cmd);
     };
     const size_t levels = t.levels.size();
     if (settings.fillHoles) {
+        dispatch(p.fillPullOutput, t.outputFillSet, t.levels[0].desc.extent);
         for (size_t i = 0; i + 1 < levels; ++i)
-            dispatch(t.fillSets[i], gpu::kFillModePull, t.levels[i + 1].desc.extent);
+            dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)
-            dispatch(t.fillSets[i], gpu::kFillModePush, t.levels[i].desc.extent);
-        dispatch(t.outputFillSet, gpu::kFillModeOutput, extent);
+            dispatch(p.fillPush, t.fillSets[i], t.levels[i].desc.extent);
+        dispatch(p.fillOutput, t.outputFillSet, extent);
     }
     m_timer->end(cmd, kTimerFill);
     vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,

@@ -70,7 +70,7 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                             slots * (2 * gpu::kMaxLayers + 2) + 3 * (levels + 1)}};
+                             slots * (2 * gpu::kMaxLayers + 1) + 3 * (levels + 1)}};
     TESSERA_TRY(t.pool,
                 vk::createDescriptorPool(device, slots + levels + 1, sizes, "frame targets"));
     std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
@@ -78,8 +78,6 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         colours[i] = {VK_NULL_HANDLE, t.layers[i].colour.view.get(), VK_IMAGE_LAYOUT_GENERAL};
         depths[i] = {VK_NULL_HANDLE, t.layers[i].depthOut.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     }
-    const VkDescriptorImageInfo level0{VK_NULL_HANDLE, t.levels[0].view.get(),
-                                       VK_IMAGE_LAYOUT_GENERAL};
     const VkDescriptorImageInfo out{VK_NULL_HANDLE, t.output.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     for (uint32_t s = 0; s < slots; ++s) {
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
@@ -94,20 +92,19 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         u.pBufferInfo = &ubo;
         const VkDescriptorBufferInfo counter{holeCounters[s].get(), 0, sizeof(uint32_t)};
         VkWriteDescriptorSet h = u;
-        h.dstBinding = 4;
+        h.dstBinding = 3;
         h.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         h.pBufferInfo = &counter;
         const std::array writes{
             u,
             imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
             imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers),
-            imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &level0, 1), h,
-            imageWrite(set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
+            h, imageWrite(set, 4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }
-    // Sets 0 .. levels - 1: fine = level i, coarse = level i + 1; the last: coarse = level 0
-    // for the output pass.
+    // Sets 0 .. levels - 1: fine = level i, coarse = level i + 1; the last: coarse = level 0,
+    // for pulling level 0 from the output and for filling the output's holes from it.
     for (uint32_t i = 0; i <= levels; ++i) {
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
                                                         pipelines.fillSet.get()));

@@ -89,8 +89,9 @@ VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, uint
 }  // namespace
 
 Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
-    // blend.comp and pullpush.comp run 16x16 workgroups (the blend pulls its tile in shared
-    // memory); Vulkan only promises 128 invocations, every desktop GPU and lavapipe give 1024.
+    // blend.comp and the fill_*.comp run 16x16 workgroups (on lavapipe fewer, larger
+    // workgroups cost less per pixel); Vulkan only promises 128 invocations, every desktop GPU
+    // and lavapipe give 1024.
     constexpr uint32_t kWorkgroupInvocations = 16 * 16;
     const VkPhysicalDeviceLimits& limits = device.properties().limits;
     if (limits.maxComputeWorkGroupInvocations < kWorkgroupInvocations ||
@@ -116,9 +117,8 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
         binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, compute),
         binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
         binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
-        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
-        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute),
-        binding(5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute),
+        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
@@ -132,8 +132,7 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     const std::array blendSets{p.blendSet.get()};
     TESSERA_TRY(p.blendLayout, vk::createPipelineLayout(device, blendSets, {}, "blend layout"));
     const std::array fillSets{p.fillSet.get()};
-    const std::array fillPush{VkPushConstantRange{compute, 0, 16}};
-    TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, fillPush, "fill layout"));
+    TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, {}, "fill layout"));
 
     vk::GraphicsPipelineDesc desc;
     desc.layout = p.layerLayout.get();
@@ -156,8 +155,16 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.warp, vk::createGraphicsPipeline(device, desc, "warp pipeline"));
     TESSERA_TRY(p.blend, vk::createComputePipeline(device, p.blendLayout.get(), shaders::blend_comp,
                                                    "blend pipeline"));
-    TESSERA_TRY(p.fill, vk::createComputePipeline(device, p.fillLayout.get(),
-                                                  shaders::pullpush_comp, "pull-push pipeline"));
+    TESSERA_TRY(p.fillPull, vk::createComputePipeline(device, p.fillLayout.get(),
+                                                      shaders::fill_pull_comp, "pull pipeline"));
+    TESSERA_TRY(p.fillPullOutput,
+                vk::createComputePipeline(device, p.fillLayout.get(), shaders::fill_pull_output_comp,
+                                          "pull from output pipeline"));
+    TESSERA_TRY(p.fillPush, vk::createComputePipeline(device, p.fillLayout.get(),
+                                                      shaders::fill_push_comp, "push pipeline"));
+    TESSERA_TRY(p.fillOutput,
+                vk::createComputePipeline(device, p.fillLayout.get(), shaders::fill_output_comp,
+                                          "fill output pipeline"));
     TESSERA_TRY(p.linearSampler, vk::createSampler(device, VK_FILTER_LINEAR,
                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f,
                                                    "linear sampler"));

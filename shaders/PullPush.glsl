@@ -1,0 +1,27 @@
+// Pull-push hole filling (ALGORITHMS.md "Hole filling") over a chain of half-size levels:
+// premultiplied colour, alpha = coverage. One shader per step (fill_pull*.comp,
+// fill_push.comp, fill_output.comp), each image readonly or writeonly where it can be: on
+// lavapipe one shader holding every step behind a mode switch, its images read-write, took
+// 51 ms for the output step at 1280x720 where the step's own shader takes 30.
+layout(local_size_x = 16, local_size_y = 16) in;
+
+// Pull: the mean colour of the covered texels in a 2x2 block, alpha saturated at 1.
+vec4 pulled(vec4 sum) {
+    float a = min(1.0, sum.a);
+    return sum.a > 0.0 ? vec4(sum.rgb * (a / sum.a), a) : vec4(0.0);
+}
+
+#ifdef PULL_PUSH_COARSE
+// Push: the coarse level bilinearly at the centre of fine texel p. The including shader
+// declares the image PULL_PUSH_COARSE names before the include.
+vec4 coarseAt(ivec2 q) {
+    return imageLoad(PULL_PUSH_COARSE, clamp(q, ivec2(0), imageSize(PULL_PUSH_COARSE) - 1));
+}
+vec4 upsampled(ivec2 p) {
+    vec2 f = (vec2(p) + 0.5) * 0.5 - 0.5;
+    ivec2 q = ivec2(floor(f));
+    vec2 t = f - vec2(q);
+    return mix(mix(coarseAt(q), coarseAt(q + ivec2(1, 0)), t.x),
+               mix(coarseAt(q + ivec2(0, 1)), coarseAt(q + ivec2(1, 1)), t.x), t.y);
+}
+#endif
