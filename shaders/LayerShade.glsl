@@ -8,7 +8,7 @@ void shadeLayer(vec2 src, uint id, float depth) {
     ivec2 texel = ivec2(floor(src));
     ivec2 size = ivec2(cam.size.xy);
     if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, size))) discard;
-    if (texelFetch(viewLabels, texel, 0).r != id) discard;
+    if (imageLoad(viewLabels, texel).r != id) discard;
     outColour = vec4(texture(viewImage, src * cam.size.zw).rgb, float(push.params.z) * 0.25);
     outDepth = depth;
 }

@@ -110,7 +110,7 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.frameSet, vk::createDescriptorSetLayout(device, frameBindings, "frame set"));
     const std::array viewBindings{
         binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
-        binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
+        binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
         binding(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT)};
     TESSERA_TRY(p.viewSet, vk::createDescriptorSetLayout(device, viewBindings, "view set"));
     const std::array blendBindings{
@@ -168,9 +168,6 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.linearSampler, vk::createSampler(device, VK_FILTER_LINEAR,
                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f,
                                                    "linear sampler"));
-    TESSERA_TRY(p.nearestSampler, vk::createSampler(device, VK_FILTER_NEAREST,
-                                                    VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f,
-                                                    "nearest sampler"));
     return p;
 }
 

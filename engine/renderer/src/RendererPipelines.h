@@ -23,13 +23,13 @@ struct RendererPipelines {
     vk::Owned<VkRenderPass> clearPass;  // planar batches: clears, ends GENERAL (blend loads)
     vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
     vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
-    vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image, 1 labels, 2 quads
+    vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image (sampled), 1 labels (storage), 2 quads
     vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 holes, 4 output
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend;
     vk::Owned<VkPipeline> fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
-    vk::Owned<VkSampler> linearSampler, nearestSampler;
+    vk::Owned<VkSampler> linearSampler;  // the views' images
 
     static Result<RendererPipelines> create(vk::Device& device);
 };

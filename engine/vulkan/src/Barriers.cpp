@@ -8,8 +8,8 @@ StageAccess layoutUsage(VkImageLayout layout) {
     switch (layout) {
         case VK_IMAGE_LAYOUT_UNDEFINED:
             return {VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0};
-        case VK_IMAGE_LAYOUT_GENERAL:
-            return {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+        case VK_IMAGE_LAYOUT_GENERAL:  // storage images: compute, and the layers' label maps
+            return {VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
         case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
             return {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
