@@ -3,7 +3,9 @@
 // fill_push.comp, fill_output.comp), each image readonly or writeonly where it can be: on
 // lavapipe one shader holding every step behind a mode switch, its images read-write, took
 // 51 ms for the output step at 1280x720 where the step's own shader takes 30.
-layout(local_size_x = 16, local_size_y = 16) in;
+#include "SharedTypes.h"
+
+layout(local_size_x = kFillTile, local_size_y = kFillTile) in;
 
 // Pull: the mean colour of the covered texels in a 2x2 block, alpha saturated at 1.
 vec4 pulled(vec4 sum) {

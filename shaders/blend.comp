@@ -1,7 +1,8 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h: the same ranks and weights)
-// mix them. Writes the output (alpha 1 where covered, 0 at holes) and counts the holes;
+// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes and lists
+// the tiles that hold one;
 // fill_pull_output.comp pulls the first pull-push level from it. Storage images, not samplers: on
 // lavapipe an imageLoad costs about a sixth of a texelFetch through a sampler. No shared
 // memory and no barrier: on lavapipe a barrier turns the shader into coroutines, and pulling
@@ -9,12 +10,13 @@
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = kFillTile, local_size_y = kFillTile) in;  // one output tile
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
 layout(set = 0, binding = 3, std430) buffer Holes { uint holes; };  // pixels nothing covers
 layout(set = 0, binding = 4, rgba8) uniform writeonly image2D outputImage;
+layout(set = 0, binding = 5, std430) buffer HoleTiles { uvec4 dispatchHoleTiles; uint tileWords[]; };
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -107,5 +109,12 @@ void main() {
     if (any(greaterThanEqual(p, ivec2(frame.viewport.xy)))) return;
     vec4 c = blendPixel(p);
     imageStore(outputImage, p, c);
-    if (c.a == 0.0) atomicAdd(holes, 1u);
+    if (c.a == 0.0) {
+        atomicAdd(holes, 1u);
+        // The tile's first hole lists it (SharedTypes.h kFillTile) for the output fill.
+        ivec2 tiles = (ivec2(frame.viewport.xy) + kFillTile - 1) / kFillTile;
+        uint tile = uint((p.y / kFillTile) * tiles.x + p.x / kFillTile);
+        if (atomicExchange(tileWords[tile], 1u) == 0u)
+            tileWords[uint(tiles.x * tiles.y) + atomicAdd(dispatchHoleTiles.x, 1u)] = tile;
+    }
 }

@@ -26,7 +26,8 @@ constexpr float kDepthTolerance = 0.3f;
 constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
 constexpr float kBlendViews = 2.0f;        // Chaurasia blends the two best
 
-uint32_t groups(uint32_t n) { return (n + 15) / 16; }  // 16x16 workgroups
+// The compute shaders' workgroups are kFillTile x kFillTile.
+uint32_t groups(uint32_t n) { return (n + gpu::kFillTile - 1) / gpu::kFillTile; }
 
 void computeBarrier(VkCommandBuffer cmd) {
     vk::memoryBarrier(cmd,
@@ -179,13 +180,23 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into the output, counting the holes.
+    // Blend into the output, counting the holes and listing the tiles that hold one.
     m_timer->begin(cmd, kTimerBlend);
+    const vk::StageAccess computeUse{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+    const vk::StageAccess transferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
     vkCmdFillBuffer(cmd, m_holeCounters[slot].get(), 0, sizeof(uint32_t), 0);
-    vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
-                      {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT},
-                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT});
+    vk::bufferBarrier(cmd, m_holeCounters[slot].get(), transferWrite, computeUse);
+    // The tile list's header: an empty dispatch of 1x1 groups; the flags: no tile listed.
+    // (After the last frame's output fill read them.)
+    vk::bufferBarrier(cmd, t.holeTiles.get(),
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                       0},
+                      transferWrite);
+    const std::array<uint32_t, gpu::kHoleTilesHeaderWords> header{0, 1, 1, 0};
+    vkCmdUpdateBuffer(cmd, t.holeTiles.get(), 0, sizeof(header), header.data());
+    vkCmdFillBuffer(cmd, t.holeTiles.get(), sizeof(header), VkDeviceSize(t.tileCount) * 4, 0);
+    vk::bufferBarrier(cmd, t.holeTiles.get(), transferWrite, computeUse);
     m_slotPixels[slot] = uint64_t(extent.width) * extent.height;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blend.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blendLayout.get(), 0, 1,
@@ -200,11 +211,14 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     // Pull-push: pull level 0 from the output and up the levels, push down to level 0, then
     // fill the output's holes.
     m_timer->begin(cmd, kTimerFill);
-    auto dispatch = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set,
-                        VkExtent2D size) {
+    auto bind = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.fillLayout.get(), 0, 1,
                                 &set, 0, nullptr);
+    };
+    auto dispatch = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set,
+                        VkExtent2D size) {
+        bind(pipeline, set);
         vkCmdDispatch(cmd, groups(size.width), groups(size.height), 1);
         computeBarrier(cmd);
     };
@@ -215,7 +229,14 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
             dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)
             dispatch(p.fillPush, t.fillSets[i], t.levels[i].desc.extent);
-        dispatch(p.fillOutput, t.outputFillSet, extent);
+        // The output's holes: one workgroup per listed tile.
+        vk::bufferBarrier(cmd, t.holeTiles.get(),
+                          {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
+                          {VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT});
+        bind(p.fillOutput, t.outputFillSet);
+        vkCmdDispatchIndirect(cmd, t.holeTiles.get(), 0);
+        computeBarrier(cmd);
     }
     m_timer->end(cmd, kTimerFill);
     vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,

@@ -64,11 +64,21 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                                           "renderer output"));
 
+    const uint32_t tile = gpu::kFillTile;
+    t.tileCount = ((extent.width + tile - 1) / tile) * ((extent.height + tile - 1) / tile);
+    const VkDeviceSize tileBytes = (gpu::kHoleTilesHeaderWords + 2 * VkDeviceSize(t.tileCount)) * 4;
+    TESSERA_TRY(t.holeTiles, vk::createBuffer(device, tileBytes,
+                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                              vk::MemoryUsage::GpuOnly, "hole tiles"));
+    const VkDescriptorBufferInfo tiles{t.holeTiles.get(), 0, VK_WHOLE_SIZE};
+
     const auto slots = uint32_t(uniforms.size());
     const auto levels = uint32_t(t.levels.size());
     const std::array sizes{
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * slots + levels + 1},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                              slots * (2 * gpu::kMaxLayers + 1) + 3 * (levels + 1)}};
     TESSERA_TRY(t.pool,
@@ -95,11 +105,14 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         h.dstBinding = 3;
         h.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         h.pBufferInfo = &counter;
+        VkWriteDescriptorSet ht = h;
+        ht.dstBinding = 5;
+        ht.pBufferInfo = &tiles;
         const std::array writes{
             u,
             imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
             imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers),
-            h, imageWrite(set, 4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
+            h, imageWrite(set, 4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1), ht};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }
@@ -114,9 +127,17 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                          VK_IMAGE_LAYOUT_GENERAL};
         const VkDescriptorImageInfo coarse{VK_NULL_HANDLE, t.levels[coarseLevel].view.get(),
                                            VK_IMAGE_LAYOUT_GENERAL};
+        VkWriteDescriptorSet tileWrite{};
+        tileWrite.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        tileWrite.dstSet = set;
+        tileWrite.dstBinding = 3;
+        tileWrite.descriptorCount = 1;
+        tileWrite.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        tileWrite.pBufferInfo = &tiles;
         const std::array writes{imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &fine, 1),
                                 imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &coarse, 1),
-                                imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1)};
+                                imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1),
+                                tileWrite};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         if (i < levels)
             t.fillSets.push_back(set);

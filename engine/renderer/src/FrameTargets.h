@@ -1,7 +1,7 @@
 #pragma once
 // The per-size GPU targets of a frame, reused frame to frame and recreated when the output
 // size changes: 4 layers (colour, novel depth, depth buffer + framebuffer), the pull-push
-// level chain, the output image, and the descriptor sets of the blend (one per frame slot,
+// level chain, the output image, the list of its tiles with holes, and the descriptor sets of the blend (one per frame slot,
 // each with its own uniform buffer) and of the fill (one per level).
 
 #include <array>
@@ -23,6 +23,8 @@ struct FrameTargets {
     std::array<Layer, gpu::kMaxLayers> layers;
     std::vector<vk::Image> levels;  // pull-push levels: 0 at half size, each next one half
     vk::Image output;
+    vk::Buffer holeTiles;  // the output's tiles with a hole (SharedTypes.h kFillTile)
+    uint32_t tileCount = 0;
     bool initialised = false;  // levels and output moved out of UNDEFINED
     vk::Owned<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> blendSets;  // per frame slot

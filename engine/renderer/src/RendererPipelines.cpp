@@ -118,11 +118,13 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
         binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
         binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
         binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute),
-        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
+        binding(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
-                                  binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute)};
+                                  binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
+                                  binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
     TESSERA_TRY(p.fillSet, vk::createDescriptorSetLayout(device, fillBindings, "fill set"));
 
     const std::array layerSets{p.frameSet.get(), p.viewSet.get()};

@@ -24,8 +24,8 @@ struct RendererPipelines {
     vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
     vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
     vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image (sampled), 1 labels (storage), 2 quads
-    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 holes, 4 output
-    vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output
+    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 holes, 4 output, 5 hole tiles
+    vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output, 3 hole tiles
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend;
     vk::Owned<VkPipeline> fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
