@@ -12,6 +12,7 @@ add_library(tessera_viewer
   src/FramePresenter.cpp
   src/GpuContext.cpp
   src/WindowedGpu.cpp
+  src/WindowFrames.cpp
   src/Headless.cpp
   src/HeadlessPanel.cpp
   src/ImageInput.cpp

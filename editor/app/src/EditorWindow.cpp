@@ -13,21 +13,19 @@
 #include "EditorOptions.h"
 #include "EditorPanels.h"
 #include "EditorState.h"
-#include "FramePresenter.h"
 #include "GpuContext.h"
 #include "GpuImages.h"
 #include "ImageOutput.h"
 #include "Replay.h"
 #include "StateDump.h"
 #include "ViewerOptions.h"
+#include "WindowFrames.h"
 #include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/editor/Pick.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/VulkanCheck.h"
-#include "tessera/vulkan/FrameRing.h"
-#include "tessera/vulkan/window/Swapchain.h"
 #include "tessera/vulkan/window/Window.h"
 
 namespace tessera::edit {
@@ -62,11 +60,7 @@ using Gpu = app::WindowedGpu;
 
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
-    std::optional<vk::Swapchain> swapchain;
-    std::optional<vk::FrameRing> frames;
-    std::optional<app::FramePresenter> presenter;
-    std::vector<vk::Owned<VkSemaphore>> acquired;
-    std::unique_ptr<ui::ImGuiLayer> ui;
+    std::unique_ptr<app::WindowFrames> window;
     Canvas canvas;
     GpuPicture overlay;
     std::map<uint32_t, GpuPicture> thumbnails;
@@ -348,14 +342,13 @@ Status Editor::run() {
             m_overlayBuilt = false;
         }
 
-        TESSERA_TRY(vk::Frame frame, m_d.frames->begin());
-        TESSERA_TRY(auto image, m_d.swapchain->acquire(m_d.acquired[frame.slot].get()));
-        bool recreate = !image.has_value() || m_gpu.window->takeResized();
-        if (image) {
-            const VkExtent2D extent = m_d.swapchain->extent();
+        app::WindowFrames& wf = *m_d.window;
+        TESSERA_TRY(app::WindowFrame frame, wf.begin());
+        if (frame.image) {
+            const VkExtent2D extent = frame.extent;
             ReplayRequests requests;
             Status replayed;
-            m_d.ui->beginFrame([&] {
+            wf.ui().beginFrame([&] {
                 if (!player) return;
                 auto step = player->step(framesDone, m_targets);
                 if (step) requests = std::move(step).value();
@@ -402,34 +395,27 @@ Status Editor::run() {
             }
             const std::vector<Blit> list = blits(out);
             TESSERA_CHECK(m_d.canvas.record(device, frame.cmd, extent, list));
-            m_d.presenter->beginFrame(frame.cmd, *m_d.swapchain, *image, m_d.canvas.image(), extent);
-            m_d.ui->render(frame.cmd);
-            m_d.presenter->endFrame(frame.cmd);
+            wf.recordPresent(frame, m_d.canvas.image(), extent);
             const bool lastFrame = player ? (player->finished() || !replayed.ok())
                                           : screenshot && framesDone + 1 >= m_o.screenshotFrames;
             std::string shot = requests.screenshot;
             if (lastFrame && screenshot) shot = m_o.screenshot;
-            if (!shot.empty()) TESSERA_CHECK(m_d.presenter->recordScreenshot(frame.cmd, *m_d.swapchain, *image));
-            const VkSemaphore wait[] = {m_d.acquired[frame.slot].get()};
-            const VkPipelineStageFlags stages[] = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT};
-            const VkSemaphore signal[] = {m_d.swapchain->renderFinished(*image)};
-            TESSERA_CHECK(m_d.frames->submit(wait, stages, signal));
-            TESSERA_TRY(bool shown, m_d.swapchain->present(*image));
-            recreate = recreate || !shown;
+            if (!shot.empty()) TESSERA_CHECK(wf.recordScreenshot(frame));
+            TESSERA_CHECK(wf.submit(frame));
             ++framesDone;
             if (!requests.dump.empty()) TESSERA_CHECK(writeStateJson(requests.dump, m_s, dumpContext(framesDone)));
             if (!shot.empty()) {
-                TESSERA_CHECK(m_d.frames->waitAll());
-                TESSERA_TRY(auto pixels, m_d.presenter->screenshotPixels());
+                TESSERA_CHECK(wf.waitAll());
+                TESSERA_TRY(auto pixels, wf.screenshotPixels());
                 TESSERA_CHECK(app::writePng(shot, int(extent.width), int(extent.height), pixels));
                 logInfo("screenshot: {} ({}x{}, {} frames)", shot, extent.width, extent.height, framesDone);
             }
             if (!replayed) {
-                TESSERA_CHECK(m_d.frames->waitAll());
+                TESSERA_CHECK(wf.waitAll());
                 return replayed;
             }
             if (lastFrame || out.quit) {
-                TESSERA_CHECK(m_d.frames->waitAll());
+                TESSERA_CHECK(wf.waitAll());
                 if (lastFrame && screenshot) {
                     logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0,
                             m_overlayRect.y0, m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0,
@@ -440,16 +426,11 @@ Status Editor::run() {
                 break;
             }
         } else {
-            TESSERA_CHECK(m_d.frames->submit());
+            TESSERA_CHECK(wf.submit(frame));
         }
-        if (recreate && !m_gpu.window->minimised()) {
-            TESSERA_CHECK(m_d.frames->waitAll());
-            TESSERA_CHECK(m_d.swapchain->recreate(m_gpu.window->framebufferExtent()));
-            TESSERA_CHECK(m_d.presenter->rebuild(*m_d.swapchain));
-            m_d.ui->setImageCount(m_d.swapchain->imageCount());
-        }
+        TESSERA_CHECK(wf.recreateIfNeeded(frame));
     }
-    TESSERA_CHECK(m_d.frames->waitAll());
+    TESSERA_CHECK(m_d.window->waitAll());
     if (!m_o.dumpState.empty()) TESSERA_CHECK(writeStateJson(m_o.dumpState, m_s, dumpContext(framesDone)));
     if (openFailed && screenshot) return makeError("{}: could not be opened (the error dialog is in the screenshot)", m_o.package);
     return {};
@@ -467,23 +448,12 @@ Status runEditorWindow(const EditorOptions& o) {
     Status status;
     {
         DeviceObjects d;
-        TESSERA_TRY(auto swapchain, vk::Swapchain::create(device, gpu.surface->get(), gpu.window->framebufferExtent(), {}));
-        d.swapchain.emplace(std::move(swapchain));
-        TESSERA_TRY(auto frames, vk::FrameRing::create(device));
-        d.frames.emplace(std::move(frames));
-        for (uint32_t i = 0; i < d.frames->framesInFlight(); ++i) {
-            TESSERA_TRY(auto semaphore, vk::createSemaphore(device, "image acquired"));
-            d.acquired.push_back(std::move(semaphore));
-        }
-        TESSERA_TRY(auto presenter, app::FramePresenter::create(device, *d.swapchain));
-        d.presenter.emplace(std::move(presenter));
-        TESSERA_TRY(d.ui, ui::ImGuiLayer::create(device, gpu.window->handle(), d.presenter->renderPass(),
-                                                 d.swapchain->imageCount()));
+        TESSERA_TRY(d.window, app::WindowFrames::create(gpu));
         Editor editor(o, gpu, d);
         status = editor.run();
         (void)device.waitIdle();
         if (ImGui::GetIO().IniFilename) ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
-        d.ui.reset();
+        d.window.reset();
     }
     TESSERA_CHECK(device.waitIdle());
     gpu.device.reset();

@@ -5,16 +5,15 @@
 
 #include <chrono>
 
-#include "FramePresenter.h"
 #include "ImageOutput.h"
 #include "ViewerSession.h"
+#include "WindowFrames.h"
 #include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/ui/DebugPanel.h"
 #include "tessera/ui/FrameTimeGraph.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
-#include "tessera/vulkan/FrameRing.h"
 #include "tessera/vulkan/VulkanCheck.h"
 #include "tessera/vulkan/window/Window.h"
 
@@ -69,11 +68,7 @@ FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
 // Everything that lives on the device, destroyed before it.
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
-    std::optional<vk::Swapchain> swapchain;
-    std::optional<vk::FrameRing> frames;
-    std::optional<FramePresenter> presenter;
-    std::vector<vk::Owned<VkSemaphore>> acquired;
-    std::unique_ptr<ui::ImGuiLayer> ui;
+    std::unique_ptr<WindowFrames> window;
 };
 
 Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
@@ -100,8 +95,8 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     if (screenshot) {
         TESSERA_CHECK(canReadBack(device, run.surface->get()));
         // A screenshot shows the scene, not a half-streamed frame: wait for its views once.
-        TESSERA_CHECK(d.renderer->waitForViews(session.camera(d.swapchain->extent().width,
-                                                              d.swapchain->extent().height)));
+        TESSERA_CHECK(d.renderer->waitForViews(session.camera(int(d.window->extent().width),
+                                                              int(d.window->extent().height))));
     }
     int framesDone = 0;
     auto last = Clock::now();
@@ -117,25 +112,24 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
 
         GLFWwindow* w = run.window->handle();
         if (keys.pressed(w, GLFW_KEY_F1)) showPanel = !showPanel;
-        if (!d.ui->wantsKeyboard()) {
+        if (!d.window->ui().wantsKeyboard()) {
             if (keys.pressed(w, GLFW_KEY_N)) session.jumpToNearestView();
             if (keys.pressed(w, GLFW_KEY_R)) session.reset();
             if (keys.pressed(w, GLFW_KEY_K)) session.addKeyframe();
             if (keys.pressed(w, GLFW_KEY_ESCAPE)) break;
         }
-        session.update(readInput(w, *d.ui, look), seconds);
+        session.update(readInput(w, d.window->ui(), look), seconds);
 
-        TESSERA_TRY(vk::Frame frame, d.frames->begin());
-        TESSERA_TRY(auto image, d.swapchain->acquire(d.acquired[frame.slot].get()));
-        bool recreate = !image.has_value() || run.window->takeResized();
-        if (image) {
-            const VkExtent2D extent = d.swapchain->extent();
+        WindowFrames& wf = *d.window;
+        TESSERA_TRY(WindowFrame frame, wf.begin());
+        if (frame.image) {
+            const VkExtent2D extent = frame.extent;
             const ibr::Camera camera = session.camera(static_cast<int>(extent.width), static_cast<int>(extent.height));
             d.renderer->prefetch(camera);
             TESSERA_CHECK(d.renderer->recordFrame(frame.cmd, camera, session.panel().settings));
 
             const auto uiStart = Clock::now();
-            d.ui->beginFrame();
+            wf.ui().beginFrame();
             if (showPanel) {
                 ui::PanelInput input;
                 input.frameTimes = &frameTimes;
@@ -147,40 +141,26 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                 session.describe(input);
                 session.apply(ui::drawDebugPanel(input, session.panel()));
             }
-            d.presenter->beginFrame(frame.cmd, *d.swapchain, *image, d.renderer->outputImage(), extent);
-            d.ui->render(frame.cmd);
-            d.presenter->endFrame(frame.cmd);
+            wf.recordPresent(frame, d.renderer->outputImage(), extent);
             uiMs = millisecondsSince(uiStart);
-            const bool last_ = screenshot && framesDone + 1 >= o.screenshotFrames;
-            if (last_) TESSERA_CHECK(d.presenter->recordScreenshot(frame.cmd, *d.swapchain, *image));
-
-            const VkSemaphore wait[] = {d.acquired[frame.slot].get()};
-            const VkPipelineStageFlags stages[] = {VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                                   VK_PIPELINE_STAGE_TRANSFER_BIT};
-            const VkSemaphore signal[] = {d.swapchain->renderFinished(*image)};
-            TESSERA_CHECK(d.frames->submit(wait, stages, signal));
-            TESSERA_TRY(bool shown, d.swapchain->present(*image));
-            recreate = recreate || !shown;
+            const bool lastFrame = screenshot && framesDone + 1 >= o.screenshotFrames;
+            if (lastFrame) TESSERA_CHECK(wf.recordScreenshot(frame));
+            TESSERA_CHECK(wf.submit(frame));
             ++framesDone;
-            if (last_) {
-                TESSERA_CHECK(d.frames->waitAll());
-                TESSERA_TRY(auto pixels, d.presenter->screenshotPixels());
+            if (lastFrame) {
+                TESSERA_CHECK(wf.waitAll());
+                TESSERA_TRY(auto pixels, wf.screenshotPixels());
                 TESSERA_CHECK(writePng(o.screenshot, static_cast<int>(extent.width),
                                        static_cast<int>(extent.height), pixels));
                 logInfo("screenshot: {} ({}x{}, {} frames)", o.screenshot, extent.width, extent.height, framesDone);
                 break;
             }
         } else {
-            TESSERA_CHECK(d.frames->submit());  // keeps the slot's fence cycling
+            TESSERA_CHECK(wf.submit(frame));
         }
-        if (recreate && !run.window->minimised()) {
-            TESSERA_CHECK(d.frames->waitAll());
-            TESSERA_CHECK(d.swapchain->recreate(run.window->framebufferExtent()));
-            TESSERA_CHECK(d.presenter->rebuild(*d.swapchain));
-            d.ui->setImageCount(d.swapchain->imageCount());
-        }
+        TESSERA_CHECK(wf.recreateIfNeeded(frame));
     }
-    TESSERA_CHECK(d.frames->waitAll());
+    TESSERA_CHECK(d.window->waitAll());
     return {};
 }
 
@@ -203,22 +183,10 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
         renderer::RendererOptions rendererOptions;
         rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
         TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions));
-        TESSERA_TRY(auto swapchain, vk::Swapchain::create(device, run.surface->get(),
-                                                          run.window->framebufferExtent(), {}));
-        d.swapchain.emplace(std::move(swapchain));
-        TESSERA_TRY(auto frames, vk::FrameRing::create(device));
-        d.frames.emplace(std::move(frames));
-        for (uint32_t i = 0; i < d.frames->framesInFlight(); ++i) {
-            TESSERA_TRY(auto semaphore, vk::createSemaphore(device, "image acquired"));
-            d.acquired.push_back(std::move(semaphore));
-        }
-        TESSERA_TRY(auto presenter, FramePresenter::create(device, *d.swapchain));
-        d.presenter.emplace(std::move(presenter));
-        TESSERA_TRY(d.ui, ui::ImGuiLayer::create(device, run.window->handle(), d.presenter->renderPass(),
-                                                 d.swapchain->imageCount()));
+        TESSERA_TRY(d.window, WindowFrames::create(run));
         status = loop(o, run, d);
         (void)device.waitIdle();
-        d.ui.reset();
+        d.window.reset();
     }
     // The swapchain went through the deletion queue: empty it before the surface goes.
     TESSERA_CHECK(device.waitIdle());
