@@ -20,14 +20,17 @@ layout(set = 0, binding = 5, std430) buffer HoleTiles { uvec4 dispatchHoleTiles;
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
-float blendPenalty(vec3 point, vec3 inputCentre, vec3 novelCentre, float resolutionWeight) {
+// ibr::blendPenalty: the angle between the rays from `point` to the input and the novel
+// centre, plus resolutionWeight * max(0, di - dn) / di, written as 1 - dn / di with one
+// inverse square root (dn and 1 / dn are the pixel's, shared by the layers).
+float blendPenalty(vec3 point, vec3 inputCentre, vec3 toNovel, float dn, float invDn,
+                   float resolutionWeight) {
     vec3 toInput = inputCentre - point;
-    vec3 toNovel = novelCentre - point;
-    float di = length(toInput), dn = length(toNovel);
-    float angle = 0.0;
-    if (di > 0.0 && dn > 0.0) angle = acos(clamp(dot(toInput, toNovel) / (di * dn), -1.0, 1.0));
-    float resolution = di > 0.0 ? max(0.0, di - dn) / di : 0.0;
-    return angle + resolutionWeight * resolution;
+    float di2 = dot(toInput, toInput);
+    if (!(di2 > 0.0)) return 0.0;
+    float invDi = inversesqrt(di2);
+    float angle = dn > 0.0 ? acos(clamp(dot(toInput, toNovel) * invDi * invDn, -1.0, 1.0)) : 0.0;
+    return angle + resolutionWeight * max(0.0, 1.0 - dn * invDi);
 }
 
 // 1 where candidate j (penalty pj) ranks before each candidate in (penalty, index) order.
@@ -64,10 +67,14 @@ vec4 blendPixel(ivec2 p) {
     const float kNone = 1e30;
     bvec4 valid = bvec4(colour[0].a > 0.0 && depth[0] <= limit, colour[1].a > 0.0 && depth[1] <= limit,
                         colour[2].a > 0.0 && depth[2] <= limit, colour[3].a > 0.0 && depth[3] <= limit);
-    vec4 pen = vec4(blendPenalty(point, frame.layers[0].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
-                    blendPenalty(point, frame.layers[1].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
-                    blendPenalty(point, frame.layers[2].centre.xyz, frame.novelCentre.xyz, frame.blend.y),
-                    blendPenalty(point, frame.layers[3].centre.xyz, frame.novelCentre.xyz, frame.blend.y));
+    vec3 toNovel = frame.novelCentre.xyz - point;
+    float dn = length(toNovel);
+    float invDn = dn > 0.0 ? 1.0 / dn : 0.0;
+    float rw = frame.blend.y;
+    vec4 pen = vec4(blendPenalty(point, frame.layers[0].centre.xyz, toNovel, dn, invDn, rw),
+                    blendPenalty(point, frame.layers[1].centre.xyz, toNovel, dn, invDn, rw),
+                    blendPenalty(point, frame.layers[2].centre.xyz, toNovel, dn, invDn, rw),
+                    blendPenalty(point, frame.layers[3].centre.xyz, toNovel, dn, invDn, rw));
     pen = mix(vec4(kNone), pen, valid);
     vec4 validF = vec4(valid);
     int n = int(dot(validF, vec4(1.0)));

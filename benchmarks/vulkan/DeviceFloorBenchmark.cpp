@@ -1,6 +1,7 @@
 // The floor of a frame on this device: the cost of the simplest passes a frame of the
 // renderer is made of, at the renderer's size.
-//   compute: a compute pass that stores one constant per pixel (fill.comp, 8x8 groups) —
+//   compute: a compute pass that stores one constant per pixel (fill.comp, 16x16 groups; 8x8 ones
+//            took 19.6 ms against 15.2 at 1280x720 on lavapipe, 32x32 ones no less) —
 //            what the blend and the hole filling can cost at the very least, each;
 //   layers:  4 render passes that clear colour + depth and draw one full-screen triangle
 //            writing its interpolated texture coordinate (fullscreen_uv.frag) — what
@@ -83,7 +84,7 @@ Result<double> computeFloor(vk::Device& device, VkExtent2D extent, int repeats, 
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout.get(), 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cmd, layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(colour), colour.data());
         for (int i = 0; i < batch; ++i) {
-            vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+            vkCmdDispatch(cmd, (extent.width + 15) / 16, (extent.height + 15) / 16, 1);
             vk::memoryBarrier(cmd, {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
                               {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT});
         }

@@ -64,7 +64,7 @@ TEST_F(Compute, FillShaderWritesExactColour) {
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout->get(), 0, 1, &*set, 0,
                                 nullptr);
         vkCmdPushConstants(cmd, layout->get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, 16, colour.data());
-        vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+        vkCmdDispatch(cmd, (extent.width + 15) / 16, (extent.height + 15) / 16, 1);
         return {};
     });
     ASSERT_TRUE(submitted.ok()) << submitted.error().message;
