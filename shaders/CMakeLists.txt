@@ -11,5 +11,6 @@ tessera_add_shaders(tessera_shaders
   fill_pull_output.comp
   fill_push.comp
   fill_output.comp
+  fill_list_tiles.comp
 )
 add_library(tessera::shaders ALIAS tessera_shaders)

@@ -1,7 +1,7 @@
 #version 450
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h: the same ranks and weights)
-// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes and lists
+// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes and flags
 // the tiles that hold one;
 // fill_pull_output.comp pulls the first pull-push level from it. Storage images, not samplers: on
 // lavapipe an imageLoad costs about a sixth of a texelFetch through a sampler. No shared
@@ -118,10 +118,10 @@ void main() {
     imageStore(outputImage, p, c);
     if (c.a == 0.0) {
         atomicAdd(holes, 1u);
-        // The tile's first hole lists it (SharedTypes.h kFillTile) for the output fill.
+        // Flags the tile (SharedTypes.h kFillTile); fill_list_tiles.comp lists the flagged
+        // ones. A plain store: every writer writes 1, and on lavapipe an atomic exchange per
+        // hole pixel here cost 6 ms a frame at 1280x720.
         ivec2 tiles = (ivec2(frame.viewport.xy) + kFillTile - 1) / kFillTile;
-        uint tile = uint((p.y / kFillTile) * tiles.x + p.x / kFillTile);
-        if (atomicExchange(tileWords[tile], 1u) == 0u)
-            tileWords[uint(tiles.x * tiles.y) + atomicAdd(dispatchHoleTiles.x, 1u)] = tile;
+        tileWords[(p.y / kFillTile) * tiles.x + p.x / kFillTile] = 1u;
     }
 }

@@ -180,7 +180,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into the output, counting the holes and listing the tiles that hold one.
+    // Blend into the output, counting the holes and flagging the tiles that hold one.
     m_timer->begin(cmd, kTimerBlend);
     const vk::StageAccess computeUse{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
@@ -229,7 +229,10 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
             dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)
             dispatch(p.fillPush, t.fillSets[i], t.levels[i].desc.extent);
-        // The output's holes: one workgroup per listed tile.
+        // The output's holes: the flagged tiles listed, one workgroup per listed tile.
+        bind(p.fillListTiles, t.outputFillSet);
+        vkCmdDispatch(cmd, (t.tileCount + gpu::kFillTile * gpu::kFillTile - 1) /
+                               (gpu::kFillTile * gpu::kFillTile), 1, 1);
         vk::bufferBarrier(cmd, t.holeTiles.get(),
                           {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
                           {VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,

@@ -157,6 +157,9 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.warp, vk::createGraphicsPipeline(device, desc, "warp pipeline"));
     TESSERA_TRY(p.blend, vk::createComputePipeline(device, p.blendLayout.get(), shaders::blend_comp,
                                                    "blend pipeline"));
+    TESSERA_TRY(p.fillListTiles,
+                vk::createComputePipeline(device, p.fillLayout.get(), shaders::fill_list_tiles_comp,
+                                          "list hole tiles pipeline"));
     TESSERA_TRY(p.fillPull, vk::createComputePipeline(device, p.fillLayout.get(),
                                                       shaders::fill_pull_comp, "pull pipeline"));
     TESSERA_TRY(p.fillPullOutput,

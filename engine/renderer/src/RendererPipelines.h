@@ -28,7 +28,7 @@ struct RendererPipelines {
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output, 3 hole tiles
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend;
-    vk::Owned<VkPipeline> fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
+    vk::Owned<VkPipeline> fillListTiles, fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
     vk::Owned<VkSampler> linearSampler;  // the views' images
 
     static Result<RendererPipelines> create(vk::Device& device);
