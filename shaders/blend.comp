@@ -2,11 +2,11 @@
 // Blends the layers per pixel: a soft depth test keeps the fragments within a relative
 // tolerance of the nearest one, ULR weights (ibr/BlendWeights.h: the same ranks and weights)
 // mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes and flags
-// the tiles that hold one;
-// fill_pull_output.comp pulls the first pull-push level from it. Storage images, not samplers: on
-// lavapipe an imageLoad costs about a sixth of a texelFetch through a sampler. No shared
-// memory and no barrier: on lavapipe a barrier turns the shader into coroutines, and pulling
-// the half-size level from a shared tile cost 43 of the 123 ms this pass took at 1280x720.
+// the tiles that hold one; fill_pull_output.comp pulls the first pull-push level from the
+// output. Storage images, not samplers: on lavapipe an imageLoad costs about a sixth of a
+// texelFetch through a sampler. No shared memory and no barrier: on lavapipe a barrier turns
+// the shader into coroutines, and pulling the half-size level from a shared tile cost 43 of
+// the 123 ms this pass took at 1280x720.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 

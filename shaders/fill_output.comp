@@ -1,7 +1,7 @@
 #version 450
 // Pull-push, last step: the output's holes (alpha 0) from the filled half-size level;
-// covered pixels keep the blend's colour. One workgroup per tile the blend listed as holding
-// a hole (an indirect dispatch): most of the output has none.
+// covered pixels keep the blend's colour. One workgroup per tile fill_list_tiles.comp listed
+// as holding a hole (an indirect dispatch): most of the output has none.
 #extension GL_GOOGLE_include_directive : require
 layout(set = 0, binding = 1, rgba16f) uniform readonly image2D coarse;
 layout(set = 0, binding = 2, rgba8) uniform image2D outputImage;
