@@ -1,12 +1,13 @@
 tessera_add_shaders(tessera_shaders
   fullscreen.vert
+  fullscreen_position.vert
   fullscreen_uv.frag
   fill.comp
   planar.vert
   planar.frag
   warp.vert
   warp.frag
-  blend.comp
+  blend.frag
   fill_pull.comp
   fill_pull_output.comp
   fill_push.comp

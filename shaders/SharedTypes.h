@@ -15,10 +15,10 @@ using uvec4 = std::array<uint32_t, 4>;
 #endif
 
 TESSERA_CONST kMaxLayers = 4;
-// The blend flags the 16x16 tiles of the output that hold a hole, fill_list_tiles.comp lists
-// them, the output fill runs on those only. Hole tile buffer: uvec4 (indirect dispatch x, y,
-// z; unused), then one flag word per tile, then the list of tile indices (the first
-// dispatch.x are set).
+// fill_pull_output.comp flags the 16x16 tiles of the output that hold a hole,
+// fill_list_tiles.comp lists them, the output fill runs on those only. Hole tile buffer:
+// uvec4 (indirect dispatch x, y, z; the output's hole count), then one flag word per tile,
+// then the list of tile indices (the first dispatch.x are set).
 TESSERA_CONST kFillTile = 16;
 TESSERA_CONST kHoleTilesHeaderWords = 4;
 

@@ -5,7 +5,7 @@
 #extension GL_GOOGLE_include_directive : require
 layout(set = 0, binding = 1, rgba16f) uniform readonly image2D coarse;
 layout(set = 0, binding = 2, rgba8) uniform image2D outputImage;
-layout(set = 0, binding = 3, std430) readonly buffer HoleTiles { uvec4 dispatchHoleTiles; uint tileWords[]; };
+layout(set = 0, binding = 3, std430) readonly buffer HoleTiles { uvec4 header; uint tileWords[]; };
 #define PULL_PUSH_COARSE coarse  // upsampled() reads it
 #include "PullPush.glsl"
 

@@ -11,7 +11,7 @@ namespace {
 using format::RenderLabel;
 
 TEST(Overlay, LabelColoursAreTheRenderersTint) {
-    // shaders/blend.comp kTint: (0.45, 0, 0), (0.85, 0.25, 0.25), (0.1, 0.3, 0.95).
+    // shaders/blend.frag kTint: (0.45, 0, 0), (0.85, 0.25, 0.25), (0.1, 0.3, 0.95).
     EXPECT_EQ(labelColour(RenderLabel::Fplan), (Rgb{115, 0, 0}));
     EXPECT_EQ(labelColour(RenderLabel::Plan), (Rgb{217, 64, 64}));
     EXPECT_EQ(labelColour(RenderLabel::Swarp), (Rgb{26, 77, 242}));

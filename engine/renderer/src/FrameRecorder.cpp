@@ -1,5 +1,6 @@
 // Recording one frame: uniforms, SWARP solve, the layer passes (planar batches, then warp
-// batches), the blend, pull-push hole filling, and the output's final layout.
+// batches), the blend (a full-screen draw), pull-push hole filling (compute), and the
+// output's final layout.
 #include <chrono>
 #include <cstring>
 
@@ -180,36 +181,39 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarp);
 
-    // Blend into the output, counting the holes and flagging the tiles that hold one.
-    m_timer->begin(cmd, kTimerBlend);
+    // The hole tile list: an empty dispatch of 1x1 groups, no hole counted, no tile flagged
+    // (after the last frame's output fill read them).
     const vk::StageAccess computeUse{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+                                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
     const vk::StageAccess transferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
-    vkCmdFillBuffer(cmd, m_holeCounters[slot].get(), 0, sizeof(uint32_t), 0);
-    vk::bufferBarrier(cmd, m_holeCounters[slot].get(), transferWrite, computeUse);
-    // The tile list's header: an empty dispatch of 1x1 groups; the flags: no tile listed.
-    // (After the last frame's output fill read them.)
     vk::bufferBarrier(cmd, t.holeTiles.get(),
-                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
+                           VK_PIPELINE_STAGE_TRANSFER_BIT,
                        0},
                       transferWrite);
     const std::array<uint32_t, gpu::kHoleTilesHeaderWords> header{0, 1, 1, 0};
     vkCmdUpdateBuffer(cmd, t.holeTiles.get(), 0, sizeof(header), header.data());
     vkCmdFillBuffer(cmd, t.holeTiles.get(), sizeof(header), VkDeviceSize(t.tileCount) * 4, 0);
     vk::bufferBarrier(cmd, t.holeTiles.get(), transferWrite, computeUse);
-    m_slotPixels[slot] = uint64_t(extent.width) * extent.height;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blend.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.blendLayout.get(), 0, 1,
+
+    // Blend: a full-screen triangle into the output.
+    m_timer->begin(cmd, kTimerBlend);
+    begin.renderPass = p.outputPass.get();
+    begin.framebuffer = t.outputFramebuffer.get();
+    begin.clearValueCount = 0;
+    begin.pClearValues = nullptr;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vk::setViewportAndScissor(cmd, extent);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blend.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blendLayout.get(), 0, 1,
                             &t.blendSets[slot], 0, nullptr);
-    vkCmdDispatch(cmd, groups(extent.width), groups(extent.height), 1);
-    computeBarrier(cmd);
-    vk::bufferBarrier(cmd, m_holeCounters[slot].get(),
-                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
-                      {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
+    vkCmdDraw(cmd, 3, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
     m_timer->end(cmd, kTimerBlend);
 
-    // Pull-push: pull level 0 from the output and up the levels, push down to level 0, then
-    // fill the output's holes.
+    // Pull-push: pull level 0 from the output (counting the holes and flagging their tiles,
+    // also when they are not filled) and up the levels, push down to level 0, then fill the
+    // output's holes.
     m_timer->begin(cmd, kTimerFill);
     auto bind = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
@@ -223,8 +227,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         computeBarrier(cmd);
     };
     const size_t levels = t.levels.size();
+    dispatch(p.fillPullOutput, t.outputFillSet, t.levels[0].desc.extent);
     if (settings.fillHoles) {
-        dispatch(p.fillPullOutput, t.outputFillSet, t.levels[0].desc.extent);
         for (size_t i = 0; i + 1 < levels; ++i)
             dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)
@@ -241,6 +245,15 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         vkCmdDispatchIndirect(cmd, t.holeTiles.get(), 0);
         computeBarrier(cmd);
     }
+    // The hole count (the list's header word 3) for the host, in this slot's counter.
+    m_slotPixels[slot] = uint64_t(extent.width) * extent.height;
+    vk::bufferBarrier(cmd, t.holeTiles.get(),
+                      {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
+                      {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT});
+    const VkBufferCopy holeCount{3 * sizeof(uint32_t), 0, sizeof(uint32_t)};
+    vkCmdCopyBuffer(cmd, t.holeTiles.get(), m_holeCounters[slot].get(), 1, &holeCount);
+    vk::bufferBarrier(cmd, m_holeCounters[slot].get(), transferWrite,
+                      {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
     m_timer->end(cmd, kTimerFill);
     vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,

@@ -27,8 +27,7 @@ VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescrip
 
 Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                           const RendererPipelines& pipelines,
-                                          const std::vector<vk::Buffer>& uniforms,
-                                          const std::vector<vk::Buffer>& holeCounters) {
+                                          const std::vector<vk::Buffer>& uniforms) {
     FrameTargets t;
     t.extent = extent;
     const VkImageUsageFlags attachment =
@@ -60,9 +59,13 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     }
     TESSERA_TRY(t.output, vk::createImage(device,
                                           {extent, VK_FORMAT_R8G8B8A8_UNORM,
-                                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                               VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                                           "renderer output"));
+    const std::array outputViews{t.output.view.get()};
+    TESSERA_TRY(t.outputFramebuffer, vk::createFramebuffer(device, pipelines.outputPass.get(),
+                                                           outputViews, extent, "output framebuffer"));
 
     const uint32_t tile = gpu::kFillTile;
     t.tileCount = ((extent.width + tile - 1) / tile) * ((extent.height + tile - 1) / tile);
@@ -70,6 +73,7 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     TESSERA_TRY(t.holeTiles, vk::createBuffer(device, tileBytes,
                                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                                   VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
+                                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                               vk::MemoryUsage::GpuOnly, "hole tiles"));
     const VkDescriptorBufferInfo tiles{t.holeTiles.get(), 0, VK_WHOLE_SIZE};
@@ -78,9 +82,9 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
     const auto levels = uint32_t(t.levels.size());
     const std::array sizes{
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * slots + levels + 1},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, levels + 1},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                             slots * (2 * gpu::kMaxLayers + 1) + 3 * (levels + 1)}};
+                             slots * 2 * gpu::kMaxLayers + 3 * (levels + 1)}};
     TESSERA_TRY(t.pool,
                 vk::createDescriptorPool(device, slots + levels + 1, sizes, "frame targets"));
     std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
@@ -100,19 +104,10 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         u.descriptorCount = 1;
         u.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         u.pBufferInfo = &ubo;
-        const VkDescriptorBufferInfo counter{holeCounters[s].get(), 0, sizeof(uint32_t)};
-        VkWriteDescriptorSet h = u;
-        h.dstBinding = 3;
-        h.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        h.pBufferInfo = &counter;
-        VkWriteDescriptorSet ht = h;
-        ht.dstBinding = 5;
-        ht.pBufferInfo = &tiles;
         const std::array writes{
             u,
             imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
-            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers),
-            h, imageWrite(set, 4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1), ht};
+            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }

@@ -23,6 +23,7 @@ struct FrameTargets {
     std::array<Layer, gpu::kMaxLayers> layers;
     std::vector<vk::Image> levels;  // pull-push levels: 0 at half size, each next one half
     vk::Image output;
+    vk::Owned<VkFramebuffer> outputFramebuffer;  // the blend draws into the output
     vk::Buffer holeTiles;  // the output's tiles with a hole (SharedTypes.h kFillTile)
     uint32_t tileCount = 0;
     bool initialised = false;  // levels and output moved out of UNDEFINED
@@ -33,8 +34,7 @@ struct FrameTargets {
 
     static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent,
                                        const RendererPipelines& pipelines,
-                                       const std::vector<vk::Buffer>& uniforms,
-                                       const std::vector<vk::Buffer>& holeCounters);
+                                       const std::vector<vk::Buffer>& uniforms);
 };
 
 }  // namespace tessera::renderer

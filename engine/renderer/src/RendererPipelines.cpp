@@ -52,21 +52,23 @@ Result<vk::Owned<VkRenderPass>> createLayerPass(vk::Device& device, VkFormat dep
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
         VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
     VkSubpassDependency deps[2]{};
-    // Before: the previous pass on these attachments and the blend that sampled them.
+    // Before: the previous pass on these attachments and the blend (a fragment shader) that
+    // loaded them.
     deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
     deps[0].dstSubpass = 0;
-    deps[0].srcStageMask = attachmentStages | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+    deps[0].srcStageMask = attachmentStages | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
     deps[0].srcAccessMask =
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     deps[0].dstStageMask = attachmentStages;
     deps[0].dstAccessMask = attachmentAccess;
-    // After: the blend (compute) loads the layers, or the next layer pass loads them.
+    // After: the blend (a fragment shader) loads the layers, or the next layer pass does.
     deps[1].srcSubpass = 0;
     deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
     deps[1].srcStageMask = attachmentStages;
     deps[1].srcAccessMask =
         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    deps[1].dstStageMask = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | attachmentStages;
+    deps[1].dstStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | attachmentStages;
     deps[1].dstAccessMask = VK_ACCESS_SHADER_READ_BIT | attachmentAccess;
     VkRenderPassCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
@@ -89,9 +91,8 @@ VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, uint
 }  // namespace
 
 Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
-    // blend.comp and the fill_*.comp run 16x16 workgroups (on lavapipe fewer, larger
-    // workgroups cost less per pixel); Vulkan only promises 128 invocations, every desktop GPU
-    // and lavapipe give 1024.
+    // The fill_*.comp run 16x16 workgroups (on lavapipe fewer, larger workgroups cost less per
+    // pixel); Vulkan only promises 128 invocations, every desktop GPU and lavapipe give 1024.
     constexpr uint32_t kWorkgroupInvocations = 16 * 16;
     const VkPhysicalDeviceLimits& limits = device.properties().limits;
     if (limits.maxComputeWorkGroupInvocations < kWorkgroupInvocations ||
@@ -113,13 +114,11 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
         binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_FRAGMENT_BIT),
         binding(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT)};
     TESSERA_TRY(p.viewSet, vk::createDescriptorSetLayout(device, viewBindings, "view set"));
+    const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
     const std::array blendBindings{
-        binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, compute),
-        binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
-        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, compute),
-        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute),
-        binding(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
-        binding(5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
+        binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment),
+        binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment),
+        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
@@ -155,8 +154,19 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
         {2, 0, VK_FORMAT_R32_SFLOAT, uint32_t(offsetof(WarpVertex, depth))},
         {3, 0, VK_FORMAT_R32_UINT, uint32_t(offsetof(WarpVertex, id))}};
     TESSERA_TRY(p.warp, vk::createGraphicsPipeline(device, desc, "warp pipeline"));
-    TESSERA_TRY(p.blend, vk::createComputePipeline(device, p.blendLayout.get(), shaders::blend_comp,
-                                                   "blend pipeline"));
+    // The blend: a full-screen triangle into the output, which fill_*.comp then read and write
+    // as a storage image (GENERAL before and after).
+    vk::RenderPassDesc outputDesc;
+    outputDesc.colourLoad = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // every pixel is written
+    outputDesc.colourInitialLayout = VK_IMAGE_LAYOUT_GENERAL;
+    outputDesc.colourFinalLayout = VK_IMAGE_LAYOUT_GENERAL;
+    TESSERA_TRY(p.outputPass, vk::createRenderPass(device, outputDesc, "output pass"));
+    vk::GraphicsPipelineDesc blendDesc;
+    blendDesc.layout = p.blendLayout.get();
+    blendDesc.renderPass = p.outputPass.get();
+    blendDesc.vertexSpirv = shaders::fullscreen_position_vert;
+    blendDesc.fragmentSpirv = shaders::blend_frag;
+    TESSERA_TRY(p.blend, vk::createGraphicsPipeline(device, blendDesc, "blend pipeline"));
     TESSERA_TRY(p.fillListTiles,
                 vk::createComputePipeline(device, p.fillLayout.get(), shaders::fill_list_tiles_comp,
                                           "list hole tiles pipeline"));

@@ -22,9 +22,10 @@ struct RendererPipelines {
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;
     vk::Owned<VkRenderPass> clearPass;  // planar batches: clears, ends GENERAL (blend loads)
     vk::Owned<VkRenderPass> loadPass;   // warp batches: keeps what the planar pass drew
+    vk::Owned<VkRenderPass> outputPass; // the blend: the output, GENERAL before and after
     vk::Owned<VkDescriptorSetLayout> frameSet;  // 0: FrameUniforms
     vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image (sampled), 1 labels (storage), 2 quads
-    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths, 3 holes, 4 output, 5 hole tiles
+    vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output, 3 hole tiles
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
     vk::Owned<VkPipeline> planar, warp, blend;

@@ -93,8 +93,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
         vkUpdateDescriptorSets(device.handle(), 1, &w, 0, nullptr);
         r->m_uniforms.push_back(std::move(ubo));
         TESSERA_TRY(auto holes, vk::createBuffer(device, sizeof(uint32_t),
-                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                  vk::MemoryUsage::Readback, "hole counter"));
         r->m_holeCounters.push_back(std::move(holes));
         r->m_slotPixels.push_back(0);
@@ -220,8 +219,7 @@ Status SelectiveRenderer::ensureTargets(VkExtent2D extent) {
         m_targets->extent.height == extent.height)
         return {};
     m_targets.reset();
-    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms,
-                                                m_holeCounters));
+    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms));
     return {};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The display colour of each render label, in 8 bits: FPLAN dark red, PLAN medium red, SWARP
-// blue — the renderer's label tint (kTint in shaders/blend.comp), as in the paper's Figure 4.
+// blue — the renderer's label tint (kTint in shaders/blend.frag), as in the paper's Figure 4.
 // One definition for everything that shows labels without the GPU: the editor's overlay and
 // the glTF export's materials.
 

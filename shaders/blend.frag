@@ -1,22 +1,19 @@
 #version 450
-// Blends the layers per pixel: a soft depth test keeps the fragments within a relative
-// tolerance of the nearest one, ULR weights (ibr/BlendWeights.h: the same ranks and weights)
-// mix them. Writes the output (alpha 1 where covered, 0 at holes), counts the holes and flags
-// the tiles that hold one; fill_pull_output.comp pulls the first pull-push level from the
-// output. Storage images, not samplers: on lavapipe an imageLoad costs about a sixth of a
-// texelFetch through a sampler. No shared memory and no barrier: on lavapipe a barrier turns
-// the shader into coroutines, and pulling the half-size level from a shared tile cost 43 of
-// the 123 ms this pass took at 1280x720.
+// Blends the layers per pixel, a full-screen triangle into the output: a soft depth test
+// keeps the fragments within a relative tolerance of the nearest one, ULR weights
+// (ibr/BlendWeights.h: the same ranks and weights) mix them. Alpha 1 where covered, 0 at
+// holes; fill_pull_output.comp counts the holes, flags their tiles and pulls the first
+// pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
+// full-screen draw costs about half a compute dispatch over the same pixels
+// (bench_device_floor). The layers are storage images: an imageLoad costs about a sixth of a
+// texelFetch through a sampler there.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 
-layout(local_size_x = kFillTile, local_size_y = kFillTile) in;  // one output tile
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
-layout(set = 0, binding = 3, std430) buffer Holes { uint holes; };  // pixels nothing covers
-layout(set = 0, binding = 4, rgba8) uniform writeonly image2D outputImage;
-layout(set = 0, binding = 5, std430) buffer HoleTiles { uvec4 dispatchHoleTiles; uint tileWords[]; };
+layout(location = 0) out vec4 outColour;
 
 const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
 
@@ -112,16 +109,5 @@ vec4 blendPixel(ivec2 p) {
 }
 
 void main() {
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(p, ivec2(frame.viewport.xy)))) return;
-    vec4 c = blendPixel(p);
-    imageStore(outputImage, p, c);
-    if (c.a == 0.0) {
-        atomicAdd(holes, 1u);
-        // Flags the tile (SharedTypes.h kFillTile); fill_list_tiles.comp lists the flagged
-        // ones. A plain store: every writer writes 1, and on lavapipe an atomic exchange per
-        // hole pixel here cost 6 ms a frame at 1280x720.
-        ivec2 tiles = (ivec2(frame.viewport.xy) + kFillTile - 1) / kFillTile;
-        tileWords[(p.y / kFillTile) * tiles.x + p.x / kFillTile] = 1u;
-    }
+    outColour = blendPixel(ivec2(gl_FragCoord.xy));
 }
