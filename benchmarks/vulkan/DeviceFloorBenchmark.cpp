@@ -7,7 +7,9 @@
 //            writing its interpolated texture coordinate (fullscreen_uv.frag) — what
 //            drawing 4 layers can cost at the very least, before any texturing or masking.
 // Each figure is the median over --repeats of one submission of --batch passes (divided by
-// the batch), so the submission's own cost hardly counts. Prints milliseconds.
+// the batch), so the submission's own cost hardly counts. Prints milliseconds, and the floor
+// of a frame: the 4 layers and the blend (one more full-screen draw), before any texturing,
+// masking, weighting or hole filling.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -161,7 +163,9 @@ int main(int argc, char** argv) {
                 (*device)->info().name.c_str(), repeats, batch);
     std::printf("  compute pass, one store per pixel:          %8.2f ms\n", *compute);
     std::printf("  4 layers, clear + one full-screen triangle: %8.2f ms\n", *layers);
-    std::printf("  a frame of 4 layers + 2 compute passes:     %8.2f ms (at most %.1f FPS)\n",
-                *layers + 2 * *compute, 1000.0 / (*layers + 2 * *compute));
+    // The renderer's blend is one more full-screen draw into the output: a fifth such pass.
+    const double frame = *layers * 5.0 / 4.0;
+    std::printf("  a frame of 4 layers + a full-screen blend:  %8.2f ms (at most %.1f FPS)\n", frame,
+                1000.0 / frame);
     return 0;
 }
