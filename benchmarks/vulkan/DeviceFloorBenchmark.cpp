@@ -71,12 +71,7 @@ Result<double> computeFloor(vk::Device& device, VkExtent2D extent, int repeats, 
     TESSERA_TRY(auto pool, vk::createDescriptorPool(device, 1, {&size, 1}, "floor pool"));
     TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, pool.get(), setLayout.get()));
     const VkDescriptorImageInfo info{VK_NULL_HANDLE, image.view.get(), VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet write{};
-    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    write.dstSet = set;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    write.pImageInfo = &info;
+    const VkWriteDescriptorSet write = vk::imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &info);
     vkUpdateDescriptorSets(device.handle(), 1, &write, 0, nullptr);
     const std::array<float, 4> colour{0.2f, 0.4f, 0.6f, 1.0f};
     return time(device, repeats, batch, [&](VkCommandBuffer cmd) {

@@ -9,22 +9,6 @@
 #include "tessera/vulkan/RenderPass.h"
 
 namespace tessera::renderer {
-namespace {
-
-VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                                const VkDescriptorImageInfo* info, uint32_t count) {
-    VkWriteDescriptorSet w{};
-    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w.dstSet = set;
-    w.dstBinding = binding;
-    w.descriptorCount = count;
-    w.descriptorType = type;
-    w.pImageInfo = info;
-    return w;
-}
-
-}  // namespace
-
 Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                           const RendererPipelines& pipelines,
                                           const std::vector<vk::Buffer>& uniforms) {
@@ -97,17 +81,10 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, t.pool.get(),
                                                         pipelines.blendSet.get()));
         const VkDescriptorBufferInfo ubo{uniforms[s].get(), 0, sizeof(gpu::FrameUniforms)};
-        VkWriteDescriptorSet u{};
-        u.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        u.dstSet = set;
-        u.dstBinding = 0;
-        u.descriptorCount = 1;
-        u.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        u.pBufferInfo = &ubo;
         const std::array writes{
-            u,
-            imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
-            imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers)};
+            vk::bufferWrite(set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &ubo),
+            vk::imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
+            vk::imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }
@@ -122,17 +99,10 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                          VK_IMAGE_LAYOUT_GENERAL};
         const VkDescriptorImageInfo coarse{VK_NULL_HANDLE, t.levels[coarseLevel].view.get(),
                                            VK_IMAGE_LAYOUT_GENERAL};
-        VkWriteDescriptorSet tileWrite{};
-        tileWrite.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        tileWrite.dstSet = set;
-        tileWrite.dstBinding = 3;
-        tileWrite.descriptorCount = 1;
-        tileWrite.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        tileWrite.pBufferInfo = &tiles;
-        const std::array writes{imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &fine, 1),
-                                imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &coarse, 1),
-                                imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out, 1),
-                                tileWrite};
+        const std::array writes{vk::imageWrite(set, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &fine),
+                                vk::imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &coarse),
+                                vk::imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &out),
+                                vk::bufferWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &tiles)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         if (i < levels)
             t.fillSets.push_back(set);

@@ -39,19 +39,11 @@ Status createQuadsAndSet(vk::Device& device, vk::StagingRing& staging, VkCommand
          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
         {VK_NULL_HANDLE, gpu.labels.view.get(), VK_IMAGE_LAYOUT_GENERAL}};
     const VkDescriptorBufferInfo buffer{gpu.quads.get(), 0, VK_WHOLE_SIZE};
-    std::array<VkWriteDescriptorSet, 3> writes{};
-    for (uint32_t i = 0; i < 3; ++i) {
-        writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[i].dstSet = gpu.set;
-        writes[i].dstBinding = i;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = i == 0   ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                   : i == 1 ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
-                                            : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        if (i < 2) writes[i].pImageInfo = &images[i];
-        else writes[i].pBufferInfo = &buffer;
-    }
-    vkUpdateDescriptorSets(device.handle(), 3, writes.data(), 0, nullptr);
+    const std::array writes{
+        vk::imageWrite(gpu.set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &images[0]),
+        vk::imageWrite(gpu.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &images[1]),
+        vk::bufferWrite(gpu.set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &buffer)};
+    vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
     gpu.bytes = gpu.image.allocation.size + gpu.labels.allocation.size + gpu.quads.allocation.size;
     return {};
 }

@@ -83,13 +83,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
         TESSERA_TRY(auto set, vk::allocateDescriptorSet(device, r->m_framePool.get(),
                                                         r->m_pipelines->frameSet.get()));
         const VkDescriptorBufferInfo info{ubo.get(), 0, sizeof(gpu::FrameUniforms)};
-        VkWriteDescriptorSet w{};
-        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        w.dstSet = set;
-        w.dstBinding = 0;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &info;
+        const VkWriteDescriptorSet w = vk::bufferWrite(set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &info);
         vkUpdateDescriptorSets(device.handle(), 1, &w, 0, nullptr);
         r->m_uniforms.push_back(std::move(ubo));
         TESSERA_TRY(auto holes, vk::createBuffer(device, sizeof(uint32_t),

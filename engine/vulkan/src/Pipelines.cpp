@@ -71,6 +71,30 @@ Result<VkDescriptorSet> allocateDescriptorSet(Device& device, VkDescriptorPool p
     return set;
 }
 
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                const VkDescriptorImageInfo* infos, uint32_t count) {
+    VkWriteDescriptorSet w{};
+    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = count;
+    w.descriptorType = type;
+    w.pImageInfo = infos;
+    return w;
+}
+
+VkWriteDescriptorSet bufferWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* info) {
+    VkWriteDescriptorSet w{};
+    w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w.dstSet = set;
+    w.dstBinding = binding;
+    w.descriptorCount = 1;
+    w.descriptorType = type;
+    w.pBufferInfo = info;
+    return w;
+}
+
 Result<Owned<VkPipeline>> createComputePipeline(Device& device, VkPipelineLayout layout,
                                                 std::span<const uint32_t> spirv,
                                                 std::string_view name) {

@@ -33,6 +33,13 @@ Result<Owned<VkDescriptorPool>> createDescriptorPool(Device& device, uint32_t ma
 Result<VkDescriptorSet> allocateDescriptorSet(Device& device, VkDescriptorPool pool,
                                               VkDescriptorSetLayout layout);
 
+// One vkUpdateDescriptorSets entry: `count` images (or one buffer) at `binding` of `set`.
+// The infos must outlive the update call.
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                const VkDescriptorImageInfo* infos, uint32_t count = 1);
+VkWriteDescriptorSet bufferWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* info);
+
 Result<Owned<VkPipeline>> createComputePipeline(Device& device, VkPipelineLayout layout,
                                                 std::span<const uint32_t> spirv,
                                                 std::string_view name);
