@@ -53,3 +53,16 @@ TEST(OverflowSafe, RangeInside) {
     EXPECT_EQ(out, 1000000u);
     EXPECT_TRUE(addOverflows(kMax, 1, out));
 }
+
+// The name may be a temporary (a path's string()): the reader keeps its own copy, so the
+// truncation error after the temporary is gone still names the input.
+TEST(ByteReader, NameOutlivesATemporaryArgument) {
+    std::array<std::byte, 2> bytes{};
+    ByteReader r(bytes, std::string("/a/long/path/that/does/not/fit/small/strings/points.ply.vis"));
+    const std::string filler(200, 'x');  // reuses the heap if the name were a dangling view
+    EXPECT_EQ(filler.size(), 200u);
+    auto value = r.read<uint64_t>();
+    ASSERT_FALSE(value.ok());
+    EXPECT_NE(value.error().message.find("points.ply.vis"), std::string::npos)
+        << value.error().message;
+}

@@ -7,8 +7,10 @@
 #include <cstdint>
 #include <cstring>
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "tessera/core/Result.h"
 
@@ -16,8 +18,10 @@ namespace tessera {
 
 class ByteReader {
 public:
-    ByteReader(std::span<const std::byte> bytes, std::string_view what)
-        : m_bytes(bytes), m_what(what) {}
+    // `what` names the input in errors; it is copied, so a temporary (such as a path's
+    // string()) is safe to pass.
+    ByteReader(std::span<const std::byte> bytes, std::string what)
+        : m_bytes(bytes), m_what(std::move(what)) {}
 
     size_t offset() const { return m_offset; }
     size_t remaining() const { return m_bytes.size() - m_offset; }
@@ -56,7 +60,7 @@ public:
 
 private:
     std::span<const std::byte> m_bytes;
-    std::string_view m_what;
+    std::string m_what;
     size_t m_offset = 0;
 };
 
