@@ -69,14 +69,74 @@ Status writeTextFileAtomic(const fs::path& path, std::string_view text) {
     return writeFileAtomic(path, std::as_bytes(std::span(text.data(), text.size())));
 }
 
+// ---- Output checks ----
+
+namespace {
+
+// The folder a file path lives in ("." for a bare name).
+fs::path folderOf(const fs::path& path) {
+    const fs::path parent = path.parent_path();
+    return parent.empty() ? fs::path(".") : parent;
+}
+
+Status checkWritableFolder(const fs::path& folder, const fs::path& forPath, std::string_view option) {
+    struct stat st {};
+    if (::stat(folder.c_str(), &st) != 0)
+        return makeError("{} {}: the folder {} does not exist", option, forPath.string(),
+                         folder.string());
+    if (!S_ISDIR(st.st_mode))
+        return makeError("{} {}: {} is not a folder", option, forPath.string(), folder.string());
+    if (::access(folder.c_str(), W_OK | X_OK) != 0)
+        return makeError("{} {}: the folder {} is not writable", option, forPath.string(),
+                         folder.string());
+    return {};
+}
+
+// Refuses to replace anything but a regular file (a rename over a device node as root would
+// replace the node itself).
+Status checkReplaceable(const fs::path& path, std::string_view option) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return {};  // nothing there yet
+    if (S_ISDIR(st.st_mode))
+        return makeError("{} {}: is a folder, not a file", option, path.string());
+    if (!S_ISREG(st.st_mode))
+        return makeError("{} {}: is a device, pipe or socket, not a regular file; refusing to "
+                         "replace it",
+                         option, path.string());
+    return {};
+}
+
+}  // namespace
+
+Status checkOutputFile(const fs::path& path, std::string_view option) {
+    if (path.empty()) return makeError("{}: empty output path", option);
+    TESSERA_CHECK(checkReplaceable(path, option));
+    return checkWritableFolder(folderOf(path), path, option);
+}
+
+Status checkOutputDirectory(const fs::path& path, std::string_view option) {
+    if (path.empty()) return makeError("{}: empty output path", option);
+    std::error_code ec;
+    if (fs::exists(path, ec)) {
+        if (!fs::is_directory(path, ec))
+            return makeError("{} {}: exists and is not a folder", option, path.string());
+        return checkWritableFolder(path, path, option);
+    }
+    // Created later: the nearest existing ancestor must let us.
+    fs::path ancestor = fs::absolute(path, ec).parent_path();
+    while (!ancestor.empty() && !fs::exists(ancestor, ec) && ancestor != ancestor.root_path())
+        ancestor = ancestor.parent_path();
+    return checkWritableFolder(ancestor.empty() ? fs::path(".") : ancestor, path, option);
+}
+
 // ---- AtomicFile ----
 
-AtomicFile::AtomicFile(fs::path path, fs::path tempPath, int fd)
-    : m_path(std::move(path)), m_tempPath(std::move(tempPath)), m_fd(fd) {}
+AtomicFile::AtomicFile(fs::path path, fs::path tempPath, int fd, bool unnamed)
+    : m_path(std::move(path)), m_tempPath(std::move(tempPath)), m_fd(fd), m_unnamed(unnamed) {}
 
 AtomicFile::AtomicFile(AtomicFile&& other) noexcept
     : m_path(std::move(other.m_path)), m_tempPath(std::move(other.m_tempPath)),
-      m_fd(std::exchange(other.m_fd, -1)) {}
+      m_fd(std::exchange(other.m_fd, -1)), m_unnamed(other.m_unnamed) {}
 
 AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
     if (this != &other) {
@@ -84,6 +144,7 @@ AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
         m_path = std::move(other.m_path);
         m_tempPath = std::move(other.m_tempPath);
         m_fd = std::exchange(other.m_fd, -1);
+        m_unnamed = other.m_unnamed;
     }
     return *this;
 }
@@ -94,16 +155,23 @@ void AtomicFile::discard() {
     if (m_fd >= 0) {
         ::close(m_fd);
         m_fd = -1;
-        std::error_code ignored;
-        fs::remove(m_tempPath, ignored);
+        if (!m_unnamed) {
+            std::error_code ignored;
+            fs::remove(m_tempPath, ignored);
+        }
     }
 }
 
 Result<AtomicFile> AtomicFile::create(const fs::path& path) {
+    TESSERA_CHECK(checkReplaceable(path, "output"));
     fs::path temp = tempSibling(path);
-    int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    // An unnamed file in the output's folder: the kernel frees it if we die before commit().
+    int fd = ::open(folderOf(path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd >= 0) return AtomicFile(path, temp, fd, true);
+    // File systems without O_TMPFILE: a named sibling.
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return ioError(path, "cannot create");
-    return AtomicFile(path, temp, fd);
+    return AtomicFile(path, temp, fd, false);
 }
 
 Status AtomicFile::write(std::span<const std::byte> bytes) {
@@ -124,6 +192,22 @@ Status AtomicFile::commit() {
         Error e = ioError(m_path, "fsync failed");
         discard();
         return e;
+    }
+    // Checked again at the end: the path may have become a folder or a device meanwhile.
+    if (Status replaceable = checkReplaceable(m_path, "output"); !replaceable) {
+        discard();
+        return replaceable.error();
+    }
+    if (m_unnamed) {
+        // Give the unnamed file its temporary name, then rename it over the output (linkat
+        // cannot replace an existing file).
+        const std::string self = fmt::format("/proc/self/fd/{}", m_fd);
+        if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, m_tempPath.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+            Error e = ioError(m_path, "cannot link the temporary file into its folder");
+            discard();
+            return e;
+        }
+        m_unnamed = false;  // from here on there is a name to remove on failure
     }
     ::close(m_fd);
     m_fd = -1;

@@ -21,8 +21,21 @@ Result<std::string> readTextFile(const std::filesystem::path& path);
 Status writeFileAtomic(const std::filesystem::path& path, std::span<const std::byte> bytes);
 Status writeTextFileAtomic(const std::filesystem::path& path, std::string_view text);
 
+// Checks, before any work, that `path` can be written as an output file: not a directory,
+// not a device, pipe or socket (an existing regular file is replaced), in an existing,
+// writable folder. `option` names the flag in the error ("--out"). Commands call this first,
+// so that a bad output path fails in a second, not after an hour of baking.
+Status checkOutputFile(const std::filesystem::path& path, std::string_view option);
+// The same for an output folder: an existing folder, or one that can be created (its
+// nearest existing ancestor is a writable folder).
+Status checkOutputDirectory(const std::filesystem::path& path, std::string_view option);
+
 // A temporary output that becomes `path` only on commit(); otherwise it is removed when
-// destroyed. For outputs written piece by piece (e.g. a package streamed to disk).
+// destroyed. For outputs written piece by piece (e.g. a package streamed to disk). The
+// temporary is an unnamed file (O_TMPFILE) where the file system supports it, so that a
+// process killed mid-write (even by SIGKILL) leaves nothing behind; it gets a name only
+// for the instant between link and rename in commit(). Elsewhere it is a hidden sibling
+// `path.tmp-PID-N`, removed on error and on destruction.
 class AtomicFile {
 public:
     static Result<AtomicFile> create(const std::filesystem::path& path);
@@ -35,14 +48,18 @@ public:
     Status write(std::span<const std::byte> bytes);
     // fsync + rename over the final path.
     Status commit();
+    // The open temporary, for a writer that needs a descriptor (another process writing
+    // through /dev/fd/N of a dup()); still owned by this object.
+    int descriptor() const { return m_fd; }
 
 private:
-    AtomicFile(std::filesystem::path path, std::filesystem::path tempPath, int fd);
+    AtomicFile(std::filesystem::path path, std::filesystem::path tempPath, int fd, bool unnamed);
     void discard();
 
     std::filesystem::path m_path;
-    std::filesystem::path m_tempPath;
+    std::filesystem::path m_tempPath;  // where the temporary is (or, if unnamed, will be) linked
     int m_fd = -1;
+    bool m_unnamed = false;  // O_TMPFILE: nothing on disk to remove until commit()
 };
 
 // A read-only memory mapping of a whole file (empty files map to an empty span).
