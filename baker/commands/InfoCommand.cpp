@@ -1,6 +1,8 @@
-// `tessera-bake info PKG [--json]`: the header, each view (name, size, superpixels, label
-// shares) and the stored/raw bytes per chunk type. Validates the package as it goes, so it
-// doubles as a checker: a corrupt package gives one error line and exit status 1.
+// `tessera-bake info PKG [--json] [--verify]`: the header, each view (name, size, superpixels,
+// label shares) and the stored/raw bytes per chunk type. It validates what it reads (header,
+// TOC, cameras, labels); --verify checks every byte (each chunk's hash and decode, and the
+// padding), so it is the full checker: a corrupt package gives one line per corrupt chunk
+// and exit status 1.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +13,9 @@
 #include "commands/CommandRegistry.h"
 #include "pipeline/LabelTable.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"
+#include "tessera/format/PackageVerify.h"
 
 namespace tessera::baker {
 namespace {
@@ -116,12 +120,31 @@ void printText(const nlohmann::json& info) {
                info["total"]["stored"].get<uint64_t>(), info["total"]["raw"].get<uint64_t>());
 }
 
+// The full check, with a progress bar; every problem on its own line, then one error.
+Status verifyAll(const format::PackageReader& reader, bool quietOk) {
+    format::VerifyReport report;
+    {
+        Progress progress("verify", reader.entries().size(), "chunks");
+        report = format::verifyPackage(reader, [&] { progress.advance(); });
+    }
+    for (const std::string& problem : report.problems) logError("{}", problem);
+    if (!report.ok())
+        return makeError("{}: corrupt: {} problem(s) in {} chunks, {} bytes checked",
+                         reader.name(), report.problems.size(), report.chunksChecked,
+                         report.bytesChecked);
+    if (!quietOk)
+        logInfo("{}: verified: {} chunks, all {} bytes", reader.name(), report.chunksChecked,
+                report.bytesChecked);
+    return {};
+}
+
 }  // namespace
 
 Command registerInfoCommand(CLI::App& root) {
     struct Options {
         std::string package;
         bool json = false;
+        bool verify = false;
     };
     auto options = std::make_shared<Options>();
     CLI::App* app = root.add_subcommand("info",
@@ -129,10 +152,15 @@ Command registerInfoCommand(CLI::App& root) {
                                         "the size of each chunk type");
     app->add_option("package", options->package, "Scene package (.tpk)")->required();
     app->add_flag("--json", options->json, "Machine-readable output");
+    app->add_flag("--verify", options->verify,
+                  "Check every byte: each chunk's hash and decode, and the padding between "
+                  "chunks (without it, only the header, TOC, cameras and labels are read)");
     return Command{app, [options]() -> Status {
                        TESSERA_TRY(const auto reader,
                                    format::PackageReader::open(options->package));
-                       TESSERA_TRY(const auto info, describePackage(reader));
+                       if (options->verify) TESSERA_CHECK(verifyAll(reader, options->json));
+                       TESSERA_TRY(auto info, describePackage(reader));
+                       if (options->verify) info["verified"] = true;
                        if (options->json)
                            fmt::print("{}\n", info.dump(2));
                        else

@@ -5,6 +5,7 @@ add_library(tessera_format
   src/ChunkDecoders.cpp
   src/ChunkLayouts.cpp
   src/PackageReader.cpp
+  src/PackageVerify.cpp
   src/PackageWriter.cpp
 )
 add_library(tessera::format ALIAS tessera_format)

@@ -1,5 +1,5 @@
 tessera_add_test(test_format
-  SOURCES PackageRoundTripTest.cpp PackageCorruptionTest.cpp FixtureTest.cpp
+  SOURCES PackageRoundTripTest.cpp PackageCorruptionTest.cpp PackageVerifyTest.cpp FixtureTest.cpp
   LIBS tessera::format)
 
 tessera_add_test(test_format_info

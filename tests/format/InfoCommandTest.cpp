@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "SamplePackage.h"
+#include "tessera/format/PackageReader.h"
 
 namespace {
 
@@ -68,4 +69,33 @@ TEST(InfoCommand, CorruptFileIsOneErrorLine) {
     const InfoRun missing = runInfo((outputDir() / "missing.tpk").string());
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_NE(missing.output.find("error:"), std::string::npos);
+}
+
+// --verify reads every byte: a flip in a chunk that plain `info` never decodes is an error
+// naming the file and the chunk.
+TEST(InfoCommand, VerifyFindsAFlipThatPlainInfoDoesNot) {
+    const auto path = outputDir() / "flipped.tpk";
+    auto bytes = tessera::format::testing::sampleWriter().serialize();
+    ASSERT_TRUE(bytes.ok());
+    auto reader = tessera::format::PackageReader::fromBytes(*bytes, "x");
+    ASSERT_TRUE(reader.ok());
+    const auto index = reader->find(tessera::format::ChunkType::DepthSamples, 1);
+    ASSERT_TRUE(index.has_value());
+    (*bytes)[reader->entries()[*index].offset + 3] ^= std::byte{0x10};
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes->data()), std::streamsize(bytes->size()));
+
+    const InfoRun plain = runInfo(path.string());
+    EXPECT_EQ(plain.exitCode, 0) << plain.output;  // what plain info reads is intact
+    const InfoRun verify = runInfo(path.string() + " --verify");
+    EXPECT_EQ(verify.exitCode, 1) << verify.output;
+    EXPECT_NE(verify.output.find("DEPTH_SAMPLES, view 1"), std::string::npos) << verify.output;
+    EXPECT_NE(verify.output.find("error: " + path.string() + ": corrupt"), std::string::npos)
+        << verify.output;
+
+    const auto good = outputDir() / "good.tpk";
+    ASSERT_TRUE(tessera::format::testing::sampleWriter().write(good).ok());
+    const InfoRun ok = runInfo(good.string() + " --verify");
+    EXPECT_EQ(ok.exitCode, 0) << ok.output;
+    EXPECT_NE(ok.output.find("verified"), std::string::npos) << ok.output;
 }

@@ -38,6 +38,8 @@ public:
     uint32_t viewCount() const { return m_header.viewCount; }
     uint64_t fileSize() const { return m_header.fileSize; }
     const std::string& name() const { return m_name; }
+    // The whole file (mapped or owned), for checks that read every byte.
+    std::span<const std::byte> fileBytes() const { return m_bytes; }
     // Every TOC entry, in file order (unknown optional chunks included).
     const std::vector<TocEntry>& entries() const { return m_entries; }
     // Index of the chunk of `type` for `view` (kSceneLevel for scene-level), if present.
