@@ -2,6 +2,7 @@
 # blending weights. Shared by the baker and the runtime: no Vulkan, no OpenCV.
 add_library(tessera_ibr
   src/Camera.cpp
+  src/CameraCheck.cpp
   src/Plane.cpp
   src/Quad.cpp
   src/WarpMesh.cpp

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "tessera/ibr/CameraPath.h"
 
@@ -143,6 +144,10 @@ TEST(CameraPath, BadJsonAndKeysAreNamedInErrors) {
         {R"({"keyframes": [{"time": 1, "fov_y": 60, "position": [0,0,0], "orientation": [1,0,0,0]},
                            {"time": 1, "fov_y": 60, "position": [1,0,0], "orientation": [1,0,0,0]}]})",
          "keyframe 1: time 1 is not after"},
+        {R"({"keyframes": [{"time": 0, "fov_y": 60, "position": [1e300,0,0], "orientation": [1,0,0,0]}]})",
+         "keyframe 0: position (1e+300, 0, 0) is absurd"},
+        {R"({"keyframes": [{"time": 1e12, "fov_y": 60, "position": [0,0,0], "orientation": [1,0,0,0]}]})",
+         "keyframe 0: time 1e+12 s is absurd"},
     };
     for (const Case& c : cases) {
         writeText(file, c.text);
@@ -189,6 +194,16 @@ TEST(CameraPath, FreeViewpointPathLeavesTheInputPathSideways) {
     }
     EXPECT_GT(farthest, 0.3);  // half of the ~1-unit spacing between views
     EXPECT_LT(farthest, 1.0);
+}
+// Frame counts of long paths do not overflow: they saturate, and the viewer refuses them.
+TEST(CameraPath, FrameCountOfAHugeDurationSaturates) {
+    CameraKeyframe a, b;
+    b.time = 1e9;
+    b.position = Eigen::Vector3d(1, 0, 0);
+    auto path = CameraPath::fromKeyframes({a, b});
+    ASSERT_TRUE(path.ok()) << path.error().message;
+    EXPECT_EQ(path->frameCount(30), int64_t{30'000'000'001});
+    EXPECT_EQ(path->frameCount(1e300), std::numeric_limits<int64_t>::max());
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // unknown name, and --video. Needs a Vulkan device (lavapipe); skips without one.
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 #include "ViewerTestUtil.h"
 #include "vulkan/VulkanFixture.h"
 
@@ -36,7 +38,59 @@ TEST_F(HeadlessFake, DefaultPathWritesNumberedFrames) {
     EXPECT_FALSE(fs::exists(out / "frame_0009.png"));
     // The fake colours red by the camera's x: the walkthrough moves from view_0 to view_2.
     EXPECT_LT(readPng(out / "frame_0000.png").at(0, 0)[0], readPng(out / "frame_0008.png").at(0, 0)[0]);
-    EXPECT_NE(r.output.find("view_x: fake decode failure"), std::string::npos) << r.output;
+}
+
+// Paths that would render without end, none at all, or garbage are refused before any frame
+// (and before the output folder is made): the file is named, the exit status is 1.
+TEST_F(HeadlessFake, AbsurdPathsAreRefused) {
+    auto pathFile = [&](const std::string& name, double endTime, double x) {
+        const fs::path file = m_dir / name;
+        std::ofstream(file) << fmt::format(R"({{"version": 1, "keyframes": [
+            {{"time": 0, "position": [0, 0, 0], "orientation": [1, 0, 0, 0], "fov_y": 60}},
+            {{"time": {}, "position": [{}, 0, 0], "orientation": [1, 0, 0, 0], "fov_y": 40}}]}})",
+                                           endTime, x);
+        return file;
+    };
+    for (double duration : {1e5, 1e9}) {
+        const fs::path file = pathFile(fmt::format("long{:g}.json", duration), duration, 1);
+        const fs::path out = m_dir / fmt::format("long{:g}", duration);
+        const RunResult r = run({"--headless", "--out", out.string(), "--size", "8x6", "--path", file.string()});
+        EXPECT_EQ(r.exitCode, 1) << r.output;
+        EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("--max-frames"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    // --max-frames raises the limit: 2 s at 2 fps is 5 frames.
+    const fs::path shortPath = pathFile("short.json", 2, 1);
+    const RunResult limited = run({"--headless", "--out", (m_dir / "lim").string(), "--size", "8x6", "--fps", "2",
+                                   "--max-frames", "4", "--path", shortPath.string()});
+    EXPECT_EQ(limited.exitCode, 1) << limited.output;
+    const RunResult raised = run({"--headless", "--out", (m_dir / "ok").string(), "--size", "8x6", "--fps", "2",
+                                  "--max-frames", "5", "--path", shortPath.string()});
+    EXPECT_EQ(raised.exitCode, 0) << raised.output;
+    EXPECT_TRUE(fs::exists(m_dir / "ok" / "frame_0004.png"));
+
+    const fs::path far = pathFile("far.json", 1, 1e300);
+    const RunResult garbage = run({"--headless", "--out", (m_dir / "far").string(), "--size", "8x6", "--path", far.string()});
+    EXPECT_EQ(garbage.exitCode, 1) << garbage.output;
+    EXPECT_NE(garbage.output.find(far.string()), std::string::npos) << garbage.output;
+    EXPECT_NE(garbage.output.find("absurd"), std::string::npos) << garbage.output;
+    EXPECT_FALSE(fs::exists(m_dir / "far"));
+}
+
+// Output paths are checked before the package is opened or a device is made.
+TEST_F(HeadlessFake, BadOutputPathsFailFirst) {
+    const RunResult video = run({"--headless", "--out", (m_dir / "v").string(), "--video", m_dir.string()});
+    EXPECT_EQ(video.exitCode, 1) << video.output;
+    EXPECT_NE(video.output.find("--video"), std::string::npos) << video.output;
+    const RunResult device = run({"--headless", "--out", "/dev/full"});
+    EXPECT_EQ(device.exitCode, 1) << device.output;
+    EXPECT_NE(device.output.find("/dev/full"), std::string::npos) << device.output;
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+    const RunResult json = run({"--bench", "--json", (m_dir / "missing" / "b.json").string()});
+    EXPECT_EQ(json.exitCode, 1) << json.output;
+    EXPECT_NE(json.output.find("does not exist"), std::string::npos) << json.output;
+    EXPECT_FALSE(fs::exists(m_dir / "v"));
 }
 
 TEST_F(HeadlessFake, FreePathAndAPathFile) {

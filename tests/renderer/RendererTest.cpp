@@ -231,7 +231,8 @@ TEST_F(RendererTest, TinyBudgetAndCorruptView) {
     for (size_t i = 3; i < out->size(); i += 4) covered += (*out)[i] > 0;
     EXPECT_GT(covered, out->size() / 8);
 
-    // A copy with one byte of view 1's image flipped: that view is reported and skipped.
+    // A copy with one byte of view 1's image flipped: the frame that needs that view fails,
+    // naming the package and the view (corrupt input is an error, never skipped).
     auto bytes = readFile(capture().package);
     ASSERT_TRUE(bytes.ok());
     auto reader = format::PackageReader::open(capture().package);
@@ -245,11 +246,12 @@ TEST_F(RendererTest, TinyBudgetAndCorruptView) {
     auto broken = open({}, bad);
     ASSERT_TRUE(broken);
     auto frame = broken->renderToPixels(broken->views()[1].camera, {});
-    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    ASSERT_FALSE(frame.ok());
+    EXPECT_NE(frame.error().message.find("corrupt.tpk"), std::string::npos) << frame.error().message;
+    EXPECT_NE(frame.error().message.find("view 1"), std::string::npos) << frame.error().message;
     ASSERT_EQ(broken->failedViews().size(), 1u);
-    EXPECT_NE(broken->failedViews()[0].find("view 1"), std::string::npos)
-        << broken->failedViews()[0];
-    for (int v : broken->lastStats().viewsUsed) EXPECT_NE(v, 1);
+    // And it stays an error: later frames do not quietly draw without it.
+    EXPECT_FALSE(broken->renderToPixels(broken->views()[0].camera, {}).ok());
 }
 
 // Frame time per mode at 1280x720 (informational), on a device of its own without the

@@ -4,9 +4,22 @@
 
 #include <algorithm>
 
+#include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/MainGuard.h"
 
 namespace tessera::edit {
+
+namespace {
+
+// The files the editor writes on its own (the save dialog checks its path when it saves).
+Status checkEditorOutputs(const EditorOptions& o) {
+    if (!o.screenshot.empty()) TESSERA_CHECK(checkOutputFile(o.screenshot, "--screenshot"));
+    if (!o.dumpState.empty()) TESSERA_CHECK(checkOutputFile(o.dumpState, "--dump-state"));
+    return {};
+}
+
+}  // namespace
 
 int runEditorMain(int argc, char** argv) {
     CLI::App app{"tessera-edit " TESSERA_VERSION
@@ -40,14 +53,17 @@ int runEditorMain(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e);
     }
-    const Status status = runEditorWindow(o);
-    if (!status) {
-        std::string message = status.error().message;
-        std::replace(message.begin(), message.end(), '\n', ' ');
-        logError("{}", message);
-        return 1;
-    }
-    return 0;
+    return runGuarded("tessera-edit", [&] {
+        Status status = checkEditorOutputs(o);
+        if (status) status = runEditorWindow(o);
+        if (!status) {
+            std::string message = status.error().message;
+            std::replace(message.begin(), message.end(), '\n', ' ');
+            logError("{}", message);
+            return 1;
+        }
+        return 0;
+    });
 }
 
 }  // namespace tessera::edit

@@ -79,6 +79,7 @@ Status saveWithLabels(const format::PackageReader& reader, const std::filesystem
     std::error_code ec;
     if (!options.overwriteOpenFile && std::filesystem::equivalent(openPath, out, ec))
         return makeError("{}: is the open package; confirm to overwrite it", out.string());
+    TESSERA_CHECK(checkOutputFile(out, "save"));
     TESSERA_TRY(auto bytes, packageWithLabels(reader, labels));
     // The new bytes must read back as a valid package with these labels before they land.
     TESSERA_TRY(const auto check, format::PackageReader::fromBytes(bytes, out.string()));

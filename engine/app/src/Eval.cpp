@@ -108,8 +108,6 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         }
     }
     progress.finish();
-    for (const std::string& failure : renderer->failedViews())
-        logInfo("warning: skipped view: {}", failure);
     std::string table = eval::evalTable(results);
     table.pop_back();  // logInfo ends the line
     logInfo("{}", table);

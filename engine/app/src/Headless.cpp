@@ -49,8 +49,13 @@ Result<FramePlan> planFrames(const ViewerOptions& o, const renderer::Renderer& r
         plan.width = 1280;
         plan.height = 720;
     }
-    const int frames = path.frameCount(o.fps);
-    for (int i = 0; i < frames; ++i)
+    const int64_t frames = path.frameCount(o.fps);
+    if (frames > o.maxFrames)
+        return makeError("the camera path{} lasts {:g} s: {} frames at {:g} fps, more than "
+                         "--max-frames {} (raise it to render them all)",
+                         o.path.empty() ? std::string() : " " + o.path, path.duration(), frames,
+                         o.fps, o.maxFrames);
+    for (int64_t i = 0; i < frames; ++i)
         plan.cameras.push_back(path.cameraAt(path.startTime() + i / o.fps, plan.width, plan.height));
     return plan;
 }
@@ -113,7 +118,6 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     }
     const double seconds = progress.finish();
     if (video) TESSERA_CHECK(video->finish());
-    for (const std::string& failure : renderer->failedViews()) logInfo("warning: skipped view: {}", failure);
     logInfo("wrote {} frame(s) to {} in {:.2f} s ({:.1f} ms per frame){}", plan.cameras.size(), o.out,
             seconds, 1000.0 * seconds / static_cast<double>(plan.cameras.size()),
             video ? fmt::format(", video {}", o.video) : std::string());

@@ -1,6 +1,7 @@
 #include "ImageOutput.h"
 
 #include <stb_image_write.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <vector>
@@ -16,13 +17,6 @@ void appendBytes(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<std::byte>*>(context);
     const auto* bytes = static_cast<const std::byte*>(data);
     out->insert(out->end(), bytes, bytes + size);
-}
-
-// Single quotes for /bin/sh, so that any file name survives popen().
-std::string shellQuote(const std::string& text) {
-    std::string out = "'";
-    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
 }
 
 }  // namespace
@@ -46,12 +40,19 @@ Result<VideoEncoder> VideoEncoder::start(const std::filesystem::path& out, int w
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
         return makeError("{}: --video needs ffmpeg, which is not installed (apt-get install ffmpeg)",
                          out.string());
+    VideoEncoder encoder;
+    TESSERA_TRY(encoder.m_file, AtomicFile::create(out));
+    // ffmpeg inherits a duplicate of the temporary's descriptor (dup() clears close-on-exec)
+    // and writes the MP4 through it; the container is named, as the file name has no
+    // extension to choose it by.
+    const int childFd = ::dup(encoder.m_file->descriptor());
+    if (childFd < 0) return makeError("{}: cannot pass the output to ffmpeg", out.string());
     const std::string command = fmt::format(
         "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgba -s {}x{} -r {} -i - "
-        "-c:v libx264 -pix_fmt yuv420p {}",
-        width, height, fps, shellQuote(out.string()));
-    VideoEncoder encoder;
+        "-c:v libx264 -pix_fmt yuv420p -f mp4 file:/dev/fd/{}",
+        width, height, fps, childFd);
     encoder.m_pipe = popen(command.c_str(), "w");
+    ::close(childFd);
     if (!encoder.m_pipe) return makeError("{}: cannot start ffmpeg", out.string());
     encoder.m_out = out;
     encoder.m_frameBytes = static_cast<size_t>(width) * static_cast<size_t>(height) * 4;
@@ -61,6 +62,7 @@ Result<VideoEncoder> VideoEncoder::start(const std::filesystem::path& out, int w
 VideoEncoder::VideoEncoder(VideoEncoder&& other) noexcept
     : m_pipe(std::exchange(other.m_pipe, nullptr)),
       m_out(std::move(other.m_out)),
+      m_file(std::move(other.m_file)),
       m_frameBytes(other.m_frameBytes) {}
 
 VideoEncoder::~VideoEncoder() {
@@ -79,7 +81,7 @@ Status VideoEncoder::finish() {
     if (!m_pipe) return {};
     const int status = pclose(std::exchange(m_pipe, nullptr));
     if (status != 0) return makeError("{}: ffmpeg failed (exit status {})", m_out.string(), status);
-    return {};
+    return m_file->commit();
 }
 
 }  // namespace tessera::app

@@ -4,9 +4,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 
+#include "tessera/core/FileIO.h"
 #include "tessera/core/Result.h"
 
 namespace tessera::app {
@@ -36,6 +38,9 @@ private:
     VideoEncoder() = default;
     std::FILE* m_pipe = nullptr;
     std::filesystem::path m_out;
+    // ffmpeg writes the MP4 into this (through /dev/fd/N), so that a failed or killed render
+    // leaves no half-written video at the output path.
+    std::optional<AtomicFile> m_file;
     size_t m_frameBytes = 0;
 };
 

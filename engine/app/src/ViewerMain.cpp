@@ -10,6 +10,7 @@
 #include "ViewerOptions.h"
 #include "WindowedViewer.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/MainGuard.h"
 #include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"
 
@@ -26,6 +27,7 @@ Status checkPackage(const std::string& package) {
 
 Status run(const ViewerOptions& o, const RendererFactory& factory) {
     TESSERA_CHECK(validateOptions(o));
+    TESSERA_CHECK(checkOutputs(o));
     TESSERA_CHECK(checkPackage(o.package));
     std::optional<ibr::CameraPath> path;
     if (!isBuiltinPath(o.path)) {
@@ -62,12 +64,14 @@ int runViewer(int argc, const char* const* argv, const RendererFactory& factory)
         setLogLevel(LogLevel::Quiet);
         Progress::setQuiet(true);
     }
-    const Status status = run(options, factory);
-    if (!status) {
-        logError("{}", oneLine(status.error().message));
-        return 1;
-    }
-    return 0;
+    return runGuarded("tessera-view", [&] {
+        const Status status = run(options, factory);
+        if (!status) {
+            logError("{}", oneLine(status.error().message));
+            return 1;
+        }
+        return 0;
+    });
 }
 
 }  // namespace tessera::app

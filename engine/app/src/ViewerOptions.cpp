@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "tessera/core/FileIO.h"
+
 namespace tessera::app {
 
 void addViewerOptions(CLI::App& app, ViewerOptions& o) {
@@ -30,6 +32,11 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->group(headless);
     app.add_option("--fps", o.fps, "Frames per second of path time (headless)")
         ->check(CLI::Range(0.01, 1000.0))
+        ->capture_default_str()
+        ->group(headless);
+    app.add_option("--max-frames", o.maxFrames,
+                   "Refuse a path that gives more frames than this at --fps (headless)")
+        ->check(CLI::Range(int64_t{1}, int64_t{1} << 40))
         ->capture_default_str()
         ->group(headless);
     app.add_option("--video", o.video, "Also encode the frames as an MP4 (H.264, needs ffmpeg)")->group(headless);
@@ -100,6 +107,16 @@ Status validateOptions(const ViewerOptions& o) {
     if (o.headless && !o.screenshot.empty()) return makeError("--screenshot opens a window: drop --headless");
     if (!o.cameraOf.empty() && !o.path.empty()) return makeError("use either --camera-of or --path, not both");
     if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
+    return {};
+}
+
+Status checkOutputs(const ViewerOptions& o) {
+    if (!o.out.empty()) TESSERA_CHECK(checkOutputDirectory(o.out, "--out"));
+    if (!o.report.empty()) TESSERA_CHECK(checkOutputDirectory(o.report, "--report"));
+    if (!o.video.empty()) TESSERA_CHECK(checkOutputFile(o.video, "--video"));
+    if (!o.json.empty()) TESSERA_CHECK(checkOutputFile(o.json, "--json"));
+    if (!o.plot.empty()) TESSERA_CHECK(checkOutputFile(o.plot, "--plot"));
+    if (!o.screenshot.empty()) TESSERA_CHECK(checkOutputFile(o.screenshot, "--screenshot"));
     return {};
 }
 

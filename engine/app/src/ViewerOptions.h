@@ -24,6 +24,7 @@ struct ViewerOptions {
     std::string out;
     std::string size;  // "WxH"; empty: the view's size (headless) or 1280x720 (window)
     double fps = 30;
+    int64_t maxFrames = 20000;  // --max-frames: a longer path is refused, not rendered for days
     std::string video;
     std::string cameraOf;
     bool labelTint = false;
@@ -46,6 +47,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& options);
 
 // Checks combinations the parser cannot (e.g. --headless needs --out).
 Status validateOptions(const ViewerOptions& options);
+// The output paths (--out, --video, --json, --plot, --report, --screenshot) can be written:
+// checked before the package is opened, so that a bad path fails at once.
+Status checkOutputs(const ViewerOptions& options);
 
 // "1280x720" -> {1280, 720}; errors name the option.
 Result<std::pair<int, int>> parseSize(const std::string& text);

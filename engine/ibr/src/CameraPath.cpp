@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "tessera/core/FileIO.h"
@@ -122,6 +123,13 @@ Result<CameraPath> CameraPath::fromKeyframes(std::vector<CameraKeyframe> keyfram
         if (!finite(k.position) || !k.orientation.coeffs().allFinite() ||
             !std::isfinite(k.time) || !std::isfinite(k.fovYDegrees))
             return makeError("keyframe {}: values must be finite", i);
+        if (k.position.cwiseAbs().maxCoeff() > kMaxPathCoordinate)
+            return makeError("keyframe {}: position ({:g}, {:g}, {:g}) is absurd (coordinates "
+                             "beyond {:g})",
+                             i, k.position.x(), k.position.y(), k.position.z(), kMaxPathCoordinate);
+        if (std::abs(k.time) > kMaxPathCoordinate)
+            return makeError("keyframe {}: time {:g} s is absurd (beyond {:g})", i, k.time,
+                             kMaxPathCoordinate);
         if (k.orientation.norm() < 1e-9)
             return makeError("keyframe {}: orientation is not a rotation (zero quaternion)", i);
         if (k.fovYDegrees <= 0 || k.fovYDegrees >= 180)
@@ -233,9 +241,11 @@ CameraKeyframe CameraPath::sample(double time) const {
     return out;
 }
 
-int CameraPath::frameCount(double fps) const {
+int64_t CameraPath::frameCount(double fps) const {
     if (m_keyframes.empty()) return 0;
-    return static_cast<int>(std::floor(duration() * fps + 1e-9)) + 1;
+    const double frames = std::floor(duration() * fps + 1e-9) + 1;
+    if (!(frames < 9e18)) return std::numeric_limits<int64_t>::max();
+    return std::max<int64_t>(1, static_cast<int64_t>(frames));
 }
 
 Result<CameraPath> defaultPath(std::vector<PathView> views, double secondsPerView) {

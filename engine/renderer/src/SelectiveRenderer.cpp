@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <numeric>
 
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
@@ -31,6 +32,10 @@ Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reade
             r.cy = t.at("cy");
             r.rotation = t.at("rotation").get<std::array<double, 4>>();
             r.translation = t.at("translation").get<std::array<double, 3>>();
+            const std::string name = t.at("name").get<std::string>();
+            if (Status usable = ibr::checkCameraRecord(r); !usable)
+                return usable.error().withContext(
+                    fmt::format("{}: test camera {}", reader.name(), name));
             out.push_back({t.at("name").get<std::string>(),
                            std::filesystem::path(t.value("image", std::string())),
                            ibr::cameraFromRecord(r)});
@@ -59,6 +64,9 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
     for (uint32_t v = 0; v < r->m_reader->viewCount(); ++v) {
         TESSERA_TRY(auto cam, r->m_reader->camera(v));
+        if (Status usable = ibr::checkCameraRecord(cam); !usable)
+            return usable.error().withContext(
+                fmt::format("{}: view {} ({})", r->m_reader->name(), v, cam.name));
         r->m_views.push_back({cam.name, ibr::cameraFromRecord(cam)});
         r->m_poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
     }
@@ -177,17 +185,20 @@ Status SelectiveRenderer::refreshRelabelled(VkCommandBuffer cmd) {
     return {};
 }
 
+Status SelectiveRenderer::checkNoFailedView() const {
+    const std::vector<std::string> failures = m_loader->failures();
+    if (failures.empty()) return {};
+    const std::string& failure = failures.front();
+    if (failure.rfind(m_reader->name(), 0) == 0) return makeError("corrupt package: {}", failure);
+    return makeError("corrupt package: {}: {}", m_reader->name(), failure);
+}
+
 Status SelectiveRenderer::waitForViews(const ibr::Camera& camera) {
-    std::vector<int> needed;
-    for (;;) {
-        std::vector<int> all;
-        for (size_t v = 0; v < m_views.size(); ++v)
-            if (!m_loader->failed(int(v))) all.push_back(int(v));
-        needed = rank(camera, all, m_options.viewsPerFrame);
-        m_loader->wait(needed);
-        if (std::none_of(needed.begin(), needed.end(), [&](int v) { return m_loader->failed(v); }))
-            break;
-    }
+    std::vector<int> all(m_views.size());
+    std::iota(all.begin(), all.end(), 0);
+    const std::vector<int> needed = rank(camera, all, m_options.viewsPerFrame);
+    m_loader->wait(needed);
+    TESSERA_CHECK(checkNoFailedView());
     std::vector<int> missing;
     uint64_t bytes = 0;
     for (int v : needed)
@@ -250,9 +261,11 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     TESSERA_CHECK(refreshRelabelled(cmd));
 
     prefetch(camera);
-    std::vector<int> all, resident;
-    for (size_t v = 0; v < m_views.size(); ++v)
-        if (!m_loader->failed(int(v))) all.push_back(int(v));
+    // A view that does not decode is corrupt input: the frame fails rather than quietly
+    // drawing without it.
+    TESSERA_CHECK(checkNoFailedView());
+    std::vector<int> all(m_views.size()), resident;
+    std::iota(all.begin(), all.end(), 0);
     const std::vector<int> wanted = rank(camera, all, m_options.viewsPerFrame);
     int uploads = 0;
     for (int v : wanted) {

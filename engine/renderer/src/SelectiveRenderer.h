@@ -52,6 +52,8 @@ private:
                           int count) const;
     // Evicts least recently used views (not in `keep`) until `bytes` more fit the budget.
     bool makeRoom(uint64_t bytes, const std::vector<int>& keep);
+    // The first view that failed to decode, as an error naming the package and the view.
+    Status checkNoFailedView() const;
     Status upload(VkCommandBuffer cmd, vk::StagingRing& staging, int view);
     // Resident views whose labels changed get their new quad records (into `cmd`).
     Status refreshRelabelled(VkCommandBuffer cmd);

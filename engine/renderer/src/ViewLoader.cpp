@@ -123,7 +123,6 @@ void ViewLoader::work() {
             } else {
                 m_errors[size_t(view)] = data.error().message;
                 m_state[size_t(view)] = State::Failed;
-                logInfo("view {} skipped: {}", view, data.error().message);
             }
         }
         m_done.notify_all();

@@ -1,7 +1,8 @@
 #pragma once
 // CPU side of streaming: decodes views on worker threads, on demand, nearest first. Decoded
 // views are kept (they are small next to their GPU copies and SWARP needs them every
-// frame); failures are remembered with their reason and never retried. Labels set by
+// frame); failures are remembered with their reason and never retried (the renderer
+// turns them into errors). Labels set by
 // setLabels() replace the package's: in a decoded view at once (its batches rebuilt), in a
 // view decoded later when it is.
 

@@ -21,6 +21,9 @@
 namespace tessera::ibr {
 
 inline constexpr int kCameraPathVersion = 1;
+// Keyframe coordinates and times beyond this are refused as absurd: no capture is that
+// large, and such values only render garbage (or overflow a frame count).
+inline constexpr double kMaxPathCoordinate = 1e9;
 
 struct CameraKeyframe {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();  // camera centre, world coordinates
@@ -39,7 +42,8 @@ CameraKeyframe keyframeFromCamera(const Camera& camera, double time);
 class CameraPath {
 public:
     CameraPath() = default;
-    // Validates: finite values, fov in (0, 180), times strictly increasing. Normalises the
+    // Validates: finite values, coordinates and times within kMaxPathCoordinate, fov in
+    // (0, 180), times strictly increasing. Normalises the
     // quaternions and flips their signs so that neighbours lie in the same hemisphere.
     static Result<CameraPath> fromKeyframes(std::vector<CameraKeyframe> keyframes);
     // `source` names the file in errors ("path.json: keyframes[2].fov_y: ...").
@@ -64,8 +68,9 @@ public:
     Camera cameraAt(double time, int width, int height) const {
         return cameraFromKeyframe(sample(time), width, height);
     }
-    // Frames of a walkthrough at `fps`: floor(duration * fps) + 1 (at least 1).
-    int frameCount(double fps) const;
+    // Frames of a walkthrough at `fps`: floor(duration * fps) + 1 (at least 1), saturating at
+    // INT64_MAX for absurd durations (callers bound it: tessera-view --max-frames).
+    int64_t frameCount(double fps) const;
 
 private:
     std::vector<CameraKeyframe> m_keyframes;

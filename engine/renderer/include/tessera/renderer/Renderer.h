@@ -93,7 +93,8 @@ public:
 
     virtual const std::vector<ViewInfo>& views() const = 0;
     virtual const std::vector<TestCamera>& testCameras() const = 0;
-    // Views that failed to decode, with the reason (they are skipped).
+    // Views that failed to decode, with the reason. Once one has, every frame and
+    // waitForViews() fail with that reason: a corrupt package is an error, never skipped.
     virtual std::vector<std::string> failedViews() const = 0;
 
     // Starts loading the views this camera will need (nearest first); never blocks.
