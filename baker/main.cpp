@@ -3,9 +3,12 @@
 
 #include "commands/CommandRegistry.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/MainGuard.h"
 #include "tessera/core/Progress.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int bakeMain(int argc, char** argv) {
     CLI::App root{"tessera-bake " TESSERA_VERSION
                   " — bakes photos and their calibration into a Tessera scene package"};
     root.require_subcommand(1);
@@ -35,4 +38,10 @@ int main(int argc, char** argv) {
         return 0;
     }
     return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return tessera::runGuarded("tessera-bake", [&] { return bakeMain(argc, argv); });
 }

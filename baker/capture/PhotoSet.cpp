@@ -1,4 +1,5 @@
 #include "capture/PhotoSet.h"
+#include "pipeline/ImageFile.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,8 +29,8 @@ Result<Photo> preparePhoto(const fs::path& source, const fs::path& imagesDir, in
     Photo photo;
     photo.source = source;
     photo.name = source.filename().string();
-    const cv::Mat image = cv::imread(source.string(), cv::IMREAD_COLOR);
-    if (image.empty()) return makeError("{}: unreadable image", source.string());
+    // Header checked before decoding, truncated JPEGs refused (ImageFile.h).
+    TESSERA_TRY(const cv::Mat image, baker::readColourImage(source, {}));
     const int longSide = std::max(image.cols, image.rows);
     const fs::path target = imagesDir / photo.name;
     if (maxSize > 0 && longSide > maxSize) {

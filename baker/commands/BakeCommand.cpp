@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "commands/CommandRegistry.h"
+#include "tessera/core/FileIO.h"
 #include "pipeline/Bake.h"
 #include "tessera/core/Log.h"
 
@@ -67,6 +68,9 @@ Command registerBakeCommand(CLI::App& root) {
                     "Dense points PLY with a .vis beside it (default: dense/points.ply or dense/fused.ply if present)")
         ->group(input);
     app->add_flag("--no-dense", o->noDense, "Ignore dense points even if present")->group(input);
+    app->add_option("--max-image-pixels", b.import.maxImagePixels,
+                    "Refuse cameras and photos with more pixels than this (checked before decoding)")
+        ->capture_default_str()->group(input);
     auto* seg = "Superpixels";
     app->add_option("--superpixel-size", b.superpixels.regionSize, "SLIC region size in pixels")
         ->capture_default_str()->group(seg);
@@ -104,6 +108,7 @@ Command registerBakeCommand(CLI::App& root) {
         ->capture_default_str()->group(sel);
 
     return Command{app, [o]() -> Status {
+        TESSERA_CHECK(checkOutputFile(o->out, "--out"));
         BakeOptions options = o->bake;
         options.import.useDense = !o->noDense;
         TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o->prior));
@@ -112,6 +117,7 @@ Command registerBakeCommand(CLI::App& root) {
         else if (o->slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;
         else return makeError("--slic: unknown variant '{}' (slic, slico, mslic)", o->slic);
         if (o->threads < 0) return makeError("--threads must be >= 0");
+        if (o->bake.import.maxImagePixels < 1) return makeError("--max-image-pixels must be >= 1");
         const int threads = o->threads > 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
         cv::setNumThreads(threads);

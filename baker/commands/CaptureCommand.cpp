@@ -5,6 +5,7 @@
 
 #include "capture/CaptureRun.h"
 #include "commands/CommandRegistry.h"
+#include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 
 namespace tessera::baker {
@@ -32,6 +33,7 @@ Command registerCaptureCommand(CLI::App& root) {
     app->add_flag("--allow-partial", o->allowPartial,
                   "Continue with the largest model when some photos do not register");
     return Command{app, [o, multiCamera]() -> Status {
+                       TESSERA_CHECK(checkOutputDirectory(o->out, "--out"));
                        if (o->maxSize < 0) return makeError("--max-size must be >= 0");
                        if (o->threads < 1) return makeError("--threads must be >= 1");
                        if (o->maxFeatures < 100) return makeError("--max-features must be >= 100");

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "commands/CommandRegistry.h"
+#include "tessera/core/FileIO.h"
 #include "densify/Densify.h"
 #include "tessera/core/Log.h"
 
@@ -56,6 +57,10 @@ Command registerDensifyCommand(CLI::App& root) {
     app->add_option("--threads", *threads, "Worker threads (0: all cores)")->capture_default_str();
     return Command{
         app, [o, threads]() -> Status {
+            if (o->out.empty())
+                TESSERA_CHECK(checkOutputDirectory(o->capture / "dense", "densify"));
+            else
+                TESSERA_CHECK(checkOutputFile(o->out, "--out"));
             if (o->maxSize < 0) return makeError("--max-size must be >= 0");
             if (o->maxSize > 0 && o->maxSize < 64) return makeError("--max-size must be 0 or >= 64");
             if (o->neighbours.count < 1 || o->neighbours.count > 8)

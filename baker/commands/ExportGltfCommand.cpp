@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands/CommandRegistry.h"
+#include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 #include "tessera/export/GltfExport.h"
 #include "tessera/format/PackageReader.h"
@@ -27,6 +28,7 @@ Command registerExportGltfCommand(CLI::App& root) {
     app->add_option("out", options->out, "Output file (.glb)")->required();
     app->add_option("--view", options->view, "Input view index (default 0)");
     return Command{app, [options]() -> Status {
+                       TESSERA_CHECK(checkOutputFile(options->out, "out"));
                        TESSERA_TRY(const auto reader, format::PackageReader::open(options->package));
                        if (options->view >= reader.viewCount())
                            return makeError("{}: no view {} (the package has {})", options->package,

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "commands/CommandRegistry.h"
+#include "tessera/core/FileIO.h"
 #include "synth/SynthCapture.h"
 #include "tessera/core/Log.h"
 
@@ -33,6 +34,7 @@ Command registerSynthCommand(CLI::App& root) {
     return Command{
         app, [options]() -> Status {
             synth::SynthOptions o = options->synth;
+            TESSERA_CHECK(checkOutputDirectory(o.out, "--out"));
             int w = 0, h = 0;
             char tail = 0;
             if (std::sscanf(options->size.c_str(), "%dx%d%c", &w, &h, &tail) != 2)

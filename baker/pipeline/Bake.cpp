@@ -80,7 +80,9 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     auto timed = [&](const char* stage, double seconds) { report.stages.push_back({stage, seconds}); };
 
     auto t0 = std::chrono::steady_clock::now();
-    TESSERA_TRY(Capture capture, importCapture(capturePath, options.import));
+    ImportOptions import = options.import;
+    import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
+    TESSERA_TRY(Capture capture, importCapture(capturePath, import));
     timed("import", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const size_t n = capture.views.size();
     std::vector<std::string> names;

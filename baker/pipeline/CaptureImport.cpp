@@ -15,6 +15,7 @@
 #include "pipeline/Undistort.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
+#include "tessera/ibr/CameraCheck.h"
 
 namespace tessera::baker {
 namespace fs = std::filesystem;
@@ -31,6 +32,34 @@ double scaleFor(uint64_t width, uint64_t height, int maxSize) {
     const uint64_t longSide = std::max(width, height);
     if (maxSize <= 0 || longSide <= static_cast<uint64_t>(maxSize)) return 1.0;
     return static_cast<double>(maxSize) / static_cast<double>(longSide);
+}
+
+// A camera's image size, checked before any photo is decoded: what the bake can cut into
+// superpixels, within the pixel limit. The caller names the model, image and camera.
+Status checkCameraSize(const colmap::Camera& camera, const ImportOptions& options) {
+    constexpr uint64_t kMaxSide = 1u << 20;  // keeps the product below from overflowing
+    if (camera.width == 0 || camera.height == 0 || camera.width > kMaxSide ||
+        camera.height > kMaxSide)
+        return makeError("the camera claims {}x{} pixels", camera.width, camera.height);
+    const uint64_t pixels = camera.width * camera.height;
+    if (pixels > options.maxImagePixels)
+        return makeError("the camera is {}x{} ({:.0f} megapixels), above the limit of {:.0f} "
+                         "megapixels per image: raise it with --max-image-pixels (--max-size "
+                         "then bakes the photos downscaled)",
+                         camera.width, camera.height, double(pixels) / 1e6,
+                         double(options.maxImagePixels) / 1e6);
+    const double scale = scaleFor(camera.width, camera.height, options.maxSize);
+    const double side = std::min(camera.width, camera.height) * scale;
+    if (side < options.minImageSide)
+        return makeError("the camera is {}x{}{}: too small to bake (each side must be at least "
+                         "the superpixel size, {} pixels)",
+                         camera.width, camera.height,
+                         scale != 1.0 ? fmt::format(" ({:.0f} pixels on its short side at "
+                                                    "--max-size {})",
+                                                    side, options.maxSize)
+                                      : std::string(),
+                         options.minImageSide);
+    return {};
 }
 
 ibr::Camera pinholeCamera(const colmap::Camera& camera, const colmap::Image& image,
@@ -56,14 +85,11 @@ Result<InputView> loadView(const fs::path& dir, const ImageSlot& slot, const Imp
     InputView view;
     view.name = slot.image->name;
     view.imagePath = dir / "images" / slot.image->name;
-    cv::Mat raw = cv::imread(view.imagePath.string(), cv::IMREAD_COLOR);
-    if (raw.empty())
-        return makeError("{}: missing or unreadable image", view.imagePath.string());
-    if (static_cast<uint64_t>(raw.cols) != slot.camera->width ||
-        static_cast<uint64_t>(raw.rows) != slot.camera->height)
-        return makeError("{}: image is {}x{} but its camera {} says {}x{}",
-                         view.imagePath.string(), raw.cols, raw.rows, slot.camera->id,
-                         slot.camera->width, slot.camera->height);
+    ImageExpectations expect;
+    expect.width = static_cast<uint32_t>(slot.camera->width);  // bounded by checkCameraSize()
+    expect.height = static_cast<uint32_t>(slot.camera->height);
+    expect.maxPixels = options.maxImagePixels;
+    TESSERA_TRY(cv::Mat raw, readColourImage(view.imagePath, expect));
     TESSERA_TRY(cv::Mat pinhole, undistortImage(raw, *slot.camera));
     const double scale = scaleFor(slot.camera->width, slot.camera->height, options.maxSize);
     view.camera = pinholeCamera(*slot.camera, *slot.image, scale);
@@ -119,10 +145,27 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
                              image.name, image.cameraId);
         if (Status supported = checkSupported(cam->second); !supported)
             return supported.error().withContext(sparse.string());
+        // What the runtime could not render is refused here, not after the bake; what is too
+        // large or too small before any photo is decoded.
+        Status usable = checkCameraSize(cam->second, options);
+        if (usable)
+            usable = ibr::checkCamera(undistortedIntrinsics(cam->second), image.rotation,
+                                      image.translation);
+        if (!usable)
+            return usable.error().withContext(fmt::format("{}: image {} ({}), camera {}",
+                                                          sparse.string(), image.id, image.name,
+                                                          image.cameraId));
         slots.push_back({&image, &cam->second});
     }
     std::sort(slots.begin(), slots.end(),
               [](const ImageSlot& a, const ImageSlot& b) { return a.image->name < b.image->name; });
+    // One photo registered twice would be baked as two views of the same pixels.
+    for (size_t i = 1; i < slots.size(); ++i)
+        if (slots[i].image->name == slots[i - 1].image->name)
+            return makeError("{}: images {} and {} both name the photo {}", sparse.string(),
+                             std::min(slots[i - 1].image->id, slots[i].image->id),
+                             std::max(slots[i - 1].image->id, slots[i].image->id),
+                             slots[i].image->name);
     std::vector<std::string> names;
     for (const auto& s : slots) names.push_back(s.image->name);
     TESSERA_TRY(auto heldOut, heldOutNames(names, options.holdout));
@@ -222,6 +265,12 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
             if (cam == gtModel.cameras.end())
                 return makeError("{}: test image {} refers to unknown camera {}",
                                  (gt / "sparse").string(), image.name, image.cameraId);
+            if (Status usable = ibr::checkCamera(undistortedIntrinsics(cam->second),
+                                                 image.rotation, image.translation);
+                !usable)
+                return usable.error().withContext(fmt::format(
+                    "{}: test image {} ({}), camera {}", (gt / "sparse").string(), image.id,
+                    image.name, image.cameraId));
             const double scale = scaleFor(cam->second.width, cam->second.height, options.maxSize);
             capture.heldOut.push_back(HeldOutView{image.name,
                                                   fs::absolute(gt / "images" / image.name),

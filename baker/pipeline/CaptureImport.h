@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/ImageFile.h"
 #include "stages/DepthSamples.h"
 #include "tessera/core/Result.h"
 #include "tessera/ibr/Camera.h"
@@ -56,6 +57,11 @@ struct ImportOptions {
     // Observations farther than this from the point's projection are dropped (pixels at the
     // original image size).
     double maxReprojectionError = 4.0;
+    // A camera or photo larger than this is refused before anything is decoded.
+    uint64_t maxImagePixels = kDefaultMaxImagePixels;
+    // A baked view must be at least this many pixels on each side (the bake sets it to the
+    // superpixel size: smaller images have no superpixels to cut).
+    int minImageSide = 1;
 };
 
 // Reads and validates the capture. Errors name the file (and line) and what is wrong.

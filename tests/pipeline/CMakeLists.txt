@@ -1,6 +1,7 @@
 tessera_add_test(test_pipeline
-  SOURCES LikelihoodTest.cpp ImportTest.cpp
+  SOURCES LikelihoodTest.cpp ImportTest.cpp HostileCaptureTest.cpp BakeCommandTest.cpp
   LIBS tessera::baker)
+add_dependencies(test_pipeline tessera-bake)
 tessera_add_test(test_bake WHOLE
   SOURCES BakeSyntheticTest.cpp DatasetBakeTest.cpp
   LIBS tessera::baker)

@@ -80,7 +80,7 @@ TEST_F(Import, MissingPiecesAreNamed) {
     expectError(importCapture("/nonexistent/capture", {}), "/nonexistent/capture", "not a capture folder");
     fs::path dir = pipeline_test::makeTinyCapture("missing");
     fs::remove(dir / "images" / "img1.png");
-    expectError(importCapture(dir, {}), "img1.png", "missing or unreadable");
+    expectError(importCapture(dir, {}), "img1.png", "missing image");
     fs::remove_all(dir / "images");
     expectError(importCapture(dir, {}), "no images/");
     fs::path dir2 = pipeline_test::makeTinyCapture("nosparse");

@@ -1,0 +1,77 @@
+// The real `tessera-bake` binary on bad output paths and a capture it cannot bake: one error
+// line naming the path, exit status 1 (never a signal), and nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <array>
+#include <cstdio>
+
+#include "PipelineTestUtil.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;  // -1: killed by a signal
+    std::string output;
+};
+
+Run bake(const std::string& arguments) {
+    const std::string command = std::string(TESSERA_BIN_DIR "/tessera-bake ") + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    EXPECT_NE(pipe, nullptr);
+    Run run;
+    std::array<char, 4096> buffer;
+    size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+void expectRefused(const Run& run, std::initializer_list<std::string> parts) {
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_EQ(run.output.rfind("error: ", 0), 0u) << run.output;
+    for (const std::string& part : parts)
+        EXPECT_NE(run.output.find(part), std::string::npos) << "missing '" << part << "' in: " << run.output;
+}
+
+}  // namespace
+
+// The output is checked before the capture is even read: a bad --out fails at once, not
+// after the bake (an existing folder used to fail only at the final rename).
+TEST(BakeCommand, BadOutputPathsFailFirst) {
+    const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-out");
+    const fs::path scratch = tessera::pipeline_test::scratch("cli-out-dir");
+    const std::string in = capture.string() + " --quiet";
+
+    expectRefused(bake("bake " + in + " --out " + scratch.string()), {"--out", scratch.string(), "folder"});
+    EXPECT_TRUE(fs::is_empty(scratch));
+    expectRefused(bake("bake " + in + " --out /dev/full"), {"--out", "/dev/full", "not a regular file"});
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+    expectRefused(bake("bake " + in + " --out " + (scratch / "no" / "x.tpk").string()), {"does not exist"});
+    // Checked before the capture: a missing capture with a bad output names the output.
+    expectRefused(bake("bake /nonexistent/capture --out /dev/full"), {"/dev/full"});
+    expectRefused(bake("export-gltf /nonexistent.tpk " + scratch.string()), {scratch.string(), "folder"});
+    expectRefused(bake("synth --out /dev/full"), {"/dev/full", "not a folder"});
+}
+
+// Images too small to cut into superpixels used to end the bake with SIGSEGV.
+TEST(BakeCommand, TinyImagesAreAnErrorNotACrash) {
+    const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-tiny");
+    auto model = tessera::colmap::readModel(capture / "sparse");
+    ASSERT_TRUE(model.ok());
+    model->cameras[1].width = model->cameras[1].height = 1;
+    model->cameras[1].params = {2, 2, 0.5, 0.5};
+    ASSERT_TRUE(tessera::colmap::writeModel(*model, capture / "sparse", tessera::colmap::ModelFormat::Text).ok());
+    for (int v = 0; v < 3; ++v)
+        cv::imwrite((capture / "images" / ("img" + std::to_string(v) + ".png")).string(),
+                    cv::Mat(1, 1, CV_8UC3, cv::Scalar(1, 2, 3)));
+    const fs::path out = tessera::pipeline_test::scratch("cli-tiny-out") / "scene.tpk";
+    expectRefused(bake("bake " + capture.string() + " --quiet --out " + out.string()),
+                  {"img0.png", "too small"});
+    EXPECT_TRUE(fs::is_empty(out.parent_path()));
+}
