@@ -104,6 +104,14 @@ TEST_F(EditorScene_, SaveRefusesTheOpenFileAndUnwritablePlaces) {
     const Status unwritable = saveWithLabels(m_scene->reader(), m_scene->path(), labels, bad);
     ASSERT_FALSE(unwritable.ok());
     EXPECT_FALSE(fs::exists(bad));
+    // A folder or a device is never replaced (as root a rename would replace /dev/full).
+    const Status folder = saveWithLabels(m_scene->reader(), m_scene->path(), labels, testPackage().dir);
+    ASSERT_FALSE(folder.ok());
+    EXPECT_NE(folder.error().message.find("folder"), std::string::npos) << folder.error().message;
+    const Status device = saveWithLabels(m_scene->reader(), m_scene->path(), labels, "/dev/full");
+    ASSERT_FALSE(device.ok());
+    EXPECT_NE(device.error().message.find("/dev/full"), std::string::npos) << device.error().message;
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
 
     // Confirmed: written over the open package (the mapping keeps the old bytes readable).
     const fs::path copy = testPackage().dir / "copy.tpk";

@@ -57,6 +57,8 @@ TEST(BakeCommand, BadOutputPathsFailFirst) {
     expectRefused(bake("bake /nonexistent/capture --out /dev/full"), {"/dev/full"});
     expectRefused(bake("export-gltf /nonexistent.tpk " + scratch.string()), {scratch.string(), "folder"});
     expectRefused(bake("synth --out /dev/full"), {"/dev/full", "not a folder"});
+    expectRefused(bake("densify " + in + " --out " + scratch.string()), {"--out", scratch.string(), "folder"});
+    EXPECT_FALSE(fs::exists(capture / "dense"));
 }
 
 // Images too small to cut into superpixels used to end the bake with SIGSEGV.
