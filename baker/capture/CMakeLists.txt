@@ -3,6 +3,7 @@ target_sources(tessera_baker_lib PRIVATE
   Subprocess.cpp
   ExifFocal.cpp
   PhotoSet.cpp
+  VideoFrames.cpp
   ColmapStages.cpp
   CaptureRun.cpp
 )

@@ -46,16 +46,33 @@ Result<CaptureSummary> runCapture(const CaptureOptions& options) {
         return makeError(
             "COLMAP is not installed (no 'colmap' in PATH): run scripts/setup, or "
             "'sudo apt-get install colmap' on Debian/Ubuntu");
-    TESSERA_TRY(auto sources, listPhotos(options.photos));
-    if (sources.size() < static_cast<size_t>(options.minImages))
-        return makeError("{}: too few images: {} (JPEG, PNG or TIFF); need at least {}",
-                         options.photos.string(), sources.size(), options.minImages);
-    std::optional<Matcher> matcher = options.matcher == "auto"
-                                         ? std::optional<Matcher>(defaultMatcher(sources.size()))
-                                         : matcherFromName(options.matcher);
-    if (!matcher)
+    TESSERA_TRY(const auto videos, listVideos(options.photos));
+    if (options.matcher != "auto" && !matcherFromName(options.matcher))
         return makeError("--matcher '{}': expected auto, exhaustive, sequential or spatial",
                          options.matcher);
+    if (!options.vocabTree.empty() && !fs::is_regular_file(options.vocabTree))
+        return makeError("--vocab-tree {}: no such file (a COLMAP vocabulary tree, .bin)",
+                         options.vocabTree.string());
+    // Photos are listed and counted before anything of an earlier capture is removed.
+    std::vector<fs::path> sources;
+    if (videos.empty()) {
+        TESSERA_TRY(sources, listPhotos(options.photos));
+        if (sources.size() < static_cast<size_t>(options.minImages))
+            return makeError("{}: too few images: {} (JPEG, PNG or TIFF); need at least {}",
+                             options.photos.string(), sources.size(), options.minImages);
+    } else if (fs::is_directory(options.photos)) {
+        TESSERA_TRY(const auto photosToo, listPhotos(options.photos));
+        if (!photosToo.empty())
+            return makeError("{}: holds both photos and videos; give one kind per capture",
+                             options.photos.string());
+    }
+    // Video frames come in order along the camera's path: sequential matching is linear in
+    // their number where exhaustive matching is quadratic.
+    const Matcher matcher = options.matcher != "auto" ? *matcherFromName(options.matcher)
+                            : videos.empty()          ? defaultMatcher(sources.size())
+                                                      : Matcher::Sequential;
+    if (!options.vocabTree.empty() && matcher != Matcher::Sequential)
+        return makeError("--vocab-tree closes loops in sequential matching; use --matcher sequential");
 
     const fs::path work = options.out / "colmap";
     std::error_code ec;
@@ -64,8 +81,18 @@ Result<CaptureSummary> runCapture(const CaptureOptions& options) {
     fs::create_directories(work / "sparse", ec);
     if (ec) return makeError("{}: cannot create folder: {}", work.string(), ec.message());
     CaptureSummary summary;
-    summary.photos = sources.size();
     summary.log = work / "colmap.log";
+    summary.videos = videos.size();
+    if (!videos.empty()) {
+        // The sharpest frames of the videos, extracted under colmap/frames/.
+        TESSERA_TRY(sources, extractSharpFrames(videos, work / "frames", options.video, summary.log));
+        if (sources.size() < static_cast<size_t>(options.minImages))
+            return makeError("{}: too few frames kept from the video{}: {}; need at least {} "
+                             "(raise --frame-rate)",
+                             options.photos.string(), videos.size() > 1 ? "s" : "", sources.size(),
+                             options.minImages);
+    }
+    summary.photos = sources.size();
     TESSERA_TRY(auto photos, preparePhotos(sources, options.out / "images", options.maxSize));
 
     ColmapSettings s;
@@ -75,7 +102,8 @@ Result<CaptureSummary> runCapture(const CaptureOptions& options) {
     s.threads = options.threads;
     s.maxFeatures = options.maxFeatures;
     s.singleCamera = options.singleCamera;
-    s.matcher = *matcher;
+    s.matcher = matcher;
+    s.vocabTree = options.vocabTree.string();
     s.width = photos[0].width;
     s.height = photos[0].height;
     bool sameSize = true;
@@ -96,7 +124,7 @@ Result<CaptureSummary> runCapture(const CaptureOptions& options) {
     const uint64_t blocks = (n + 49) / 50;
     TESSERA_CHECK(runStage("capture: features (COLMAP)", featureExtractorArgs(s), n, summary.log));
     TESSERA_CHECK(runStage("capture: matching (COLMAP)", matcherArgs(s),
-                           *matcher == Matcher::Exhaustive ? blocks * blocks : n, summary.log));
+                           matcher == Matcher::Exhaustive ? blocks * blocks : n, summary.log));
     TESSERA_CHECK(runStage("capture: mapping (COLMAP)", mapperArgs(s), n, summary.log));
 
     // The largest of the models the mapper made.

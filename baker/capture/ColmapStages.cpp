@@ -40,9 +40,12 @@ std::vector<std::string> matcherArgs(const ColmapSettings& s) {
     for (auto& c : common(s)) a.push_back(c);
     a.insert(a.end(), {"--SiftMatching.use_gpu", "0", "--SiftMatching.num_threads",
                        std::to_string(s.threads)});
-    if (s.matcher == Matcher::Sequential)
+    if (s.matcher == Matcher::Sequential) {
         a.insert(a.end(), {"--SequentialMatching.overlap", std::to_string(s.sequentialOverlap),
-                           "--SequentialMatching.loop_detection", "0"});
+                           "--SequentialMatching.loop_detection", s.vocabTree.empty() ? "0" : "1"});
+        if (!s.vocabTree.empty())
+            a.insert(a.end(), {"--SequentialMatching.vocab_tree_path", s.vocabTree});
+    }
     return a;
 }
 

@@ -22,6 +22,9 @@ struct ColmapSettings {
     int width = 0, height = 0;          // of that camera, for the principal point
     Matcher matcher = Matcher::Exhaustive;
     int sequentialOverlap = 10;
+    // Sequential matching closes loops (revisited places) with this vocabulary tree (a
+    // COLMAP .bin file); empty: no loop detection.
+    std::string vocabTree;
     int minModelSize = 3;
 };
 

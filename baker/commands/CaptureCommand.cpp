@@ -15,16 +15,31 @@ Command registerCaptureCommand(CLI::App& root) {
     auto multiCamera = std::make_shared<bool>(false);
     CLI::App* app = root.add_subcommand(
         "capture",
-        "Calibrate a folder of photos with COLMAP (CPU) into a capture (images/, sparse/)");
-    app->add_option("photos", o->photos, "Folder of photos (JPEG, PNG or TIFF)")->required();
+        "Calibrate a folder of photos, a video or a folder of videos with COLMAP (CPU) into a "
+        "capture (images/, sparse/)");
+    app->add_option("photos", o->photos,
+                    "Folder of photos (JPEG, PNG or TIFF), a video (.mp4, .mov, .mkv, ...) or a "
+                    "folder of videos")
+        ->required();
     app->add_option("--out", o->out, "Capture folder to write")->required();
     app->add_option("--max-size", o->maxSize,
                     "Downscale the photos first so the long side is at most this (0: keep)")
         ->capture_default_str();
     app->add_option("--matcher", o->matcher,
-                    "auto (exhaustive up to 60 photos, else sequential), exhaustive, "
-                    "sequential (photos in order of capture) or spatial (GPS in EXIF)")
+                    "auto (exhaustive up to 60 photos, else sequential; sequential for video), "
+                    "exhaustive, sequential (photos in order of capture) or spatial (GPS in EXIF)")
         ->capture_default_str();
+    auto* video = "Video";
+    app->add_option("--frame-rate", o->video.frameRate, "Frames kept per second of video")
+        ->capture_default_str()->group(video);
+    app->add_option("--sharpest-of", o->video.sharpestOf,
+                    "Each kept frame is the sharpest (variance of the Laplacian) of this many "
+                    "consecutive candidates")
+        ->capture_default_str()->group(video);
+    app->add_option("--vocab-tree", o->vocabTree,
+                    "COLMAP vocabulary tree (.bin): sequential matching also closes loops "
+                    "(places the video revisits)")
+        ->group(video);
     app->add_option("--threads", o->threads, "Threads COLMAP uses")->capture_default_str();
     app->add_option("--max-features", o->maxFeatures, "SIFT features per photo (fewer: faster)")
         ->capture_default_str();
@@ -39,6 +54,8 @@ Command registerCaptureCommand(CLI::App& root) {
                        if (o->maxFeatures < 100) return makeError("--max-features must be >= 100");
                        o->singleCamera = !*multiCamera;
                        TESSERA_TRY(capture::CaptureSummary s, capture::runCapture(*o));
+                       if (s.videos > 0)
+                           logInfo("capture: {} frame(s) kept from {} video(s)", s.photos, s.videos);
                        logInfo(
                            "capture: wrote {}: {} of {} photos registered ({} model{}), {} points, "
                            "reprojection error mean {:.3f} px, median {:.3f} px, {:.1f} s; COLMAP "

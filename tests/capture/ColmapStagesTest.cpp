@@ -47,6 +47,10 @@ TEST(ColmapStages, CommandLinesUseTheCpuAndTheChosenMatcher) {
     EXPECT_EQ(m[1], "sequential_matcher");
     EXPECT_TRUE(has(m, "--SiftMatching.use_gpu", "0"));
     EXPECT_TRUE(has(m, "--SequentialMatching.loop_detection", "0"));
+    s.vocabTree = "tree.bin";  // loops closed with a vocabulary tree
+    const auto loops = matcherArgs(s);
+    EXPECT_TRUE(has(loops, "--SequentialMatching.loop_detection", "1"));
+    EXPECT_TRUE(has(loops, "--SequentialMatching.vocab_tree_path", "tree.bin"));
     EXPECT_EQ(defaultMatcher(30), Matcher::Exhaustive);
     EXPECT_EQ(defaultMatcher(200), Matcher::Sequential);
     EXPECT_FALSE(matcherFromName("vocab"));
