@@ -3,6 +3,7 @@
 target_sources(tessera_baker_lib PRIVATE
   SynthMath.cpp
   SceneRecipe.cpp
+  RepeatedScene.cpp
   Primitive.cpp
   Bvh.cpp
   SynthScene.cpp

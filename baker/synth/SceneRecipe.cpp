@@ -258,7 +258,35 @@ SceneRecipe parse(const json& root, const std::filesystem::path& file) {
         cam.offPathRotationDegrees =
             getFloat(*c, "offPathRotationDegrees", "camera.", cam.offPathRotationDegrees);
     }
+    if (const json* rep = member(root, "repeat")) {
+        requireObject(*rep, "repeat");
+        RepeatRecipe repeat;
+        repeat.period = getFloat(*rep, "period", "repeat.", repeat.period);
+        repeat.viewSpacing = getFloat(*rep, "viewSpacing", "repeat.", repeat.viewSpacing);
+        if (!(repeat.period >= 1 && repeat.period <= 1000)) fail("repeat.period", "must be in [1, 1000] metres");
+        if (!(repeat.viewSpacing > 0.01f && repeat.viewSpacing <= 100))
+            fail("repeat.viewSpacing", "must be in (0.01, 100] metres");
+        r.repeat = repeat;
+    }
     return r;
+}
+
+// A recipe that says {"extends": "other.json", ...} is that recipe with its own keys laid
+// over it (a JSON merge patch): a variant of a scene without a copy of it. Bases resolve
+// relative to the file that names them.
+json resolveExtends(json root, const std::filesystem::path& file, int depth) {
+    if (!root.is_object() || !root.contains("extends")) return root;
+    if (depth >= 4) fail("extends", "more than 4 levels of recipes extending recipes");
+    if (!root["extends"].is_string()) fail("extends", "expected a file name");
+    const std::filesystem::path basePath = file.parent_path() / root["extends"].get<std::string>();
+    auto text = readTextFile(basePath);
+    if (!text) fail("extends", text.error().message);
+    json base = json::parse(*text, nullptr, /*allow_exceptions=*/false);
+    if (base.is_discarded()) fail("extends", basePath.string() + ": not valid JSON");
+    base = resolveExtends(std::move(base), basePath, depth + 1);
+    root.erase("extends");
+    base.merge_patch(root);
+    return base;
 }
 
 }  // namespace
@@ -293,7 +321,7 @@ Result<SceneRecipe> parseSceneRecipe(const std::string& text, const std::filesys
     const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) return makeError("{}: not valid JSON", file.string());
     try {
-        return parse(root, file);
+        return parse(resolveExtends(root, file, 0), file);
     } catch (const RecipeError& e) {
         return makeError("{}: {}", file.string(), e.what());
     } catch (const json::exception& e) {

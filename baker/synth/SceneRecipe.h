@@ -102,6 +102,14 @@ struct CameraRecipe {
     float offPathRotationDegrees = 8.0f;  // and yaw
 };
 
+// A street that grows with its views: the scene's geometry tiles every `period` along the
+// walk's direction, and the walk is (views - 1) * viewSpacing long, so that each view sees
+// the same amount of scene (and point tracks stay as long) whatever the view count.
+struct RepeatRecipe {
+    float period = 28;        // metres between copies of the geometry, along the walk
+    float viewSpacing = 0.5f; // metres between consecutive input views
+};
+
 struct SceneRecipe {
     std::string name;
     std::filesystem::path file;
@@ -115,6 +123,7 @@ struct SceneRecipe {
     LightRecipe light;
     SkyRecipe sky;
     CameraRecipe camera;
+    std::optional<RepeatRecipe> repeat;
 
     // Index of a material by name, or -1.
     int materialIndex(const std::string& name) const;

@@ -61,6 +61,13 @@ ibr::Camera jittered(const CameraRecipe& r, const ibr::Intrinsics& k, const Eige
     return placeCamera(k, centre + offset * r.jitterPosition, turn * lookRotation(forward));
 }
 
+// "view_007.png": at least 3 digits, more when there are more views, so that name order (the
+// order of views in a capture) is walk order.
+std::string viewName(const char* prefix, int index, int count) {
+    const int digits = std::max(3, static_cast<int>(std::to_string(std::max(0, count - 1)).size()));
+    return fmt::format("{}_{:0{}d}.png", prefix, index, digits);
+}
+
 }  // namespace
 
 ibr::Intrinsics synthIntrinsics(const CameraRecipe& recipe, int width, int height) {
@@ -75,7 +82,7 @@ std::vector<SynthView> makeInputViews(const CameraRecipe& recipe, const ibr::Int
     for (int i = 0; i < count; ++i) {
         Rng rng(hashCombine(seed, 0x1000 + static_cast<uint64_t>(i)));
         const double t = count > 1 ? static_cast<double>(i) / (count - 1) : 0.5;
-        views.push_back({fmt::format("view_{:03d}.png", i),
+        views.push_back({viewName("view", i, count),
                          jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true});
     }
     return views;
@@ -94,7 +101,7 @@ std::vector<SynthView> makeTestViews(const CameraRecipe& recipe, const ibr::Intr
         if (i < onPath) {
             // Between input views, spread over the walk.
             const double t = (i + 0.5) / onPath;
-            views.push_back({fmt::format("test_{:03d}.png", i),
+            views.push_back({viewName("test", i, count),
                              jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true});
             continue;
         }
@@ -105,7 +112,7 @@ std::vector<SynthView> makeTestViews(const CameraRecipe& recipe, const ibr::Intr
         const Eigen::Vector3d centre =
             walk.at(t) + flat * (forward ? recipe.offPathForward : -recipe.offPathSideways);
         const double yaw = (j % 4 < 2 ? 1.0 : -1.0) * recipe.offPathRotationDegrees * kDegrees;
-        views.push_back({fmt::format("test_{:03d}.png", i),
+        views.push_back({viewName("test", i, count),
                          jittered(recipe, k, centre, walk.forward, yaw, rng), false});
     }
     return views;

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "colmap/ColmapModel.h"
+#include "synth/RepeatedScene.h"
 #include "synth/SynthCameras.h"
 #include "synth/SynthOutput.h"
 #include "synth/SynthPoints.h"
@@ -22,9 +23,13 @@ namespace tessera::synth {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr int kMaxFixedSceneViews = 1000;
+constexpr int kMaxRepeatedViews = 100000;
+
 Status checkOptions(const SynthOptions& o) {
     if (o.out.empty()) return makeError("synth: --out is required");
-    if (o.views < 2 || o.views > 1000) return makeError("synth: --views must be in [2, 1000]");
+    if (o.views < 2 || o.views > kMaxRepeatedViews)
+        return makeError("synth: --views must be in [2, {}]", kMaxRepeatedViews);
     if (o.testViews < 0 || o.testViews > 1000)
         return makeError("synth: --test-views must be in [0, 1000]");
     if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
@@ -113,7 +118,18 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
     TESSERA_CHECK(checkOptions(o));
     const fs::path recipePath = sceneRecipePath(o.scene);
     TESSERA_TRY(std::string recipeText, readTextFile(recipePath));
-    TESSERA_TRY(SceneRecipe recipe, parseSceneRecipe(recipeText, recipePath));
+    TESSERA_TRY(SceneRecipe parsed, parseSceneRecipe(recipeText, recipePath));
+    // A fixed scene seen by more views only lengthens every track (quadratic observations);
+    // more views need a scene that grows with them.
+    if (!parsed.repeat && o.views > kMaxFixedSceneViews)
+        return makeError("synth: --views {} over the fixed scene '{}': at most {}; a scene that "
+                         "grows with its views (--scene long-street) takes up to {}",
+                         o.views, parsed.name, kMaxFixedSceneViews, kMaxRepeatedViews);
+    const int copies = repeatCopies(parsed, o.views);
+    const SceneRecipe recipe = repeatedForViews(std::move(parsed), o.views);
+    if (recipe.repeat)
+        logInfo("synth: '{}' repeats its geometry {} times along a {:.0f} m walk", recipe.name,
+                copies, double((o.views - 1) * recipe.repeat->viewSpacing));
     std::optional<tbb::global_control> threadLimit;
     if (o.threads > 0)
         threadLimit.emplace(tbb::global_control::max_allowed_parallelism,
