@@ -111,6 +111,7 @@ TEST(BenchResults, JsonMediansP90AndSpeedup) {
     BenchResults r;
     r.modes = {"selective", "fplan", "plan", "swarp"};
     r.frameMs = {{10, 12, 11, 30}, {8, 9, 8, 8}, {10, 10, 10, 10}, {20, 24, 22, 22}};
+    r.hostMs = {{0.5, 0.7, 0.6, 0.9}, {0.4, 0.4, 0.4, 0.4}, {0.4, 0.5, 0.4, 0.5}, {3, 3, 4, 2}};
     r.passes.resize(4);
     r.passes[0].gpuTotal = {5, 6, 7};
     r.device = "GPU";
@@ -126,6 +127,8 @@ TEST(BenchResults, JsonMediansP90AndSpeedup) {
     EXPECT_NEAR(j["speedup_vs_swarp"].get<double>(), 22 / 11.5, 1e-12);
     EXPECT_NEAR(j["speedup_vs_fplan"].get<double>(), 8 / 11.5, 1e-12);
     EXPECT_DOUBLE_EQ(j["pass_ms"]["selective"]["gpu_total"].get<double>(), 6);
+    EXPECT_DOUBLE_EQ(j["host_ms"]["selective"].get<double>(), 0.65);
+    EXPECT_DOUBLE_EQ(j["host_ms"]["swarp"].get<double>(), 3);
     EXPECT_EQ(j["size"], nlohmann::ordered_json({1280, 720}));
     EXPECT_EQ(j["frames"], 4);
     const std::string table = benchTable(r);
@@ -138,6 +141,7 @@ TEST(BenchResults, MissingModesGiveNull) {
     r.modes = {"fplan"};
     r.frameMs = {{1, 2, 3}};
     EXPECT_TRUE(benchJson(r)["speedup_vs_swarp"].is_null());
+    EXPECT_TRUE(benchJson(r)["host_ms"]["fplan"].is_null());  // not measured
 }
 
 }  // namespace

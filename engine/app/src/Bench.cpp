@@ -9,6 +9,7 @@
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
+#include "tessera/core/ThreadClock.h"
 #include "tessera/eval/BenchResults.h"
 #include "tessera/eval/Plot.h"
 #include "tessera/vulkan/FrameRing.h"
@@ -78,6 +79,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     for (renderer::RenderMode mode : renderer::kAllModes)
         results.modes.push_back(renderer::modeName(mode));
     results.frameMs.resize(results.modes.size());
+    results.hostMs.resize(results.modes.size());
     results.passes.resize(results.modes.size());
     results.device = device->info().name;
     results.width = size.first;
@@ -92,9 +94,11 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
         renderer::RenderSettings settings;
         settings.mode = renderer::kAllModes[mode];
         const auto start = std::chrono::steady_clock::now();
+        const double hostStart = threadCpuMs();
         TESSERA_TRY(vk::Frame frame, frames->begin());
         TESSERA_CHECK(renderer->recordFrame(frame.cmd, camera, settings));
         TESSERA_CHECK(frames->submit());
+        const double hostMs = threadCpuMs() - hostStart;  // selection, solve, recording, submission
         TESSERA_CHECK(frames->waitAll());
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -103,6 +107,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
         frameMode.push_back(timed ? static_cast<int>(mode) : -1);
         if (timed) {
             results.frameMs[mode].push_back(ms);
+            results.hostMs[mode].push_back(hostMs);
             addCpuTimes(results.passes[mode], stats);
         }
         if (frameMode.size() > inFlight) {

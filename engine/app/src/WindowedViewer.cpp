@@ -10,6 +10,7 @@
 #include "WindowFrames.h"
 #include "WindowedGpu.h"
 #include "tessera/core/Log.h"
+#include "tessera/core/ThreadClock.h"
 #include "tessera/ui/DebugPanel.h"
 #include "tessera/ui/FrameTimeGraph.h"
 #include "tessera/ui/ImGuiLayer.h"
@@ -91,6 +92,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     MouseLook look;
     bool showPanel = true;
     double uiMs = 0;
+    double hostMs = -1;  // the previous frame's render-thread CPU time
     const bool screenshot = !o.screenshot.empty();
     if (screenshot) {
         TESSERA_CHECK(canReadBack(device, run.surface->get()));
@@ -125,6 +127,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         if (frame.image) {
             const VkExtent2D extent = frame.extent;
             const ibr::Camera camera = session.camera(static_cast<int>(extent.width), static_cast<int>(extent.height));
+            const double hostStart = threadCpuMs();
             d.renderer->prefetch(camera);
             TESSERA_CHECK(d.renderer->recordFrame(frame.cmd, camera, session.panel().settings));
 
@@ -138,6 +141,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                 input.failedViews = d.renderer->failedViews();
                 input.gpuBudgetBytes = o.gpuBudgetMb << 20;
                 input.uiCpuMs = uiMs;
+                input.hostCpuMs = hostMs;
                 session.describe(input);
                 session.apply(ui::drawDebugPanel(input, session.panel()));
             }
@@ -146,6 +150,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
             const bool lastFrame = screenshot && framesDone + 1 >= o.screenshotFrames;
             if (lastFrame) TESSERA_CHECK(wf.recordScreenshot(frame));
             TESSERA_CHECK(wf.submit(frame));
+            hostMs = threadCpuMs() - hostStart;  // shown with the next frame
             ++framesDone;
             if (lastFrame) {
                 TESSERA_CHECK(wf.waitAll());

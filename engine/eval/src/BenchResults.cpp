@@ -36,9 +36,11 @@ double BenchResults::speedupOver(const std::string& numerator) const {
 
 nlohmann::ordered_json benchJson(const BenchResults& r) {
     nlohmann::ordered_json json;
-    nlohmann::ordered_json med = nlohmann::ordered_json::object(), p90 = med, passes = med;
+    nlohmann::ordered_json med = nlohmann::ordered_json::object(), p90 = med, passes = med,
+                           host = med;
     for (size_t m = 0; m < r.modes.size(); ++m) {
         med[r.modes[m]] = number(median(r.frameMs[m]));
+        host[r.modes[m]] = number(m < r.hostMs.size() ? median(r.hostMs[m]) : NAN);
         p90[r.modes[m]] = number(percentile(r.frameMs[m], 90));
         nlohmann::ordered_json pass = nlohmann::ordered_json::object();
         if (m < r.passes.size())
@@ -50,6 +52,7 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
     json["p90_ms"] = p90;
     json["speedup_vs_swarp"] = number(r.speedupOver("swarp"));
     json["speedup_vs_fplan"] = number(r.speedupOver("fplan"));
+    json["host_ms"] = host;
     json["pass_ms"] = passes;
     json["device"] = r.device;
     json["size"] = {r.width, r.height};
@@ -59,13 +62,14 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
 
 std::string benchTable(const BenchResults& r) {
     std::string out =
-        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n", "mode",
-                    "FPS", "frame ms", "p90 ms", "planar", "warp", "blend", "holes", "GPU all",
-                    "solve CPU", "rec CPU");
+        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
+                    "mode", "FPS", "frame ms", "p90 ms", "host ms", "planar", "warp", "blend",
+                    "holes", "GPU all", "solve CPU", "rec CPU");
     for (size_t m = 0; m < r.modes.size(); ++m) {
         const double med = median(r.frameMs[m]);
-        out += fmt::format("{:<10} {:>8.1f} {:>9.2f} {:>8.2f}", r.modes[m],
-                           med > 0 ? 1000.0 / med : 0.0, med, percentile(r.frameMs[m], 90));
+        out += fmt::format("{:<10} {:>8.1f} {:>9.2f} {:>8.2f} {:>8.2f}", r.modes[m],
+                           med > 0 ? 1000.0 / med : 0.0, med, percentile(r.frameMs[m], 90),
+                           m < r.hostMs.size() ? median(r.hostMs[m]) : NAN);
         if (m < r.passes.size()) {
             const auto named = r.passes[m].named();
             for (size_t i = 0; i < named.size(); ++i)

@@ -37,6 +37,7 @@ void passTimes(const PanelInput& in) {
     row("hole fill", s.gpuHoleFillMs, -1);
     row("record", -1, s.cpuRecordMs);
     row("UI", -1, in.uiCpuMs);
+    row("host (thread CPU)", -1, in.hostCpuMs);
     row("total", s.gpuTotalMs, -1);
     ImGui::EndTable();
 }

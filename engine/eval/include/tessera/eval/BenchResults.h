@@ -3,8 +3,9 @@
 // timed frame (fence to fence) and the renderer's per-pass times of the frames whose
 // timestamps came back. JSON keys: "median_ms" {mode: ms}, "p90_ms" {mode: ms},
 // "speedup_vs_swarp" (swarp median / selective median), "speedup_vs_fplan" (fplan median /
-// selective median), "pass_ms" {mode: {pass: median ms}}, "device", "size" [w, h],
-// "frames" (timed frames per mode).
+// selective median), "host_ms" {mode: median ms of the render thread's CPU time per frame:
+// view selection, solve, recording, submission}, "pass_ms" {mode: {pass: median ms}},
+// "device", "size" [w, h], "frames" (timed frames per mode).
 
 #include <string>
 #include <utility>
@@ -23,6 +24,7 @@ struct PassSamples {
 struct BenchResults {
     std::vector<std::string> modes;
     std::vector<std::vector<double>> frameMs;  // per mode: one wall time per timed frame
+    std::vector<std::vector<double>> hostMs;   // per mode: the render thread's CPU time per frame
     std::vector<PassSamples> passes;           // per mode
     std::string device;
     int width = 0, height = 0;

@@ -22,6 +22,7 @@ struct PanelInput {
     std::vector<std::string> failedViews;
     uint64_t gpuBudgetBytes = 0;
     double uiCpuMs = 0;  // building and recording the previous frame's UI
+    double hostCpuMs = -1;  // the render thread's CPU time for the previous frame (-1: unknown)
     Eigen::Vector3d cameraPosition = Eigen::Vector3d::Zero();
     double moveSpeed = 1;
     // Camera path state.
