@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include "PackageTestUtil.h"
@@ -149,6 +150,49 @@ TEST(PackageRoundTrip, WriterRejectsInconsistentLabelMap) {
     view.labelMap->ids.pop_back();
     writer.addView(view);
     EXPECT_FALSE(writer.serialize().ok());
+}
+
+// Found by tests/fuzz/PackageRoundTripFuzz.cpp: metadata holding a string that is not
+// UTF-8 (an image name from a COLMAP model can be any bytes) made serialize() throw
+// nlohmann's type_error out of the writer; it is an error now.
+TEST(PackageRoundTrip, WriterRejectsMetadataThatIsNotUtf8) {
+    PackageWriter writer = sampleWriter();
+    writer.setMetadata({{"test_cameras", {{{"name", "caf\xE9.jpg"}}}}});
+    Result<std::vector<std::byte>> bytes = makeError("not run");
+    EXPECT_NO_THROW(bytes = writer.serialize());
+    ASSERT_FALSE(bytes.ok());
+    EXPECT_NE(bytes.error().message.find("metadata"), std::string::npos) << bytes.error().message;
+}
+
+// Found by tests/fuzz/PackageRoundTripFuzz.cpp: a warp triangle naming a vertex past the
+// end was written, Draco truncated its index into a valid-looking one, and the package read
+// back with a different mesh. The writer refuses it now.
+TEST(PackageRoundTrip, WriterRejectsTriangleIndexPastTheVertices) {
+    PackageWriter writer;
+    ViewContent view = sampleView(0);
+    view.warpMeshes->triangles[3][2] = 33619984;
+    writer.addView(view);
+    auto bytes = writer.serialize();
+    ASSERT_FALSE(bytes.ok());
+    EXPECT_NE(bytes.error().message.find("triangle 3 index 33619984"), std::string::npos)
+        << bytes.error().message;
+}
+
+// Found by tests/fuzz/PackageRoundTripFuzz.cpp: a non-finite warp vertex made Draco's
+// encoder throw std::length_error through serialize() (from inside the TBB loop, so the
+// program terminated). The writer refuses it now.
+TEST(PackageRoundTrip, WriterRejectsNonFiniteWarpVertices) {
+    for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+        PackageWriter writer;
+        ViewContent view = sampleView(0);
+        view.warpMeshes->vertices[5][1] = bad;
+        writer.addView(view);
+        Result<std::vector<std::byte>> bytes = makeError("not run");
+        EXPECT_NO_THROW(bytes = writer.serialize());
+        ASSERT_FALSE(bytes.ok());
+        EXPECT_NE(bytes.error().message.find("vertex 5 is not finite"), std::string::npos)
+            << bytes.error().message;
+    }
 }
 
 TEST(PackageRoundTrip, LargeImageChunksArePageAligned) {

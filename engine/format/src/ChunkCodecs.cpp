@@ -39,6 +39,17 @@ Result<std::vector<std::byte>> zstdDecompress(std::span<const std::byte> stored,
 Result<std::vector<std::byte>> dracoEncode(std::span<const std::array<float, 2>> vertices,
                                            std::span<const std::array<uint32_t, 3>> triangles,
                                            int positionBits) {
+    // Draco stores indices in as few bytes as the vertex count needs: an index past the end
+    // would be silently truncated into another, valid-looking vertex.
+    for (size_t f = 0; f < triangles.size(); ++f)
+        for (uint32_t index : triangles[f])
+            if (index >= vertices.size())
+                return makeError("triangle {} index {} >= vertex count {}", f, index, vertices.size());
+    // Draco quantises over the positions' bounding box: a non-finite coordinate makes its
+    // symbol table unboundedly large (it throws std::length_error from inside the encoder).
+    for (size_t i = 0; i < vertices.size(); ++i)
+        if (!std::isfinite(vertices[i][0]) || !std::isfinite(vertices[i][1]))
+            return makeError("vertex {} is not finite", i);
     if (vertices.empty()) return std::vector<std::byte>{};
     draco::Mesh mesh;
     mesh.set_num_points(static_cast<uint32_t>(vertices.size()));
@@ -61,7 +72,12 @@ Result<std::vector<std::byte>> dracoEncode(std::span<const std::array<float, 2>>
     encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, positionBits);
     encoder.SetSpeedOptions(5, 5);
     draco::EncoderBuffer buffer;
-    const draco::Status status = encoder.EncodeMeshToBuffer(mesh, &buffer);
+    draco::Status status;
+    try {
+        status = encoder.EncodeMeshToBuffer(mesh, &buffer);
+    } catch (const std::exception& e) {  // the encoder's allocations, on extreme ranges
+        return makeError("draco encoding failed: {}", e.what());
+    }
     if (!status.ok()) return makeError("draco encoding failed: {}", status.error_msg());
     const auto* data = reinterpret_cast<const std::byte*>(buffer.data());
     return std::vector<std::byte>(data, data + buffer.size());

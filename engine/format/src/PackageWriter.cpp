@@ -151,7 +151,14 @@ void PackageWriter::addRawChunk(uint32_t type, uint32_t flags, Codec codec, uint
 Result<std::vector<std::byte>> PackageWriter::serialize() const {
     std::vector<Chunk> chunks;
     if (m_metadata) {
-        const std::string text = m_metadata->dump();  // sorted keys: deterministic
+        // Sorted keys: deterministic. dump() throws on strings that are not UTF-8 (an image
+        // name from a COLMAP model can be any bytes): an error, not an escaped exception.
+        std::string text;
+        try {
+            text = m_metadata->dump();
+        } catch (const nlohmann::json::exception& e) {
+            return makeError("metadata cannot be written as JSON: {}", e.what());
+        }
         const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
         chunks.push_back(makeChunk(ChunkType::Metadata, kSceneLevel, Codec::Json, true,
                                    {bytes.begin(), bytes.end()}, bytes.size(), 0, 0));
