@@ -92,6 +92,9 @@ enum class ModelFormat { Text, Binary };
 Result<Model> readModel(const std::filesystem::path& dir);
 Result<Model> readTextModel(const std::filesystem::path& dir);
 Result<Model> readBinaryModel(const std::filesystem::path& dir);
+// The text reader on file contents already in memory; `dir` only names the files in errors.
+Result<Model> parseTextModel(std::string_view cameras, std::string_view images,
+                             std::string_view points, const std::filesystem::path& dir);
 // The binary reader on file contents already in memory; `dir` only names the files in errors.
 Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
                                std::span<const std::byte> images, std::span<const std::byte> points,

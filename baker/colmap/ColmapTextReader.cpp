@@ -90,8 +90,7 @@ Error atLine(const fs::path& file, size_t line, const Error& error) {
     return error.withContext(fmt::format("{}:{}", file.string(), line));
 }
 
-Status readCameras(const fs::path& file, Model& model) {
-    TESSERA_TRY(std::string text, readTextFile(file));
+Status parseCameras(std::string_view text, const fs::path& file, Model& model) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
@@ -157,8 +156,7 @@ Status parseObservations(std::string_view line, Image& image) {
     return {};
 }
 
-Status readImages(const fs::path& file, Model& model) {
-    TESSERA_TRY(std::string text, readTextFile(file));
+Status parseImages(std::string_view text, const fs::path& file, Model& model) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
@@ -205,8 +203,7 @@ Status parsePointLine(std::string_view line, Point3D& point) {
     return {};
 }
 
-Status readPoints(const fs::path& file, Model& model) {
-    TESSERA_TRY(std::string text, readTextFile(file));
+Status parsePoints(std::string_view text, const fs::path& file, Model& model) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
@@ -223,10 +220,26 @@ Status readPoints(const fs::path& file, Model& model) {
 }  // namespace
 
 Result<Model> readTextModel(const fs::path& dir) {
+    // Each file is read just before it is parsed, so that the first problem is the one
+    // reported (a malformed cameras.txt before a missing images.txt).
     Model model;
-    TESSERA_CHECK(readCameras(dir / "cameras.txt", model));
-    TESSERA_CHECK(readImages(dir / "images.txt", model));
-    TESSERA_CHECK(readPoints(dir / "points3D.txt", model));
+    TESSERA_TRY(const std::string cameras, readTextFile(dir / "cameras.txt"));
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", model));
+    TESSERA_TRY(const std::string images, readTextFile(dir / "images.txt"));
+    TESSERA_CHECK(parseImages(images, dir / "images.txt", model));
+    TESSERA_TRY(const std::string points, readTextFile(dir / "points3D.txt"));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", model));
+    TESSERA_CHECK(validateModel(model, (dir / "cameras.txt").string(),
+                                (dir / "images.txt").string(), (dir / "points3D.txt").string()));
+    return model;
+}
+
+Result<Model> parseTextModel(std::string_view cameras, std::string_view images,
+                             std::string_view points, const fs::path& dir) {
+    Model model;
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", model));
+    TESSERA_CHECK(parseImages(images, dir / "images.txt", model));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", model));
     TESSERA_CHECK(validateModel(model, (dir / "cameras.txt").string(),
                                 (dir / "images.txt").string(), (dir / "points3D.txt").string()));
     return model;

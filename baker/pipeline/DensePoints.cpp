@@ -39,11 +39,7 @@ double readScalar(const std::byte* p, const std::string& type) {
     return v;
 }
 
-}  // namespace
-
-Result<std::vector<DensePoint>> readDensePoints(const fs::path& ply) {
-    const std::string where = ply.string();
-    TESSERA_TRY(auto bytes, readFile(ply));
+Result<std::vector<DensePoint>> parsePly(std::span<const std::byte> bytes, const std::string& where) {
     // Header: text lines up to "end_header\n".
     const std::string_view text(reinterpret_cast<const char*>(bytes.data()),
                                 std::min<size_t>(bytes.size(), 64 * 1024));
@@ -133,23 +129,45 @@ Result<std::vector<DensePoint>> readDensePoints(const fs::path& ply) {
     }
     for (const auto& p : points)
         if (!p.position.allFinite()) return makeError("{}: non-finite coordinate", where);
+    return points;
+}
 
-    const fs::path visPath = fs::path(ply.string() + ".vis");
-    TESSERA_TRY(auto vis, readFile(visPath));
-    ByteReader reader(vis, visPath.string());
+Status parseVisibility(std::span<const std::byte> vis, const std::string& visName,
+                       std::vector<DensePoint>& points) {
+    ByteReader reader(vis, visName);
     TESSERA_TRY(uint64_t count, reader.read<uint64_t>());
     if (count != points.size())
-        return makeError("{}: has {} points, the PLY has {}", visPath.string(), count,
-                         points.size());
+        return makeError("{}: has {} points, the PLY has {}", visName, count, points.size());
     for (auto& p : points) {
         TESSERA_TRY(uint32_t n, reader.read<uint32_t>());
         if (static_cast<uint64_t>(n) * 4 > reader.remaining())
-            return makeError("{}: visibility list of {} entries is truncated", visPath.string(), n);
+            return makeError("{}: visibility list of {} entries is truncated", visName, n);
         p.visibleIn.resize(n);
         for (auto& index : p.visibleIn) {
             TESSERA_TRY(index, reader.read<uint32_t>());
         }
     }
+    return {};
+}
+
+}  // namespace
+
+Result<std::vector<DensePoint>> readDensePoints(const fs::path& ply) {
+    // The PLY is read and parsed before the .vis is looked for, so that a bad PLY is the
+    // error reported even when the .vis is missing.
+    TESSERA_TRY(const auto bytes, readFile(ply));
+    TESSERA_TRY(auto points, parsePly(bytes, ply.string()));
+    const fs::path visPath = fs::path(ply.string() + ".vis");
+    TESSERA_TRY(const auto vis, readFile(visPath));
+    TESSERA_CHECK(parseVisibility(vis, visPath.string(), points));
+    return points;
+}
+
+Result<std::vector<DensePoint>> parseDensePoints(std::span<const std::byte> ply,
+                                                 std::span<const std::byte> vis,
+                                                 std::string_view plyName) {
+    TESSERA_TRY(auto points, parsePly(ply, std::string(plyName)));
+    TESSERA_CHECK(parseVisibility(vis, std::string(plyName) + ".vis", points));
     return points;
 }
 

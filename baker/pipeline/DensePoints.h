@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "tessera/core/Result.h"
@@ -22,5 +24,10 @@ struct DensePoint {
 // Reads ascii or binary_little_endian PLY vertices and the .vis file. Safe for untrusted
 // input: counts are checked against the file sizes before allocating.
 Result<std::vector<DensePoint>> readDensePoints(const std::filesystem::path& ply);
+// The same on the two files' contents already in memory; `plyName` names the PLY in errors
+// (the visibility file is named `<plyName>.vis`).
+Result<std::vector<DensePoint>> parseDensePoints(std::span<const std::byte> ply,
+                                                 std::span<const std::byte> vis,
+                                                 std::string_view plyName);
 
 }  // namespace tessera::baker

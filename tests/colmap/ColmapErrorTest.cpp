@@ -78,6 +78,21 @@ TEST(ColmapText, HandWrittenModelFieldByField) {
     EXPECT_EQ(p5.track[0].observationIndex, 2u);
 }
 
+// parseTextModel is what readTextModel runs on the files' contents (the fuzz target's
+// entry point): the same model, and errors naming the same files.
+TEST(ColmapText, InMemoryParseMatchesTheFiles) {
+    auto files = readTextModel(writeText("in-memory", kCameras, kImages, kPoints));
+    auto memory = parseTextModel(kCameras, kImages, kPoints, "mem");
+    ASSERT_TRUE(files.ok()) << files.error().message;
+    ASSERT_TRUE(memory.ok()) << memory.error().message;
+    EXPECT_EQ(memory->cameras.size(), files->cameras.size());
+    EXPECT_EQ(memory->images.at(7).name, files->images.at(7).name);
+    EXPECT_EQ(memory->points.at(5).track.size(), files->points.at(5).track.size());
+    auto bad = parseTextModel(kCameras, "1 2 3\n", kPoints, "mem");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().message.find("images.txt:1"), std::string::npos) << bad.error().message;
+}
+
 struct BadCase {
     const char* name;
     const char* cameras;

@@ -5,6 +5,11 @@ tessera_add_test(test_editor_core
   SOURCES LabelDocumentTest.cpp OverlayTest.cpp PickTest.cpp
   LIBS tessera::editor_core)
 
+# The replay script's parser alone (the GUI's player is exercised by test_editor_scene).
+tessera_add_test(test_replay_script
+  SOURCES ReplayScriptTest.cpp
+  LIBS tessera::replay_script)
+
 find_package(TinyGLTF REQUIRED)
 pkg_check_modules(EDITOR_TEST_STB REQUIRED IMPORTED_TARGET stb)
 tessera_add_test(test_editor_scene WHOLE

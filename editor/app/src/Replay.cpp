@@ -2,147 +2,15 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
-
-#include "tessera/core/FileIO.h"
 
 namespace tessera::edit {
 namespace {
 
 constexpr int kTargetWaitFrames = 60;
 
-using Json = nlohmann::json;
-
-Result<ReplayTarget> parseTarget(const Json& j, const std::string& where) {
-    ReplayTarget t;
-    if (j.contains("widget")) {
-        t.kind = ReplayTarget::Kind::Widget;
-        t.name = j.at("widget").get<std::string>();
-    } else if (j.contains("panel")) {
-        t.kind = ReplayTarget::Kind::Image;
-        t.name = j.at("panel").get<std::string>();
-        if (t.name != "overlay" && t.name != "novel")
-            return makeError("{}: panel '{}' shows no image (overlay or novel)", where, t.name);
-        const auto& p = j.at("image_px");
-        t.point = {p.at(0).get<double>(), p.at(1).get<double>()};
-    } else if (j.contains("screen")) {
-        const auto& p = j.at("screen");
-        t.point = {p.at(0).get<double>(), p.at(1).get<double>()};
-    } else {
-        return makeError("{}: a target needs \"widget\", \"panel\" + \"image_px\" or \"screen\"", where);
-    }
-    return t;
-}
-
-Result<int> parseButton(const Json& j, const std::string& where) {
-    const std::string b = j.get<std::string>();
-    if (b == "left") return 0;
-    if (b == "right") return 1;
-    return makeError("{}: unknown button '{}' (left, right)", where, b);
-}
-
-// "ctrl+shift+z" -> modifiers and a GLFW key code.
-Status parseKey(const std::string& text, ReplayEvent& e, const std::string& where) {
-    std::string rest = text;
-    for (;;) {
-        const auto plus = rest.find('+');
-        if (plus == std::string::npos || plus + 1 == rest.size()) break;
-        const std::string mod = rest.substr(0, plus);
-        if (mod == "ctrl") e.ctrl = true;
-        else if (mod == "shift") e.shift = true;
-        else if (mod == "alt") e.alt = true;
-        else return makeError("{}: unknown modifier '{}' in key '{}'", where, mod, text);
-        rest = rest.substr(plus + 1);
-    }
-    static const std::map<std::string, int> named{
-        {"enter", GLFW_KEY_ENTER},   {"escape", GLFW_KEY_ESCAPE}, {"tab", GLFW_KEY_TAB},
-        {"backspace", GLFW_KEY_BACKSPACE}, {"delete", GLFW_KEY_DELETE}, {"left", GLFW_KEY_LEFT},
-        {"right", GLFW_KEY_RIGHT},   {"up", GLFW_KEY_UP},         {"down", GLFW_KEY_DOWN},
-        {"home", GLFW_KEY_HOME},     {"end", GLFW_KEY_END},       {"space", GLFW_KEY_SPACE}};
-    if (rest.size() == 1 && std::isalpha(static_cast<unsigned char>(rest[0])))
-        e.key = GLFW_KEY_A + (std::tolower(static_cast<unsigned char>(rest[0])) - 'a');
-    else if (rest.size() == 1 && std::isdigit(static_cast<unsigned char>(rest[0])))
-        e.key = GLFW_KEY_0 + (rest[0] - '0');
-    else if (auto it = named.find(rest); it != named.end())
-        e.key = it->second;
-    else
-        return makeError("{}: unknown key '{}'", where, text);
-    return {};
-}
-
-Result<ReplayEvent> parseEvent(const Json& j, const std::string& where) {
-    if (!j.is_object()) return makeError("{}: not an object", where);
-    ReplayEvent e;
-    e.frame = j.value("frame", -1);
-    if (j.contains("move")) {
-        e.kind = ReplayEvent::Kind::Move;
-        TESSERA_TRY(e.target, parseTarget(j.at("move"), where));
-    } else if (j.contains("click")) {
-        e.kind = ReplayEvent::Kind::Click;
-        TESSERA_TRY(e.target, parseTarget(j.at("click"), where));
-        if (j.contains("button")) {
-            TESSERA_TRY(e.button, parseButton(j.at("button"), where));
-        }
-    } else if (j.contains("drag")) {
-        e.kind = ReplayEvent::Kind::Drag;
-        const Json& d = j.at("drag");
-        TESSERA_TRY(e.target, parseTarget(d.at("from"), where));
-        TESSERA_TRY(e.to, parseTarget(d.at("to"), where));
-        e.steps = std::clamp(d.value("steps", 8), 1, 1000);
-        if (e.target.kind != e.to.kind || e.target.name != e.to.name)
-            return makeError("{}: a drag starts and ends on the same kind of target", where);
-    } else if (j.contains("down") || j.contains("up")) {
-        e.kind = j.contains("down") ? ReplayEvent::Kind::Down : ReplayEvent::Kind::Up;
-        TESSERA_TRY(e.button, parseButton(j.contains("down") ? j.at("down") : j.at("up"), where));
-    } else if (j.contains("key")) {
-        e.kind = ReplayEvent::Kind::Key;
-        TESSERA_CHECK(parseKey(j.at("key").get<std::string>(), e, where));
-        e.frames = std::clamp(j.value("hold", 1), 1, 10000);
-    } else if (j.contains("text")) {
-        e.kind = ReplayEvent::Kind::Text;
-        e.text = j.at("text").get<std::string>();
-    } else if (j.contains("wait")) {
-        e.kind = ReplayEvent::Kind::Wait;
-        e.frames = std::clamp(j.at("wait").get<int>(), 1, 100000);
-    } else if (j.contains("screenshot")) {
-        e.kind = ReplayEvent::Kind::Screenshot;
-        e.text = j.at("screenshot").get<std::string>();
-    } else if (j.contains("dump")) {
-        e.kind = ReplayEvent::Kind::Dump;
-        e.text = j.at("dump").get<std::string>();
-    } else {
-        return makeError("{}: no action (move, click, drag, down, up, key, text, wait, screenshot, dump)", where);
-    }
-    return e;
-}
-
 }  // namespace
-
-Result<std::vector<ReplayEvent>> loadReplay(const std::filesystem::path& file) {
-    TESSERA_TRY(const auto bytes, readFile(file));
-    Json j;
-    try {
-        j = Json::parse(reinterpret_cast<const char*>(bytes.data()), reinterpret_cast<const char*>(bytes.data()) + bytes.size());
-    } catch (const std::exception& e) {
-        return makeError("{}: not JSON: {}", file.string(), e.what());
-    }
-    const Json* list = j.is_array() ? &j : (j.is_object() && j.contains("events") ? &j.at("events") : nullptr);
-    if (!list || !list->is_array()) return makeError("{}: expected {{\"events\": [...]}}", file.string());
-    std::vector<ReplayEvent> events;
-    for (size_t i = 0; i < list->size(); ++i) {
-        const std::string where = fmt::format("{}: event {}", file.string(), i);
-        try {
-            TESSERA_TRY(auto e, parseEvent((*list)[i], where));
-            events.push_back(std::move(e));
-        } catch (const std::exception& e) {
-            return makeError("{}: {}", where, e.what());
-        }
-    }
-    return events;
-}
 
 std::optional<Eigen::Vector2d> ReplayPlayer::resolve(const ReplayTarget& t, const ScreenTargets& targets) const {
     switch (t.kind) {
