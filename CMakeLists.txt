@@ -22,9 +22,24 @@ include(TesseraDependencies)
 include(TesseraWarnings)
 include(TesseraShaders)
 
+option(TESSERA_FUZZ_INSTRUMENT "Instrument every library for libFuzzer's coverage (clang)" OFF)
+
+# Undefined behaviour halts the program (-fno-sanitize-recover): a sanitizer finding fails
+# the test that reached it instead of scrolling past in its log.
 if(TESSERA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+# Coverage instrumentation only (no libFuzzer main), so that the fuzz targets see into the
+# libraries while the test executables, linked with ASan, still get their own main (ASan's
+# runtime supplies no-op coverage callbacks). Added after project() so that CMake's own
+# compiler checks link without it.
+if(TESSERA_FUZZ_INSTRUMENT)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES Clang)
+    message(FATAL_ERROR "TESSERA_FUZZ_INSTRUMENT needs clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # The source tree's assets (scene recipes) and the shared folder are found at run time
