@@ -14,8 +14,6 @@ target_sources(tessera_baker_lib PRIVATE
   Undistort.cpp
 )
 
-# Photo headers before decoding (libjpeg, PNG IHDR, stb_image) and JPEG integrity (libjpeg):
-# see ImageFile.h.
+# Photo headers before decoding and JPEG integrity, by libjpeg: see ImageFile.h.
 find_package(JPEG REQUIRED)
-pkg_check_modules(BAKER_STB REQUIRED IMPORTED_TARGET stb)
-target_link_libraries(tessera_baker_lib PRIVATE JPEG::JPEG PkgConfig::BAKER_STB)
+target_link_libraries(tessera_baker_lib PRIVATE JPEG::JPEG)

@@ -1,7 +1,6 @@
 #include "pipeline/ImageFile.h"
 
 #include <opencv2/imgcodecs.hpp>
-#include <stb_image.h>
 
 // libjpeg's headers need FILE and size_t declared first.
 #include <cstddef>
@@ -19,6 +18,12 @@
 namespace tessera::baker {
 namespace {
 
+// The photo formats a capture may hold (those `tessera-bake capture` lists), by their full
+// signatures -- exactly the ones OpenCV's decoders check, so that imdecode() always picks
+// the decoder this file checked for. Anything else is refused: OpenCV sniffs many more
+// formats (DICOM, JPEG 2000, OpenEXR, ...), and a photo that is none of ours must not reach
+// their decoders (fuzzing found a PNG with a broken signature decoded by GDCM, which
+// asserted).
 const char* formatOf(std::span<const std::byte> bytes) {
     auto starts = [&](std::initializer_list<int> magic) {
         if (bytes.size() < magic.size()) return false;
@@ -28,14 +33,8 @@ const char* formatOf(std::span<const std::byte> bytes) {
         return true;
     };
     if (starts({0xFF, 0xD8, 0xFF})) return "JPEG";
-    if (starts({0x89, 'P', 'N', 'G'})) return "PNG";
-    if (starts({'B', 'M'})) return "BMP";
-    if (starts({'G', 'I', 'F'})) return "GIF";
-    if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42})) return "TIFF";
-    if (starts({'R', 'I', 'F', 'F'})) return "WebP";
-    if (bytes.size() >= 2 && bytes[0] == std::byte{'P'} && bytes[1] >= std::byte{'1'} &&
-        bytes[1] <= std::byte{'7'})
-        return "PNM";
+    if (starts({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) return "PNG";
+    if (starts({'I', 'I', 0x2A, 0x00}) || starts({'M', 'M', 0x00, 0x2A})) return "TIFF";
     return "";
 }
 
@@ -144,36 +143,20 @@ Result<ImageHeader> readImageHeader(std::span<const std::byte> bytes, const std:
     ImageHeader header;
     header.format = formatOf(bytes);
     if (header.format.empty())
-        return makeError("{}: not an image (unknown file signature)", where);
-    if (bytes.size() > size_t(std::numeric_limits<int>::max()))
+        return makeError("{}: not a JPEG, PNG or TIFF image (unknown file signature)", where);
+    if (bytes.size() > size_t(std::numeric_limits<long>::max()))
         return makeError("{}: file of {} bytes is too large for an image", where, bytes.size());
-    if (header.format == "JPEG" || header.format == "PNG") {
-        const std::string problem = header.format == "JPEG" ? readJpegHeader(bytes, header)
-                                                            : readPngHeader(bytes, header);
-        if (!problem.empty()) return makeError("{}: corrupt {} header ({})", where, header.format, problem);
-        if (header.width == 0 || header.height == 0)
-            return makeError("{}: {} header says {}x{} pixels", where, header.format, header.width,
-                             header.height);
+    if (header.format == "TIFF") {
+        // No header reader here: checked after decoding, within OpenCV's own 2^30-pixel limit.
+        header.format.clear();
         return header;
     }
-    // Other formats: stb_image's header readers.
-    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-    const int length = static_cast<int>(bytes.size());
-    int w = 0, h = 0, channels = 0;
-    if (stbi_info_from_memory(data, length, &w, &h, &channels) == 0) {
-        // stb reads no TIFF or WebP headers: those are decoded unchecked.
-        if (header.format == "TIFF" || header.format == "WebP") {
-            header.format.clear();
-            return header;
-        }
-        return makeError("{}: corrupt {} header ({})", where, header.format,
-                         stbi_failure_reason() ? stbi_failure_reason() : "unreadable");
-    }
-    if (w <= 0 || h <= 0) return makeError("{}: {} header says {}x{} pixels", where, header.format, w, h);
-    header.width = static_cast<uint32_t>(w);
-    header.height = static_cast<uint32_t>(h);
-    header.channels = channels;
-    header.sixteenBit = stbi_is_16_bit_from_memory(data, length) != 0;
+    const std::string problem = header.format == "JPEG" ? readJpegHeader(bytes, header)
+                                                        : readPngHeader(bytes, header);
+    if (!problem.empty()) return makeError("{}: corrupt {} header ({})", where, header.format, problem);
+    if (header.width == 0 || header.height == 0)
+        return makeError("{}: {} header says {}x{} pixels", where, header.format, header.width,
+                         header.height);
     return header;
 }
 
@@ -208,7 +191,7 @@ Result<cv::Mat> decodeColourImage(std::span<const std::byte> bytes, const std::s
     if (image.empty())
         return makeError("{}: cannot decode the image (corrupt, truncated or unsupported)", where);
     // Checked again on what was decoded: for formats without a header check, and in case a
-    // decoder reads a header differently from stb_image.
+    // decoder reads a header differently from the checks above.
     {
         const uint64_t pixels = uint64_t(image.cols) * uint64_t(image.rows);
         if (pixels > expect.maxPixels)

@@ -23,7 +23,7 @@ namespace tessera::baker {
 inline constexpr uint64_t kDefaultMaxImagePixels = 150'000'000;
 
 struct ImageHeader {
-    std::string format;  // "JPEG", "PNG", "BMP", ... ("" when the header is not one stb reads)
+    std::string format;  // "JPEG" or "PNG" ("" for TIFF, whose header is not read here)
     uint32_t width = 0;
     uint32_t height = 0;
     int channels = 0;
@@ -31,10 +31,10 @@ struct ImageHeader {
     uint64_t pixels() const { return uint64_t{width} * height; }
 };
 
-// The header of an image held in memory, without decoding its pixels: a JPEG's by libjpeg,
-// a PNG's IHDR chunk, other formats' by stb_image. `where` names the file in errors. TIFF
-// and WebP, whose headers none of these read, give an empty `format` and zero size: they
-// are checked after decoding (OpenCV's own limit of 2^30 pixels bounds that decode).
+// The header of a photo held in memory, without decoding its pixels: a JPEG's by libjpeg,
+// a PNG's IHDR chunk. `where` names the file in errors. Photos are JPEG, PNG or TIFF (what
+// `capture` takes); anything else is an error. A TIFF gives an empty `format` and zero size:
+// it is checked after decoding (OpenCV's own limit of 2^30 pixels bounds that decode).
 Result<ImageHeader> readImageHeader(std::span<const std::byte> bytes, const std::string& where);
 
 struct ImageExpectations {

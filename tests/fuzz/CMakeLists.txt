@@ -48,6 +48,6 @@ tessera_add_fuzzer(fuzz_dense_points SOURCES DensePointsFuzz.cpp LIBS tessera::b
 tessera_add_fuzzer(fuzz_camera_path SOURCES CameraPathFuzz.cpp LIBS tessera::ibr)
 tessera_add_fuzzer(fuzz_replay SOURCES ReplayFuzz.cpp LIBS tessera::replay_script)
 
-# --- Capture folder / image header check -------------------------------------------------
-# Reserved for the capture import's fuzz target (the photo header check), added by its owner.
-# ------------------------------------------------------------------------------------------
+# The capture import's photo check (baker/pipeline/ImageFile.h): header first, then libjpeg's
+# integrity pass and OpenCV's decode.
+tessera_add_fuzzer(fuzz_image_file SOURCES ImageFileFuzz.cpp LIBS tessera::baker)

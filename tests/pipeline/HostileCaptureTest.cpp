@@ -168,7 +168,16 @@ TEST_F(HostileCapture, TruncatedJpegsAreErrors) {
 
 TEST_F(HostileCapture, NotAnImageAndEmptyFile) {
     const std::string text = "hello, not an image";
-    expectError(decodeColourImage(std::as_bytes(std::span(text)), "x.jpg", {}), {"x.jpg", "not an image"});
+    expectError(decodeColourImage(std::as_bytes(std::span(text)), "x.jpg", {}), {"x.jpg", "not a JPEG, PNG or TIFF"});
+    // A PNG whose signature is broken is not a PNG: it must not reach OpenCV, which would try
+    // its other decoders on it (fuzzing found GDCM asserting on such a file).
+    cv::Mat pixels(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));
+    std::vector<uchar> broken;
+    ASSERT_TRUE(cv::imencode(".png", pixels, broken));
+    broken[6] = '1';
+    expectError(decodeColourImage(std::as_bytes(std::span(broken)), "sig.png", {}), {"sig.png", "not a JPEG, PNG or TIFF"});
+    std::vector<uchar> gif = {'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0, 0, 0, 0};
+    expectError(decodeColourImage(std::as_bytes(std::span(gif)), "x.gif", {}), {"x.gif", "not a JPEG, PNG or TIFF"});
     expectError(decodeColourImage({}, "empty.png", {}), {"empty.png", "empty"});
     const std::vector<uchar> png = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0};
     expectError(decodeColourImage(std::as_bytes(std::span(png)), "h.png", {}), {"h.png", "PNG"});
