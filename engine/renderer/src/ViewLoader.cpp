@@ -1,6 +1,8 @@
 #include "ViewLoader.h"
 
 #include <algorithm>
+#include <exception>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -111,7 +113,16 @@ void ViewLoader::work() {
             labels = m_labels[size_t(view)];
             generation = m_labelGeneration[size_t(view)];
         }
-        auto data = loadViewData(*m_reader, uint32_t(view), labels ? &*labels : nullptr);
+        // An exception here would end the process from a worker thread (std::terminate):
+        // running out of memory decoding a view is that view's failure, like corrupt bytes.
+        Result<std::shared_ptr<ViewData>> data = makeError("view {}: not decoded", view);
+        try {
+            data = loadViewData(*m_reader, uint32_t(view), labels ? &*labels : nullptr);
+        } catch (const std::bad_alloc&) {
+            data = makeError("{}: view {}: out of memory decoding it", m_reader->name(), view);
+        } catch (const std::exception& e) {
+            data = makeError("{}: view {}: {}", m_reader->name(), view, e.what());
+        }
         {
             std::lock_guard lock(m_mutex);
             // Labels set while it decoded: the batches follow the newest.
