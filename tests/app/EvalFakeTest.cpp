@@ -87,13 +87,24 @@ TEST_F(EvalFake, JsonTableAndReportHoldTheKnownScores) {
         EXPECT_NEAR(j["mean"]["psnr"][mode].get<double>(), expectedPsnr, 1e-9) << mode;
         EXPECT_NEAR(j["views"][0]["ssim"][mode].get<double>(), expectedSsim, 1e-12) << mode;
         EXPECT_LT(j["views"][0]["ssim"][mode].get<double>(), 1.0) << mode;
-        EXPECT_DOUBLE_EQ(j["views"][0]["coverage"][mode].get<double>(), 0.0)
-            << mode;  // the fake has no holes
+        // The fake has no holes: all covered.
+        EXPECT_DOUBLE_EQ(j["views"][0]["holes"][mode].get<double>(), 0.0) << mode;
+        EXPECT_DOUBLE_EQ(j["views"][0]["coverage"][mode].get<double>(), 1.0) << mode;
         EXPECT_GT(j["frame_ms"][mode].get<double>(), 0.0) << mode;
     }
 
     for (const char* file : {"index.html", "psnr.png", "eval.json", "sheet_00_held_out.png"})
         EXPECT_TRUE(fs::exists(report / file)) << file;
+    // Every mode's render at full size, filled and unfilled, for outside scoring tools.
+    for (const char* mode : {"selective", "fplan", "plan", "swarp"})
+        for (const char* file : {"held_out.png", "held_out_nofill.png"}) {
+            const fs::path full = report / "full" / mode / file;
+            ASSERT_TRUE(fs::exists(full)) << full;
+            const Png png = readPng(full);
+            EXPECT_EQ(png.width, 80) << full;
+            EXPECT_EQ(png.height, 60) << full;
+            EXPECT_EQ(png.rgba, render.pixels) << full;  // the fake renders every mode alike
+        }
     const Png sheet = readPng(report / "sheet_00_held_out.png");
     EXPECT_GT(sheet.width, 4 * 80);  // four tiles a row
     EXPECT_GT(sheet.height, 2 * 60);

@@ -92,7 +92,9 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
         {{pkg, "--bench", "--plot", "x.png", "--eval"}, "use either --eval or --bench"},
         {{pkg, "--plot", "x.png"}, "--plot FILE goes with --bench"},
         {{pkg, "--eval", "--size", "64x48"}, "--eval renders each held-out camera at its photo's size"},
-        {{pkg, "--eval", "--headless", "--out", m_dir.string()}, "--eval renders the held-out cameras on its own"}};
+        {{pkg, "--eval", "--headless", "--out", m_dir.string()}, "--eval renders the held-out cameras on its own"},
+        {{pkg, "--eval", "--no-fill"}, "--eval scores the hole-filled renders: drop --no-fill"},
+        {{pkg, "--bench", "--no-fill"}, "--bench times the whole frame, hole fill included"}};
     for (const auto& [args, message] : pairs) {
         const RunResult r = run(args);
         EXPECT_EQ(r.exitCode, 1) << r.output;
@@ -107,7 +109,7 @@ TEST_P(ViewerCli, HelpListsModesAndDefaults) {
     const RunResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (const char* needle : {"--headless", "--path", "--camera-of", "--screenshot", "--video", "--gpu-budget",
-                               "--eval", "--report", "--json", "--bench", "--frames",
+                               "--eval", "--report", "--json", "--bench", "--frames", "--no-fill",
                                "selective", "1024", "WASD", "F1"})
         EXPECT_NE(r.output.find(needle), std::string::npos) << needle << "\n" << r.output;
 }

@@ -195,20 +195,63 @@ TEST_F(ViewerScene, EvalWritesJsonTableAndReport) {
     EXPECT_FALSE(j["device"].get<std::string>().empty());
     for (const char* mode : kModes) {
         const double psnr = j["views"][0]["psnr"][mode].get<double>(), ssim = j["views"][0]["ssim"][mode].get<double>();
-        const double coverage = j["views"][0]["coverage"][mode].get<double>();
+        const double holes = j["views"][0]["holes"][mode].get<double>();
+        EXPECT_DOUBLE_EQ(j["views"][0]["coverage"][mode].get<double>(), 1.0 - holes) << mode;
         // A render of the scene, not noise and not the photo itself.
         EXPECT_GT(psnr, 12.0) << mode;
         EXPECT_LT(psnr, 50.0) << mode;
         EXPECT_GT(ssim, 0.2) << mode;
         EXPECT_LT(ssim, 1.0) << mode;
-        EXPECT_GE(coverage, 0.0) << mode;
-        EXPECT_LT(coverage, 0.5) << mode;
+        EXPECT_GE(holes, 0.0) << mode;
+        EXPECT_LT(holes, 0.5) << mode;
         EXPECT_DOUBLE_EQ(j["mean"]["psnr"][mode].get<double>(), psnr) << mode;  // one view
         EXPECT_GT(j["frame_ms"][mode].get<double>(), 0.0) << mode;
     }
     for (const char* file : {"index.html", "psnr.png", "eval.json"}) EXPECT_TRUE(fs::exists(report / file)) << file;
     const fs::path sheet = report / fmt::format("sheet_00_{}.png", fs::path(scene().heldOut).stem().string());
     EXPECT_GT(readPng(sheet).width, 4 * scene().heldOutWidth) << sheet;
+}
+
+// --report's full-size renders (issue 13): per mode the scored render, alpha 255, and the
+// same render unfilled, whose alpha-0 pixels are exactly the JSON's hole fraction, black,
+// and everywhere else the scored render's pixels; `--headless --no-fill` gives the same
+// unfilled picture of that camera.
+TEST_F(ViewerScene, ReportHasFullSizeRendersFilledAndUnfilled) {
+    const fs::path json = m_dir / "eval.json", report = m_dir / "report";
+    expectClean(view({"--eval", "--json", json.string(), "--report", report.string()}));
+    const nlohmann::json j = readJson(json);
+    const std::string stem = fs::path(scene().heldOut).stem().string();
+    const double pixels = double(scene().heldOutWidth) * scene().heldOutHeight;
+    for (const char* mode : kModes) {
+        const Png filled = readPng(report / "full" / mode / (stem + ".png"));
+        const Png raw = readPng(report / "full" / mode / (stem + "_nofill.png"));
+        ASSERT_EQ(filled.width, scene().heldOutWidth) << mode;
+        ASSERT_EQ(filled.height, scene().heldOutHeight) << mode;
+        ASSERT_EQ(raw.rgba.size(), filled.rgba.size()) << mode;
+        size_t holes = 0, covered = 0, mismatched = 0, lit = 0;
+        for (size_t i = 0; i < raw.rgba.size(); i += 4) {
+            EXPECT_EQ(filled.rgba[i + 3], 255) << mode << " pixel " << i / 4;
+            if (raw.rgba[i + 3] == 0) {
+                ++holes;
+                lit += raw.rgba[i] + raw.rgba[i + 1] + raw.rgba[i + 2] > 0;
+            } else {
+                ++covered;
+                mismatched += !std::equal(&raw.rgba[i], &raw.rgba[i + 4], &filled.rgba[i]);
+            }
+        }
+        EXPECT_NEAR(double(holes) / pixels, j["views"][0]["holes"][mode].get<double>(), 1e-12) << mode;
+        EXPECT_GT(covered, holes) << mode;
+        EXPECT_EQ(mismatched, 0u) << mode;
+        EXPECT_EQ(lit, 0u) << mode << ": holes are black";
+    }
+    // The synthetic view has holes (the sky behind the street's ends), so the unfilled
+    // render differs from the scored one.
+    EXPECT_GT(j["views"][0]["holes"]["selective"].get<double>(), 0.0);
+    const RunResult r =
+        view({"--headless", "--out", (m_dir / "raw").string(), "--camera-of", scene().heldOut, "--no-fill"});
+    expectClean(r);
+    EXPECT_EQ(readPng(m_dir / "raw" / "frame_0000.png").rgba,
+              readPng(report / "full" / "selective" / (stem + "_nofill.png")).rgba);
 }
 
 // Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of

@@ -50,8 +50,8 @@ TEST(EvalResults, JsonHasExactlyTheIssuesKeys) {
     EXPECT_EQ(keysOf(j), (std::set<std::string>{"views", "mean", "frame_ms", "device", "size"}));
     ASSERT_EQ(j["views"].size(), 3u);
     for (const auto& v : j["views"]) {
-        EXPECT_EQ(keysOf(v), (std::set<std::string>{"name", "psnr", "ssim", "coverage"}));
-        for (const char* metric : {"psnr", "ssim", "coverage"})
+        EXPECT_EQ(keysOf(v), (std::set<std::string>{"name", "psnr", "ssim", "coverage", "holes"}));
+        for (const char* metric : {"psnr", "ssim", "coverage", "holes"})
             EXPECT_EQ(keysOf(v[metric]),
                       (std::set<std::string>{"selective", "fplan", "plan", "swarp"}))
                 << metric;
@@ -59,7 +59,10 @@ TEST(EvalResults, JsonHasExactlyTheIssuesKeys) {
     EXPECT_EQ(keysOf(j["mean"]), (std::set<std::string>{"psnr", "ssim"}));
     EXPECT_EQ(j["views"][1]["name"], "test_<1>.png");
     EXPECT_DOUBLE_EQ(j["views"][0]["psnr"]["plan"].get<double>(), 22);
-    EXPECT_DOUBLE_EQ(j["views"][0]["coverage"]["swarp"].get<double>(), 0.04);
+    // "holes" is the filled fraction as measured, "coverage" the covered rest.
+    EXPECT_DOUBLE_EQ(j["views"][0]["holes"]["swarp"].get<double>(), 0.04);
+    EXPECT_DOUBLE_EQ(j["views"][0]["coverage"]["swarp"].get<double>(), 0.96);
+    EXPECT_DOUBLE_EQ(j["views"][2]["coverage"]["fplan"].get<double>(), 1.0);
     EXPECT_DOUBLE_EQ(j["mean"]["psnr"]["selective"].get<double>(), 22);
     EXPECT_NEAR(j["mean"]["ssim"]["plan"].get<double>(), 0.85, 1e-12);
     EXPECT_DOUBLE_EQ(j["frame_ms"]["selective"].get<double>(), 6);  // median of 5, 7, 6

@@ -87,13 +87,21 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             view.frameMs.push_back(
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count());
-            view.coverage.push_back(renderer->lastStats().holeFraction);
+            view.holes.push_back(renderer->lastStats().holeFraction);
             const eval::Image render(test.camera.width(), test.camera.height(), std::move(pixels));
             TESSERA_TRY(double p, eval::psnr(render, photos[t]));
             TESSERA_TRY(double s, eval::ssim(render, photos[t]));
             view.psnr.push_back(p);
             view.ssim.push_back(s);
-            if (report) images.renders.push_back(render);
+            if (report) {
+                // The same render without the fill (untimed), for scoring on covered pixels.
+                settings.fillHoles = false;
+                TESSERA_TRY(std::vector<uint8_t> raw,
+                            renderer->renderToPixels(test.camera, settings));
+                images.unfilled.emplace_back(test.camera.width(), test.camera.height(),
+                                             std::move(raw));
+                images.renders.push_back(render);
+            }
             progress.advance();
         }
         results.views.push_back(std::move(view));

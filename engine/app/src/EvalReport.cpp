@@ -25,16 +25,25 @@ std::string stem(const std::string& name) {
     return fs::path(name).stem().string();
 }
 
-}  // namespace
-
-std::string sheetFileName(size_t index, const std::string& viewName) {
+// The view name's stem with anything but [A-Za-z0-9_-] replaced by '_'.
+std::string safeStem(const std::string& name) {
     std::string safe;
-    for (char c : stem(viewName)) {
+    for (char c : stem(name)) {
         const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
                         (c >= '0' && c <= '9') || c == '-' || c == '_';
         safe += ok ? c : '_';
     }
-    return fmt::format("sheet_{:02d}_{}.png", index, safe);
+    return safe;
+}
+
+}  // namespace
+
+std::string sheetFileName(size_t index, const std::string& viewName) {
+    return fmt::format("sheet_{:02d}_{}.png", index, safeStem(viewName));
+}
+
+fs::path fullRenderPath(const std::string& mode, const std::string& viewName, bool unfilled) {
+    return fs::path("full") / mode / (safeStem(viewName) + (unfilled ? "_nofill.png" : ".png"));
 }
 
 Result<EvalReport> EvalReport::create(const fs::path& dir, std::string package) {
@@ -50,6 +59,18 @@ Result<EvalReport> EvalReport::create(const fs::path& dir, std::string package) 
 Status EvalReport::addView(const eval::EvalResults& results, size_t index,
                            const ViewImages& images) {
     const eval::EvalResults::View& view = results.views.at(index);
+    for (size_t m = 0; m < results.modes.size(); ++m)
+        for (bool unfilled : {false, true}) {
+            const auto& renders = unfilled ? images.unfilled : images.renders;
+            if (m >= renders.size()) continue;
+            const fs::path path = m_dir / fullRenderPath(results.modes[m], view.name, unfilled);
+            std::error_code ec;
+            fs::create_directories(path.parent_path(), ec);
+            if (ec)
+                return makeError("{}: cannot create the folder: {}", path.parent_path().string(),
+                                 ec.message());
+            TESSERA_CHECK(writeImage(path, renders[m]));
+        }
     std::vector<eval::Tile> tiles;
     tiles.push_back({"ground truth\n(held-out photo)", images.photo});
     size_t selective = 0;

@@ -1,7 +1,11 @@
 #pragma once
-// The files of `--eval --report DIR`: one image sheet per held-out view (written as the
-// views are rendered, so that only one view's images are in memory), then the PSNR plot,
-// eval.json and index.html. Every file is written atomically.
+// The files of `--eval --report DIR`: per held-out view an image sheet and every mode's
+// render at full size, filled and not (written as the views are rendered, so that only one
+// view's images are in memory), then the PSNR plot, eval.json and index.html. Every file is
+// written atomically. The full-size renders are for outside scoring tools (issue 13: the
+// ULR-on-mesh script's --tessera-dir takes DIR/full/selective):
+//   DIR/full/<mode>/<view stem>.png         the render as scored (holes filled, alpha 255)
+//   DIR/full/<mode>/<view stem>_nofill.png  the same render unfilled: alpha 0 at the holes
 
 #include <filesystem>
 #include <string>
@@ -17,6 +21,7 @@ namespace tessera::app {
 struct ViewImages {
     eval::Image photo;
     std::vector<eval::Image> renders;  // per mode, in results.modes order
+    std::vector<eval::Image> unfilled; // per mode, the same renders without the hole fill
     eval::Image tinted;                // selective with the label tint
 };
 
@@ -40,5 +45,8 @@ private:
 
 // "test_000.png" -> "sheet_00_test_000.png": a safe file name for view `index`.
 std::string sheetFileName(size_t index, const std::string& viewName);
+// ("selective", "0008.png", false) -> "full/selective/0008.png"; unfilled: "..._nofill.png".
+std::filesystem::path fullRenderPath(const std::string& mode, const std::string& viewName,
+                                     bool unfilled);
 
 }  // namespace tessera::app

@@ -85,6 +85,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     renderer::RenderSettings settings;
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
+    settings.fillHoles = !o.noFill;
     logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
             plan.width, plan.height, o.mode, o.out);
     std::unique_ptr<HeadlessPanel> panel;

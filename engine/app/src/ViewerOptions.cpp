@@ -16,6 +16,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->capture_default_str();
     app.add_flag("--validation", o.validation, "Enable the Vulkan validation layers");
     app.add_flag("--tint", o.labelTint, "Tint pixels by the label of their superpixel (FPLAN dark red, PLAN red, SWARP blue)");
+    app.add_flag("--no-fill", o.noFill,
+                 "Leave the holes (pixels no input view covers) unfilled: black with alpha 0 in the PNG frames, "
+                 "so that other tools can score only the covered pixels");
 
     const char* headless = "Headless";
     app.add_flag("--headless", o.headless, "Render without a window: numbered PNG frames into --out")->group(headless);
@@ -47,12 +50,13 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     const char* measure = "Evaluation and benchmark";
     app.add_flag("--eval", o.eval,
                  "Render every held-out camera of the package in every mode at its camera's size (its photo must "
-                 "have that size) and compare with the photo: PSNR, SSIM and hole-filled fraction per view and "
+                 "have that size) and compare with the photo: PSNR, SSIM and covered / hole-filled fraction per view and "
                  "mode, their means, the median frame time")
         ->group(measure);
     app.add_option("--report", o.report,
                    "With --eval: write per view an image sheet (photo, each mode, label tint, error heat map), "
-                   "a PSNR plot and index.html into DIR")
+                   "a PSNR plot and index.html into DIR, and every render at full size, "
+                   "DIR/full/MODE/VIEW.png and unfilled (alpha 0 at holes) DIR/full/MODE/VIEW_nofill.png")
         ->option_text("DIR")
         ->group(measure);
     app.add_flag("--bench", o.bench,
@@ -93,11 +97,15 @@ Status validateOptions(const ViewerOptions& o) {
             return makeError("--eval renders the held-out cameras on its own: drop --headless, --out, --path, "
                              "--video, --camera-of and --screenshot");
         if (!o.size.empty()) return makeError("--eval renders each held-out camera at its photo's size: drop --size");
+        if (o.noFill)
+            return makeError("--eval scores the hole-filled renders: drop --no-fill (--report DIR also writes "
+                             "each render unfilled, DIR/full/MODE/VIEW_nofill.png)");
         return {};
     }
     if (o.bench) {
         if (o.headless || !o.out.empty() || !o.screenshot.empty())
             return makeError("--bench renders on its own: drop --headless, --out and --screenshot");
+        if (o.noFill) return makeError("--bench times the whole frame, hole fill included: drop --no-fill");
         if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
         return {};
     }

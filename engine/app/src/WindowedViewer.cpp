@@ -86,6 +86,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     renderer::RenderSettings settings;
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
+    settings.fillHoles = !o.noFill;
     ViewerSession session(*d.renderer, settings);
     ui::FrameTimeGraph frameTimes;
     KeyEdges keys;

@@ -42,6 +42,13 @@ nlohmann::ordered_json byMode(const std::vector<std::string>& modes,
     return out;
 }
 
+// The covered fraction of each mode's pixels from its hole fraction.
+std::vector<double> covered(const std::vector<double>& holes) {
+    std::vector<double> out;
+    for (double h : holes) out.push_back(1.0 - h);
+    return out;
+}
+
 }  // namespace
 
 std::vector<double> EvalResults::meanPsnr() const {
@@ -70,7 +77,8 @@ nlohmann::ordered_json evalJson(const EvalResults& r) {
         json["views"].push_back({{"name", v.name},
                                  {"psnr", byMode(r.modes, v.psnr)},
                                  {"ssim", byMode(r.modes, v.ssim)},
-                                 {"coverage", byMode(r.modes, v.coverage)}});
+                                 {"coverage", byMode(r.modes, covered(v.holes))},
+                                 {"holes", byMode(r.modes, v.holes)}});
     json["mean"] = {{"psnr", byMode(r.modes, r.meanPsnr())},
                     {"ssim", byMode(r.modes, r.meanSsim())}};
     json["frame_ms"] = byMode(r.modes, r.medianFrameMs());
@@ -99,7 +107,7 @@ std::string evalTable(const EvalResults& r) {
     const std::vector<double> frame = r.medianFrameMs();
     for (size_t m = 0; m < r.modes.size(); ++m) {
         holes +=
-            fmt::format(" {:>15.2f}", 100.0 * mean(column(r, &EvalResults::View::coverage, m)));
+            fmt::format(" {:>15.2f}", 100.0 * mean(column(r, &EvalResults::View::holes, m)));
         ms += fmt::format(" {:>15.2f}", frame[m]);
     }
     out += holes + "\n" + ms + "\n";

@@ -50,7 +50,8 @@ std::string evalHtml(const EvalResults& r, const std::string& package, const Rep
     h += fmt::format(
         "<p>{} held-out view(s), rendered at {}x{} on {}. PSNR in dB and SSIM (11x11 Gaussian, "
         "per RGB channel, averaged) against the held-out photo; holes: the percentage of pixels "
-        "that needed hole filling (the JSON's <code>coverage</code>).{}</p>\n",
+        "that needed hole filling (the JSON's <code>holes</code>; its <code>coverage</code> is "
+        "the rest, the covered fraction).{}</p>\n",
         r.views.size(), r.width, r.height, htmlEscape(r.device),
         files.json.empty() ? std::string()
                            : fmt::format(" Numbers for scripts: <a href=\"{0}\">{0}</a>.",
@@ -64,7 +65,7 @@ std::string evalHtml(const EvalResults& r, const std::string& package, const Rep
         h += fmt::format("<tr><td>{}</td>", htmlEscape(v.name));
         for (size_t m = 0; m < r.modes.size(); ++m)
             h += fmt::format("<td>{}</td><td>{}</td><td>{}</td>", cell(v.psnr[m], "{:.2f}"),
-                             cell(v.ssim[m], "{:.4f}"), cell(100.0 * v.coverage[m], "{:.2f}"));
+                             cell(v.ssim[m], "{:.4f}"), cell(100.0 * v.holes[m], "{:.2f}"));
         h += "</tr>\n";
     }
     const std::vector<double> mp = r.meanPsnr(), ms = r.meanSsim(), ft = r.medianFrameMs();

@@ -1,14 +1,16 @@
 #pragma once
 // What `tessera-view --eval` measures, and its JSON for scripts. Pure data: the app fills
 // it from renders, tests fill it by hand. The JSON's top level has exactly the keys
-//   "views":    [{"name", "psnr": {mode: dB}, "ssim": {mode: x}, "coverage": {mode: x}}]
+//   "views":    [{"name", "psnr": {mode: dB}, "ssim": {mode: x}, "coverage": {mode: x},
+//                 "holes": {mode: x}}]
 //   "mean":     {"psnr": {mode: dB}, "ssim": {mode: x}}
 //   "frame_ms": {mode: median ms}
 //   "device":   the Vulkan device's name
 //   "size":     [w, h]
-// with the modes in the order they were rendered. "coverage" is, as issue 5 defines it,
-// the fraction of the view's pixels that needed hole filling (0 = all covered by the
-// input views). Non-finite numbers (PSNR of identical images) are written as null.
+// with the modes in the order they were rendered. "holes" is the fraction of the view's
+// pixels that needed hole filling (0 = all covered by the input views), "coverage" the
+// fraction the input views covered, 1 - holes (issue 13: until then "coverage" held the
+// hole fraction). Non-finite numbers (PSNR of identical images) are written as null.
 
 #include <string>
 #include <vector>
@@ -21,7 +23,7 @@ struct EvalResults {
     struct View {
         std::string name;
         // One entry per mode, in `modes` order.
-        std::vector<double> psnr, ssim, coverage, frameMs;
+        std::vector<double> psnr, ssim, holes, frameMs;  // holes: filled fraction
     };
     std::vector<std::string> modes;
     std::vector<View> views;
