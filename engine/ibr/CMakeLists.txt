@@ -9,6 +9,7 @@ add_library(tessera_ibr
   src/WarpSystem.cpp
   src/WarpPlausibility.cpp
   src/ViewSelection.cpp
+  src/ViewIndex.cpp
   src/BlendWeights.cpp
   src/CameraPath.cpp
   src/PackageCamera.cpp
@@ -16,4 +17,6 @@ add_library(tessera_ibr
 add_library(tessera::ibr ALIAS tessera_ibr)
 target_include_directories(tessera_ibr PUBLIC include)
 target_link_libraries(tessera_ibr PUBLIC tessera::core tessera::format Eigen3::Eigen)
+# nanoflann: the k-d tree behind ViewIndex (header-only; private: no header of ours names it).
+target_link_libraries(tessera_ibr PRIVATE nanoflann::nanoflann)
 tessera_project_target(tessera_ibr)

@@ -62,16 +62,18 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_options.viewsPerFrame = std::clamp(options.viewsPerFrame, 1, gpu::kMaxLayers);
     TESSERA_TRY(auto reader, format::PackageReader::open(package));
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
+    std::vector<ibr::ViewPose> poses;
     for (uint32_t v = 0; v < r->m_reader->viewCount(); ++v) {
         TESSERA_TRY(auto cam, r->m_reader->camera(v));
         if (Status usable = ibr::checkCameraRecord(cam); !usable)
             return usable.error().withContext(
                 fmt::format("{}: view {} ({})", r->m_reader->name(), v, cam.name));
         r->m_views.push_back({cam.name, ibr::cameraFromRecord(cam)});
-        r->m_poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
+        poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
     }
+    r->m_index = ibr::ViewIndex(poses);
     TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));
-    r->m_spacing = ibr::medianCameraSpacing(r->m_poses);
+    r->m_spacing = r->m_index.medianSpacing();
     r->m_gpuViews.resize(r->m_views.size());
     r->m_relabelled.resize(r->m_views.size(), false);
     int threads = options.loaderThreads;
@@ -109,25 +111,32 @@ SelectiveRenderer::~SelectiveRenderer() {
     m_loader.reset();  // joins the workers before the reader goes
 }
 
-std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
-                                         const std::vector<int>& candidates, int count) const {
+ibr::ViewSelectionOptions SelectiveRenderer::selectionOptions(int count) const {
     ibr::ViewSelectionOptions options;
     options.count = count;
     options.distanceScale = m_spacing;
+    return options;
+}
+
+std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
+                                         const std::vector<int>& candidates, int count) const {
     std::vector<ibr::ViewPose> poses;
-    for (int v : candidates) poses.push_back(m_poses[size_t(v)]);
+    for (int v : candidates) poses.push_back(m_index.pose(v));
     std::vector<int> out;
-    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses, options))
+    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses, selectionOptions(count)))
         out.push_back(candidates[size_t(i)]);
     return out;
 }
 
+std::vector<int> SelectiveRenderer::rankAll(const ibr::Camera& camera, int count,
+                                            const std::function<bool(int)>& usable) const {
+    return m_index.select(ibr::ViewPose::of(camera), selectionOptions(count), usable);
+}
+
 void SelectiveRenderer::prefetch(const ibr::Camera& camera) {
-    std::vector<int> all;
-    for (size_t v = 0; v < m_views.size(); ++v)
-        if (!m_loader->failed(int(v))) all.push_back(int(v));
     // A few beyond the frame's own views, so that moving on finds them decoded.
-    m_loader->request(rank(camera, all, m_options.viewsPerFrame + 2));
+    m_loader->request(rankAll(camera, m_options.viewsPerFrame + 2,
+                              [&](int v) { return !m_loader->failed(v); }));
 }
 
 bool SelectiveRenderer::makeRoom(uint64_t bytes, const std::vector<int>& keep) {
@@ -194,9 +203,7 @@ Status SelectiveRenderer::checkNoFailedView() const {
 }
 
 Status SelectiveRenderer::waitForViews(const ibr::Camera& camera) {
-    std::vector<int> all(m_views.size());
-    std::iota(all.begin(), all.end(), 0);
-    const std::vector<int> needed = rank(camera, all, m_options.viewsPerFrame);
+    const std::vector<int> needed = rankAll(camera, m_options.viewsPerFrame);
     m_loader->wait(needed);
     TESSERA_CHECK(checkNoFailedView());
     std::vector<int> missing;
@@ -264,9 +271,8 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     // A view that does not decode is corrupt input: the frame fails rather than quietly
     // drawing without it.
     TESSERA_CHECK(checkNoFailedView());
-    std::vector<int> all(m_views.size()), resident;
-    std::iota(all.begin(), all.end(), 0);
-    const std::vector<int> wanted = rank(camera, all, m_options.viewsPerFrame);
+    std::vector<int> resident;
+    const std::vector<int> wanted = rankAll(camera, m_options.viewsPerFrame);
     int uploads = 0;
     for (int v : wanted) {
         if (uploads >= kUploadsPerFrame || m_gpuViews[size_t(v)] || !m_loader->get(v)) continue;

@@ -2,6 +2,7 @@
 // The Renderer implementation: streaming state (SelectiveRenderer.cpp) and frame recording
 // (FrameRecorder.cpp).
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -11,7 +12,7 @@
 #include "RendererPipelines.h"
 #include "ViewLoader.h"
 #include "WarpVertex.h"
-#include "tessera/ibr/ViewSelection.h"
+#include "tessera/ibr/ViewIndex.h"
 #include "tessera/renderer/Renderer.h"
 #include "tessera/vulkan/GpuTimer.h"
 #include "tessera/vulkan/StagingRing.h"
@@ -47,9 +48,15 @@ public:
 
 private:
     explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
-    // The views selection ranks for `camera` among `candidates` (all views when empty).
+    ibr::ViewSelectionOptions selectionOptions(int count) const;
+    // The views selection ranks for `camera` among `candidates` (a scan: for the few
+    // resident views).
     std::vector<int> rank(const ibr::Camera& camera, const std::vector<int>& candidates,
                           int count) const;
+    // The same among every view where usable(view) (all when empty), by the spatial index:
+    // its cost does not grow with the package's view count.
+    std::vector<int> rankAll(const ibr::Camera& camera, int count,
+                             const std::function<bool(int)>& usable = {}) const;
     // Evicts least recently used views (not in `keep`) until `bytes` more fit the budget.
     bool makeRoom(uint64_t bytes, const std::vector<int>& keep);
     // The first view that failed to decode, as an error naming the package and the view.
@@ -67,7 +74,7 @@ private:
     std::shared_ptr<const format::PackageReader> m_reader;
     std::unique_ptr<ViewLoader> m_loader;
     std::vector<ViewInfo> m_views;
-    std::vector<ibr::ViewPose> m_poses;
+    ibr::ViewIndex m_index;  // every view's pose, for selection
     std::vector<TestCamera> m_testCameras;
     double m_spacing = 1;
     std::vector<std::optional<GpuView>> m_gpuViews;
