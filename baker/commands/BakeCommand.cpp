@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -43,6 +44,7 @@ Command registerBakeCommand(CLI::App& root) {
         std::string slic = "slic";
         int threads = 0;
         bool noDense = false;
+        std::string shard;
         BakeOptions bake;
     };
     auto o = std::make_shared<Options>();
@@ -53,6 +55,11 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("capture", o->capture, "Capture folder (images/, sparse/ or sparse/0, optional dense/, gt/)")
         ->required();
     app->add_option("-o,--out", o->out, "Output scene package (.tpk)")->required();
+    app->add_option("--shard", o->shard,
+                    "Bake only shard I of N (I counted from 0, as SLURM_ARRAY_TASK_ID and "
+                    "JOB_COMPLETION_INDEX count) into a shard package for `merge`; the views are cut "
+                    "into N spatially coherent shards by their camera centres, the same in every task")
+        ->type_name("I/N");
     app->add_option("--threads", o->threads, "Worker threads (0: all cores); the output does not depend on it")
         ->capture_default_str();
     auto* input = "Input";
@@ -122,9 +129,18 @@ Command registerBakeCommand(CLI::App& root) {
         tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
         cv::setNumThreads(threads);
 
-        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options));
-        logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
-                report.points, o->out, report.packageBytes / 1e6);
+        std::optional<ShardSpec> shard;
+        if (!o->shard.empty()) {
+            TESSERA_TRY(shard, parseShardSpec(o->shard));
+        }
+
+        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options, shard));
+        if (shard)
+            logInfo("shard {}/{}: baked {} views ({} computed for their selection) into {} ({:.1f} MB)",
+                    shard->index, shard->count, report.views, report.computed, o->out, report.packageBytes / 1e6);
+        else
+            logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
+                    report.points, o->out, report.packageBytes / 1e6);
         logInfo("stage times:\n{}", formatStageTimes(report));
         logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
         if (report.confusion)

@@ -1,6 +1,7 @@
 # One file per tessera-bake subcommand: it declares its options and runs the work.
 target_sources(tessera_baker_lib PRIVATE
   BakeCommand.cpp
+  MergeCommand.cpp
   InfoCommand.cpp
   CaptureInfoCommand.cpp
   SynthCommand.cpp

@@ -9,6 +9,7 @@ CommandList registerAllCommands(CLI::App& root) {
     commands.push_back(registerDensifyCommand(root));
     commands.push_back(registerSynthCommand(root));
     commands.push_back(registerBakeCommand(root));
+    commands.push_back(registerMergeCommand(root));
     commands.push_back(registerCaptureInfoCommand(root));
     commands.push_back(registerInfoCommand(root));
     commands.push_back(registerExportGltfCommand(root));

@@ -24,6 +24,7 @@ CommandList registerAllCommands(CLI::App& root);
 // Per-command registration (each in its own file).
 Command registerInfoCommand(CLI::App& root);
 Command registerBakeCommand(CLI::App& root);
+Command registerMergeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
 Command registerSynthCommand(CLI::App& root);
 Command registerExportGltfCommand(CLI::App& root);

@@ -15,6 +15,7 @@
 #include "pipeline/GroundTruthReport.h"
 #include "pipeline/LabelTable.h"
 #include "pipeline/Selection.h"
+#include "pipeline/Shard.h"
 #include "stages/DepthSamples.h"
 #include "stages/DepthSynthesis.h"
 #include "stages/Superpixels.h"
@@ -42,7 +43,9 @@ struct StageTime {
 struct BakeReport {
     std::vector<StageTime> stages;
     double totalSeconds = 0;
-    size_t views = 0;
+    size_t views = 0;     // views baked into the package
+    size_t computed = 0;  // views whose superpixels and geometry were computed (a shard's and their neighbours)
+    std::optional<ShardSpec> shard;
     size_t heldOut = 0;
     uint64_t points = 0;
     uint64_t packageBytes = 0;
@@ -55,9 +58,11 @@ struct BakeReport {
 };
 
 // Bakes the capture at `capturePath` into the package `outPath` (written atomically: on any
-// error nothing is left at outPath).
+// error nothing is left at outPath). With `shard`, only that shard's views, into a shard
+// package (Shard.h).
 Result<BakeReport> bakeCapture(const std::filesystem::path& capturePath,
-                               const std::filesystem::path& outPath, const BakeOptions& options);
+                               const std::filesystem::path& outPath, const BakeOptions& options,
+                               const std::optional<ShardSpec>& shard = std::nullopt);
 
 // "FPLAN 36.6 ± 5.8 %"-style table of a report (the paper's Table 1) and stage times.
 std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts);

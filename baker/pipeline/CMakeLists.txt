@@ -9,8 +9,11 @@ target_sources(tessera_baker_lib PRIVATE
   ImageFile.cpp
   LabelTable.cpp
   Likelihood.cpp
+  Merge.cpp
   Pack.cpp
   Selection.cpp
+  Shard.cpp
+  SpatialOrder.cpp
   Undistort.cpp
 )
 

@@ -81,27 +81,51 @@ fs::path findDenseCloud(const fs::path& dir, const ImportOptions& options) {
     return {};
 }
 
-Result<InputView> loadView(const fs::path& dir, const ImageSlot& slot, const ImportOptions& options) {
+// A view's camera and where its image comes from; the pixels are decoded by loadImage().
+InputView describeView(const fs::path& dir, const ImageSlot& slot, const ImportOptions& options) {
     InputView view;
     view.name = slot.image->name;
     view.imagePath = dir / "images" / slot.image->name;
-    ImageExpectations expect;
-    expect.width = static_cast<uint32_t>(slot.camera->width);  // bounded by checkCameraSize()
-    expect.height = static_cast<uint32_t>(slot.camera->height);
-    expect.maxPixels = options.maxImagePixels;
-    TESSERA_TRY(cv::Mat raw, readColourImage(view.imagePath, expect));
-    TESSERA_TRY(cv::Mat pinhole, undistortImage(raw, *slot.camera));
-    const double scale = scaleFor(slot.camera->width, slot.camera->height, options.maxSize);
-    view.camera = pinholeCamera(*slot.camera, *slot.image, scale);
-    if (scale != 1.0)
-        cv::resize(pinhole, view.image, cv::Size(view.camera.width(), view.camera.height()), 0,
-                   0, cv::INTER_AREA);
-    else
-        view.image = pinhole;
+    view.source.camera = *slot.camera;
+    view.source.scale = scaleFor(slot.camera->width, slot.camera->height, options.maxSize);
+    view.source.maxPixels = options.maxImagePixels;
+    view.camera = pinholeCamera(*slot.camera, *slot.image, view.source.scale);
     return view;
 }
 
+Result<cv::Mat> loadImage(const InputView& view) {
+    const ImageSource& source = view.source;
+    ImageExpectations expect;
+    expect.width = static_cast<uint32_t>(source.camera.width);  // bounded by checkCameraSize()
+    expect.height = static_cast<uint32_t>(source.camera.height);
+    expect.maxPixels = source.maxPixels;
+    TESSERA_TRY(cv::Mat raw, readColourImage(view.imagePath, expect));
+    TESSERA_TRY(cv::Mat pinhole, undistortImage(raw, source.camera));
+    if (source.scale == 1.0) return pinhole;
+    cv::Mat resized;
+    cv::resize(pinhole, resized, cv::Size(view.camera.width(), view.camera.height()), 0, 0,
+               cv::INTER_AREA);
+    return resized;
+}
+
 }  // namespace
+
+Status loadImages(Capture& capture, std::span<const size_t> views) {
+    // Decoded, undistorted and resized in parallel; errors reported in view order.
+    std::vector<std::optional<Result<cv::Mat>>> loaded(views.size());
+    {
+        Progress progress("import", views.size(), "views");
+        tbb::parallel_for(size_t{0}, views.size(), [&](size_t i) {
+            loaded[i].emplace(loadImage(capture.views[views[i]]));
+            progress.advance();
+        });
+    }
+    for (size_t i = 0; i < views.size(); ++i) {
+        if (!loaded[i]->ok()) return loaded[i]->error();
+        capture.views[views[i]].image = std::move(*loaded[i]).value();
+    }
+    return {};
+}
 
 Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& sortedNames,
                                               const std::string& policy) {
@@ -194,20 +218,15 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
         return makeError("{}: need at least 2 views to bake, have {}", sparse.string(),
                          baked.size());
 
-    // Images: decoded, undistorted and resized in parallel; errors reported in name order.
-    std::vector<std::optional<Result<InputView>>> loaded(baked.size());
-    {
-        Progress progress("import", baked.size(), "views");
-        tbb::parallel_for(size_t{0}, baked.size(), [&](size_t i) {
-            loaded[i].emplace(loadView(dir, baked[i], options));
-            progress.advance();
-        });
-    }
     std::map<uint32_t, size_t> viewOfImageId;
     for (size_t i = 0; i < baked.size(); ++i) {
-        if (!loaded[i]->ok()) return loaded[i]->error();
-        capture.views.push_back(std::move(*loaded[i]).value());
+        capture.views.push_back(describeView(dir, baked[i], options));
         viewOfImageId[baked[i].image->id] = i;
+    }
+    if (options.loadImages) {
+        std::vector<size_t> all(capture.views.size());
+        for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+        TESSERA_CHECK(loadImages(capture, all));
     }
 
     // Sparse observations, mapped into each baked image's pinhole pixels.

@@ -8,9 +8,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "colmap/ColmapModel.h"
 #include "pipeline/ImageFile.h"
 #include "stages/DepthSamples.h"
 #include "tessera/core/Result.h"
@@ -18,12 +20,21 @@
 
 namespace tessera::baker {
 
+// What it takes to (re)load a view's image: the photo and the model camera it is undistorted
+// from, at the baked scale.
+struct ImageSource {
+    colmap::Camera camera;
+    double scale = 1.0;
+    uint64_t maxPixels = kDefaultMaxImagePixels;
+};
+
 struct InputView {
     std::string name;                  // image name as in the model ("0003.jpg")
     std::filesystem::path imagePath;   // where it was read from
-    cv::Mat image;                     // CV_8UC3 BGR, undistorted, resized
+    cv::Mat image;                     // CV_8UC3 BGR, undistorted, resized (empty until loaded)
     ibr::Camera camera;                // pinhole, matching `image`
     std::vector<PointObservation> observations;
+    ImageSource source;
 };
 
 // A camera kept out of the bake; its photo is the ground truth for evaluation.
@@ -62,11 +73,19 @@ struct ImportOptions {
     // A baked view must be at least this many pixels on each side (the bake sets it to the
     // superpixel size: smaller images have no superpixels to cut).
     int minImageSide = 1;
+    // Decode every view's image at import. Off: cameras and observations only; the caller
+    // loads the images it needs with loadImages() (a shard's views and their neighbours).
+    bool loadImages = true;
 };
 
 // Reads and validates the capture. Errors name the file (and line) and what is wrong.
 // Safe for untrusted input.
 Result<Capture> importCapture(const std::filesystem::path& dir, const ImportOptions& options);
+
+// Decodes (undistorted, resized) the images of the given views of a capture imported
+// without them, in parallel with a progress bar; errors name the photo, the first in view
+// order wins.
+Status loadImages(Capture& capture, std::span<const size_t> views);
 
 // The names of the views held out by a --holdout policy, or an error for an unknown name.
 Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& sortedNames,

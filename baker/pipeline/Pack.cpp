@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pipeline/Shard.h"
 #include "tessera/core/FileIO.h"
 
 namespace tessera::baker {
@@ -219,6 +220,39 @@ Result<uint64_t> writePackage(const fs::path& path, const Capture& capture,
         for (uint8_t l : *content.labels) ++counts.counts[l];
         statistics.push_back(counts);
         writer.addView(std::move(content));
+    }
+    writer.setLabelStatistics(std::move(statistics));
+    TESSERA_TRY(auto bytes, writer.serialize());
+    TESSERA_CHECK(writeFileAtomic(path, bytes));
+    return static_cast<uint64_t>(bytes.size());
+}
+
+}  // namespace tessera::baker
+
+namespace tessera::baker {
+
+Result<uint64_t> writeShardPackage(const fs::path& path, const Capture& capture,
+                                   std::span<const PackInput> views, const nlohmann::json& options,
+                                   const nlohmann::json& shard) {
+    format::PackageWriter writer;
+    nlohmann::json metadata = packageMetadata(capture, options);
+    metadata["shard"] = shard;
+    writer.setMetadata(std::move(metadata));
+    format::LabelStatistics statistics;
+    for (size_t v = 0; v < views.size(); ++v) {
+        TESSERA_TRY(auto content, packView(views[v]));
+        format::ViewLabelCounts counts{};
+        counts.view = static_cast<uint32_t>(v);
+        for (uint8_t l : *content.labels) ++counts.counts[l];
+        statistics.push_back(counts);
+        // Encoded here, as the full bake encodes them, so that merge copies these bytes.
+        TESSERA_TRY(auto chunks, format::encodeViewChunks(content, static_cast<uint32_t>(v)));
+        for (auto& chunk : chunks)
+            if (chunk.entry.type == static_cast<uint32_t>(format::ChunkType::LikelihoodTerms)) {
+                chunk.entry.type = kShardLikelihoodTermsType;
+                chunk.entry.flags = 0;
+            }
+        writer.addEncodedView(std::move(chunks));
     }
     writer.setLabelStatistics(std::move(statistics));
     TESSERA_TRY(auto bytes, writer.serialize());

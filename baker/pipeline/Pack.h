@@ -36,4 +36,10 @@ nlohmann::json packageMetadata(const Capture& capture, const nlohmann::json& opt
 Result<uint64_t> writePackage(const std::filesystem::path& path, const Capture& capture,
                               std::span<const PackInput> views, const nlohmann::json& options);
 
+// A shard package (Shard.h): the shard's views in the order given (their global order),
+// `shard` in the metadata, their likelihood terms under kShardLikelihoodTermsType.
+Result<uint64_t> writeShardPackage(const std::filesystem::path& path, const Capture& capture,
+                                   std::span<const PackInput> views, const nlohmann::json& options,
+                                   const nlohmann::json& shard);
+
 }  // namespace tessera::baker

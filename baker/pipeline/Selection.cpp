@@ -65,25 +65,6 @@ Eigen::Vector3f pixelColour(const cv::Mat& image, const Eigen::Vector2i& p) {
     return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
 }
 
-// The K nearest other views of each view, by camera centre distance (ties by index).
-std::vector<std::vector<int>> nearestViews(std::span<const SelectionInput> views, int k) {
-    const int n = static_cast<int>(views.size());
-    if (k <= 0) k = n <= 31 ? n - 1 : 30;
-    std::vector<std::vector<int>> out(static_cast<size_t>(n));
-    for (int j = 0; j < n; ++j) {
-        std::vector<std::pair<double, int>> byDistance;
-        const Eigen::Vector3d c = views[static_cast<size_t>(j)].view->camera.centre();
-        for (int i = 0; i < n; ++i)
-            if (i != j)
-                byDistance.push_back({(views[static_cast<size_t>(i)].view->camera.centre() - c).norm(), i});
-        std::sort(byDistance.begin(), byDistance.end());
-        for (int m = 0; m < std::min<int>(k, static_cast<int>(byDistance.size())); ++m)
-            out[static_cast<size_t>(j)].push_back(byDistance[static_cast<size_t>(m)].second);
-        std::sort(out[static_cast<size_t>(j)].begin(), out[static_cast<size_t>(j)].end());
-    }
-    return out;
-}
-
 int strideOf(int count) {
     return std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
 }
@@ -323,14 +304,39 @@ struct Evaluator {
 
 }  // namespace
 
+std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> centres, int k) {
+    const int n = static_cast<int>(centres.size());
+    if (k <= 0) k = n <= 31 ? n - 1 : 30;
+    std::vector<std::vector<int>> out(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        std::vector<std::pair<double, int>> byDistance;
+        const Eigen::Vector3d& c = centres[static_cast<size_t>(j)];
+        for (int i = 0; i < n; ++i)
+            if (i != j) byDistance.push_back({(centres[static_cast<size_t>(i)] - c).norm(), i});
+        // Only the K nearest are needed: partial sort, the same order (pairs compare fully).
+        const auto kept = std::min<size_t>(static_cast<size_t>(k), byDistance.size());
+        std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<long>(kept), byDistance.end());
+        for (size_t m = 0; m < kept; ++m) out[static_cast<size_t>(j)].push_back(byDistance[m].second);
+        std::sort(out[static_cast<size_t>(j)].begin(), out[static_cast<size_t>(j)].end());
+    }
+    return out;
+}
+
 Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
-                                                const SelectionOptions& options) {
+                                                const SelectionOptions& options,
+                                                std::span<const size_t> which) {
     if (options.likelihood.sigmaGeom <= 0 || options.likelihood.sigmaPhoto <= 0 ||
         options.likelihood.sigmaPhotoPlanar <= 0)
         return makeError("selection: sigmas must be positive");
+    std::vector<size_t> all;
+    if (which.empty()) {
+        for (size_t v = 0; v < views.size(); ++v) all.push_back(v);
+        which = all;
+    }
     std::vector<PixelLists> pixelLists(views.size());
-    tbb::parallel_for(size_t{0}, views.size(),
-                      [&](size_t v) { pixelLists[v] = buildPixelLists(*views[v].superpixels); });
+    tbb::parallel_for(size_t{0}, which.size(), [&](size_t w) {
+        pixelLists[which[w]] = buildPixelLists(*views[which[w]].superpixels);
+    });
     std::unordered_map<uint64_t, std::vector<int>> pointViews;
     for (size_t v = 0; v < views.size(); ++v)
         for (const auto& obs : views[v].view->observations) pointViews[obs.pointId].push_back(static_cast<int>(v));
@@ -338,14 +344,27 @@ Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> 
         std::sort(list.begin(), list.end());
         list.erase(std::unique(list.begin(), list.end()), list.end());
     }
+    std::vector<Eigen::Vector3d> centres;
+    for (const auto& v : views) centres.push_back(v.view->camera.centre());
+    const auto neighbours = nearestViews(centres, options.neighbours);
+    // Depth maps of the listed views and of the views they are scored against.
+    std::vector<char> scored(views.size(), 0);
+    for (size_t j : which) {
+        scored[j] = 1;
+        for (int i : neighbours[j]) scored[static_cast<size_t>(i)] = 1;
+    }
+    for (size_t v = 0; v < views.size(); ++v)
+        if (scored[v] && (!views[v].superpixels || !views[v].geometry))
+            return makeError("selection: view {} ({}) is needed but was not computed", v, views[v].view->name);
     std::vector<cv::Mat> depthMaps(views.size());
-    tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) { depthMaps[v] = surfaceDepthMap(views[v]); });
-    const auto neighbours = nearestViews(views, options.neighbours);
+    tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) {
+        if (scored[v]) depthMaps[v] = surfaceDepthMap(views[v]);
+    });
     const Evaluator evaluator{views, pixelLists, depthMaps, pointViews, options};
 
     std::vector<ViewSelection> out(views.size());
-    Progress progress("selection", views.size(), "views");
-    for (size_t j = 0; j < views.size(); ++j) {
+    Progress progress("selection", which.size(), "views");
+    for (size_t j : which) {
         const int n = views[j].superpixels->count();
         std::vector<std::vector<TargetTerms>> terms(static_cast<size_t>(n));
         out[j].decisions.resize(static_cast<size_t>(n));

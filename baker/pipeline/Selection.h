@@ -63,8 +63,17 @@ struct SelectionInput {
     const ViewGeometry* geometry = nullptr;
 };
 
-// Decides the labels of every view. Deterministic whatever the thread count.
+// The views each view is scored against: its K nearest others by camera centre (ties by
+// index), sorted by index; k <= 0: all others when there are at most 31 views, else 30.
+std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> centres, int k);
+
+// Decides the labels of the views listed in `which` (every view when empty). A listed view
+// needs its superpixels and geometry, and so does each of its nearestViews(); the others
+// need only their InputView (camera and observations). Returns one ViewSelection per view,
+// empty for those not listed. Deterministic whatever the thread count, and a view's result
+// does not depend on which other views are listed.
 Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
-                                                const SelectionOptions& options);
+                                                const SelectionOptions& options,
+                                                std::span<const size_t> which = {});
 
 }  // namespace tessera::baker

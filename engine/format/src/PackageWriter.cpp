@@ -14,10 +14,7 @@ namespace {
 
 using detail::asBytes;
 
-struct Chunk {
-    TocEntry entry{};
-    std::vector<std::byte> stored;
-};
+using Chunk = EncodedChunk;
 
 Chunk makeChunk(ChunkType type, uint32_t view, Codec codec, bool required,
                 std::vector<std::byte> stored, uint64_t rawSize, uint64_t count, uint32_t stride) {
@@ -124,9 +121,21 @@ uint64_t alignmentFor(const TocEntry& entry) {
 
 }  // namespace
 
+Result<std::vector<EncodedChunk>> encodeViewChunks(const ViewContent& view, uint32_t index,
+                                                   const WriterOptions& options) {
+    return viewChunks(view, index, options);
+}
+
 uint32_t PackageWriter::addView(ViewContent view) {
-    m_views.push_back(std::move(view));
+    m_views.emplace_back(std::move(view));
     return static_cast<uint32_t>(m_views.size() - 1);
+}
+
+uint32_t PackageWriter::addEncodedView(std::vector<EncodedChunk> chunks) {
+    const auto index = static_cast<uint32_t>(m_views.size());
+    for (EncodedChunk& chunk : chunks) chunk.entry.view = index;
+    m_views.emplace_back(std::move(chunks));
+    return index;
 }
 
 void PackageWriter::addRawChunk(uint32_t type, uint32_t flags, Codec codec, uint32_t view,
@@ -171,7 +180,10 @@ Result<std::vector<std::byte>> PackageWriter::serialize() const {
     // so the bytes do not depend on the thread count.
     std::vector<std::optional<Result<std::vector<Chunk>>>> encoded(m_views.size());
     tbb::parallel_for(size_t{0}, m_views.size(), [&](size_t v) {
-        encoded[v].emplace(viewChunks(m_views[v], static_cast<uint32_t>(v), m_options));
+        if (const auto* content = std::get_if<ViewContent>(&m_views[v]))
+            encoded[v].emplace(viewChunks(*content, static_cast<uint32_t>(v), m_options));
+        else
+            encoded[v].emplace(std::get<std::vector<EncodedChunk>>(m_views[v]));
     });
     for (uint32_t v = 0; v < m_views.size(); ++v) {
         TESSERA_TRY(auto own, std::move(*encoded[v]));

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <variant>
 #include <vector>
 
 #include "tessera/core/Result.h"
@@ -20,6 +21,19 @@ struct WriterOptions {
     int dracoPositionBits = 16;  // quantisation of warp-mesh positions
 };
 
+// One chunk as the writer stores it: its TOC entry (offset and content hash are filled in
+// at layout) and its stored bytes.
+struct EncodedChunk {
+    TocEntry entry{};
+    std::vector<std::byte> stored;
+};
+
+// A view's chunks, encoded exactly as PackageWriter lays them out for view `index`. What a
+// sharded bake stores and a merge copies without decoding (Draco would not re-encode
+// decoded vertices to the same bytes).
+Result<std::vector<EncodedChunk>> encodeViewChunks(const ViewContent& view, uint32_t index,
+                                                   const WriterOptions& options = {});
+
 class PackageWriter {
 public:
     explicit PackageWriter(WriterOptions options = {}) : m_options(options) {}
@@ -27,6 +41,10 @@ public:
     void setMetadata(nlohmann::json metadata) { m_metadata = std::move(metadata); }
     // Returns the new view's index.
     uint32_t addView(ViewContent view);
+    // A view given as already-encoded chunks (from encodeViewChunks, or copied out of
+    // another package): laid out exactly as addView lays out its own, their view fields
+    // set to the new index. Returns that index.
+    uint32_t addEncodedView(std::vector<EncodedChunk> chunks);
     void setLabelStatistics(LabelStatistics statistics) { m_statistics = std::move(statistics); }
 
     // An extra chunk with already-encoded bytes (forward compatibility, tests). view is a
@@ -49,7 +67,7 @@ private:
 
     WriterOptions m_options;
     std::optional<nlohmann::json> m_metadata;
-    std::vector<ViewContent> m_views;
+    std::vector<std::variant<ViewContent, std::vector<EncodedChunk>>> m_views;
     std::optional<LabelStatistics> m_statistics;
     std::vector<RawChunk> m_rawChunks;
 };
