@@ -55,8 +55,23 @@ Command registerDensifyCommand(CLI::App& root) {
     app->add_option("--step", o->fusion.step, "One point per STEP x STEP working pixels at most")
         ->capture_default_str();
     app->add_option("--threads", *threads, "Worker threads (0: all cores)")->capture_default_str();
+    auto shard = std::make_shared<std::string>();
+    app->add_option("--shard", *shard,
+                    "Compute only shard I of N (0-based, I/N) of the depth maps, into "
+                    "CAPTURE/dense/depth/ (a rerun keeps the maps already there); then --fuse")
+        ->group("Sharded (a cluster)");
+    app->add_flag("--fuse", o->fuse,
+                  "Fuse the depth maps every shard wrote into the points a single-process "
+                  "densify writes (byte for byte)")
+        ->group("Sharded (a cluster)");
     return Command{
-        app, [o, threads]() -> Status {
+        app, [o, threads, shard]() -> Status {
+            if (!shard->empty()) {
+                if (o->fuse) return makeError("--shard and --fuse are two steps: give one");
+                TESSERA_TRY(o->shard, parseShardSpec(*shard));
+                if (!o->out.empty()) return makeError("--shard writes depth maps, not points: --out goes with --fuse");
+                TESSERA_CHECK(checkOutputDirectory(o->capture / "dense" / "depth", "densify --shard"));
+            }
             if (o->out.empty())
                 TESSERA_CHECK(checkOutputDirectory(o->capture / "dense", "densify"));
             else
@@ -83,6 +98,11 @@ Command registerDensifyCommand(CLI::App& root) {
             // Views run in parallel; OpenCV's own threads inside each would only contend.
             cv::setNumThreads(1);
             TESSERA_TRY(densify::DensifySummary s, densify::runDensify(*o));
+            if (o->shard) {
+                logInfo("densify: shard {}/{}: depth maps of its {} of {} views in {} ({:.1f} s)", o->shard->index,
+                        o->shard->count, s.shardViews, s.views, s.written.string(), s.seconds);
+                return {};
+            }
             logInfo("densify: {} views ({:.2f} MP): {} sparse points ({} observations) -> {} dense "
                     "points ({} observations, {:.1f}x)",
                     s.views, s.megapixels, s.sparsePoints, s.sparseObservations, s.densePoints,

@@ -7,5 +7,6 @@ target_sources(tessera_baker_lib PRIVATE
   Fusion.cpp
   DenseCloudWriter.cpp
   DepthAccuracy.cpp
+  DepthMapFile.cpp
   Densify.cpp
 )

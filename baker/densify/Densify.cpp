@@ -1,15 +1,20 @@
 #include "densify/Densify.h"
 
+#include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "colmap/ColmapModel.h"
 #include "densify/DenseCloudWriter.h"
+#include "densify/DepthMapFile.h"
 #include "pipeline/CaptureImport.h"
+#include "pipeline/SpatialOrder.h"
+#include "tessera/core/Hash.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
 
@@ -42,6 +47,49 @@ double median(std::vector<float> values) {
     auto mid = values.begin() + static_cast<long>(values.size() / 2);
     std::nth_element(values.begin(), mid, values.end());
     return *mid;
+}
+
+uint64_t planeHash(const cv::Mat& plane, uint64_t seed) {
+    cv::Mat continuous = plane.isContinuous() ? plane : plane.clone();
+    return hash64(std::span(continuous.ptr<const std::byte>(0), continuous.total() * continuous.elemSize()), seed);
+}
+
+// What a view's raw depth map is computed from: the options of the sweep and the views it
+// matches, each view's grey image, camera and depth range. A depth map file with another
+// key was made from another capture or with other options.
+std::vector<uint64_t> depthMapKeys(const std::vector<StereoView>& views, const DensifyOptions& o) {
+    const std::string optionsText =
+        fmt::format("tessera densify depth v1 max-size {} holdout {} neighbours {} {} {} {} sweep {} {} {} {} {} {} {}",
+                    o.maxSize, o.holdout, o.neighbours.count, o.neighbours.minAngleDegrees,
+                    o.neighbours.bestAngleDegrees, o.neighbours.maxAngleDegrees, o.sweep.windowRadius,
+                    o.sweep.disparityStep, o.sweep.minDepths, o.sweep.maxDepths, o.sweep.bestNeighbours,
+                    o.sweep.minScore, o.sweep.minTextureStd);
+    std::vector<uint64_t> own;
+    for (const StereoView& v : views) {
+        const ibr::Intrinsics& k = v.camera.intrinsics();
+        const auto q = v.camera.quaternion();
+        const auto t = v.camera.translation();
+        const std::string text = fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}", v.name,
+                                             v.visIndex, k.width, k.height, k.fx, k.fy, k.cx, k.cy, q.w(),
+                                             q.x(), q.y(), q.z(), t.x(), t.y(), t.z(), v.minDepth,
+                                             v.maxDepth, v.scaleToOriginal);
+        own.push_back(planeHash(v.grey, hash64(text, hash64(optionsText))));
+    }
+    std::vector<uint64_t> keys;
+    for (size_t v = 0; v < views.size(); ++v) {
+        uint64_t key = own[v];
+        for (size_t n : views[v].neighbours) key = hash64(fmt::format("{:016x} {:016x}", key, own[n]));
+        keys.push_back(key);
+    }
+    return keys;
+}
+
+// The shard's views: the views along a space-filling curve of their centres, cut into
+// `count` blocks, as the bake's shards are.
+std::vector<size_t> shardViews(const std::vector<StereoView>& views, const baker::ShardSpec& shard) {
+    std::vector<Eigen::Vector3d> centres;
+    for (const StereoView& v : views) centres.push_back(v.camera.centre());
+    return baker::spatialPartition(centres, shard.count)[shard.index];
 }
 
 }  // namespace
@@ -101,16 +149,74 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
     }
     summary.views = views.size();
 
+    if (options.shard && options.fuse) return makeError("densify: --shard and --fuse are two steps: give one");
+    if (options.shard && (options.shard->count == 0 || options.shard->count > views.size() ||
+                          options.shard->index >= options.shard->count))
+        return makeError("densify: --shard {}/{}: the capture has {} views to densify, so at most {} shards",
+                         options.shard->index, options.shard->count, views.size(), views.size());
+    const std::vector<uint64_t> keys = depthMapKeys(views, options);
+
     const auto sweepStart = std::chrono::steady_clock::now();
     std::vector<DepthMap> raw(views.size());
-    {
-        Progress progress("densify: plane sweep", views.size(), "views");
+    if (options.fuse) {
+        // Every view's depth map, as the shards wrote them.
+        std::vector<std::string> missing;
+        for (size_t v = 0; v < views.size(); ++v)
+            if (!fs::exists(depthMapPath(options.capture, views[v].visIndex)))
+                missing.push_back(fmt::format("{} ({})", depthMapPath(options.capture, views[v].visIndex).string(),
+                                              views[v].name));
+        if (!missing.empty())
+            return makeError("densify --fuse: {} of {} views have no depth map yet, first {}: run their "
+                             "densify --shard first",
+                             missing.size(), views.size(), missing.front());
+        Progress progress("densify: read depth maps", views.size(), "views");
+        std::vector<std::optional<Error>> errors(views.size());
         tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) {
-            raw[v] = sweepDepth(views, v, options.sweep);
+            auto map = readDepthMapFile(depthMapPath(options.capture, views[v].visIndex), keys[v],
+                                        views[v].grey.cols, views[v].grey.rows);
+            if (map) raw[v] = std::move(*map);
+            else errors[v] = map.error();
             progress.advance();
         });
+        for (auto& e : errors)
+            if (e) return *e;
+    } else {
+        std::vector<size_t> todo(views.size());
+        for (size_t v = 0; v < views.size(); ++v) todo[v] = v;
+        if (options.shard) todo = shardViews(views, *options.shard);
+        // A rerun of a shard keeps the depth maps already written with the same key.
+        std::vector<char> done(views.size(), 0);
+        if (options.shard)
+            for (size_t v : todo)
+                done[v] = readDepthMapFile(depthMapPath(options.capture, views[v].visIndex), keys[v],
+                                           views[v].grey.cols, views[v].grey.rows)
+                              .ok();
+        const size_t kept = size_t(std::count(done.begin(), done.end(), 1));
+        if (kept > 0) logInfo("densify: {} of the shard's {} depth maps are already there: kept", kept, todo.size());
+        std::vector<std::optional<Error>> errors(views.size());
+        std::optional<Progress> progress;
+        if (todo.size() > kept) progress.emplace("densify: plane sweep", todo.size() - kept, "views");
+        tbb::parallel_for(size_t{0}, todo.size(), [&](size_t i) {
+            const size_t v = todo[i];
+            if (done[v]) return;
+            raw[v] = sweepDepth(views, v, options.sweep);
+            if (options.shard) {
+                Status s = writeDepthMapFile(depthMapPath(options.capture, views[v].visIndex), keys[v], raw[v]);
+                if (!s) errors[v] = s.error();
+                raw[v] = {};  // on disk now: a shard holds one map per thread
+            }
+            progress->advance();
+        });
+        for (auto& e : errors)
+            if (e) return *e;
     }
     summary.sweepSeconds = secondsSince(sweepStart);
+    if (options.shard) {
+        summary.shardViews = shardViews(views, *options.shard).size();
+        summary.written = depthMapPath(options.capture, 0).parent_path();
+        summary.seconds = secondsSince(start);
+        return summary;
+    }
     const std::vector<DepthMap> filtered = filterConsistent(views, raw, options.consistency);
     const FusionResult fused = fuseDepthMaps(views, filtered, options.consistency, options.fusion);
     summary.densePoints = fused.points.size();

@@ -13,6 +13,7 @@
 #include "densify/Fusion.h"
 #include "densify/NeighbourSelection.h"
 #include "densify/PlaneSweep.h"
+#include "pipeline/Shard.h"
 #include "tessera/core/Result.h"
 
 namespace tessera::densify {
@@ -28,6 +29,13 @@ struct DensifyOptions {
     SweepOptions sweep;
     ConsistencyOptions consistency;
     FusionOptions fusion;
+    // Sharded densify: a shard computes the raw depth maps of its views (and keeps those
+    // already there from an earlier run with the same key), writing each to
+    // CAPTURE/dense/depth/ (DepthMapFile.h), and writes no points; --fuse then reads every
+    // view's map and fuses them into the points a single-process densify writes, byte for
+    // byte. The views are cut into shards as the bake's are (pipeline/SpatialOrder.h).
+    std::optional<baker::ShardSpec> shard;
+    bool fuse = false;
 };
 
 struct DensifySummary {
@@ -42,7 +50,8 @@ struct DensifySummary {
     double sweepSeconds = 0;
     std::optional<DepthAccuracy> rawAccuracy;       // synthetic captures: before filtering
     std::optional<DepthAccuracy> filteredAccuracy;  // and after
-    std::filesystem::path written;
+    std::filesystem::path written;  // the PLY; a shard's depth map folder
+    size_t shardViews = 0;          // a shard's own views
 };
 
 Result<DensifySummary> runDensify(const DensifyOptions& options);

@@ -1,3 +1,3 @@
 tessera_add_test(test_densify WHOLE
-  SOURCES DensifyTest.cpp
+  SOURCES DensifyTest.cpp ShardedDensifyTest.cpp
   LIBS tessera::baker)

@@ -10,52 +10,13 @@
 #include "densify/Densify.h"
 #include "pipeline/CaptureImport.h"
 #include "pipeline/DensePoints.h"
-#include "synth/SynthCapture.h"
-#include "tessera/core/Progress.h"
+#include "DensifyFixture.h"
 
 namespace fs = std::filesystem;
 using namespace tessera;
 
-namespace {
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "densify" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-struct Densified {
-    fs::path capture;
-    densify::DensifySummary summary;
-};
-
-const Densified& densified() {
-    static const Densified d = [] {
-        Progress::setQuiet(true);
-        Densified out;
-        out.capture = scratch("synthetic") / "capture";
-        synth::SynthOptions s;
-        s.out = out.capture;
-        s.views = 6;
-        s.testViews = 1;
-        s.width = 240;
-        s.height = 160;
-        s.samples = 2;
-        auto synth = synth::runSynth(s);
-        if (!synth) throw std::runtime_error(synth.error().message);
-        densify::DensifyOptions o;
-        o.capture = out.capture;
-        o.maxSize = 0;
-        auto r = densify::runDensify(o);
-        if (!r) throw std::runtime_error(r.error().message);
-        out.summary = *r;
-        return out;
-    }();
-    return d;
-}
-
-}  // namespace
+using test::densified;
+using test::scratch;
 
 TEST(Densify, DepthMapsMatchTheGroundTruth) {
     const auto& s = densified().summary;
