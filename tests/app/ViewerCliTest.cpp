@@ -100,6 +100,9 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
         EXPECT_EQ(r.exitCode, 1) << r.output;
         EXPECT_NE(r.output.find(message), std::string::npos) << message << "\n" << r.output;
     }
+    const RunResult blend = run({fixturePackage().string(), "--blend-views", "5"});
+    EXPECT_NE(blend.exitCode, 0) << blend.output;
+    EXPECT_NE(blend.output.find("--blend-views"), std::string::npos) << blend.output;
     const RunResult mode = run({fixturePackage().string(), "--mode", "photo"});
     EXPECT_NE(mode.exitCode, 0) << mode.output;
     EXPECT_NE(mode.output.find("--mode"), std::string::npos) << mode.output;
@@ -109,7 +112,7 @@ TEST_P(ViewerCli, HelpListsModesAndDefaults) {
     const RunResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (const char* needle : {"--headless", "--path", "--camera-of", "--screenshot", "--video", "--gpu-budget",
-                               "--eval", "--report", "--json", "--bench", "--frames", "--no-fill",
+                               "--eval", "--report", "--json", "--bench", "--frames", "--no-fill", "--blend-views",
                                "selective", "1024", "WASD", "F1"})
         EXPECT_NE(r.output.find(needle), std::string::npos) << needle << "\n" << r.output;
 }

@@ -254,6 +254,21 @@ TEST_F(ViewerScene, ReportHasFullSizeRendersFilledAndUnfilled) {
               readPng(report / "full" / "selective" / (stem + "_nofill.png")).rgba);
 }
 
+// --blend-views changes how many of the frame's layers blend per pixel: one view alone
+// gives a different picture of the same camera than the default two, just as clean.
+TEST_F(ViewerScene, BlendViewsChangesTheBlend) {
+    for (const char* k : {"1", "2", "4"})
+        expectClean(view({"--headless", "--out", (m_dir / k).string(), "--camera-of", scene().heldOut,
+                          "--blend-views", k}));
+    const Png one = readPng(m_dir / "1" / "frame_0000.png"), two = readPng(m_dir / "2" / "frame_0000.png"),
+              four = readPng(m_dir / "4" / "frame_0000.png");
+    ASSERT_EQ(one.rgba.size(), two.rgba.size());
+    EXPECT_NE(one.rgba, two.rgba) << "--blend-views 1 changed nothing";
+    EXPECT_NE(two.rgba, four.rgba) << "--blend-views 4 changed nothing";
+    expectClean(view({"--headless", "--out", (m_dir / "default").string(), "--camera-of", scene().heldOut}));
+    EXPECT_EQ(readPng(m_dir / "default" / "frame_0000.png").rgba, two.rgba) << "the default is 2";
+}
+
 // Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of
 // the best single mode (mean PSNR over the held-out views). Measured on lavapipe, this 4-view
 // 192x128 capture: selective 19.21 dB, best single mode PLAN 19.04 dB (+0.17 dB); before

@@ -93,6 +93,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     auto renderOne = [&](const ibr::Camera& camera, size_t mode, bool timed) -> Status {
         renderer::RenderSettings settings;
         settings.mode = renderer::kAllModes[mode];
+        settings.blendViews = o.blendViews;
         const auto start = std::chrono::steady_clock::now();
         const double hostStart = threadCpuMs();
         TESSERA_TRY(vk::Frame frame, frames->begin());

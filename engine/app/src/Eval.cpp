@@ -81,6 +81,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         for (renderer::RenderMode mode : renderer::kAllModes) {
             renderer::RenderSettings settings;
             settings.mode = mode;
+            settings.blendViews = o.blendViews;
             const auto start = std::chrono::steady_clock::now();
             TESSERA_TRY(std::vector<uint8_t> pixels,
                         renderer->renderToPixels(test.camera, settings));
@@ -108,6 +109,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         if (report) {
             renderer::RenderSettings tint;
             tint.labelTint = true;
+            tint.blendViews = o.blendViews;
             TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, tint));
             images.tinted =
                 eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));

@@ -86,6 +86,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
+    settings.blendViews = o.blendViews;
     logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
             plan.width, plan.height, o.mode, o.out);
     std::unique_ptr<HeadlessPanel> panel;

@@ -20,6 +20,12 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Leave the holes (pixels no input view covers) unfilled: black with alpha 0 in the PNG frames, "
                  "so that other tools can score only the covered pixels");
 
+    app.add_option("--blend-views", o.blendViews,
+                   "Views blended per pixel, the best by ULR penalty of the frame's 4 (for measuring the "
+                   "blend; every mode, --eval and --bench included)")
+        ->check(CLI::Range(1, 4))
+        ->capture_default_str();
+
     const char* headless = "Headless";
     app.add_flag("--headless", o.headless, "Render without a window: numbered PNG frames into --out")->group(headless);
     app.add_option("--path", o.path,

@@ -29,6 +29,7 @@ struct ViewerOptions {
     std::string cameraOf;
     bool labelTint = false;
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
+    int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
     bool panel = false;  // --panel: the debug panel over headless frames
     bool bench = false;  // --bench: FPS and time per pass of every mode
     int benchFrames = 60;  // --frames (alias --bench-frames)

@@ -87,6 +87,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
+    settings.blendViews = o.blendViews;
     ViewerSession session(*d.renderer, settings);
     ui::FrameTimeGraph frameTimes;
     KeyEdges keys;

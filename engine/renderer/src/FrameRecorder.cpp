@@ -1,6 +1,7 @@
 // Recording one frame: uniforms, SWARP solve, the layer passes (planar batches, then warp
 // batches), the blend (a full-screen draw), pull-push hole filling (compute), and the
 // output's final layout.
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -25,7 +26,6 @@ gpu::vec4 vec(const Eigen::Vector3d& v) {
 // the approximate per-superpixel geometry needs the slack.
 constexpr float kDepthTolerance = 0.3f;
 constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
-constexpr float kBlendViews = 2.0f;        // Chaurasia blends the two best
 
 // The compute shaders' workgroups are kFillTile x kFillTile.
 uint32_t groups(uint32_t n) { return (n + gpu::kFillTile - 1) / gpu::kFillTile; }
@@ -61,7 +61,9 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     u.novelCentre = vec(camera.centre());
     u.viewport = {float(extent.width), float(extent.height), float(1e-3 * m_spacing),
                   float(chosen.size())};
-    u.blend = {kDepthTolerance, kResolutionWeight, kBlendViews, settings.labelTint ? 1.0f : 0.0f};
+    u.blend = {kDepthTolerance, kResolutionWeight,
+               float(std::clamp(settings.blendViews, 1, gpu::kMaxLayers)),
+               settings.labelTint ? 1.0f : 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {

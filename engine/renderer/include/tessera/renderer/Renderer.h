@@ -46,6 +46,10 @@ struct RenderSettings {
     // medium red, SWARP blue, as in the paper's Figure 4).
     bool labelTint = false;
     bool fillHoles = true;
+    // Per pixel, the views (of the frame's layers that pass the soft depth test) that blend:
+    // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
+    // Chaurasia et al. blend the two best.
+    int blendViews = 2;
 };
 
 struct RendererOptions {
