@@ -83,6 +83,15 @@ TEST(ShardedDensify, ARerunKeepsTheDepthMapsAlreadyThere) {
     ASSERT_TRUE(runShards(capture, 2).ok());
     EXPECT_EQ(fs::last_write_time(map), before) << "a depth map with the right key was computed again";
     EXPECT_EQ(bytesOf(map), bytes);
+    // Fusing the same maps again leaves the points as they were, times and all: the
+    // cluster chain's bake shards tell from those times that their parts are up to date.
+    ASSERT_TRUE(fuse(capture).ok());
+    const fs::path points = capture / "dense" / "points.ply";
+    const auto fused = fs::last_write_time(points);
+    const auto vis = fs::last_write_time(fs::path(points) += ".vis");
+    ASSERT_TRUE(fuse(capture).ok());
+    EXPECT_EQ(fs::last_write_time(points), fused);
+    EXPECT_EQ(fs::last_write_time(fs::path(points) += ".vis"), vis);
 }
 
 TEST(ShardedDensify, FusionRefusesMissingCorruptAndForeignDepthMaps) {
