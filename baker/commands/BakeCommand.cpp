@@ -2,6 +2,7 @@
 #include <opencv2/core/utility.hpp>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -36,6 +37,30 @@ Result<std::array<double, 3>> parsePrior(const std::string& text) {
 
 }  // namespace
 
+Result<uint64_t> parseByteSize(const std::string& text, const std::string& option) {
+    size_t used = 0;
+    double value = 0;
+    try {
+        value = std::stod(text, &used);
+    } catch (...) {
+        return makeError("{}: '{}' is not a size (bytes, or a number with K, M, G or T)", option, text);
+    }
+    std::string suffix = text.substr(used);
+    if (!suffix.empty() && (suffix.back() == 'B' || suffix.back() == 'b')) suffix.pop_back();
+    if (!suffix.empty() && (suffix.back() == 'i')) suffix.pop_back();  // "GiB" as "G"
+    double scale = 1;
+    if (suffix.size() > 1) return makeError("{}: '{}': unknown unit", option, text);
+    if (suffix.size() == 1) {
+        const std::string units = "KMGT";
+        const auto at = units.find(static_cast<char>(std::toupper(static_cast<unsigned char>(suffix[0]))));
+        if (at == std::string::npos) return makeError("{}: '{}': unknown unit '{}'", option, text, suffix);
+        scale = std::pow(1024.0, static_cast<double>(at + 1));
+    }
+    const double bytes = value * scale;
+    if (!(bytes >= 1) || bytes > 1e18) return makeError("{}: '{}' is not a size from 1 byte to 1 EB", option, text);
+    return static_cast<uint64_t>(bytes);
+}
+
 Command registerBakeCommand(CLI::App& root) {
     struct Options {
         std::string capture;
@@ -45,6 +70,7 @@ Command registerBakeCommand(CLI::App& root) {
         int threads = 0;
         bool noDense = false;
         std::string shard;
+        std::string memoryBudget;
         BakeOptions bake;
     };
     auto o = std::make_shared<Options>();
@@ -60,6 +86,11 @@ Command registerBakeCommand(CLI::App& root) {
                     "JOB_COMPLETION_INDEX count) into a shard package for `merge`; the views are cut "
                     "into N spatially coherent shards by their camera centres, the same in every task")
         ->type_name("I/N");
+    app->add_option("--memory-budget", o->memoryBudget,
+                    "View data kept in memory at most, in bytes (suffixes K, M, G, T: powers of 1024; "
+                    "default: half the machine's RAM); over it, views needed last are dropped and computed "
+                    "again when needed. The output does not depend on it")
+        ->type_name("BYTES");
     app->add_option("--threads", o->threads, "Worker threads (0: all cores); the output does not depend on it")
         ->capture_default_str();
     auto* input = "Input";
@@ -129,12 +160,16 @@ Command registerBakeCommand(CLI::App& root) {
         tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
         cv::setNumThreads(threads);
 
-        std::optional<ShardSpec> shard;
+        BakeRun run;
         if (!o->shard.empty()) {
-            TESSERA_TRY(shard, parseShardSpec(o->shard));
+            TESSERA_TRY(run.shard, parseShardSpec(o->shard));
         }
+        if (!o->memoryBudget.empty()) {
+            TESSERA_TRY(run.memoryBudget, parseByteSize(o->memoryBudget, "--memory-budget"));
+        }
+        const std::optional<ShardSpec>& shard = run.shard;
 
-        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options, shard));
+        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options, run));
         if (shard)
             logInfo("shard {}/{}: baked {} views ({} computed for their selection) into {} ({:.1f} MB)",
                     shard->index, shard->count, report.views, report.computed, o->out, report.packageBytes / 1e6);

@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "tessera/core/Result.h"
@@ -20,6 +22,10 @@ using CommandList = std::vector<Command>;
 
 // Every subcommand, in the order `--help` lists them.
 CommandList registerAllCommands(CLI::App& root);
+
+// "2G", "512M", "1.5GiB", "1000000": bytes (K, M, G, T are powers of 1024). Errors name
+// the option.
+Result<uint64_t> parseByteSize(const std::string& text, const std::string& option);
 
 // Per-command registration (each in its own file).
 Command registerInfoCommand(CLI::App& root);

@@ -7,8 +7,14 @@
 #include <cmath>
 #include <optional>
 
-#include "pipeline/Pack.h"
+#include <sys/resource.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include "pipeline/BakeSchedule.h"
+#include "pipeline/PackStream.h"
 #include "pipeline/SpatialOrder.h"
+#include "pipeline/ViewWork.h"
 #include "tessera/core/Hash.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
@@ -53,119 +59,198 @@ nlohmann::json BakeOptions::toJson() const {
 
 namespace {
 
-// Runs fn(view) for the listed views in parallel with a progress bar; the first error (in
-// view order) wins. Returns the stage time.
-template <class Fn>
-Result<double> forEachView(const char* stage, const std::vector<size_t>& views,
-                           const std::vector<std::string>& names, Fn fn) {
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<std::optional<Error>> errors(views.size());
-    {
-        Progress progress(stage, views.size(), "views");
-        tbb::parallel_for(size_t{0}, views.size(), [&](size_t k) {
-            const size_t v = views[k];
-            Status s = fn(v);
-            if (!s) errors[k] = s.error().withContext(fmt::format("{} ({})", names[v], stage));
-            progress.advance();
-        });
-    }
-    for (auto& e : errors)
-        if (e) return *e;
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Every photo the run reads, decoded once before any long work and dropped (a truncated
+// JPEG is found by decoding it), in parallel; errors name the photo, the first in view order.
+Status checkPhotos(const Capture& capture, const std::vector<size_t>& views) {
+    std::vector<std::optional<Error>> errors(views.size());
+    Progress progress("check photos", views.size(), "views");
+    tbb::parallel_for(size_t{0}, views.size(), [&](size_t k) {
+        auto image = loadImage(capture.views[views[k]]);
+        if (!image) errors[k] = image.error();
+        progress.advance();
+    });
+    for (auto& e : errors)
+        if (e) return *e;
+    return {};
+}
+
+// The views' data in memory while the bake walks its schedule: computed when a step needs
+// them, dropped when no later step does, and over the budget the ones needed last first.
+class ResidentViews {
+public:
+    ResidentViews(const Capture& capture, const ViewWorkOptions& options, const BakeSchedule& schedule,
+                  uint64_t budget)
+        : m_capture(capture), m_options(options), m_schedule(schedule), m_budget(budget),
+          m_states(capture.views.size()) {}
+
+    // Makes every view steps [first, end) need resident: drops, while the missing ones would
+    // not fit, resident views those steps do not need (needed last first), then computes the
+    // missing ones in parallel.
+    Status ensure(size_t first, size_t end, uint64_t otherBytes) {
+        std::vector<size_t> missing;
+        std::vector<char> inBatch(m_states.size(), 0);
+        for (size_t step = first; step < end; ++step)
+            for (size_t v : m_schedule.needsOf(step)) {
+                if (!inBatch[v] && !m_states[v]) missing.push_back(v);
+                inBatch[v] = 1;
+            }
+        std::sort(missing.begin(), missing.end());
+        while (m_bytes + otherBytes + missing.size() * perViewBytes() > m_budget) {
+            // The resident view outside the batch whose next use is farthest away.
+            std::optional<size_t> victim;
+            size_t farthest = 0;
+            for (size_t v = 0; v < m_states.size(); ++v) {
+                if (!m_states[v] || inBatch[v]) continue;
+                const size_t next = m_schedule.nextUse(v, first);
+                if (!victim || next > farthest) victim = v, farthest = next;
+            }
+            if (!victim) break;  // the batch alone is over the budget: said in the report
+            drop(*victim);
+            ++m_evicted;
+        }
+        std::vector<std::optional<Result<ViewState>>> computed(missing.size());
+        std::vector<ViewStageTimes> times(missing.size());
+        tbb::parallel_for(size_t{0}, missing.size(), [&](size_t k) {
+            computed[k].emplace(computeViewState(m_capture.views[missing[k]], m_options, times[k]));
+        });
+        for (size_t k = 0; k < missing.size(); ++k) {
+            const InputView& view = m_capture.views[missing[k]];
+            if (!computed[k]->ok()) return computed[k]->error().withContext(view.name);
+            m_times += times[k];
+            ViewState& state = m_states[missing[k]].emplace(std::move(*computed[k]).value());
+            m_largest = std::max(m_largest, state.bytes);
+            if (m_decided[missing[k]]) keepTargetData(state);  // computed again as a target only
+            m_bytes += state.bytes;
+            if (m_computedOnce[missing[k]]) ++m_recomputed;
+            m_computedOnce[missing[k]] = 1;
+            ++m_computations;
+        }
+        return {};
+    }
+
+    // After `step` (its view decided and packed): drops the views no later step needs, and
+    // of the step's own view what only its own decision and pack read.
+    void release(size_t step) {
+        const size_t own = m_schedule.viewAt(step);
+        m_decided[own] = 1;
+        for (size_t v : m_schedule.needsOf(step))
+            if (m_states[v] && m_schedule.nextUse(v, step + 1) == m_schedule.steps()) drop(v);
+        if (m_states[own]) {
+            m_bytes -= m_states[own]->bytes;
+            keepTargetData(*m_states[own]);
+            m_bytes += m_states[own]->bytes;
+        }
+    }
+
+    // A step's reads, as selection and pack take them (null where not resident).
+    std::vector<SelectionInput> selectionInputs() const {
+        std::vector<SelectionInput> inputs;
+        for (size_t v = 0; v < m_states.size(); ++v) {
+            const auto& s = m_states[v];
+            inputs.push_back({&m_capture.views[v], s ? &s->image : nullptr, s ? &s->superpixels : nullptr,
+                              s ? &s->geometry : nullptr});
+        }
+        return inputs;
+    }
+    std::vector<const cv::Mat*> depthMaps() const {
+        std::vector<const cv::Mat*> maps;
+        for (const auto& s : m_states) maps.push_back(s ? &s->depthMap : nullptr);
+        return maps;
+    }
+    const ViewState& state(size_t v) const { return *m_states[v]; }
+    bool has(size_t v) const { return m_states[v].has_value(); }
+
+    uint64_t bytes() const { return m_bytes; }
+    uint64_t largestView() const { return m_largest; }
+    // Before any view is computed, a guess from the image size.
+    uint64_t perViewBytes() const {
+        if (m_largest > 0) return m_largest;
+        const auto& c = m_capture.views.front().camera;
+        return static_cast<uint64_t>(c.width()) * static_cast<uint64_t>(c.height()) * 200;
+    }
+    const ViewStageTimes& times() const { return m_times; }
+    size_t computations() const { return m_computations; }
+    size_t recomputed() const { return m_recomputed; }
+    size_t evicted() const { return m_evicted; }
+
+private:
+    void drop(size_t v) {
+        m_bytes -= m_states[v]->bytes;
+        m_states[v].reset();
+    }
+
+    const Capture& m_capture;
+    const ViewWorkOptions& m_options;
+    const BakeSchedule& m_schedule;
+    uint64_t m_budget;
+    std::vector<std::optional<ViewState>> m_states;
+    std::vector<char> m_computedOnce = std::vector<char>(m_states.size(), 0);
+    std::vector<char> m_decided = std::vector<char>(m_states.size(), 0);  // decided and packed
+    uint64_t m_bytes = 0, m_largest = 0;
+    ViewStageTimes m_times;
+    size_t m_computations = 0, m_recomputed = 0, m_evicted = 0;
+};
+
+uint64_t peakRssBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<uint64_t>(usage.ru_maxrss) * 1024;
+}
+
 }  // namespace
 
+uint64_t defaultMemoryBudget() {
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+    if (pages <= 0 || pageSize <= 0) return uint64_t{4} << 30;
+    return static_cast<uint64_t>(pages) * static_cast<uint64_t>(pageSize) / 2;
+}
+
 Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outPath,
-                               const BakeOptions& options, const std::optional<ShardSpec>& shard) {
+                               const BakeOptions& options, const BakeRun& run) {
     const auto start = std::chrono::steady_clock::now();
+    const std::optional<ShardSpec>& shard = run.shard;
     BakeReport report;
     report.shard = shard;
-    auto timed = [&](const char* stage, double seconds) { report.stages.push_back({stage, seconds}); };
+    report.memoryBudget = run.memoryBudget ? run.memoryBudget : defaultMemoryBudget();
 
     auto t0 = std::chrono::steady_clock::now();
     ImportOptions import = options.import;
     import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
-    import.loadImages = false;  // only the images this run needs, below
+    import.loadImages = false;  // each view's image is loaded when the view is computed
     TESSERA_TRY(Capture capture, importCapture(capturePath, import));
     const size_t n = capture.views.size();
-    std::vector<std::string> names;
     std::vector<Eigen::Vector3d> centres;
-    for (const auto& v : capture.views) {
-        names.push_back(v.name);
-        centres.push_back(v.camera.centre());
-    }
+    for (const auto& v : capture.views) centres.push_back(v.camera.centre());
 
-    // The views baked here (all, or the shard's) and those computed for their selection:
-    // themselves and the views they are scored against.
-    std::vector<size_t> own(n);
-    for (size_t v = 0; v < n; ++v) own[v] = v;
+    // The views baked here (all, or the shard's), in a spatially coherent order: then the
+    // views a decision reads are mostly those the previous decisions read.
+    std::vector<size_t> order = spatialOrder(centres);
+    std::vector<size_t> own = order;
+    std::sort(own.begin(), own.end());
     if (shard) {
         if (shard->count > n)
             return makeError("{}: --shard {}/{}: the capture has only {} views to bake, fewer than {} shards",
                              capturePath.string(), shard->index, shard->count, n, shard->count);
         own = spatialPartition(centres, shard->count)[shard->index];
+        std::vector<char> mine(n, 0);
+        for (size_t v : own) mine[v] = 1;
+        std::erase_if(order, [&](size_t v) { return !mine[v]; });
     }
-    const auto neighbours = nearestViews(centres, options.selection.neighbours);
-    std::vector<char> isNeeded(n, 0);
-    for (size_t j : own) {
-        isNeeded[j] = 1;
-        for (int i : neighbours[j]) isNeeded[static_cast<size_t>(i)] = 1;
-    }
-    std::vector<size_t> needed;
-    for (size_t v = 0; v < n; ++v)
-        if (isNeeded[v]) needed.push_back(v);
-    TESSERA_CHECK(loadImages(capture, needed));
-    timed("import", secondsSince(t0));
-    for (size_t v : own)
-        report.megapixels += capture.views[v].image.cols * static_cast<double>(capture.views[v].image.rows) / 1e6;
+    std::vector<SelectionInput> cameras;  // what the selector reads of every view
+    for (const auto& v : capture.views) cameras.push_back({&v, nullptr, nullptr, nullptr});
+    TESSERA_TRY(LabelSelector selector, LabelSelector::create(cameras, options.selection));
+    const BakeSchedule schedule(order, selector.neighbours(), n);
+    const std::vector<size_t> needed = schedule.neededViews();
+    TESSERA_CHECK(checkPhotos(capture, needed));
+    const double importSeconds = secondsSince(t0);
+    std::vector<size_t> slotOf(n, 0);  // a view's index in the package
+    for (size_t k = 0; k < own.size(); ++k) slotOf[own[k]] = k;
 
-    std::vector<SuperpixelResult> superpixels(n);
-    TESSERA_TRY(double tSp, forEachView("superpixels", needed, names, [&](size_t v) -> Status {
-        TESSERA_TRY(superpixels[v], computeSuperpixels(capture.views[v].image, options.superpixels));
-        return {};
-    }));
-    timed("superpixels", tSp);
-
-    std::vector<DepthSampleResult> samples(n);
-    TESSERA_TRY(double tDs, forEachView("depth samples", needed, names, [&](size_t v) -> Status {
-        TESSERA_TRY(samples[v], computeDepthSamples(superpixels[v], capture.views[v].camera,
-                                                    capture.views[v].observations, options.depthSamples));
-        return {};
-    }));
-    timed("depth samples", tDs);
-
-    std::vector<DepthSynthesisResult> synthetic(n);
-    TESSERA_TRY(double tSy, forEachView("depth synthesis", needed, names, [&](size_t v) -> Status {
-        TESSERA_TRY(synthetic[v], synthesiseDepth(superpixels[v], samples[v], options.synthesis));
-        return {};
-    }));
-    timed("depth synthesis", tSy);
-
-    std::vector<ViewGeometry> geometry(n);
-    TESSERA_TRY(double tGe, forEachView("geometry", needed, names, [&](size_t v) -> Status {
-        TESSERA_TRY(geometry[v], buildGeometry(capture.views[v].camera, superpixels[v], samples[v],
-                                               synthetic[v], options.geometry));
-        return {};
-    }));
-    timed("geometry", tGe);
-
-    t0 = std::chrono::steady_clock::now();
-    std::vector<SelectionInput> selectionInputs;
-    for (size_t v = 0; v < n; ++v)
-        selectionInputs.push_back({&capture.views[v], isNeeded[v] ? &superpixels[v] : nullptr,
-                                   isNeeded[v] ? &geometry[v] : nullptr});
-    TESSERA_TRY(auto selection, selectLabels(selectionInputs, options.selection, own));
-    timed("selection", secondsSince(t0));
-
-    t0 = std::chrono::steady_clock::now();
-    std::vector<PackInput> packInputs;
-    for (size_t v : own)
-        packInputs.push_back({&capture.views[v], &superpixels[v], &geometry[v], &selection[v]});
+    std::optional<nlohmann::json> shardRecord;
     if (shard) {
         ShardRecord record;
         record.spec = *shard;
@@ -174,32 +259,108 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
         TESSERA_TRY(uint64_t fingerprint, captureFingerprint(capture));
         record.captureFingerprint = hex64(fingerprint);
         record.optionsHash = hex64(hash64(options.toJson().dump()));
-        TESSERA_TRY(report.packageBytes,
-                    writeShardPackage(outPath, capture, packInputs, options.toJson(), record.toJson()));
-    } else {
-        TESSERA_TRY(report.packageBytes, writePackage(outPath, capture, packInputs, options.toJson()));
+        shardRecord = record.toJson();
     }
-    timed("pack", secondsSince(t0));
+    TESSERA_TRY(PackStream pack, PackStream::create(outPath, capture, options.toJson(), own.size(), shardRecord));
 
+    const ViewWorkOptions work{options.superpixels, options.depthSamples, options.synthesis, options.geometry};
+    ResidentViews resident(capture, work, schedule, report.memoryBudget);
+    const bool groundTruth = capture.hasGroundTruth && fs::is_directory(capturePath / "gt" / "classes");
+    if (groundTruth) report.confusion.emplace();
+    report.labelCounts.resize(own.size());
+    report.viewNames.resize(own.size());
+    // Views computed together (in parallel) before the steps that need them are decided.
+    const size_t batchViews = std::max<size_t>(2, 2 * static_cast<size_t>(tbb::this_task_arena::max_concurrency()));
+    double selectionSeconds = 0, packSeconds = 0;
+    uint64_t peakResident = 0;
+    Progress progress("bake", schedule.steps(), "views");
+    for (size_t first = 0; first < schedule.steps();) {
+        // The batch: following steps while what they add to compute stays small.
+        size_t end = first + 1;
+        {
+            std::vector<char> counted(n, 0);
+            size_t adds = 0;
+            auto add = [&](size_t step, bool commit) {
+                size_t extra = 0;
+                for (size_t v : schedule.needsOf(step))
+                    if (!counted[v] && !resident.has(v)) ++extra;
+                if (commit)
+                    for (size_t v : schedule.needsOf(step)) counted[v] = 1;
+                return extra;
+            };
+            adds = add(first, true);
+            while (end < schedule.steps() && adds + add(end, false) <= batchViews &&
+                   resident.bytes() + (adds + add(end, false)) * resident.perViewBytes() <= report.memoryBudget) {
+                adds += add(end, true);
+                ++end;
+            }
+        }
+        TESSERA_CHECK(resident.ensure(first, end, pack.pendingBytes()));
+        peakResident = std::max(peakResident, resident.bytes() + pack.pendingBytes());
+
+        // Decide the batch's views in order (each parallel over its superpixels), encode
+        // them in parallel, hand them to the package in order.
+        t0 = std::chrono::steady_clock::now();
+        const auto inputs = resident.selectionInputs();
+        const auto depthMaps = resident.depthMaps();
+        std::vector<ViewSelection> selections(end - first);
+        for (size_t step = first; step < end; ++step)
+            selections[step - first] = selector.select(schedule.viewAt(step), inputs, depthMaps);
+        selectionSeconds += secondsSince(t0);
+
+        t0 = std::chrono::steady_clock::now();
+        std::vector<std::optional<Result<EncodedView>>> encoded(end - first);
+        tbb::parallel_for(first, end, [&](size_t step) {
+            const size_t v = schedule.viewAt(step);
+            const ViewState& s = resident.state(v);
+            const PackInput input{&capture.views[v], &s.image, &s.superpixels, &s.geometry, &selections[step - first]};
+            encoded[step - first].emplace(PackStream::encode(input, shard.has_value()));
+        });
+        for (size_t step = first; step < end; ++step) {
+            const size_t v = schedule.viewAt(step);
+            auto& e = *encoded[step - first];
+            if (!e.ok()) return e.error().withContext(fmt::format("{} (pack)", capture.views[v].name));
+            report.labelCounts[slotOf[v]] = e->labelCounts;
+            report.viewNames[slotOf[v]] = capture.views[v].name;
+            if (groundTruth) {
+                const ViewState& s = resident.state(v);
+                std::vector<bool> syntheticOnly;
+                for (const auto& g : s.geometry.superpixels) syntheticOnly.push_back(g.syntheticDepth);
+                const ConfusionInput in{capture.views[v].name, &s.superpixels, &selections[step - first], &syntheticOnly};
+                TESSERA_TRY(LabelConfusion one, labelConfusion(capturePath, std::span(&in, 1)));
+                report.confusion->add(one);
+            }
+            TESSERA_CHECK(pack.add(slotOf[v], std::move(e).value()));
+            peakResident = std::max(peakResident, resident.bytes() + pack.pendingBytes());
+            resident.release(step);
+            progress.advance();
+        }
+        packSeconds += secondsSince(t0);
+        first = end;
+    }
+    t0 = std::chrono::steady_clock::now();
+    TESSERA_TRY(report.packageBytes, pack.finish());
+    packSeconds += secondsSince(t0);
+
+    const ViewStageTimes& times = resident.times();
+    report.stages = {{"import", importSeconds + times.image},
+                     {"superpixels", times.superpixels},
+                     {"depth samples", times.samples},
+                     {"depth synthesis", times.synthesis},
+                     {"geometry", times.geometry},
+                     {"selection", selectionSeconds},
+                     {"pack", packSeconds}};
     report.views = own.size();
     report.computed = needed.size();
+    report.computations = resident.computations();
+    report.recomputed = resident.recomputed();
+    report.peakResidentBytes = peakResident;
+    report.largestViewBytes = resident.largestView();
+    report.peakRssBytes = peakRssBytes();
     report.heldOut = capture.heldOut.size();
     report.points = capture.pointCount;
-    for (size_t v : own) {
-        report.viewNames.push_back(names[v]);
-        std::array<uint32_t, 3> counts{};
-        for (const auto& d : selection[v].decisions) ++counts[static_cast<size_t>(d.label)];
-        report.labelCounts.push_back(counts);
-    }
-    if (capture.hasGroundTruth && fs::is_directory(capturePath / "gt" / "classes")) {
-        std::vector<std::vector<bool>> syntheticOnly(n);
-        std::vector<ConfusionInput> inputs;
-        for (size_t v : own) {
-            for (const auto& g : geometry[v].superpixels) syntheticOnly[v].push_back(g.syntheticDepth);
-            inputs.push_back({names[v], &superpixels[v], &selection[v], &syntheticOnly[v]});
-        }
-        TESSERA_TRY(report.confusion, labelConfusion(capturePath, inputs));
-    }
+    for (size_t v : own)
+        report.megapixels += capture.views[v].camera.width() * static_cast<double>(capture.views[v].camera.height()) / 1e6;
     report.totalSeconds = secondsSince(start);
     return report;
 }
@@ -216,6 +377,14 @@ std::string formatStageTimes(const BakeReport& report) {
     out += fmt::format("  {:<16} {:8.2f} s  ({:.2f} s per megapixel, {:.2f} MP in {} views)\n", "total",
                        report.totalSeconds, report.totalSeconds / std::max(1e-9, report.megapixels),
                        report.megapixels, report.views);
+    out += fmt::format("  (stage times are summed over views; views are computed in parallel)\n");
+    out += fmt::format("  memory: budget {:.2f} GB; view data resident at most {:.1f} MB (largest view {:.1f} MB), "
+                       "peak RSS {:.1f} MB; {} view computations for {} views ({} again after eviction){}\n",
+                       report.memoryBudget / 1e9, report.peakResidentBytes / 1e6, report.largestViewBytes / 1e6,
+                       report.peakRssBytes / 1e6, report.computations, report.computed, report.recomputed,
+                       report.peakResidentBytes > report.memoryBudget
+                           ? " -- over the budget: the views one decision reads did not fit in it"
+                           : "");
     return out;
 }
 

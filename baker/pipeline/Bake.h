@@ -46,6 +46,14 @@ struct BakeReport {
     size_t views = 0;     // views baked into the package
     size_t computed = 0;  // views whose superpixels and geometry were computed (a shard's and their neighbours)
     std::optional<ShardSpec> shard;
+    // Memory: the budget, the most view data resident at once (states and encoded views
+    // waiting for the package), the largest view's, the process's peak resident set.
+    uint64_t memoryBudget = 0;
+    uint64_t peakResidentBytes = 0;
+    uint64_t largestViewBytes = 0;
+    uint64_t peakRssBytes = 0;
+    size_t computations = 0;  // view states computed (a view dropped over the budget is computed again)
+    size_t recomputed = 0;
     size_t heldOut = 0;
     uint64_t points = 0;
     uint64_t packageBytes = 0;
@@ -57,12 +65,26 @@ struct BakeReport {
     std::optional<LabelConfusion> confusion;
 };
 
+// How a bake runs, as opposed to what it computes (BakeOptions): nothing here changes the
+// package's bytes, so none of it is recorded in the package.
+struct BakeRun {
+    std::optional<ShardSpec> shard;  // only that shard's views, into a shard package (Shard.h)
+    uint64_t memoryBudget = 0;       // bytes of view data kept resident; 0: defaultMemoryBudget()
+};
+
+// Half the machine's physical memory.
+uint64_t defaultMemoryBudget();
+
 // Bakes the capture at `capturePath` into the package `outPath` (written atomically: on any
-// error nothing is left at outPath). With `shard`, only that shard's views, into a shard
-// package (Shard.h).
+// error nothing is left at outPath). Views are worked through one at a time in a spatially
+// coherent order: a view's superpixels, samples, synthesis and geometry are computed when a
+// decision first needs them (its own or a neighbour's) and dropped when no later decision
+// does, or earlier, needed last first, when the view data would exceed the budget (computed
+// again when needed: the same bytes); each view's chunks are written as soon as they are
+// final. The package is byte-identical whatever the budget and the thread count.
 Result<BakeReport> bakeCapture(const std::filesystem::path& capturePath,
                                const std::filesystem::path& outPath, const BakeOptions& options,
-                               const std::optional<ShardSpec>& shard = std::nullopt);
+                               const BakeRun& run = {});
 
 // "FPLAN 36.6 ± 5.8 %"-style table of a report (the paper's Table 1) and stage times.
 std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts);

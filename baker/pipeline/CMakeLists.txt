@@ -2,6 +2,7 @@
 # geometry -> selection -> pack, and the driver that runs them in order.
 target_sources(tessera_baker_lib PRIVATE
   Bake.cpp
+  BakeSchedule.cpp
   CaptureImport.cpp
   DensePoints.cpp
   Geometry.cpp
@@ -11,10 +12,12 @@ target_sources(tessera_baker_lib PRIVATE
   Likelihood.cpp
   Merge.cpp
   Pack.cpp
+  PackStream.cpp
   Selection.cpp
   Shard.cpp
   SpatialOrder.cpp
   Undistort.cpp
+  ViewWork.cpp
 )
 
 # Photo headers before decoding and JPEG integrity, by libjpeg: see ImageFile.h.

@@ -93,6 +93,8 @@ InputView describeView(const fs::path& dir, const ImageSlot& slot, const ImportO
     return view;
 }
 
+}  // namespace
+
 Result<cv::Mat> loadImage(const InputView& view) {
     const ImageSource& source = view.source;
     ImageExpectations expect;
@@ -108,7 +110,6 @@ Result<cv::Mat> loadImage(const InputView& view) {
     return resized;
 }
 
-}  // namespace
 
 Status loadImages(Capture& capture, std::span<const size_t> views) {
     // Decoded, undistorted and resized in parallel; errors reported in view order.

@@ -87,6 +87,10 @@ Result<Capture> importCapture(const std::filesystem::path& dir, const ImportOpti
 // order wins.
 Status loadImages(Capture& capture, std::span<const size_t> views);
 
+// One view's image, decoded from its photo (undistorted, resized), for a bake that loads
+// images when a view needs them. Errors name the photo.
+Result<cv::Mat> loadImage(const InputView& view);
+
 // The names of the views held out by a --holdout policy, or an error for an unknown name.
 Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& sortedNames,
                                               const std::string& policy);

@@ -27,6 +27,13 @@ std::string LabelConfusion::format() const {
     return out;
 }
 
+void LabelConfusion::add(const LabelConfusion& other) {
+    for (size_t c = 0; c < counts.size(); ++c) {
+        for (size_t l = 0; l < counts[c].size(); ++l) counts[c][l] += other.counts[c][l];
+        fplanSynthetic[c] += other.fplanSynthetic[c];
+    }
+}
+
 Result<LabelConfusion> labelConfusion(const fs::path& captureDir, std::span<const ConfusionInput> views) {
     LabelConfusion confusion;
     for (const auto& v : views) {

@@ -28,6 +28,7 @@ struct LabelConfusion {
     std::array<uint64_t, kGroundTruthClassCount> fplanSynthetic{};
 
     double fraction(int cls, Label label) const;
+    void add(const LabelConfusion& other);  // the tallies of more views
     std::string format() const;
 };
 

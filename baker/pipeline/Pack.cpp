@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pipeline/Shard.h"
 #include "tessera/core/FileIO.h"
 
 namespace tessera::baker {
@@ -52,10 +51,10 @@ format::CameraRecord cameraRecord(const std::string& name, const ibr::Camera& ca
 
 // The image as stored: the original file's bytes when the baked image is that file
 // unchanged (no re-encoding loss), else re-encoded in the source's kind (JPEG q95 / PNG).
-Result<format::ColourImage> colourImage(const InputView& view) {
+Result<format::ColourImage> colourImage(const InputView& view, const cv::Mat& image) {
     format::ColourImage out;
-    out.width = static_cast<uint32_t>(view.image.cols);
-    out.height = static_cast<uint32_t>(view.image.rows);
+    out.width = static_cast<uint32_t>(image.cols);
+    out.height = static_cast<uint32_t>(image.rows);
     std::string ext = view.imagePath.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     const bool jpeg = ext == ".jpg" || ext == ".jpeg";
@@ -63,15 +62,15 @@ Result<format::ColourImage> colourImage(const InputView& view) {
     TESSERA_TRY(auto original, readFile(view.imagePath));
     cv::Mat decoded = cv::imdecode(cv::Mat(1, static_cast<int>(original.size()), CV_8U, original.data()),
                                    cv::IMREAD_COLOR);
-    if ((jpeg || ext == ".png") && !decoded.empty() && decoded.size() == view.image.size() &&
-        cv::norm(decoded, view.image, cv::NORM_INF) == 0) {
+    if ((jpeg || ext == ".png") && !decoded.empty() && decoded.size() == image.size() &&
+        cv::norm(decoded, image, cv::NORM_INF) == 0) {
         out.bytes = std::move(original);
         return out;
     }
     std::vector<uchar> encoded;
     const std::vector<int> params = jpeg ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 95}
                                          : std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 6};
-    if (!cv::imencode(jpeg ? ".jpg" : ".png", view.image, encoded, params))
+    if (!cv::imencode(jpeg ? ".jpg" : ".png", image, encoded, params))
         return makeError("{}: cannot encode the baked image", view.imagePath.string());
     out.bytes.resize(encoded.size());
     std::memcpy(out.bytes.data(), encoded.data(), encoded.size());
@@ -87,7 +86,7 @@ Result<format::ViewContent> packView(const PackInput& input) {
     const ViewSelection& selection = *input.selection;
     format::ViewContent content;
     content.camera = cameraRecord(view.name, view.camera);
-    TESSERA_TRY(content.image, colourImage(view));
+    TESSERA_TRY(content.image, colourImage(view, input.image ? *input.image : view.image));
 
     format::LabelMap labelMap;
     labelMap.width = static_cast<uint32_t>(sp.labels.cols);
@@ -229,35 +228,3 @@ Result<uint64_t> writePackage(const fs::path& path, const Capture& capture,
 
 }  // namespace tessera::baker
 
-namespace tessera::baker {
-
-Result<uint64_t> writeShardPackage(const fs::path& path, const Capture& capture,
-                                   std::span<const PackInput> views, const nlohmann::json& options,
-                                   const nlohmann::json& shard) {
-    format::PackageWriter writer;
-    nlohmann::json metadata = packageMetadata(capture, options);
-    metadata["shard"] = shard;
-    writer.setMetadata(std::move(metadata));
-    format::LabelStatistics statistics;
-    for (size_t v = 0; v < views.size(); ++v) {
-        TESSERA_TRY(auto content, packView(views[v]));
-        format::ViewLabelCounts counts{};
-        counts.view = static_cast<uint32_t>(v);
-        for (uint8_t l : *content.labels) ++counts.counts[l];
-        statistics.push_back(counts);
-        // Encoded here, as the full bake encodes them, so that merge copies these bytes.
-        TESSERA_TRY(auto chunks, format::encodeViewChunks(content, static_cast<uint32_t>(v)));
-        for (auto& chunk : chunks)
-            if (chunk.entry.type == static_cast<uint32_t>(format::ChunkType::LikelihoodTerms)) {
-                chunk.entry.type = kShardLikelihoodTermsType;
-                chunk.entry.flags = 0;
-            }
-        writer.addEncodedView(std::move(chunks));
-    }
-    writer.setLabelStatistics(std::move(statistics));
-    TESSERA_TRY(auto bytes, writer.serialize());
-    TESSERA_CHECK(writeFileAtomic(path, bytes));
-    return static_cast<uint64_t>(bytes.size());
-}
-
-}  // namespace tessera::baker

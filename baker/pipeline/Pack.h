@@ -21,6 +21,7 @@ namespace tessera::baker {
 
 struct PackInput {
     const InputView* view = nullptr;
+    const cv::Mat* image = nullptr;  // the view's baked image (null: view->image)
     const SuperpixelResult* superpixels = nullptr;
     const ViewGeometry* geometry = nullptr;
     const ViewSelection* selection = nullptr;
@@ -36,10 +37,5 @@ nlohmann::json packageMetadata(const Capture& capture, const nlohmann::json& opt
 Result<uint64_t> writePackage(const std::filesystem::path& path, const Capture& capture,
                               std::span<const PackInput> views, const nlohmann::json& options);
 
-// A shard package (Shard.h): the shard's views in the order given (their global order),
-// `shard` in the metadata, their likelihood terms under kShardLikelihoodTermsType.
-Result<uint64_t> writeShardPackage(const std::filesystem::path& path, const Capture& capture,
-                                   std::span<const PackInput> views, const nlohmann::json& options,
-                                   const nlohmann::json& shard);
 
 }  // namespace tessera::baker

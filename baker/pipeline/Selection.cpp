@@ -65,6 +65,10 @@ Eigen::Vector3f pixelColour(const cv::Mat& image, const Eigen::Vector2i& p) {
     return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
 }
 
+const cv::Mat& imageOf(const SelectionInput& input) {
+    return input.image ? *input.image : input.view->image;
+}
+
 int strideOf(int count) {
     return std::max(1, (count + kMaxPixelsPerSuperpixel - 1) / kMaxPixelsPerSuperpixel);
 }
@@ -86,7 +90,7 @@ Eigen::Vector3d pointOnSurface(const ibr::Camera& camera, const SuperpixelGeomet
 // Each view's approximate depth map: every pixel gets its superpixel's surface depth
 // (0 where the superpixel has no depth). What a view sees in front of a re-rendered
 // superpixel is an occluder.
-cv::Mat surfaceDepthMap(const SelectionInput& view) {
+cv::Mat depthMapOf(const SelectionInput& view) {
     const cv::Mat& labels = view.superpixels->labels;
     cv::Mat depth(labels.size(), CV_32F, cv::Scalar(0));
     for (int y = 0; y < labels.rows; ++y)
@@ -101,8 +105,8 @@ cv::Mat surfaceDepthMap(const SelectionInput& view) {
 
 struct Evaluator {
     std::span<const SelectionInput> views;
-    const std::vector<PixelLists>& pixelLists;
-    const std::vector<cv::Mat>& depthMaps;
+    const PixelLists& sourcePixels;               // of the view being decided
+    std::span<const cv::Mat* const> depthMaps;    // of it and the views it is scored against
     const std::unordered_map<uint64_t, std::vector<int>>& pointViews;
     const SelectionOptions& options;
 
@@ -126,7 +130,7 @@ struct Evaluator {
     // what it sees there (by more than the occlusion tolerance).
     std::vector<char> visibility(int i, const std::vector<Eigen::Vector3d>& points) const {
         const ibr::Camera& camera = views[static_cast<size_t>(i)].view->camera;
-        const cv::Mat& depth = depthMaps[static_cast<size_t>(i)];
+        const cv::Mat& depth = *depthMaps[static_cast<size_t>(i)];
         std::vector<char> visible(points.size(), 0);
         for (size_t k = 0; k < points.size(); ++k) {
             auto q = camera.project(points[k]);
@@ -162,7 +166,7 @@ struct Evaluator {
                           MapPixel mapPixel, MapSample mapSample) const {
         const auto& vj = views[static_cast<size_t>(j)];
         const auto& vi = views[static_cast<size_t>(i)];
-        const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+        const PixelLists& lists = sourcePixels;
         const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
         const int stride = strideOf(end - begin);
         double sum = 0;
@@ -173,9 +177,9 @@ struct Evaluator {
             const Eigen::Vector2d source(p.x() + 0.5, p.y() + 0.5);
             auto q = mapPixel(e, source);
             std::optional<Eigen::Vector3f> target;
-            if (q) target = sampleColour(vi.view->image, *q);
+            if (q) target = sampleColour(imageOf(vi), *q);
             if (target)
-                sum += (pixelColour(vj.view->image, p) - *target).squaredNorm() / 3.0;
+                sum += (pixelColour(imageOf(vj), p) - *target).squaredNorm() / 3.0;
             else
                 sum += options.outsidePenalty;
             ++used;
@@ -258,7 +262,7 @@ struct Evaluator {
             // mesh, and its 3D point on the superpixel's best plane (for occlusion tests).
             std::vector<ibr::MeshLocation> locations;
             std::vector<Eigen::Vector3d> reference;
-            const PixelLists& lists = pixelLists[static_cast<size_t>(j)];
+            const PixelLists& lists = sourcePixels;
             const int begin = lists.offsets[static_cast<size_t>(s)], end = lists.offsets[static_cast<size_t>(s) + 1];
             const ibr::Plane fronto = ibr::frontoParallelPlane(vj.view->camera, g.fplanDepth);
             for (int k = begin; k < end; k += strideOf(end - begin)) {
@@ -322,36 +326,58 @@ std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> cent
     return out;
 }
 
-Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
-                                                const SelectionOptions& options,
-                                                std::span<const size_t> which) {
+cv::Mat surfaceDepthMap(const SelectionInput& view) {
+    return depthMapOf(view);
+}
+
+Result<LabelSelector> LabelSelector::create(std::span<const SelectionInput> views, const SelectionOptions& options) {
     if (options.likelihood.sigmaGeom <= 0 || options.likelihood.sigmaPhoto <= 0 ||
         options.likelihood.sigmaPhotoPlanar <= 0)
         return makeError("selection: sigmas must be positive");
-    std::vector<size_t> all;
-    if (which.empty()) {
-        for (size_t v = 0; v < views.size(); ++v) all.push_back(v);
-        which = all;
-    }
-    std::vector<PixelLists> pixelLists(views.size());
-    tbb::parallel_for(size_t{0}, which.size(), [&](size_t w) {
-        pixelLists[which[w]] = buildPixelLists(*views[which[w]].superpixels);
-    });
-    std::unordered_map<uint64_t, std::vector<int>> pointViews;
+    LabelSelector selector;
+    selector.m_options = options;
     for (size_t v = 0; v < views.size(); ++v)
-        for (const auto& obs : views[v].view->observations) pointViews[obs.pointId].push_back(static_cast<int>(v));
-    for (auto& [id, list] : pointViews) {
+        for (const auto& obs : views[v].view->observations) selector.m_pointViews[obs.pointId].push_back(static_cast<int>(v));
+    for (auto& [id, list] : selector.m_pointViews) {
         std::sort(list.begin(), list.end());
         list.erase(std::unique(list.begin(), list.end()), list.end());
     }
     std::vector<Eigen::Vector3d> centres;
     for (const auto& v : views) centres.push_back(v.view->camera.centre());
-    const auto neighbours = nearestViews(centres, options.neighbours);
+    selector.m_neighbours = nearestViews(centres, options.neighbours);
+    return selector;
+}
+
+ViewSelection LabelSelector::select(size_t j, std::span<const SelectionInput> views,
+                                    std::span<const cv::Mat* const> depthMaps) const {
+    const PixelLists lists = buildPixelLists(*views[j].superpixels);
+    const Evaluator evaluator{views, lists, depthMaps, m_pointViews, m_options};
+    ViewSelection out;
+    const int n = views[j].superpixels->count();
+    std::vector<std::vector<TargetTerms>> terms(static_cast<size_t>(n));
+    out.decisions.resize(static_cast<size_t>(n));
+    tbb::parallel_for(0, n, [&](int s) {
+        evaluator.decide(static_cast<int>(j), s, m_neighbours[j], out.decisions[static_cast<size_t>(s)],
+                         terms[static_cast<size_t>(s)]);
+    });
+    for (auto& t : terms) out.terms.insert(out.terms.end(), t.begin(), t.end());
+    return out;
+}
+
+Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
+                                                const SelectionOptions& options,
+                                                std::span<const size_t> which) {
+    TESSERA_TRY(LabelSelector selector, LabelSelector::create(views, options));
+    std::vector<size_t> all;
+    if (which.empty()) {
+        for (size_t v = 0; v < views.size(); ++v) all.push_back(v);
+        which = all;
+    }
     // Depth maps of the listed views and of the views they are scored against.
     std::vector<char> scored(views.size(), 0);
     for (size_t j : which) {
         scored[j] = 1;
-        for (int i : neighbours[j]) scored[static_cast<size_t>(i)] = 1;
+        for (int i : selector.neighboursOf(j)) scored[static_cast<size_t>(i)] = 1;
     }
     for (size_t v = 0; v < views.size(); ++v)
         if (scored[v] && (!views[v].superpixels || !views[v].geometry))
@@ -360,19 +386,13 @@ Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> 
     tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) {
         if (scored[v]) depthMaps[v] = surfaceDepthMap(views[v]);
     });
-    const Evaluator evaluator{views, pixelLists, depthMaps, pointViews, options};
+    std::vector<const cv::Mat*> depthPointers;
+    for (const auto& d : depthMaps) depthPointers.push_back(&d);
 
     std::vector<ViewSelection> out(views.size());
     Progress progress("selection", which.size(), "views");
     for (size_t j : which) {
-        const int n = views[j].superpixels->count();
-        std::vector<std::vector<TargetTerms>> terms(static_cast<size_t>(n));
-        out[j].decisions.resize(static_cast<size_t>(n));
-        tbb::parallel_for(0, n, [&](int s) {
-            evaluator.decide(static_cast<int>(j), s, neighbours[j], out[j].decisions[static_cast<size_t>(s)],
-                             terms[static_cast<size_t>(s)]);
-        });
-        for (auto& t : terms) out[j].terms.insert(out[j].terms.end(), t.begin(), t.end());
+        out[j] = selector.select(j, views, depthPointers);
         progress.advance();
     }
     return out;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "pipeline/CaptureImport.h"
@@ -59,6 +60,7 @@ struct ViewSelection {
 // What selection needs of each baked view.
 struct SelectionInput {
     const InputView* view = nullptr;
+    const cv::Mat* image = nullptr;  // the view's baked image (null: view->image)
     const SuperpixelResult* superpixels = nullptr;
     const ViewGeometry* geometry = nullptr;
 };
@@ -66,6 +68,34 @@ struct SelectionInput {
 // The views each view is scored against: its K nearest others by camera centre (ties by
 // index), sorted by index; k <= 0: all others when there are at most 31 views, else 30.
 std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> centres, int k);
+
+// Each view's approximate depth map (its superpixels' surfaces): what a view sees in front
+// of a superpixel re-rendered into it is an occluder. The selection reads it of the target
+// views.
+cv::Mat surfaceDepthMap(const SelectionInput& view);
+
+// The selection one view at a time, for a bake that keeps only some views in memory: built
+// once from every view's camera and observations (which views see each point, each view's
+// neighbours), it decides a view from its own data and its neighbours'.
+class LabelSelector {
+public:
+    // Reads only each view's InputView (camera, observations).
+    static Result<LabelSelector> create(std::span<const SelectionInput> views, const SelectionOptions& options);
+
+    const std::vector<int>& neighboursOf(size_t view) const { return m_neighbours[view]; }
+    const std::vector<std::vector<int>>& neighbours() const { return m_neighbours; }
+
+    // Decides view j. views[i] must hold superpixels and geometry, and depthMaps[i] its
+    // surfaceDepthMap, for i = j and every neighbour of j (the rest may be null).
+    // Deterministic whatever the thread count (parallel over superpixels).
+    ViewSelection select(size_t j, std::span<const SelectionInput> views,
+                         std::span<const cv::Mat* const> depthMaps) const;
+
+private:
+    SelectionOptions m_options;
+    std::unordered_map<uint64_t, std::vector<int>> m_pointViews;
+    std::vector<std::vector<int>> m_neighbours;
+};
 
 // Decides the labels of the views listed in `which` (every view when empty). A listed view
 // needs its superpixels and geometry, and so does each of its nearestViews(); the others

@@ -5,6 +5,7 @@ add_library(tessera_format
   src/ChunkDecoders.cpp
   src/ChunkLayouts.cpp
   src/PackageReader.cpp
+  src/PackageStream.cpp
   src/PackageVerify.cpp
   src/PackageWriter.cpp
 )

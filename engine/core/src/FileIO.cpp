@@ -186,6 +186,19 @@ Status AtomicFile::write(std::span<const std::byte> bytes) {
     return {};
 }
 
+Status AtomicFile::writeAt(uint64_t offset, std::span<const std::byte> bytes) {
+    assert(m_fd >= 0);
+    size_t done = 0;
+    while (done < bytes.size()) {
+        ssize_t n = ::pwrite(m_fd, bytes.data() + done, bytes.size() - done,
+                             static_cast<off_t>(offset + done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return ioError(m_path, "write failed");
+        done += static_cast<size_t>(n);
+    }
+    return {};
+}
+
 Status AtomicFile::commit() {
     assert(m_fd >= 0);
     if (::fsync(m_fd) != 0) {

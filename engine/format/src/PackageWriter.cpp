@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "ChunkCodecs.h"
+#include "PackageLayout.h"
 #include "tessera/core/ByteWriter.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Hash.h"
@@ -12,6 +13,7 @@
 namespace tessera::format {
 namespace {
 
+using detail::alignmentFor;
 using detail::asBytes;
 
 using Chunk = EncodedChunk;
@@ -112,18 +114,29 @@ Result<std::vector<Chunk>> viewChunks(const ViewContent& view, uint32_t index,
     return chunks;
 }
 
-uint64_t alignmentFor(const TocEntry& entry) {
-    const auto type = static_cast<ChunkType>(entry.type);
-    const bool image = type == ChunkType::ColourImage || type == ChunkType::LabelMap;
-    return image && entry.storedSize >= kLargeChunkThreshold ? kLargeChunkAlignment
-                                                             : kChunkAlignment;
-}
-
 }  // namespace
 
 Result<std::vector<EncodedChunk>> encodeViewChunks(const ViewContent& view, uint32_t index,
                                                    const WriterOptions& options) {
     return viewChunks(view, index, options);
+}
+
+Result<EncodedChunk> encodeMetadataChunk(const nlohmann::json& metadata) {
+    // Sorted keys: deterministic. dump() throws on strings that are not UTF-8 (an image
+    // name from a COLMAP model can be any bytes): an error, not an escaped exception.
+    std::string text;
+    try {
+        text = metadata.dump();
+    } catch (const nlohmann::json::exception& e) {
+        return makeError("metadata cannot be written as JSON: {}", e.what());
+    }
+    const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
+    return makeChunk(ChunkType::Metadata, kSceneLevel, Codec::Json, true,
+                     {bytes.begin(), bytes.end()}, bytes.size(), 0, 0);
+}
+
+EncodedChunk encodeLabelStatisticsChunk(const LabelStatistics& statistics) {
+    return recordChunk(ChunkType::LabelStatistics, kSceneLevel, false, statistics, 0);
 }
 
 uint32_t PackageWriter::addView(ViewContent view) {
@@ -160,17 +173,8 @@ void PackageWriter::addRawChunk(uint32_t type, uint32_t flags, Codec codec, uint
 Result<std::vector<std::byte>> PackageWriter::serialize() const {
     std::vector<Chunk> chunks;
     if (m_metadata) {
-        // Sorted keys: deterministic. dump() throws on strings that are not UTF-8 (an image
-        // name from a COLMAP model can be any bytes): an error, not an escaped exception.
-        std::string text;
-        try {
-            text = m_metadata->dump();
-        } catch (const nlohmann::json::exception& e) {
-            return makeError("metadata cannot be written as JSON: {}", e.what());
-        }
-        const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
-        chunks.push_back(makeChunk(ChunkType::Metadata, kSceneLevel, Codec::Json, true,
-                                   {bytes.begin(), bytes.end()}, bytes.size(), 0, 0));
+        TESSERA_TRY(auto chunk, encodeMetadataChunk(*m_metadata));
+        chunks.push_back(std::move(chunk));
     }
     auto appendRaw = [&](uint32_t view) {
         for (const RawChunk& raw : m_rawChunks)
@@ -190,9 +194,7 @@ Result<std::vector<std::byte>> PackageWriter::serialize() const {
         for (Chunk& chunk : own) chunks.push_back(std::move(chunk));
         appendRaw(v);
     }
-    if (m_statistics)
-        chunks.push_back(
-            recordChunk(ChunkType::LabelStatistics, kSceneLevel, false, *m_statistics, 0));
+    if (m_statistics) chunks.push_back(encodeLabelStatisticsChunk(*m_statistics));
     appendRaw(kSceneLevel);
     for (const RawChunk& raw : m_rawChunks)
         if (raw.entry.view != kSceneLevel && raw.entry.view >= m_views.size())
@@ -220,17 +222,8 @@ Result<std::vector<std::byte>> PackageWriter::serialize() const {
     const auto tocBytes = asBytes(toc);
     if (!tocBytes.empty()) std::memcpy(file.data() + tocOffset, tocBytes.data(), tocBytes.size());
 
-    FileHeader header{};
-    header.magic = kMagic;
-    header.major = kMajorVersion;
-    header.minor = kMinorVersion;
-    header.fileSize = fileSize;
-    header.tocOffset = tocOffset;
-    header.chunkCount = static_cast<uint32_t>(chunks.size());
-    header.viewCount = static_cast<uint32_t>(m_views.size());
-    header.tocHash = hash64(tocBytes);
-    header.headerHash = 0;
-    header.headerHash = hash64(std::as_bytes(std::span(&header, 1)));
+    const FileHeader header = detail::makeHeader(fileSize, static_cast<uint32_t>(chunks.size()),
+                                                 static_cast<uint32_t>(m_views.size()), tocBytes);
     std::memcpy(file.data(), &header, sizeof(header));
     return file;
 }

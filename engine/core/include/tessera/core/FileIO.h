@@ -4,6 +4,7 @@
 // never leaves a half-written output behind.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string_view>
@@ -46,6 +47,9 @@ public:
     ~AtomicFile();
 
     Status write(std::span<const std::byte> bytes);
+    // Writes at an offset, leaving the file position where it is (a streamed package's
+    // header and table of contents, written last at the front of the file).
+    Status writeAt(uint64_t offset, std::span<const std::byte> bytes);
     // fsync + rename over the final path.
     Status commit();
     // The open temporary, for a writer that needs a descriptor (another process writing

@@ -34,6 +34,10 @@ struct EncodedChunk {
 Result<std::vector<EncodedChunk>> encodeViewChunks(const ViewContent& view, uint32_t index,
                                                    const WriterOptions& options = {});
 
+// The scene-level chunks as PackageWriter encodes them.
+Result<EncodedChunk> encodeMetadataChunk(const nlohmann::json& metadata);
+EncodedChunk encodeLabelStatisticsChunk(const LabelStatistics& statistics);
+
 class PackageWriter {
 public:
     explicit PackageWriter(WriterOptions options = {}) : m_options(options) {}

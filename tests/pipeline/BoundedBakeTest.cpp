@@ -1,0 +1,126 @@
+// The bake works through its views one at a time in bounded memory (Bake.h); its package
+// must be, byte for byte, what the stage-by-stage pipeline it replaced writes: every stage
+// over every view, all of them in memory, then one package (referenceBake below, that
+// pipeline as it was). Whatever the memory budget (down to one byte: every view dropped
+// as soon as it may be, and computed again when needed) and the thread count.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "PipelineTestUtil.h"
+#include "pipeline/Bake.h"
+#include "pipeline/Pack.h"
+#include "tessera/core/FileIO.h"
+
+namespace fs = std::filesystem;
+using namespace tessera;
+using namespace tessera::baker;
+
+namespace {
+
+// The pipeline before the bounded-memory bake: each stage over all views, then the package.
+void referenceBake(const fs::path& capturePath, const fs::path& out, const BakeOptions& options) {
+    ImportOptions import = options.import;
+    import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
+    auto capture = importCapture(capturePath, import);
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    const size_t n = capture->views.size();
+    std::vector<SuperpixelResult> superpixels(n);
+    std::vector<DepthSampleResult> samples(n);
+    std::vector<DepthSynthesisResult> synthetic(n);
+    std::vector<ViewGeometry> geometry(n);
+    for (size_t v = 0; v < n; ++v) {
+        const InputView& view = capture->views[v];
+        superpixels[v] = *computeSuperpixels(view.image, options.superpixels);
+        samples[v] = *computeDepthSamples(superpixels[v], view.camera, view.observations, options.depthSamples);
+        synthetic[v] = *synthesiseDepth(superpixels[v], samples[v], options.synthesis);
+        geometry[v] = *buildGeometry(view.camera, superpixels[v], samples[v], synthetic[v], options.geometry);
+    }
+    std::vector<SelectionInput> selectionInputs;
+    for (size_t v = 0; v < n; ++v)
+        selectionInputs.push_back({&capture->views[v], nullptr, &superpixels[v], &geometry[v]});
+    auto selection = selectLabels(selectionInputs, options.selection);
+    ASSERT_TRUE(selection.ok()) << selection.error().message;
+    std::vector<PackInput> packInputs;
+    for (size_t v = 0; v < n; ++v)
+        packInputs.push_back({&capture->views[v], nullptr, &superpixels[v], &geometry[v], &(*selection)[v]});
+    auto written = writePackage(out, *capture, packInputs, options.toJson());
+    ASSERT_TRUE(written.ok()) << written.error().message;
+}
+
+// 10 views of the synthetic street at 160x107, each scored against its 2 nearest: a
+// decision reads 3 views of 10, so a small budget really drops and recomputes views.
+const fs::path& streetCapture() {
+    static const fs::path dir = [] {
+        fs::path out = pipeline_test::scratch("bounded") / "capture";
+        synth::SynthOptions options;
+        options.out = out;
+        options.views = 10;
+        options.testViews = 1;
+        options.width = 160;
+        options.height = 107;
+        options.samples = 1;
+        auto summary = synth::runSynth(options);
+        if (!summary) throw std::runtime_error(summary.error().message);
+        return out;
+    }();
+    return dir;
+}
+
+BakeOptions smallOptions() {
+    BakeOptions options;
+    options.superpixels.regionSize = 12;
+    options.selection.neighbours = 2;
+    return options;
+}
+
+std::vector<std::byte> bytesOf(const fs::path& path) {
+    auto bytes = readFile(path);
+    EXPECT_TRUE(bytes.ok()) << path;
+    return bytes.ok() ? *bytes : std::vector<std::byte>{};
+}
+
+}  // namespace
+
+TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
+    const fs::path dir = pipeline_test::scratch("bounded-out");
+    const BakeOptions options = smallOptions();
+    referenceBake(streetCapture(), dir / "reference.tpk", options);
+    const auto expected = bytesOf(dir / "reference.tpk");
+    ASSERT_FALSE(expected.empty());
+
+    struct Case {
+        uint64_t budget;
+        int threads;
+    };
+    uint64_t largest = 0;
+    for (const Case c : {Case{0, 2}, Case{1, 1}, Case{1, 2}, Case{0, 1}}) {
+        tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(c.threads));
+        BakeRun run;
+        run.memoryBudget = c.budget;
+        const fs::path out = dir / ("budget-" + std::to_string(c.budget) + "-t" + std::to_string(c.threads) + ".tpk");
+        auto report = bakeCapture(streetCapture(), out, options, run);
+        ASSERT_TRUE(report.ok()) << report.error().message;
+        EXPECT_TRUE(bytesOf(out) == expected) << "budget " << c.budget << ", " << c.threads << " threads";
+        EXPECT_EQ(report->views, 10u);
+        if (c.budget == 1) {
+            // Every view dropped as soon as the next decision does not read it (and computed
+            // again if a later one does): never more than one decision's views (3) resident,
+            // plus the encoded views waiting for the package.
+            EXPECT_GE(report->computations, 10u);
+            EXPECT_LE(report->peakResidentBytes, 3 * report->largestViewBytes + (1u << 20));
+        } else {
+            EXPECT_EQ(report->recomputed, 0u);
+            EXPECT_EQ(report->computations, 10u);
+            largest = report->largestViewBytes;
+        }
+    }
+    // A budget of a few views: what is resident stays within it (plus the encoded views
+    // waiting for the package, bounded here by the budget too).
+    ASSERT_GT(largest, 0u);
+    BakeRun run;
+    run.memoryBudget = 4 * largest;
+    auto report = bakeCapture(streetCapture(), dir / "four.tpk", options, run);
+    ASSERT_TRUE(report.ok()) << report.error().message;
+    EXPECT_TRUE(bytesOf(dir / "four.tpk") == expected);
+    EXPECT_LE(report->peakResidentBytes, run.memoryBudget + largest);
+}
