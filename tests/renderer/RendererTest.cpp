@@ -254,6 +254,35 @@ TEST_F(RendererTest, TinyBudgetAndCorruptView) {
     EXPECT_FALSE(broken->renderToPixels(broken->views()[0].camera, {}).ok());
 }
 
+// A host budget too small for any view: decoded views not needed by the frame are dropped
+// and decoded again when the walk comes back, and no pixel changes.
+TEST_F(RendererTest, HostBudgetDropsDecodedViewsAndChangesNoPixel) {
+    renderer::RendererOptions options;
+    options.gpuBudgetBytes = 2 * 320 * 224 * 8 + (64 << 10);  // about two resident views
+    options.viewsPerFrame = 1;
+    auto roomy = open(options);
+    options.hostBudgetBytes = 1;
+    auto tight = open(options);
+    ASSERT_TRUE(roomy && tight);
+    const auto& views = roomy->views();
+    ASSERT_EQ(views.size(), 6u);
+    std::vector<size_t> walk{0, 1, 2, 3, 4, 5, 4, 3, 2, 1, 0};
+    int mostDecoded = 0;
+    for (size_t v : walk) {
+        auto a = roomy->renderToPixels(views[v].camera, {});
+        auto b = tight->renderToPixels(views[v].camera, {});
+        ASSERT_TRUE(a.ok() && b.ok());
+        EXPECT_TRUE(*a == *b) << "view " << v << ": the host budget changed the picture";
+        mostDecoded = std::max(mostDecoded, tight->lastStats().decodedViews);
+        EXPECT_LE(tight->lastStats().hostBytesResident, roomy->lastStats().hostBytesResident);
+    }
+    // Held: at most the frame's view, the two the prefetch adds and two resident ones.
+    EXPECT_LE(mostDecoded, 5);
+    EXPECT_GT(roomy->lastStats().decodedViews, mostDecoded);
+    EXPECT_LE(roomy->lastStats().viewsDecoded, 6u);      // each view once
+    EXPECT_GT(tight->lastStats().viewsDecoded, 6u);      // dropped views decoded again
+}
+
 // Frame time per mode at 1280x720 (informational), on a device of its own without the
 // validation layers (they would dominate the CPU time).
 // Every mode renders a 1280x720 frame through the frame ring and reports what it drew, per

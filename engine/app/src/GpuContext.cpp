@@ -47,6 +47,7 @@ Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFact
     TESSERA_TRY(gpu.device, createDevice(gpu.instance, options, VK_NULL_HANDLE));
     renderer::RendererOptions rendererOptions;
     rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
+    rendererOptions.hostBudgetBytes = o.hostBudgetMb << 20;
     TESSERA_TRY(gpu.renderer, factory(*gpu.device, o.package, rendererOptions));
     return gpu;
 }

@@ -14,6 +14,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_option("--device", o.device, "Vulkan device index (default: the best device; a discrete GPU first)");
     app.add_option("--gpu-budget", o.gpuBudgetMb, "GPU memory budget for resident views, in MiB (LRU eviction)")
         ->capture_default_str();
+    app.add_option("--host-budget", o.hostBudgetMb,
+                   "Host memory budget for decoded views, in MiB (LRU: views drawn or resident on the GPU stay)")
+        ->capture_default_str();
     app.add_flag("--validation", o.validation, "Enable the Vulkan validation layers");
     app.add_flag("--tint", o.labelTint, "Tint pixels by the label of their superpixel (FPLAN dark red, PLAN red, SWARP blue)");
     app.add_flag("--no-fill", o.noFill,

@@ -17,6 +17,7 @@ struct ViewerOptions {
     std::string mode = "selective";
     std::optional<uint32_t> device;  // --device N
     uint64_t gpuBudgetMb = 1024;
+    uint64_t hostBudgetMb = 2048;
     bool validation = false;  // --validation: Vulkan validation layers on
     // Headless.
     bool headless = false;

@@ -170,4 +170,12 @@ std::optional<double> medianDepth(const Camera& target, std::span<const Eigen::V
     return depths.size() % 2 ? depths[mid] : 0.5 * (depths[mid - 1] + depths[mid]);
 }
 
+std::size_t WarpSystem::bytes() const {
+    return sizeof(*this) + std::size_t(m_factor.matrixLDLT().size()) * sizeof(double) +
+           std::size_t(m_factor.vectorD().size()) * sizeof(double) * 2 +
+           m_locations.capacity() * sizeof(MeshLocation) + m_weights.capacity() * sizeof(double) +
+           (m_sources.capacity() + m_sourceVertices.capacity()) * sizeof(Eigen::Vector2d) +
+           m_triangles.capacity() * sizeof(m_triangles[0]);
+}
+
 }  // namespace tessera::ibr

@@ -78,7 +78,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_relabelled.resize(r->m_views.size(), false);
     int threads = options.loaderThreads;
     if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
-    r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads);
+    r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads, options.hostBudgetBytes);
 
     TESSERA_TRY(r->m_pipelines, RendererPipelines::create(device));
     TESSERA_TRY(r->m_staging, vk::StagingRing::create(device, kStagingBytesPerFrame));
@@ -195,6 +195,7 @@ Status SelectiveRenderer::refreshRelabelled(VkCommandBuffer cmd) {
 }
 
 Status SelectiveRenderer::checkNoFailedView() const {
+    if (m_loader->failureCount() == 0) return {};
     const std::vector<std::string> failures = m_loader->failures();
     if (failures.empty()) return {};
     const std::string& failure = failures.front();
@@ -284,6 +285,10 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
         if (m_gpuViews[v]) resident.push_back(int(v));
     const std::vector<int> chosen = rank(camera, resident, m_options.viewsPerFrame);
     for (int v : chosen) m_gpuViews[size_t(v)]->lastUsed = m_frame;
+    // Decoded views beyond the host budget go, but never one this frame wants or the GPU holds.
+    std::vector<int> keep = resident;
+    keep.insert(keep.end(), wanted.begin(), wanted.end());
+    m_loader->trim(keep);
     const auto selected = Clock::now();
 
     m_stats.viewsUsed = {-1, -1, -1, -1};
@@ -295,7 +300,10 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
                           m_stats.cpuSelectMs - m_stats.cpuWarpSolveMs;
     m_stats.residentViews = int(resident.size());
     m_stats.pendingLoads = m_loader->pending();
-    m_stats.failedViews = int(m_loader->failures().size());
+    m_stats.failedViews = m_loader->failureCount();
+    m_stats.decodedViews = m_loader->decodedViews();
+    m_stats.hostBytesResident = m_loader->hostBytes();
+    m_stats.viewsDecoded = m_loader->decodesDone();
     m_stats.gpuBytesResident = m_residentBytes;
     return {};
 }

@@ -49,6 +49,17 @@ Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint3
 
 }  // namespace
 
+uint64_t hostBytesOf(const ViewData& view) {
+    uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + view.labelIds.capacity() * sizeof(uint32_t) +
+                     view.quads.capacity() * sizeof(gpu::QuadRecord) + view.draws.capacity() * sizeof(SuperpixelDraw) +
+                     view.labels.capacity();
+    for (const ModeBatches& m : view.modes) bytes += m.warps.capacity() * sizeof(uint32_t);
+    for (const SuperpixelWarp& w : view.warps)
+        bytes += sizeof(SuperpixelWarp) + w.system.bytes() + w.sourceVertices.capacity() * sizeof(Eigen::Vector2d) +
+                 w.triangles.capacity() * sizeof(w.triangles[0]) + w.worldPoints.capacity() * sizeof(Eigen::Vector3d);
+    return bytes;
+}
+
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
                                                const std::vector<uint8_t>* labelsOverride) {
     const std::string what = fmt::format("{}: view {}", reader.name(), view);

@@ -60,6 +60,9 @@ struct ViewData {
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
 };
 
+// Host memory a decoded view holds (its vectors and warp factors), for the loader's budget.
+uint64_t hostBytesOf(const ViewData& view);
+
 // Decodes view `view` of the package; errors name the package, the view and the problem.
 // `labels`, when given, replace the package's (one per superpixel). Thread-safe (the reader is).
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,

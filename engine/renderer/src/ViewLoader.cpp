@@ -10,13 +10,17 @@
 
 namespace tessera::renderer {
 
-ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int threads)
+ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int threads,
+                       uint64_t hostBudgetBytes)
     : m_reader(std::move(reader)),
       m_state(m_reader->viewCount(), State::Idle),
       m_data(m_reader->viewCount()),
       m_errors(m_reader->viewCount()),
       m_labels(m_reader->viewCount()),
-      m_labelGeneration(m_reader->viewCount(), 0) {
+      m_labelGeneration(m_reader->viewCount(), 0),
+      m_hostBudget(hostBudgetBytes),
+      m_bytes(m_reader->viewCount(), 0),
+      m_lastUsed(m_reader->viewCount(), 0) {
     for (int i = 0; i < std::max(1, threads); ++i) m_threads.emplace_back([this] { work(); });
 }
 
@@ -39,6 +43,7 @@ void ViewLoader::request(std::span<const int> order) {
                 m_queue.erase(std::find(m_queue.begin(), m_queue.end(), v));
             else if (m_state[size_t(v)] != State::Idle)
                 continue;
+            if (m_state[size_t(v)] == State::Idle) ++m_busy;
             m_state[size_t(v)] = State::Queued;
             m_queue.push_front(v);
         }
@@ -48,7 +53,9 @@ void ViewLoader::request(std::span<const int> order) {
 
 std::shared_ptr<const ViewData> ViewLoader::get(int view) const {
     std::lock_guard lock(m_mutex);
-    return view >= 0 && size_t(view) < m_data.size() ? m_data[size_t(view)] : nullptr;
+    if (view < 0 || size_t(view) >= m_data.size()) return nullptr;
+    if (m_data[size_t(view)]) m_lastUsed[size_t(view)] = ++m_clock;
+    return m_data[size_t(view)];
 }
 
 bool ViewLoader::failed(int view) const {
@@ -66,9 +73,48 @@ std::vector<std::string> ViewLoader::failures() const {
 
 int ViewLoader::pending() const {
     std::lock_guard lock(m_mutex);
-    return int(std::count_if(m_state.begin(), m_state.end(), [](State s) {
-        return s == State::Queued || s == State::Decoding;
-    }));
+    return m_busy;
+}
+
+int ViewLoader::failureCount() const {
+    std::lock_guard lock(m_mutex);
+    return m_failed;
+}
+
+uint64_t ViewLoader::hostBytes() const {
+    std::lock_guard lock(m_mutex);
+    return m_hostBytes;
+}
+
+int ViewLoader::decodedViews() const {
+    std::lock_guard lock(m_mutex);
+    return m_decoded;
+}
+
+uint64_t ViewLoader::decodesDone() const {
+    std::lock_guard lock(m_mutex);
+    return m_decodesDone;
+}
+
+void ViewLoader::trim(std::span<const int> keep) {
+    std::lock_guard lock(m_mutex);
+    if (m_hostBytes <= m_hostBudget) return;
+    std::vector<int> candidates;
+    for (size_t v = 0; v < m_state.size(); ++v)
+        if (m_state[v] == State::Done && m_data[v].use_count() == 1 &&
+            std::find(keep.begin(), keep.end(), int(v)) == keep.end())
+            candidates.push_back(int(v));
+    std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+        return std::pair(m_lastUsed[size_t(a)], a) < std::pair(m_lastUsed[size_t(b)], b);
+    });
+    for (int v : candidates) {
+        if (m_hostBytes <= m_hostBudget) break;
+        m_data[size_t(v)].reset();
+        m_hostBytes -= m_bytes[size_t(v)];
+        m_bytes[size_t(v)] = 0;
+        m_state[size_t(v)] = State::Idle;
+        --m_decoded;
+    }
 }
 
 void ViewLoader::wait(std::span<const int> views) {
@@ -92,6 +138,9 @@ Status ViewLoader::setLabels(int view, std::span<const uint8_t> labels, size_t s
     if (data) {
         if (data.use_count() > 1) data = std::make_shared<ViewData>(*data);
         rebuildBatches(*data, labels);
+        m_hostBytes -= m_bytes[size_t(view)];
+        m_bytes[size_t(view)] = hostBytesOf(*data);
+        m_hostBytes += m_bytes[size_t(view)];
     }
     m_labels[size_t(view)] = std::vector<uint8_t>(labels.begin(), labels.end());
     ++m_labelGeneration[size_t(view)];
@@ -128,12 +177,19 @@ void ViewLoader::work() {
             // Labels set while it decoded: the batches follow the newest.
             if (data && m_labelGeneration[size_t(view)] != generation)
                 rebuildBatches(**data, *m_labels[size_t(view)]);
+            --m_busy;
             if (data) {
                 m_data[size_t(view)] = std::move(data).value();
                 m_state[size_t(view)] = State::Done;
+                m_bytes[size_t(view)] = hostBytesOf(*m_data[size_t(view)]);
+                m_hostBytes += m_bytes[size_t(view)];
+                m_lastUsed[size_t(view)] = ++m_clock;
+                ++m_decoded;
+                ++m_decodesDone;
             } else {
                 m_errors[size_t(view)] = data.error().message;
                 m_state[size_t(view)] = State::Failed;
+                ++m_failed;
             }
         }
         m_done.notify_all();

@@ -94,6 +94,8 @@ public:
 
     std::size_t vertexCount() const { return m_vertexCount; }
     std::size_t sampleCount() const { return m_locations.size(); }
+    // Host memory it holds (the factor and the per-sample tables), for streaming budgets.
+    std::size_t bytes() const;
     const MeshLocation& sampleLocation(std::size_t k) const { return m_locations[k]; }
 
     // New vertex positions for the samples' target positions (pixels in the target view,

@@ -54,6 +54,9 @@ struct RenderSettings {
 
 struct RendererOptions {
     uint64_t gpuBudgetBytes = 1024ull << 20;  // --gpu-budget: resident views are evicted (LRU)
+    // --host-budget: decoded views beyond it are dropped (LRU), except those drawn or
+    // resident on the GPU; a long walk holds a bounded set, whatever the view count.
+    uint64_t hostBudgetBytes = 2048ull << 20;
     int viewsPerFrame = 4;
     int loaderThreads = 0;  // 0: hardware concurrency - 1 (at least 1)
 };
@@ -71,6 +74,9 @@ struct FrameStats {
     // Streaming state.
     int residentViews = 0, pendingLoads = 0, failedViews = 0;
     uint64_t gpuBytesResident = 0;
+    int decodedViews = 0;          // held on the host
+    uint64_t hostBytesResident = 0;  // what they hold
+    uint64_t viewsDecoded = 0;     // decodes since open (a view dropped and decoded again counts twice)
 };
 
 // One input view's identity, as the package records it.
