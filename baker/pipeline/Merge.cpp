@@ -11,8 +11,8 @@
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"
+#include "tessera/format/PackageStream.h"
 #include "tessera/format/PackageVerify.h"
-#include "tessera/format/PackageWriter.h"
 
 namespace tessera::baker {
 namespace fs = std::filesystem;
@@ -122,9 +122,17 @@ Result<MergeReport> mergeShards(std::span<const fs::path> paths, const fs::path&
     for (uint64_t g = 0; g < viewCount; ++g)
         if (!holder[g]) return makeError("merge: no shard holds view {} ({})", g, names[g].dump());
 
-    format::PackageWriter writer;
-    writer.setMetadata(first.metadata);
+    // Streamed: metadata, each view's chunks as its shard stores them, the statistics.
+    uint64_t chunkCount = 2;
+    for (uint64_t g = 0; g < viewCount; ++g) chunkCount += holder[g]->first->chunksOf[holder[g]->second].size();
+    if (chunkCount > format::kMaxChunks)
+        return makeError("merge: {} chunks exceed a package's limit of {}", chunkCount, format::kMaxChunks);
+    TESSERA_TRY(auto stream, format::PackageStream::create(out, static_cast<uint32_t>(chunkCount),
+                                                           static_cast<uint32_t>(viewCount)));
+    TESSERA_TRY(auto metadataChunk, format::encodeMetadataChunk(first.metadata));
+    TESSERA_CHECK(stream.append(metadataChunk));
     format::LabelStatistics statistics;
+    Progress progress("merge", viewCount, "views");
     for (uint64_t g = 0; g < viewCount; ++g) {
         const auto [part, local] = *holder[g];
         const format::PackageReader& reader = part->reader;
@@ -132,12 +140,15 @@ Result<MergeReport> mergeShards(std::span<const fs::path> paths, const fs::path&
         if (camera.name != names[g].get<std::string>())
             return makeError("{}: its view {} is {}, but view {} of the bake is {}", part->path.string(), local,
                              camera.name, g, names[g].dump());
-        std::vector<format::EncodedChunk> chunks;
         const auto& entries = reader.entries();
         for (size_t i : part->chunksOf[local]) {
             format::EncodedChunk chunk;
             chunk.entry = entries[i];
+            chunk.entry.view = static_cast<uint32_t>(g);
             if (chunk.entry.type == kShardLikelihoodTermsType) {
+                // Their target views, out of range in the shard, checked against the bake.
+                if (auto terms = reader.likelihoodTermsAt(i, static_cast<uint32_t>(viewCount)); !terms)
+                    return terms.error();
                 chunk.entry.type = static_cast<uint32_t>(format::ChunkType::LikelihoodTerms);
                 chunk.entry.flags = 0;
             } else if (!format::isKnownChunkType(chunk.entry.type)) {
@@ -146,29 +157,22 @@ Result<MergeReport> mergeShards(std::span<const fs::path> paths, const fs::path&
             }
             TESSERA_TRY(auto stored, reader.storedBytes(i));
             chunk.stored.assign(stored.begin(), stored.end());
-            chunks.push_back(std::move(chunk));
+            TESSERA_CHECK(stream.append(chunk));
         }
-        writer.addEncodedView(std::move(chunks));
         if (!part->counts[local])
             return makeError("{}: no label statistics for its view {}", part->path.string(), local);
         format::ViewLabelCounts counts = *part->counts[local];
         counts.view = static_cast<uint32_t>(g);
         statistics.push_back(counts);
+        progress.advance();
     }
-    writer.setLabelStatistics(std::move(statistics));
-    TESSERA_TRY(auto bytes, writer.serialize());
-
-    // The merged package checked as a whole before it is written: the likelihood terms'
-    // target views, out of range in a shard, are checked against the whole bake here.
-    TESSERA_TRY(auto merged, format::PackageReader::fromBytes(std::move(bytes), out.string()));
-    const format::VerifyReport verify = format::verifyPackage(merged);
-    if (!verify.ok()) return makeError("merge: the merged package does not verify: {}", verify.problems.front());
-    TESSERA_CHECK(writeFileAtomic(out, merged.fileBytes()));
+    TESSERA_CHECK(stream.append(format::encodeLabelStatisticsChunk(statistics)));
+    TESSERA_TRY(uint64_t size, stream.finish());
 
     MergeReport report;
     report.shards = parts.size();
     report.views = viewCount;
-    report.packageBytes = merged.fileSize();
+    report.packageBytes = size;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
 }

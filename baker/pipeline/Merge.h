@@ -3,6 +3,7 @@
 // package the single-process bake of the same capture and options writes, byte for byte.
 // Each view's chunks are copied as stored (never decoded and encoded again); the metadata
 // is the shards' own without their shard record, the label statistics theirs re-indexed.
+// Streamed to the output's temporary file view by view: memory does not grow with the bake.
 //
 // Refused, with an error naming the file, before anything is written: a part that is not a
 // shard package or is corrupt (every byte verified), shards of different captures, options

@@ -230,12 +230,24 @@ Result<WarpMeshes> PackageReader::warpMeshes(uint32_t view) const {
 
 Result<std::vector<LikelihoodTerm>> PackageReader::likelihoodTerms(uint32_t view) const {
     TESSERA_TRY(const size_t index, require(ChunkType::LikelihoodTerms, view));
+    return likelihoodTermsAt(index, viewCount());
+}
+
+Result<std::vector<LikelihoodTerm>> PackageReader::likelihoodTermsAt(size_t index,
+                                                                      uint32_t targetViews) const {
+    if (index >= m_entries.size()) return makeError("{}: chunk {} does not exist", m_name, index);
+    const TocEntry& e = m_entries[index];
+    // Checked at open for a LIKELIHOOD_TERMS chunk; not for a chunk of another type.
+    if (e.view == kSceneLevel || e.codec != static_cast<uint32_t>(Codec::Zstd) ||
+        e.elementStride != sizeof(LikelihoodTerm) || e.elementCount > e.rawSize / sizeof(LikelihoodTerm) ||
+        e.rawSize != e.elementCount * sizeof(LikelihoodTerm))
+        return chunkError(index, "not a chunk of likelihood terms (view, codec, stride or size)");
     TESSERA_TRY(auto raw, rawBytes(index));
-    auto terms = copyRecords<LikelihoodTerm>(raw, m_entries[index].elementCount);
-    const uint64_t count = superpixelCount(view).value_or(0);
+    auto terms = copyRecords<LikelihoodTerm>(raw, e.elementCount);
+    const uint64_t count = superpixelCount(e.view).value_or(0);
     for (size_t i = 0; i < terms.size(); ++i) {
         const LikelihoodTerm& t = terms[i];
-        if (t.superpixel >= count || t.targetView >= viewCount() || !finite(t.logGeom) ||
+        if (t.superpixel >= count || t.targetView >= targetViews || !finite(t.logGeom) ||
             !finite(t.logPhoto))
             return chunkError(index, fmt::format("term {}: superpixel {} or target view {} out "
                                                  "of range, or a non-finite value",

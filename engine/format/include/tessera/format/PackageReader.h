@@ -55,6 +55,10 @@ public:
     Result<std::vector<DepthSample>> depthSamples(uint32_t view) const;
     Result<WarpMeshes> warpMeshes(uint32_t view) const;
     Result<std::vector<LikelihoodTerm>> likelihoodTerms(uint32_t view) const;
+    // The likelihood terms held by chunk `index`, whatever its type says (a shard package
+    // stores them under a type of its own), with the checks likelihoodTerms() makes except
+    // that target views must be below `targetViews` (the views of the whole bake).
+    Result<std::vector<LikelihoodTerm>> likelihoodTermsAt(size_t index, uint32_t targetViews) const;
     Result<LabelStatistics> labelStatistics() const;
 
     // A chunk's stored bytes after hash verification (a span into the mapping).
