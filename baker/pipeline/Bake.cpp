@@ -378,9 +378,9 @@ std::string formatStageTimes(const BakeReport& report) {
                        report.totalSeconds, report.totalSeconds / std::max(1e-9, report.megapixels),
                        report.megapixels, report.views);
     out += fmt::format("  (stage times are summed over views; views are computed in parallel)\n");
-    out += fmt::format("  memory: budget {:.2f} GB; view data resident at most {:.1f} MB (largest view {:.1f} MB), "
+    out += fmt::format("  memory: budget {:.1f} MB; view data resident at most {:.1f} MB (largest view {:.1f} MB), "
                        "peak RSS {:.1f} MB; {} view computations for {} views ({} again after eviction){}\n",
-                       report.memoryBudget / 1e9, report.peakResidentBytes / 1e6, report.largestViewBytes / 1e6,
+                       report.memoryBudget / 1e6, report.peakResidentBytes / 1e6, report.largestViewBytes / 1e6,
                        report.peakRssBytes / 1e6, report.computations, report.computed, report.recomputed,
                        report.peakResidentBytes > report.memoryBudget
                            ? " -- over the budget: the views one decision reads did not fit in it"
