@@ -18,6 +18,7 @@ add_library(tessera_viewer
   src/ImageInput.cpp
   src/ImageOutput.cpp
   src/SceneCameras.cpp
+  src/StreamingStats.cpp
   src/ViewerMain.cpp
   src/ViewerOptions.cpp
   src/ViewerSession.cpp

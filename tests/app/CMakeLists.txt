@@ -6,7 +6,7 @@ tessera_add_test(test_camera_path
   LIBS tessera::ibr)
 
 tessera_add_test(test_fly_camera
-  SOURCES FlyCameraTest.cpp ViewerSessionTest.cpp
+  SOURCES FlyCameraTest.cpp ViewerSessionTest.cpp StreamingStatsTest.cpp
   LIBS tessera::viewer)
 
 add_executable(fake-view FakeViewMain.cpp FakeRenderer.cpp)

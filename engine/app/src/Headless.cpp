@@ -6,6 +6,7 @@
 #include "HeadlessPanel.h"
 #include "ImageOutput.h"
 #include "SceneCameras.h"
+#include "StreamingStats.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
 
@@ -98,9 +99,13 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
                                                  1.0 / o.fps));
     }
     Progress progress("frames", plan.cameras.size(), "frames");
+    StreamingStats streaming;
     for (size_t i = 0; i < plan.cameras.size(); ++i) {
         const auto frameStart = std::chrono::steady_clock::now();
         TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(plan.cameras[i], settings));
+        streaming.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart)
+                          .count(),
+                      renderer->lastStats());
         if (panel) {
             frameTimes.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
                                                                      frameStart)
@@ -123,6 +128,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     logInfo("wrote {} frame(s) to {} in {:.2f} s ({:.1f} ms per frame){}", plan.cameras.size(), o.out,
             seconds, 1000.0 * seconds / static_cast<double>(plan.cameras.size()),
             video ? fmt::format(", video {}", o.video) : std::string());
+    logInfo("{}", streaming.summary(o.fps));
     TESSERA_CHECK(device->waitIdle());
     panel.reset();
     return gpu.close();
