@@ -7,6 +7,7 @@ find_package(glfw3 REQUIRED)
 add_library(tessera_ui
   src/ImGuiLayer.cpp
   src/FrameTimeGraph.cpp
+  src/DynamicResolution.cpp
   src/DebugPanel.cpp
 )
 add_library(tessera::ui ALIAS tessera_ui)

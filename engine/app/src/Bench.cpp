@@ -1,5 +1,6 @@
 #include "Bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "tessera/core/ThreadClock.h"
 #include "tessera/eval/BenchResults.h"
 #include "tessera/eval/Plot.h"
+#include "tessera/ui/DynamicResolution.h"
 #include "tessera/vulkan/FrameRing.h"
 
 namespace tessera::app {
@@ -50,6 +52,55 @@ std::string benchPlotPath(const ViewerOptions& o) {
     if (!o.plot.empty()) return o.plot;
     if (o.json.empty()) return {};
     return std::filesystem::path(o.json).replace_extension(".png").string();
+}
+
+// The windowed viewer's dynamic resolution, driven headless along the same walk: the
+// selective mode, the camera always moving, each frame at the scale the controller asks;
+// what scale it settles at and what frame rate it then holds. (The window adds presenting
+// and the UI; this is the renderer's share.)
+Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& renderer, vk::FrameRing& frames,
+                              const ibr::CameraPath& path, std::pair<int, int> size) {
+    ui::DynamicResolutionOptions options;
+    options.targetMs = 1000.0 / o.targetFps;
+    ui::DynamicResolution resolution(options);
+    const int count = std::max(o.benchFrames, 4 * options.settleFrames * 7);
+    std::vector<double> ms, scales;
+    Progress progress("bench: dynamic resolution", uint64_t(count), "frames");
+    for (int i = 0; i < count; ++i) {
+        const int w = ui::DynamicResolution::scaled(size.first, resolution.scale());
+        const int h = ui::DynamicResolution::scaled(size.second, resolution.scale());
+        const ibr::Camera camera =
+            path.cameraAt(path.startTime() + path.duration() * i / std::max(1, count - 1), w, h);
+        renderer::RenderSettings settings;
+        settings.blendViews = o.blendViews;
+        const auto start = std::chrono::steady_clock::now();
+        TESSERA_TRY(vk::Frame frame, frames.begin());
+        TESSERA_CHECK(renderer.recordFrame(frame.cmd, camera, settings));
+        TESSERA_CHECK(frames.submit());
+        TESSERA_CHECK(frames.waitAll());
+        const double frameMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        ms.push_back(frameMs);
+        scales.push_back(resolution.scale());
+        resolution.update(frameMs, true);
+        progress.advance();
+    }
+    progress.finish();
+    // The second half: after the controller has settled.
+    std::vector<double> tail(ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
+    std::sort(tail.begin(), tail.end());
+    const double median = tail[tail.size() / 2];
+    const double lo = *std::min_element(scales.begin() + std::ptrdiff_t(scales.size() / 2), scales.end());
+    const double hi = *std::max_element(scales.begin() + std::ptrdiff_t(scales.size() / 2), scales.end());
+    int changes = 0;
+    for (size_t i = scales.size() / 2 + 1; i < scales.size(); ++i) changes += scales[i] != scales[i - 1];
+    logInfo("dynamic resolution (selective, target {:g} fps, {} frames): settled at {:.0f}% ({}x{} of {}x{}){}, "
+            "median frame {:.1f} ms = {:.1f} fps over the second half ({} scale changes there)",
+            o.targetFps, count, 100 * scales.back(), ui::DynamicResolution::scaled(size.first, scales.back()),
+            ui::DynamicResolution::scaled(size.second, scales.back()), size.first, size.second,
+            lo != hi ? fmt::format(" (between {:.0f}% and {:.0f}%)", 100 * lo, 100 * hi) : std::string(), median,
+            1000.0 / median, changes);
+    return {};
 }
 
 Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
@@ -134,6 +185,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     for (size_t f = 0; f < inFlight; ++f)
         TESSERA_CHECK(renderOne(cameras.back(), f % modes, false));
     progress.finish();
+    if (o.dynamicResolution) TESSERA_CHECK(benchDynamicResolution(o, *renderer, *frames, *path, size));
 
     std::string table = eval::benchTable(results);
     table.pop_back();  // logInfo ends the line

@@ -17,6 +17,13 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_option("--host-budget", o.hostBudgetMb,
                    "Host memory budget for decoded views, in MiB (LRU: views drawn or resident on the GPU stay)")
         ->capture_default_str();
+    app.add_option("--target-fps", o.targetFps,
+                   "Window: render at a lower internal resolution (upscaled to the window) while moving to "
+                   "hold this frame rate; full resolution once the camera stops")
+        ->check(CLI::Range(1.0, 1000.0))
+        ->capture_default_str();
+    app.add_flag("!--no-dynamic-resolution", o.dynamicResolution,
+                 "Window: always render at the window's size");
     app.add_flag("--validation", o.validation, "Enable the Vulkan validation layers");
     app.add_flag("--tint", o.labelTint, "Tint pixels by the label of their superpixel (FPLAN dark red, PLAN red, SWARP blue)");
     app.add_flag("--no-fill", o.noFill,

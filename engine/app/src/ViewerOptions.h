@@ -18,6 +18,10 @@ struct ViewerOptions {
     std::optional<uint32_t> device;  // --device N
     uint64_t gpuBudgetMb = 1024;
     uint64_t hostBudgetMb = 2048;
+    // Window: dynamic resolution holds this frame rate (--target-fps; off with
+    // --no-dynamic-resolution). Headless, eval and bench render at exactly the size asked.
+    double targetFps = 30;
+    bool dynamicResolution = true;
     bool validation = false;  // --validation: Vulkan validation layers on
     // Headless.
     bool headless = false;

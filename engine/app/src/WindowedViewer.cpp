@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <optional>
 
 #include "ImageOutput.h"
 #include "ViewerSession.h"
@@ -12,6 +13,7 @@
 #include "tessera/core/Log.h"
 #include "tessera/core/ThreadClock.h"
 #include "tessera/ui/DebugPanel.h"
+#include "tessera/ui/DynamicResolution.h"
 #include "tessera/ui/FrameTimeGraph.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
@@ -102,6 +104,12 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         TESSERA_CHECK(d.renderer->waitForViews(session.camera(int(d.window->extent().width),
                                                               int(d.window->extent().height))));
     }
+    ui::DynamicResolutionOptions resolutionOptions;
+    resolutionOptions.targetMs = 1000.0 / o.targetFps;
+    // A screenshot is of the full-size picture.
+    ui::DynamicResolution resolution(resolutionOptions, o.dynamicResolution && !screenshot);
+    std::optional<ibr::Camera> lastCamera;
+    double lastFrameMs = -1;
     int framesDone = 0;
     auto last = Clock::now();
     while (!run.window->shouldClose()) {
@@ -113,6 +121,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         const double seconds = millisecondsSince(last) / 1000.0;
         last = Clock::now();
         frameTimes.add(seconds * 1000.0);
+        if (framesDone > 0) lastFrameMs = seconds * 1000.0;
 
         GLFWwindow* w = run.window->handle();
         if (keys.pressed(w, GLFW_KEY_F1)) showPanel = !showPanel;
@@ -125,10 +134,33 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         session.update(readInput(w, d.window->ui(), look), seconds);
 
         WindowFrames& wf = *d.window;
+        // Dynamic resolution, decided before the frame begins: a new internal size
+        // re-creates the render targets, which frames in flight may still read, so they
+        // finish first (rare: the scale moves in steps, and settles).
+        {
+            const VkExtent2D window = d.window->extent();
+            const ibr::Camera full = session.camera(int(window.width), int(window.height));
+            // The frame before took lastFrameMs at the scale it had; did the camera move since?
+            const bool moved = !lastCamera || !(lastCamera->centre().isApprox(full.centre(), 1e-9) &&
+                                                lastCamera->quaternion().isApprox(full.quaternion(), 1e-9) &&
+                                                lastCamera->width() == full.width());
+            lastCamera = full;
+            const double before = resolution.scale();
+            if (lastFrameMs >= 0) resolution.update(lastFrameMs, moved);
+            if (resolution.scale() != before) {
+                TESSERA_CHECK(wf.waitAll());
+                logInfo("dynamic resolution: {:.0f}% of {}x{}, frames took {:.1f} ms (target {:.1f}){}",
+                        100 * resolution.scale(), window.width, window.height, resolution.smoothedMs(),
+                        1000.0 / o.targetFps, resolution.refining() ? ", camera still: refining" : "");
+            }
+        }
         TESSERA_TRY(WindowFrame frame, wf.begin());
         if (frame.image) {
             const VkExtent2D extent = frame.extent;
-            const ibr::Camera camera = session.camera(static_cast<int>(extent.width), static_cast<int>(extent.height));
+            const VkExtent2D renderExtent{
+                uint32_t(ui::DynamicResolution::scaled(int(extent.width), resolution.scale())),
+                uint32_t(ui::DynamicResolution::scaled(int(extent.height), resolution.scale()))};
+            const ibr::Camera camera = session.camera(int(renderExtent.width), int(renderExtent.height));
             const double hostStart = threadCpuMs();
             d.renderer->prefetch(camera);
             TESSERA_CHECK(d.renderer->recordFrame(frame.cmd, camera, session.panel().settings));
@@ -144,10 +176,16 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                 input.gpuBudgetBytes = o.gpuBudgetMb << 20;
                 input.uiCpuMs = uiMs;
                 input.hostCpuMs = hostMs;
+                input.dynamicResolution = resolution.enabled();
+                input.resolutionScale = resolution.scale();
+                input.refining = resolution.refining();
+                input.targetFps = o.targetFps;
+                input.renderWidth = int(renderExtent.width);
+                input.renderHeight = int(renderExtent.height);
                 session.describe(input);
                 session.apply(ui::drawDebugPanel(input, session.panel()));
             }
-            wf.recordPresent(frame, d.renderer->outputImage(), extent);
+            wf.recordPresent(frame, d.renderer->outputImage(), renderExtent);
             uiMs = millisecondsSince(uiStart);
             const bool lastFrame = screenshot && framesDone + 1 >= o.screenshotFrames;
             if (lastFrame) TESSERA_CHECK(wf.recordScreenshot(frame));

@@ -109,6 +109,12 @@ PanelActions drawDebugPanel(const PanelInput& input, PanelState& state) {
         ImGui::Text("%.1f FPS  (%.2f ms)", input.frameTimes->fps(), input.frameTimes->meanMs());
         input.frameTimes->draw("##frametimes");
     }
+    if (input.dynamicResolution) {
+        ImGui::Text("resolution %.0f%% (%dx%d), %s %.0f FPS", 100 * input.resolutionScale, input.renderWidth,
+                    input.renderHeight, input.refining ? "still: refining; target" : "holding", input.targetFps);
+    } else if (input.renderWidth > 0) {
+        ImGui::Text("resolution 100%% (%dx%d)", input.renderWidth, input.renderHeight);
+    }
     if (ImGui::CollapsingHeader("Time per pass", ImGuiTreeNodeFlags_DefaultOpen)) passTimes(input);
     if (ImGui::CollapsingHeader("Superpixels drawn", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (size_t l = 0; l < kLabelNames.size(); ++l) {

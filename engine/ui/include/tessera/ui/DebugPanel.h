@@ -25,6 +25,12 @@ struct PanelInput {
     double hostCpuMs = -1;  // the render thread's CPU time for the previous frame (-1: unknown)
     Eigen::Vector3d cameraPosition = Eigen::Vector3d::Zero();
     double moveSpeed = 1;
+    // Dynamic resolution: the scale of this frame (1: the window's size), the rate it holds.
+    double resolutionScale = 1;
+    bool dynamicResolution = false;
+    bool refining = false;  // the camera stopped: refining to full resolution
+    double targetFps = 0;
+    int renderWidth = 0, renderHeight = 0;
     // Camera path state.
     bool recording = false;
     bool playing = false;
