@@ -43,7 +43,7 @@ Status checkCameraSize(const colmap::Camera& camera, const ImportOptions& option
         return makeError("the camera claims {}x{} pixels", camera.width, camera.height);
     const uint64_t pixels = camera.width * camera.height;
     if (pixels > options.maxImagePixels)
-        return makeError("the camera is {}x{} ({:.0f} megapixels), above the limit of {:.0f} "
+        return makeError("the camera is {}x{} ({:.3g} megapixels), above the limit of {:.3g} "
                          "megapixels per image: raise it with --max-image-pixels (--max-size "
                          "then bakes the photos downscaled)",
                          camera.width, camera.height, double(pixels) / 1e6,

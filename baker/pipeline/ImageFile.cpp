@@ -165,7 +165,7 @@ Result<cv::Mat> decodeColourImage(std::span<const std::byte> bytes, const std::s
     TESSERA_TRY(const ImageHeader header, readImageHeader(bytes, where));
     if (!header.format.empty()) {
         if (header.pixels() > expect.maxPixels)
-            return makeError("{}: image is {}x{} ({:.0f} megapixels), above the limit of {:.0f} "
+            return makeError("{}: image is {}x{} ({:.3g} megapixels), above the limit of {:.3g} "
                              "megapixels per image (--max-image-pixels raises it)",
                              where, header.width, header.height, double(header.pixels()) / 1e6,
                              double(expect.maxPixels) / 1e6);
@@ -195,7 +195,7 @@ Result<cv::Mat> decodeColourImage(std::span<const std::byte> bytes, const std::s
     {
         const uint64_t pixels = uint64_t(image.cols) * uint64_t(image.rows);
         if (pixels > expect.maxPixels)
-            return makeError("{}: image is {}x{}, above the limit of {:.0f} megapixels per image "
+            return makeError("{}: image is {}x{}, above the limit of {:.3g} megapixels per image "
                              "(--max-image-pixels raises it)",
                              where, image.cols, image.rows, double(expect.maxPixels) / 1e6);
         if ((expect.width && uint32_t(image.cols) != *expect.width) ||
