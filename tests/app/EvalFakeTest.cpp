@@ -100,10 +100,10 @@ TEST_F(EvalFake, JsonTableAndReportHoldTheKnownScores) {
         for (const char* file : {"held_out.png", "held_out_nofill.png"}) {
             const fs::path full = report / "full" / mode / file;
             ASSERT_TRUE(fs::exists(full)) << full;
-            const Png png = readPng(full);
-            EXPECT_EQ(png.width, 80) << full;
-            EXPECT_EQ(png.height, 60) << full;
-            EXPECT_EQ(png.rgba, render.pixels) << full;  // the fake renders every mode alike
+            const Png written = readPng(full);
+            EXPECT_EQ(written.width, 80) << full;
+            EXPECT_EQ(written.height, 60) << full;
+            EXPECT_EQ(written.rgba, render.pixels) << full;  // the fake renders every mode alike
         }
     const Png sheet = readPng(report / "sheet_00_held_out.png");
     EXPECT_GT(sheet.width, 4 * 80);  // four tiles a row
