@@ -35,6 +35,11 @@ function(tessera_add_test name)
   set(label "")
   if(name IN_LIST TESSERA_SANITIZER_SUITES)
     set(label LABELS sanitize)
+    if(TESSERA_SANITIZE)
+      # The run under ASan + UBSan: tests that compare one computation over a matrix of
+      # settings run a reduced one there (support/SanitizerRun.h); the Release run, all.
+      list(APPEND label ENVIRONMENT TESSERA_SANITIZER_RUN=1)
+    endif()
     add_dependencies(tessera-sanitizer-suites ${name})
   endif()
   if(ARG_WHOLE)

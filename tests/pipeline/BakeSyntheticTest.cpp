@@ -4,6 +4,7 @@
 
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
+#include "support/SanitizerRun.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"
@@ -100,7 +101,11 @@ TEST(BakeSynthetic, SlantedPlanesArePlanFoliageAndGlossyAreNot) {
     EXPECT_GT(static_cast<double>(planar) / all, 0.6);
 }
 
+// A comparison over thread counts: in the Release suite only (support/SanitizerRun.h); the
+// run under the sanitizers bakes this capture once, with every thread.
 TEST(BakeSynthetic, ByteIdenticalWhateverTheThreadCount) {
+    if (tessera::test::sanitizerRun())
+        GTEST_SKIP() << "under the sanitizers: the bake with every thread only; the Release suite compares";
     const Baked& b = bakedSynthetic();
     fs::path one = pipeline_test::scratch("bake-threads") / "one.tpk";
     {

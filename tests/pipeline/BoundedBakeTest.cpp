@@ -3,12 +3,19 @@
 // over every view, all of them in memory, then one package (referenceBake below, that
 // pipeline as it was). Whatever the memory budget (down to one byte: every view dropped
 // as soon as it may be, and computed again when needed) and the thread count.
+//
+// Under the sanitizers (support/SanitizerRun.h) the matrix is reduced to the cases that take
+// distinct paths through the bake: a one-byte budget with 2 threads (views dropped and
+// recomputed while others are computed in parallel) and a budget of four views (dropped by
+// the budget, not at once); the default budget is the synthetic bake of test_bake. The
+// Release suite runs every case.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
 #include "pipeline/Pack.h"
+#include "support/SanitizerRun.h"
 #include "tessera/core/FileIO.h"
 
 namespace fs = std::filesystem;
@@ -92,8 +99,13 @@ TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
         uint64_t budget;
         int threads;
     };
+    std::vector<Case> cases{{0, 2}, {1, 1}, {1, 2}, {0, 1}};
+    if (tessera::test::sanitizerRun()) {
+        cases = {{1, 2}};
+        std::cout << "under the sanitizers: budgets 1 (2 threads) and four views only; the Release suite runs all\n";
+    }
     uint64_t largest = 0;
-    for (const Case c : {Case{0, 2}, Case{1, 1}, Case{1, 2}, Case{0, 1}}) {
+    for (const Case c : cases) {
         tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(c.threads));
         BakeRun run;
         run.memoryBudget = c.budget;
@@ -108,6 +120,7 @@ TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
             // plus the encoded views waiting for the package.
             EXPECT_GE(report->computations, 10u);
             EXPECT_LE(report->peakResidentBytes, 3 * report->largestViewBytes + (1u << 20));
+            if (largest == 0) largest = report->largestViewBytes;  // when no unbounded case runs
         } else {
             EXPECT_EQ(report->recomputed, 0u);
             EXPECT_EQ(report->computations, 10u);

@@ -1,13 +1,15 @@
 // `tessera-bake bake --shard I/N` and `tessera-bake merge` on a tiny synthetic street (8
 // views, 240x160): the merged package is byte-identical to the single bake for N = 1, 2, 3
 // and 7, whatever --threads each task used; merge refuses what is not one whole bake,
-// naming the file, and writes nothing.
+// naming the file, and writes nothing. Each set of shards is baked once and shared by the
+// tests that read it.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -102,6 +104,16 @@ std::vector<fs::path> bakeShards(const fs::path& capture, const fs::path& dir, i
     return parts;
 }
 
+// The fixture capture's shards of N with kOptions, baked once per process and shared by the
+// tests that only read them (merged, verified, refused in combinations), in shard/nN/.
+const std::vector<fs::path>& fixtureShards(int count) {
+    static std::map<int, std::vector<fs::path>> baked;
+    auto it = baked.find(count);
+    if (it == baked.end())
+        it = baked.emplace(count, bakeShards(fixture().capture, scratch("n" + std::to_string(count)), count)).first;
+    return it->second;
+}
+
 std::string joined(const std::vector<fs::path>& paths) {
     std::string out;
     for (const auto& p : paths) {
@@ -126,11 +138,10 @@ TEST(ShardMerge, MergedShardsAreByteIdenticalToTheSingleBake) {
     const auto expected = bytesOf(f.single);
     ASSERT_FALSE(expected.empty());
     for (int count : {1, 2, 3, 7}) {
-        const fs::path dir = scratch("n" + std::to_string(count));
-        const auto parts = bakeShards(f.capture, dir, count);
+        const auto& parts = fixtureShards(count);
         // Given in reverse: merge orders them by their shard index, not by argument order.
         std::vector<fs::path> reversed(parts.rbegin(), parts.rend());
-        const fs::path merged = dir / "merged.tpk";
+        const fs::path merged = parts[0].parent_path() / "merged.tpk";
         const ToolRun run = bakeTool("merge" + joined(reversed) + " --out " + merged.string());
         ASSERT_EQ(run.exitCode, 0) << run.output;
         EXPECT_TRUE(bytesOf(merged) == expected) << "N = " << count << ": merged package differs from the single bake";
@@ -150,9 +161,7 @@ TEST(ShardMerge, DefaultNeighboursToo) {
 
 // A shard is a package of the same format that verifies on its own: its views only.
 TEST(ShardMerge, AShardIsAValidPackageOfItsViews) {
-    const Fixture& f = fixture();
-    const fs::path dir = scratch("valid");
-    const auto parts = bakeShards(f.capture, dir, 3);
+    const auto& parts = fixtureShards(3);
     uint32_t views = 0;
     for (const auto& part : parts) {
         auto reader = tessera::format::PackageReader::open(part);
@@ -171,7 +180,7 @@ TEST(ShardMerge, AShardIsAValidPackageOfItsViews) {
 TEST(ShardMerge, RefusesWhatIsNotOneWholeBake) {
     const Fixture& f = fixture();
     const fs::path dir = scratch("refusals");
-    const auto parts = bakeShards(f.capture, dir, 3);
+    const auto& parts = fixtureShards(3);
     const fs::path out = dir / "merged.tpk";
 
     expectRefused(bakeTool("merge " + parts[0].string() + " " + parts[2].string() + " --out " + out.string()), out,
@@ -183,7 +192,7 @@ TEST(ShardMerge, RefusesWhatIsNotOneWholeBake) {
 
     // Another shard count, other options, another capture.
     const fs::path other = scratch("refusals-other");
-    const auto halves = bakeShards(f.capture, other, 2);
+    const auto& halves = fixtureShards(2);
     expectRefused(bakeTool("merge " + parts[0].string() + " " + halves[1].string() + " --out " + out.string()), out,
                   {halves[1].string(), "shard 1 of 2", "different sharded bakes"});
     const fs::path sigma = other / "sigma.tpk";
