@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 #include <opencv2/core/utility.hpp>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <memory>
@@ -20,11 +21,20 @@ std::string accuracyText(const densify::DepthAccuracy& a) {
                        a.medianRelativeError, 100 * a.within1Percent, 100 * a.completeness);
 }
 
+std::string megabytes(uint64_t bytes) { return fmt::format("{:.1f} MB", static_cast<double>(bytes) / 1e6); }
+
+uint64_t peakRssBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // Linux: kilobytes
+}
+
 }  // namespace
 
 Command registerDensifyCommand(CLI::App& root) {
     auto o = std::make_shared<densify::DensifyOptions>();
     auto threads = std::make_shared<int>(0);
+    auto budget = std::make_shared<std::string>();
     CLI::App* app = root.add_subcommand(
         "densify",
         "Quasi-dense points with visibility from a calibrated capture (CPU plane-sweep stereo) "
@@ -54,7 +64,13 @@ Command registerDensifyCommand(CLI::App& root) {
         ->capture_default_str();
     app->add_option("--step", o->fusion.step, "One point per STEP x STEP working pixels at most")
         ->capture_default_str();
-    app->add_option("--threads", *threads, "Worker threads (0: all cores)")->capture_default_str();
+    app->add_option("--threads", *threads, "Worker threads (0: all cores); the points do not depend on it")
+        ->capture_default_str();
+    app->add_option("--memory-budget", *budget,
+                    "View data (images, depth maps) kept in memory at most, in bytes (suffixes K, M, G, T: "
+                    "powers of 1024; default: half the machine's RAM); over it, what is needed last is dropped "
+                    "and computed again when needed. The points do not depend on it")
+        ->type_name("BYTES");
     auto shard = std::make_shared<std::string>();
     app->add_option("--shard", *shard,
                     "Compute only shard I of N (0-based, I/N) of the depth maps, into "
@@ -65,7 +81,10 @@ Command registerDensifyCommand(CLI::App& root) {
                   "densify writes (byte for byte)")
         ->group("Sharded (a cluster)");
     return Command{
-        app, [o, threads, shard]() -> Status {
+        app, [o, threads, shard, budget]() -> Status {
+            if (!budget->empty()) {
+                TESSERA_TRY(o->memoryBudget, parseByteSize(*budget, "--memory-budget"));
+            }
             if (!shard->empty()) {
                 if (o->fuse) return makeError("--shard and --fuse are two steps: give one");
                 TESSERA_TRY(o->shard, parseShardSpec(*shard));
@@ -98,6 +117,10 @@ Command registerDensifyCommand(CLI::App& root) {
             // Views run in parallel; OpenCV's own threads inside each would only contend.
             cv::setNumThreads(1);
             TESSERA_TRY(densify::DensifySummary s, densify::runDensify(*o));
+            logInfo("densify: memory: budget {}, at most {} of view data resident ({} of it depth maps; one "
+                    "view {}), peak RSS {}; {} depth maps {}, {} computed again after a drop",
+                    megabytes(s.memoryBudget), megabytes(s.peakResidentBytes), megabytes(s.peakDepthMapBytes),
+                    megabytes(s.largestViewBytes), megabytes(peakRssBytes()), s.sweeps, o->fuse ? "read" : "swept", s.recomputed);
             if (o->shard) {
                 logInfo("densify: shard {}/{}: depth maps of its {} of {} views in {} ({:.1f} s)", o->shard->index,
                         o->shard->count, s.shardViews, s.views, s.written.string(), s.seconds);

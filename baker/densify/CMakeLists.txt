@@ -1,5 +1,5 @@
 # CPU densification: plane-sweep depth maps (ZNCC), geometric consistency, fusion into
-# points with visibility (dense/points.ply + .vis).
+# points with visibility (dense/points.ply + .vis), streaming over the views.
 target_sources(tessera_baker_lib PRIVATE
   NeighbourSelection.cpp
   PlaneSweep.cpp
@@ -8,5 +8,7 @@ target_sources(tessera_baker_lib PRIVATE
   DenseCloudWriter.cpp
   DepthAccuracy.cpp
   DepthMapFile.cpp
+  DensifySchedule.cpp
+  ViewStream.cpp
   Densify.cpp
 )

@@ -31,23 +31,28 @@ std::vector<Agreement> agreeingViews(const std::vector<StereoView>& views,
     return out;
 }
 
+DepthMap filterView(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps, size_t v,
+                    const ConsistencyOptions& options) {
+    DepthMap out;
+    out.depth = maps[v].depth.clone();
+    out.score = maps[v].score.clone();
+    for (int y = 0; y < maps[v].depth.rows; ++y)
+        for (int x = 0; x < maps[v].depth.cols; ++x) {
+            if (maps[v].depth.at<float>(y, x) <= 0) continue;
+            if (agreeingViews(views, maps, v, x, y, options).size() <
+                static_cast<size_t>(options.minConsistentViews)) {
+                out.depth.at<float>(y, x) = 0;
+                out.score.at<float>(y, x) = 0;
+            }
+        }
+    return out;
+}
+
 std::vector<DepthMap> filterConsistent(const std::vector<StereoView>& views,
                                        const std::vector<DepthMap>& maps,
                                        const ConsistencyOptions& options) {
     std::vector<DepthMap> out(maps.size());
-    tbb::parallel_for(size_t{0}, maps.size(), [&](size_t v) {
-        out[v].depth = maps[v].depth.clone();
-        out[v].score = maps[v].score.clone();
-        for (int y = 0; y < maps[v].depth.rows; ++y)
-            for (int x = 0; x < maps[v].depth.cols; ++x) {
-                if (maps[v].depth.at<float>(y, x) <= 0) continue;
-                if (agreeingViews(views, maps, v, x, y, options).size() <
-                    static_cast<size_t>(options.minConsistentViews)) {
-                    out[v].depth.at<float>(y, x) = 0;
-                    out[v].score.at<float>(y, x) = 0;
-                }
-            }
-    });
+    tbb::parallel_for(size_t{0}, maps.size(), [&](size_t v) { out[v] = filterView(views, maps, v, options); });
     return out;
 }
 

@@ -26,8 +26,14 @@ std::vector<Agreement> agreeingViews(const std::vector<StereoView>& views,
                                      const std::vector<DepthMap>& maps, size_t ref, int x, int y,
                                      const ConsistencyOptions& options);
 
-// Clears the depths of every map that fewer than minConsistentViews neighbours agree with.
-// Reads the unfiltered maps, so the result does not depend on the view order.
+// views[v]'s map with the depths cleared that fewer than minConsistentViews neighbours agree
+// with. Reads maps[v] and its neighbours' maps (the others may be empty: a streaming caller
+// keeps only those).
+DepthMap filterView(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps, size_t v,
+                    const ConsistencyOptions& options);
+
+// filterView over every map. Reads the unfiltered maps, so the result does not depend on the
+// view order.
 std::vector<DepthMap> filterConsistent(const std::vector<StereoView>& views,
                                        const std::vector<DepthMap>& maps,
                                        const ConsistencyOptions& options);

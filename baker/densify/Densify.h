@@ -2,7 +2,9 @@
 // `tessera-bake densify`: quasi-dense points with visibility from a calibrated capture, on
 // the CPU. Each view gets a plane-sweep depth map against its best neighbours; depths that
 // other views do not confirm are dropped; the rest is fused into points with visibility
-// lists and written to CAPTURE/dense/points.ply (+ .vis), which the bake imports.
+// lists and written to CAPTURE/dense/points.ply (+ .vis), which the bake imports. The views
+// stream (ViewStream.h): a view's image and maps are resident only while a view that reads
+// them is still to be done, within a memory budget.
 
 #include <filesystem>
 #include <optional>
@@ -36,6 +38,12 @@ struct DensifyOptions {
     // byte. The views are cut into shards as the bake's are (pipeline/SpatialOrder.h).
     std::optional<baker::ShardSpec> shard;
     bool fuse = false;
+    // Bytes of view data (images, depth maps) kept resident at most (0: half the machine's
+    // RAM, as the bake's); over it, what is needed last is dropped and computed again when
+    // needed. The points do not depend on it, nor on the thread count.
+    uint64_t memoryBudget = 0;
+    // Views fused per step at most (0: four per worker thread): what is computed in parallel.
+    size_t blockViews = 0;
 };
 
 struct DensifySummary {
@@ -52,6 +60,15 @@ struct DensifySummary {
     std::optional<DepthAccuracy> filteredAccuracy;  // and after
     std::filesystem::path written;  // the PLY; a shard's depth map folder
     size_t shardViews = 0;          // a shard's own views
+    // Memory: the budget, the most view data resident at once (images, depth maps, fusion
+    // masks) and of it the depth maps, one view's worth, the maps swept (or read) and of
+    // those computed again after a drop over the budget.
+    uint64_t memoryBudget = 0;
+    uint64_t peakResidentBytes = 0;
+    uint64_t peakDepthMapBytes = 0;
+    uint64_t largestViewBytes = 0;
+    size_t sweeps = 0;
+    size_t recomputed = 0;
 };
 
 Result<DensifySummary> runDensify(const DensifyOptions& options);

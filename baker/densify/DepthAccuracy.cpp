@@ -52,23 +52,33 @@ DepthAccuracy compareDepth(const cv::Mat& estimate, const cv::Mat& truth) {
     return summarise(t);
 }
 
+Status AccuracyTally::add(const StereoView& view, const cv::Mat& depth) {
+    const std::filesystem::path file = m_dir / (std::filesystem::path(view.name).stem().string() + ".tiff");
+    if (!std::filesystem::exists(file)) return {};
+    const cv::Mat truth = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    if (truth.empty() || truth.type() != CV_32FC1) return makeError("{}: not a 32-bit float depth image", file.string());
+    Tally t{std::move(m_errors), m_surface};
+    tally(depth, truth, t);
+    m_errors = std::move(t.errors);
+    m_surface = t.surface;
+    m_any = true;
+    return {};
+}
+
+std::optional<DepthAccuracy> AccuracyTally::result() {
+    if (!m_any) return std::nullopt;
+    Tally t{std::move(m_errors), m_surface};
+    const DepthAccuracy a = summarise(t);
+    m_errors = std::move(t.errors);
+    return a;
+}
+
 Result<std::optional<DepthAccuracy>> compareWithGroundTruth(const std::filesystem::path& gtDepthDir,
                                                             const std::vector<StereoView>& views,
                                                             const std::vector<DepthMap>& maps) {
-    Tally t;
-    bool any = false;
-    for (size_t v = 0; v < views.size(); ++v) {
-        const std::filesystem::path file =
-            gtDepthDir / (std::filesystem::path(views[v].name).stem().string() + ".tiff");
-        if (!std::filesystem::exists(file)) continue;
-        const cv::Mat truth = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-        if (truth.empty() || truth.type() != CV_32FC1)
-            return makeError("{}: not a 32-bit float depth image", file.string());
-        tally(maps[v].depth, truth, t);
-        any = true;
-    }
-    if (!any) return std::optional<DepthAccuracy>{};
-    return std::optional<DepthAccuracy>{summarise(t)};
+    AccuracyTally tally(gtDepthDir);
+    for (size_t v = 0; v < views.size(); ++v) TESSERA_CHECK(tally.add(views[v], maps[v].depth));
+    return tally.result();
 }
 
 }  // namespace tessera::densify

@@ -23,6 +23,24 @@ struct DepthAccuracy {
 // Compares one map with a ground-truth depth image (resized to the map by nearest sampling).
 DepthAccuracy compareDepth(const cv::Mat& estimate, const cv::Mat& truth);
 
+// The same over views given one at a time, in any order (a streaming densify drops each map
+// after adding it): what it keeps is the error of each estimated pixel, 4 bytes.
+class AccuracyTally {
+public:
+    explicit AccuracyTally(std::filesystem::path gtDepthDir) : m_dir(std::move(gtDepthDir)) {}
+    // Adds views[v]'s map if its ground truth exists; errors name a ground truth that is not
+    // a float depth image.
+    Status add(const StereoView& view, const cv::Mat& depth);
+    // nullopt when no view added had a ground truth.
+    std::optional<DepthAccuracy> result();
+
+private:
+    std::filesystem::path m_dir;
+    std::vector<float> m_errors;
+    size_t m_surface = 0;
+    bool m_any = false;
+};
+
 // Over every view whose ground truth exists in `gtDepthDir`; nullopt when none does.
 Result<std::optional<DepthAccuracy>> compareWithGroundTruth(
     const std::filesystem::path& gtDepthDir, const std::vector<StereoView>& views,

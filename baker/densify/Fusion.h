@@ -29,6 +29,14 @@ struct FusionResult {
     std::vector<float> reprojectionErrors;
 };
 
+// Fuses view v's map (one step of fuseDepthMaps, which fuses the views in index order), for
+// a caller that streams over the views: maps[v] and its neighbours' maps must be there
+// (the others may be empty), used[v] and the used mask of every neighbour not fused yet
+// allocated (zeros, CV_8UC1 of the map's size, when first allocated). The used mask of a
+// view fused already is empty or not: nothing reads it again, an empty one is not written.
+void fuseView(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps, std::vector<cv::Mat>& used,
+              size_t v, const ConsistencyOptions& consistency, const FusionOptions& options, FusionResult& result);
+
 FusionResult fuseDepthMaps(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps,
                            const ConsistencyOptions& consistency, const FusionOptions& options);
 

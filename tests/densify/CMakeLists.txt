@@ -1,3 +1,3 @@
 tessera_add_test(test_densify WHOLE
-  SOURCES DensifyTest.cpp ShardedDensifyTest.cpp
+  SOURCES DensifyTest.cpp ShardedDensifyTest.cpp StreamingDensifyTest.cpp
   LIBS tessera::baker)
