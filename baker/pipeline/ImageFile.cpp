@@ -58,13 +58,14 @@ void jpegMessage(j_common_ptr cinfo, int level) {
     if (level < 0 && cinfo->err->msg_code != JWRN_EXTRANEOUS_DATA) jpegFail(cinfo);
 }
 
-// Decodes every scan line (the cheapest way: luminance only, fast IDCT, no upsampling) to
-// find out whether libjpeg reads the whole image without complaint. Returns an empty string
-// when it does, else libjpeg's message.
-std::string checkJpegDecodes(std::span<const std::byte> bytes) {
+// Sets up a decompressor on `bytes` with the errors above, reads the JPEG's header and hands
+// the decompressor to `read`. Returns libjpeg's message if it failed anywhere (in the header
+// or in `read`), else an empty string. A failure longjmps back here out of `read`, so `read`
+// must own no object with a destructor (keep buffers in the caller).
+template <class Read>
+std::string withJpegHeader(std::span<const std::byte> bytes, Read&& read) {
     jpeg_decompress_struct cinfo{};
     JpegErrors errors{};
-    std::vector<JSAMPLE> row;
     cinfo.err = jpeg_std_error(&errors.manager);
     errors.manager.error_exit = jpegFail;
     errors.manager.emit_message = jpegMessage;
@@ -76,42 +77,39 @@ std::string checkJpegDecodes(std::span<const std::byte> bytes) {
     jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()),
                  static_cast<unsigned long>(bytes.size()));
     jpeg_read_header(&cinfo, TRUE);
-    if (cinfo.jpeg_color_space == JCS_YCbCr || cinfo.jpeg_color_space == JCS_GRAYSCALE)
-        cinfo.out_color_space = JCS_GRAYSCALE;
-    cinfo.dct_method = JDCT_IFAST;
-    cinfo.do_fancy_upsampling = FALSE;
-    jpeg_start_decompress(&cinfo);
-    row.resize(size_t{cinfo.output_width} * size_t(cinfo.output_components));
-    JSAMPROW rows[1] = {row.data()};
-    while (cinfo.output_scanline < cinfo.output_height) jpeg_read_scanlines(&cinfo, rows, 1);
-    jpeg_finish_decompress(&cinfo);
+    read(cinfo);
     jpeg_destroy_decompress(&cinfo);
     return {};
+}
+
+// Decodes every scan line (the cheapest way: luminance only, fast IDCT, no upsampling) to
+// find out whether libjpeg reads the whole image without complaint. Returns an empty string
+// when it does, else libjpeg's message.
+std::string checkJpegDecodes(std::span<const std::byte> bytes) {
+    std::vector<JSAMPLE> row;  // here, not in the lambda: an error longjmps out of it
+    return withJpegHeader(bytes, [&row](jpeg_decompress_struct& cinfo) {
+        if (cinfo.jpeg_color_space == JCS_YCbCr || cinfo.jpeg_color_space == JCS_GRAYSCALE)
+            cinfo.out_color_space = JCS_GRAYSCALE;
+        cinfo.dct_method = JDCT_IFAST;
+        cinfo.do_fancy_upsampling = FALSE;
+        jpeg_start_decompress(&cinfo);
+        row.resize(size_t{cinfo.output_width} * size_t(cinfo.output_components));
+        JSAMPROW rows[1] = {row.data()};
+        while (cinfo.output_scanline < cinfo.output_height) jpeg_read_scanlines(&cinfo, rows, 1);
+        jpeg_finish_decompress(&cinfo);
+    });
 }
 
 // A JPEG's size and components from its frame header, read by libjpeg without decoding
 // (stb_image refuses to report sizes over 2^30 bytes of pixels, which is exactly what a bomb
 // claims). Empty message on success.
 std::string readJpegHeader(std::span<const std::byte> bytes, ImageHeader& header) {
-    jpeg_decompress_struct cinfo{};
-    JpegErrors errors{};
-    cinfo.err = jpeg_std_error(&errors.manager);
-    errors.manager.error_exit = jpegFail;
-    errors.manager.emit_message = jpegMessage;
-    if (setjmp(errors.jump) != 0) {
-        jpeg_destroy_decompress(&cinfo);
-        return errors.message;
-    }
-    jpeg_create_decompress(&cinfo);
-    jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()),
-                 static_cast<unsigned long>(bytes.size()));
-    jpeg_read_header(&cinfo, TRUE);
-    header.width = cinfo.image_width;
-    header.height = cinfo.image_height;
-    header.channels = cinfo.num_components;
-    header.sixteenBit = cinfo.data_precision > 8;
-    jpeg_destroy_decompress(&cinfo);
-    return {};
+    return withJpegHeader(bytes, [&header](const jpeg_decompress_struct& cinfo) {
+        header.width = cinfo.image_width;
+        header.height = cinfo.image_height;
+        header.channels = cinfo.num_components;
+        header.sixteenBit = cinfo.data_precision > 8;
+    });
 }
 
 // A PNG's size from its IHDR chunk, which the format requires to come first: 8 bytes of

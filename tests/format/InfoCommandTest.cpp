@@ -1,37 +1,19 @@
 // Runs the real `tessera-bake info` binary on a package and on a corrupt file.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "SamplePackage.h"
+#include "support/RunTool.h"
 #include "tessera/format/PackageReader.h"
 
 namespace {
 
-struct InfoRun {
-    int exitCode;
-    std::string output;  // stdout and stderr
-};
+using InfoRun = tessera::test::ToolRun;
 
-InfoRun runInfo(const std::string& arguments) {
-    const std::string command =
-        std::string(TESSERA_BIN_DIR "/tessera-bake info ") + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    EXPECT_NE(pipe, nullptr);
-    InfoRun run{-1, {}};
-    std::array<char, 4096> buffer;
-    size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        run.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
+InfoRun runInfo(const std::string& arguments) { return tessera::test::runBake("info " + arguments); }
 
 std::filesystem::path outputDir() {
     const std::filesystem::path dir = TESSERA_TEST_OUTPUT_DIR "/format-info";

@@ -1,38 +1,21 @@
 // The real `tessera-bake` binary on bad output paths and a capture it cannot bake: one error
 // line naming the path, exit status 1 (never a signal), and nothing written.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include <array>
-#include <cstdio>
-
 #include "PipelineTestUtil.h"
+#include "support/RunTool.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-    int exitCode = -1;  // -1: killed by a signal
-    std::string output;
-};
+using tessera::test::ToolRun;
 
-Run bake(const std::string& arguments) {
-    const std::string command = std::string(TESSERA_BIN_DIR "/tessera-bake ") + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    EXPECT_NE(pipe, nullptr);
-    Run run;
-    std::array<char, 4096> buffer;
-    size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
+ToolRun bake(const std::string& arguments) { return tessera::test::runBake(arguments); }
 
-void expectRefused(const Run& run, std::initializer_list<std::string> parts) {
+void expectRefused(const ToolRun& run, std::initializer_list<std::string> parts) {
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_EQ(run.output.rfind("error: ", 0), 0u) << run.output;
     for (const std::string& part : parts)

@@ -4,15 +4,13 @@
 // naming the file, and writes nothing. Each set of shards is baked once and shared by the
 // tests that read it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "support/RunTool.h"
 #include "synth/SynthCapture.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/format/PackageReader.h"
@@ -22,23 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct ToolRun {
-    int exitCode = -1;  // -1: killed by a signal
-    std::string output;
-};
+using tessera::test::ToolRun;
 
-ToolRun bakeTool(const std::string& arguments) {
-    const std::string command = std::string(TESSERA_BIN_DIR "/tessera-bake --quiet ") + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    EXPECT_NE(pipe, nullptr);
-    ToolRun run;
-    std::array<char, 4096> buffer;
-    size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
+ToolRun bakeTool(const std::string& arguments) { return tessera::test::runBake("--quiet " + arguments); }
 
 fs::path scratch(const std::string& name) {
     auto dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "shard" / name;
