@@ -118,9 +118,11 @@ Command registerDensifyCommand(CLI::App& root) {
             cv::setNumThreads(1);
             TESSERA_TRY(densify::DensifySummary s, densify::runDensify(*o));
             logInfo("densify: memory: budget {}, at most {} of view data resident ({} of it depth maps; one "
-                    "view {}), peak RSS {}; {} depth maps {}, {} computed again after a drop",
+                    "view {}), peak RSS {} ({} when the capture was imported); {} depth maps {}, {} maps computed again "
+                    "after a drop",
                     megabytes(s.memoryBudget), megabytes(s.peakResidentBytes), megabytes(s.peakDepthMapBytes),
-                    megabytes(s.largestViewBytes), megabytes(peakRssBytes()), s.sweeps, o->fuse ? "read" : "swept", s.recomputed);
+                    megabytes(s.largestViewBytes), megabytes(peakRssBytes()), megabytes(s.importRssBytes), s.sweeps,
+                    o->fuse ? "read" : "swept", s.recomputed);
             if (o->shard) {
                 logInfo("densify: shard {}/{}: depth maps of its {} of {} views in {} ({:.1f} s)", o->shard->index,
                         o->shard->count, s.shardViews, s.views, s.written.string(), s.seconds);
@@ -131,7 +133,7 @@ Command registerDensifyCommand(CLI::App& root) {
                     s.views, s.megapixels, s.sparsePoints, s.sparseObservations, s.densePoints,
                     s.denseObservations,
                     s.sparseObservations ? static_cast<double>(s.denseObservations) / s.sparseObservations : 0.0);
-            logInfo("densify: median reprojection error {:.3f} px; {:.1f} s ({:.1f} s plane sweep), "
+            logInfo("densify: median reprojection error {:.3f} px; {:.1f} s ({:.1f} s in the plane sweeps), "
                     "{:.1f} s per megapixel-image",
                     s.medianReprojectionError, s.seconds, s.sweepSeconds,
                     s.megapixels > 0 ? s.seconds / s.megapixels : 0.0);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -82,6 +83,11 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
     import.useDense = false;
     import.loadImages = false;  // each view's image is loaded when a sweep first needs it
     TESSERA_TRY(baker::Capture capture, baker::importCapture(options.capture, import));
+    {
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        summary.importRssBytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // Linux: kilobytes
+    }
 
     std::vector<StereoView> views(capture.views.size());
     SparseVisibility sparse;
@@ -153,8 +159,8 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         summary.sweeps = r.sweeps;
         summary.recomputed = r.recomputed;
     };
-    const auto sweepStart = std::chrono::steady_clock::now();
     if (options.shard) {
+        const auto sweepStart = std::chrono::steady_clock::now();
         const std::vector<size_t> todo = shardViews(views, *options.shard);
         TESSERA_TRY(size_t kept, stream.sweepShard(todo));
         if (kept > 0) logInfo("densify: {} of the shard's {} depth maps were already there: kept", kept, todo.size());
@@ -166,7 +172,7 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         return summary;
     }
     TESSERA_TRY(const FusionResult fused, stream.fuseAll());
-    summary.sweepSeconds = secondsSince(sweepStart);
+    summary.sweepSeconds = stream.report().sweepSeconds;
     takeReport();
     summary.densePoints = fused.points.size();
     summary.denseObservations = fused.reprojectionErrors.size();

@@ -62,13 +62,14 @@ struct DensifySummary {
     size_t shardViews = 0;          // a shard's own views
     // Memory: the budget, the most view data resident at once (images, depth maps, fusion
     // masks) and of it the depth maps, one view's worth, the maps swept (or read) and of
-    // those computed again after a drop over the budget.
+    // those computed again after a drop over the budget (raw or filtered).
     uint64_t memoryBudget = 0;
     uint64_t peakResidentBytes = 0;
     uint64_t peakDepthMapBytes = 0;
     uint64_t largestViewBytes = 0;
     size_t sweeps = 0;
     size_t recomputed = 0;
+    uint64_t importRssBytes = 0;  // the process's peak resident set when the capture is imported
 };
 
 Result<DensifySummary> runDensify(const DensifyOptions& options);

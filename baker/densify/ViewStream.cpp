@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <tuple>
 
@@ -193,6 +194,7 @@ uint64_t ViewStream::depthMapKey(size_t v) const {
 }
 
 Status ViewStream::computeRaw(const std::vector<size_t>& views) {
+    const auto start = std::chrono::steady_clock::now();
     std::vector<std::optional<Error>> errors(views.size());
     tbb::parallel_for(size_t{0}, views.size(), [&](size_t i) {
         const size_t v = views[i];
@@ -205,6 +207,7 @@ Status ViewStream::computeRaw(const std::vector<size_t>& views) {
             m_raw[v] = sweepDepth(m_views, v, m_options.sweep);
         }
     });
+    m_report.sweepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     TESSERA_CHECK(firstError(errors));
     for (size_t v : views) {
         ++m_report.sweeps;

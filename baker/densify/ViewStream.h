@@ -28,6 +28,7 @@ struct StreamReport {
     size_t sweeps = 0;               // raw maps swept (or read back, for --fuse)
     size_t recomputed = 0;           // raw or filtered maps computed again after a drop
     size_t imageLoads = 0;
+    double sweepSeconds = 0;         // in the sweeps (or reads) of the raw maps
 };
 
 class ViewStream {

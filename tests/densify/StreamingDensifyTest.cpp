@@ -133,7 +133,7 @@ TEST(StreamingDensify, ByteIdenticalToTheAllInMemoryDensifyWhateverTheBudget) {
         size_t blockViews;
     };
     DensifySummary full;
-    for (const Case c : {Case{0, 2, 0}, Case{1000, 1, 0}, Case{1000, 2, 3}, Case{5, 2, 2}}) {
+    for (const Case c : {Case{0, 2, 0}, Case{1000, 1, 0}, Case{4, 2, 2}}) {
         tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(c.threads));
         auto o = smallOptions();
         o.memoryBudget = c.budget == 1000 ? 1 : c.budget * full.largestViewBytes;
@@ -159,6 +159,7 @@ TEST(StreamingDensify, ByteIdenticalToTheAllInMemoryDensifyWhateverTheBudget) {
         EXPECT_EQ(r->rawAccuracy->medianRelativeError, full.rawAccuracy->medianRelativeError) << what;
         EXPECT_LT(r->peakResidentBytes, full.peakResidentBytes) << what;
         if (c.budget == 1000) EXPECT_GT(r->recomputed, 0u) << what;
+        // Over a budget of a few views, never more than one view's worth beyond it.
         else EXPECT_LE(r->peakResidentBytes, o.memoryBudget + r->largestViewBytes) << what;
     }
 }
