@@ -15,7 +15,8 @@ layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLay
 layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
 layout(location = 0) out vec4 outColour;
 
-const vec3 kTint[3] = vec3[3](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95));
+const vec3 kTint[4] = vec3[4](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95),
+                              vec3(0.15, 0.7, 0.3));
 
 // ibr::blendPenalty: the angle between the rays from `point` to the input and the novel
 // centre, plus resolutionWeight * max(0, di - dn) / di, written as 1 - dn / di with one
@@ -102,7 +103,7 @@ vec4 blendPixel(ivec2 p) {
                w.w * colour[3].rgb;
     int bestLayer = rank.y == 0 ? 1 : rank.z == 0 ? 2 : rank.w == 0 ? 3 : 0;
     if (frame.blend.w > 0.5) {
-        int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 2);
+        int label = clamp(int(colour[bestLayer].a * 4.0 + 0.5) - 1, 0, 3);
         rgb = mix(rgb, kTint[label], 0.6);
     }
     return vec4(rgb, 1.0);

@@ -18,12 +18,13 @@ namespace tessera::baker {
 
 namespace {
 
-Result<std::array<double, 3>> parsePrior(const std::string& text) {
-    std::array<double, 3> prior{};
+Result<std::array<double, kLabelCount>> parsePrior(const std::string& text) {
+    std::array<double, kLabelCount> prior{};
     std::stringstream in(text);
     std::string item;
-    for (size_t i = 0; i < 3; ++i) {
-        if (!std::getline(in, item, ',')) return makeError("--prior: expected three numbers, got '{}'", text);
+    for (size_t i = 0; i < prior.size(); ++i) {
+        if (!std::getline(in, item, ','))
+            return makeError("--prior: expected four numbers (FPLAN,PLAN,SWARP,MESH), got '{}'", text);
         try {
             prior[i] = std::stod(item);
         } catch (...) {
@@ -31,7 +32,8 @@ Result<std::array<double, 3>> parsePrior(const std::string& text) {
         }
         if (!(prior[i] >= 0)) return makeError("--prior: values must be >= 0");
     }
-    if (prior[0] + prior[1] + prior[2] <= 0) return makeError("--prior: values must not all be 0");
+    if (std::getline(in, item)) return makeError("--prior: expected four numbers (FPLAN,PLAN,SWARP,MESH), got '{}'", text);
+    if (prior[0] + prior[1] + prior[2] + prior[3] <= 0) return makeError("--prior: values must not all be 0");
     return prior;
 }
 
@@ -65,7 +67,8 @@ Command registerBakeCommand(CLI::App& root) {
     struct Options {
         std::string capture;
         std::string out;
-        std::string prior = "1,1,1";
+        std::string prior = "1,1,1,1";
+        bool noMesh = false;
         std::string slic = "slic";
         int threads = 0;
         bool noDense = false;
@@ -132,6 +135,12 @@ Command registerBakeCommand(CLI::App& root) {
         ->capture_default_str()->group(geo);
     app->add_option("--warp-similarity", b.geometry.warp.similarityWeight, "SWARP shape-preserving weight w_s")
         ->capture_default_str()->group(geo);
+    app->add_option("--mesh-cell", b.geometry.depthMesh.cellSize, "MESH grid cell size in pixels")
+        ->capture_default_str()->check(CLI::Range(1.0, 256.0))->group(geo);
+    app->add_option("--mesh-min-samples", b.geometry.depthMesh.minSamples,
+                    "MESH needs at least this many real points in the superpixel")
+        ->capture_default_str()->check(CLI::Range(3, 100000))->group(geo);
+    app->add_flag("--no-mesh", o->noMesh, "Offer only the paper's three methods (no MESH label)")->group(geo);
     auto* sel = "Selection (paper Eq. 10-13)";
     app->add_option("--sigma-geom", b.selection.likelihood.sigmaGeom, "Geometric sigma, pixels")
         ->capture_default_str()->group(sel);
@@ -140,7 +149,7 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--sigma-photo-planar", b.selection.likelihood.sigmaPhotoPlanar,
                     "Photometric sigma2 for FPLAN and PLAN (smaller: planar wins ties)")
         ->capture_default_str()->group(sel);
-    app->add_option("--prior", o->prior, "Prior p(l) for FPLAN,PLAN,SWARP")->capture_default_str()->group(sel);
+    app->add_option("--prior", o->prior, "Prior p(l) for FPLAN,PLAN,SWARP,MESH")->capture_default_str()->group(sel);
     app->add_option("--neighbours", b.selection.neighbours,
                     "Score against the K nearest views (0: all when <= 30 views, else 30)")
         ->capture_default_str()->group(sel);
@@ -150,6 +159,7 @@ Command registerBakeCommand(CLI::App& root) {
         BakeOptions options = o->bake;
         options.import.useDense = !o->noDense;
         TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o->prior));
+        options.geometry.meshEnabled = !o->noMesh;
         if (o->slic == "slic") options.superpixels.algorithm = SlicAlgorithm::Slic;
         else if (o->slic == "slico") options.superpixels.algorithm = SlicAlgorithm::Slico;
         else if (o->slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;

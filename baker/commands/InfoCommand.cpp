@@ -14,6 +14,7 @@
 #include "pipeline/LabelTable.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
+#include "tessera/format/LabelColours.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/format/PackageVerify.h"
 
@@ -22,7 +23,7 @@ namespace {
 
 using format::ChunkType;
 
-constexpr const char* kLabelNames[format::kLabelCount] = {"FPLAN", "PLAN", "SWARP"};
+using format::kLabelNames;
 
 Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
     nlohmann::json out;
@@ -52,7 +53,7 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
     out["total"] = {{"stored", totalStored}, {"raw", totalRaw}};
 
     out["views"] = nlohmann::json::array();
-    std::vector<std::array<uint64_t, 3>> labelCounts;
+    std::vector<std::array<uint64_t, format::kLabelCount>> labelCounts;
     for (uint32_t v = 0; v < reader.viewCount(); ++v) {
         TESSERA_TRY(const auto camera, reader.camera(v));
         nlohmann::json view = {{"index", v},
@@ -71,7 +72,7 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
                 shares[kLabelNames[l]] =
                     labels.empty() ? 0.0 : 100.0 * double(counts[l]) / double(labels.size());
             view["label_percent"] = shares;
-            labelCounts.push_back({counts[0], counts[1], counts[2]});
+            labelCounts.push_back(counts);
         }
         out["views"].push_back(view);
     }

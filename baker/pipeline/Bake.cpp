@@ -47,7 +47,10 @@ nlohmann::json BakeOptions::toJson() const {
           {"ransac_min_inliers", geometry.ransac.minInliers},
           {"max_grazing_deg", geometry.maxGrazingAngleDegrees},
           {"warp_cell", geometry.warpCellSize},
-          {"warp_similarity_weight", geometry.warp.similarityWeight}}},
+          {"warp_similarity_weight", geometry.warp.similarityWeight},
+          {"mesh", geometry.meshEnabled},
+          {"mesh_cell", geometry.depthMesh.cellSize},
+          {"mesh_min_samples", geometry.depthMesh.minSamples}}},
         {"selection",
          {{"sigma_geom", selection.likelihood.sigmaGeom},
           {"sigma_photo", selection.likelihood.sigmaPhoto},
@@ -365,9 +368,9 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     return report;
 }
 
-std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts) {
-    std::vector<std::array<uint64_t, 3>> wide;
-    for (const auto& c : counts) wide.push_back({c[0], c[1], c[2]});
+std::string formatLabelTable(const std::vector<std::array<uint32_t, kLabelCount>>& counts) {
+    std::vector<std::array<uint64_t, kLabelCount>> wide;
+    for (const auto& c : counts) wide.push_back({c[0], c[1], c[2], c[3]});
     return formatLabelTable(computeLabelTable(wide));
 }
 

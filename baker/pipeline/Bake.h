@@ -59,7 +59,7 @@ struct BakeReport {
     uint64_t packageBytes = 0;
     double megapixels = 0;  // input pixels baked, in millions
     // Per view: superpixels per label (FPLAN, PLAN, SWARP).
-    std::vector<std::array<uint32_t, 3>> labelCounts;
+    std::vector<std::array<uint32_t, kLabelCount>> labelCounts;  // per view, per label
     std::vector<std::string> viewNames;
     // Synthetic captures: labels against the ground-truth classes.
     std::optional<LabelConfusion> confusion;
@@ -87,7 +87,7 @@ Result<BakeReport> bakeCapture(const std::filesystem::path& capturePath,
                                const BakeRun& run = {});
 
 // "FPLAN 36.6 ± 5.8 %"-style table of a report (the paper's Table 1) and stage times.
-std::string formatLabelTable(const std::vector<std::array<uint32_t, 3>>& counts);
+std::string formatLabelTable(const std::vector<std::array<uint32_t, kLabelCount>>& counts);
 std::string formatStageTimes(const BakeReport& report);
 
 }  // namespace tessera::baker

@@ -68,6 +68,18 @@ void buildOne(const ibr::Camera& camera, const cv::Mat& labels, int id, const Su
         }
     }
 
+    // MESH from the real points only, and only where there are enough of them: per-pixel
+    // depth where the reconstruction supports it (synthetic depth is one value per source).
+    if (options.meshEnabled && samples.realCount >= options.depthMesh.minSamples) {
+        std::vector<Eigen::Vector2d> pixels;
+        std::vector<double> realDepths;
+        for (int k = 0; k < samples.realCount; ++k) {
+            pixels.push_back(samples.samples[static_cast<size_t>(k)].pixel);
+            realDepths.push_back(samples.samples[static_cast<size_t>(k)].depth);
+        }
+        geometry.depthGrid = ibr::fitDepthGrid(sp.x0, sp.y0, sp.x1, sp.y1, pixels, realDepths, options.depthMesh);
+    }
+
     if (!geometry.mesh.triangles.empty()) {
         std::vector<Eigen::Vector2d> sources;
         std::vector<double> weights;
@@ -107,6 +119,7 @@ Result<ViewGeometry> buildGeometry(const ibr::Camera& camera, const SuperpixelRe
     for (const auto& g : out.superpixels) {
         out.planes += g.hasPlane;
         out.warps += g.warp.has_value();
+        out.depthGrids += g.depthGrid.has_value();
         out.withoutDepth += !g.hasDepth;
     }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,7 +1,8 @@
 #pragma once
-// Stage 5 of the bake: the three rendering methods of every superpixel of one view (paper
+// Stage 5 of the bake: the rendering methods of every superpixel of one view (paper
 // section 4): FPLAN (fronto-parallel quad at the median sample depth), PLAN (RANSAC plane
-// of the real points, as a quad) and SWARP (a triangle mesh and its factored warp system).
+// of the real points, as a quad), SWARP (a triangle mesh and its factored warp system), and
+// MESH (a grid of per-pixel depths fitted to the real points, ibr/DepthMesh.h).
 // The maths is engine/ibr's, so the runtime draws exactly what the baker scores.
 
 #include <Eigen/Core>
@@ -14,6 +15,7 @@
 #include "stages/Superpixels.h"
 #include "tessera/core/Result.h"
 #include "tessera/ibr/Camera.h"
+#include "tessera/ibr/DepthMesh.h"
 #include "tessera/ibr/Plane.h"
 #include "tessera/ibr/Quad.h"
 #include "tessera/ibr/Warp.h"
@@ -29,6 +31,8 @@ struct GeometryOptions {
     double warpCellSize = 12;           // SWARP grid cell, pixels
     double syntheticSampleWeight = 0.5; // synthetic samples count less in the warp
     ibr::WarpOptions warp;
+    bool meshEnabled = true;            // MESH: per-pixel depth grids from the real samples
+    ibr::DepthGridOptions depthMesh;
 };
 
 // A superpixel's depth samples in one list (real first, then synthetic), with world points.
@@ -50,12 +54,13 @@ struct SuperpixelGeometry {
     double inlierRatio = 0;
     ibr::WarpMesh mesh;
     std::optional<ibr::WarpSystem> warp;
+    std::optional<ibr::DepthGrid> depthGrid;  // MESH
 };
 
 struct ViewGeometry {
     std::vector<SuperpixelSamples> samples;
     std::vector<SuperpixelGeometry> superpixels;
-    int planes = 0, warps = 0, withoutDepth = 0;
+    int planes = 0, warps = 0, depthGrids = 0, withoutDepth = 0;
     double seconds = 0;
 };
 

@@ -14,8 +14,8 @@ double LabelConfusion::fraction(int cls, Label label) const {
 }
 
 std::string LabelConfusion::format() const {
-    std::string out = fmt::format("{:<10}{:>8}{:>10}{:>10}{:>10}{:>16}\n", "class", "count", "FPLAN",
-                                  "PLAN", "SWARP", "FPLAN synth.");
+    std::string out = fmt::format("{:<10}{:>8}{:>10}{:>10}{:>10}{:>10}{:>16}\n", "class", "count", "FPLAN",
+                                  "PLAN", "SWARP", "MESH", "FPLAN synth.");
     for (int c = 0; c < kGroundTruthClassCount; ++c) {
         uint64_t total = 0;
         for (uint64_t n : counts[static_cast<size_t>(c)]) total += n;

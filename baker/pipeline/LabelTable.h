@@ -10,12 +10,12 @@
 namespace tessera::baker {
 
 struct LabelTable {
-    std::array<double, 3> meanPercent{};  // FPLAN, PLAN, SWARP
-    std::array<double, 3> sdPercent{};    // sample standard deviation over views
+    std::array<double, 4> meanPercent{};  // FPLAN, PLAN, SWARP, MESH
+    std::array<double, 4> sdPercent{};    // sample standard deviation over views
 };
 
-// counts: per view, superpixels per label (FPLAN, PLAN, SWARP).
-LabelTable computeLabelTable(const std::vector<std::array<uint64_t, 3>>& counts);
+// counts: per view, superpixels per label (FPLAN, PLAN, SWARP, MESH).
+LabelTable computeLabelTable(const std::vector<std::array<uint64_t, 4>>& counts);
 std::string formatLabelTable(const LabelTable& table);
 
 }  // namespace tessera::baker

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace tessera::baker {
 
@@ -39,9 +40,9 @@ double LabelPosterior::logPosterior(Label label) const {
 }
 
 Label LabelPosterior::best() const {
-    Label best = Label::FPlan;
+    Label best = kLabelsByCost[0];
     double bestValue = logPosterior(best);
-    for (Label l : {Label::Plan, Label::SWarp}) {
+    for (Label l : std::span(kLabelsByCost).subspan(1)) {
         const double v = logPosterior(l);
         if (v > bestValue) {
             best = l;

@@ -23,8 +23,8 @@ struct LikelihoodOptions {
     // Defaults chosen on the synthetic street against its ground-truth classes
     // (docs/selection-tuning.md).
     double sigmaPhotoPlanar = 0.02;
-    // Prior p(l) for FPLAN, PLAN, SWARP (normalised internally); uniform by default.
-    std::array<double, kLabelCount> prior{1.0, 1.0, 1.0};
+    // Prior p(l) for FPLAN, PLAN, SWARP, MESH (normalised internally); uniform by default.
+    std::array<double, kLabelCount> prior{1.0, 1.0, 1.0, 1.0};
 };
 
 // log N_sigma(x) of a normalised, zero-mean Gaussian: -log(sigma) - x^2 / (2 sigma^2) - log(2 pi)/2.
@@ -50,14 +50,14 @@ public:
     explicit LabelPosterior(const LikelihoodOptions& options) : m_options(options) {}
 
     void add(Label label, const ViewEvidence& evidence);
-    // A label that cannot be used at all (PLAN without a plane): p = 0.
+    // A label that cannot be used at all (PLAN without a plane, MESH without a grid): p = 0.
     void markImpossible(Label label) { m_impossible[labelIndex(label)] = true; }
 
     double logGeom(Label label) const { return m_logGeom[labelIndex(label)]; }
     double logPhoto(Label label) const { return m_logPhoto[labelIndex(label)]; }
     // log p(l | ...) up to a constant: -infinity for impossible labels.
     double logPosterior(Label label) const;
-    // argmax; ties go to the cheaper label (FPLAN < PLAN < SWARP).
+    // argmax; ties go to the cheaper label (kLabelsByCost: FPLAN < PLAN < MESH < SWARP).
     Label best() const;
 
 private:

@@ -102,6 +102,7 @@ Result<format::ViewContent> packView(const PackInput& input) {
     std::vector<uint8_t> labels;
     std::vector<format::DepthSample> samples;
     format::WarpMeshes meshes;
+    format::DepthMeshes depthMeshes;
     for (size_t i = 0; i < sp.superpixels.size(); ++i) {
         const Superpixel& s = sp.superpixels[i];
         const SuperpixelGeometry& g = geometry.superpixels[i];
@@ -128,7 +129,8 @@ Result<format::ViewContent> packView(const PackInput& input) {
             r.planQuad = quadCorners(g.planQuad);
             r.planInlierRatio = static_cast<float>(g.inlierRatio);
         }
-        for (size_t l = 0; l < 3; ++l)
+        static_assert(kLabelCount == format::kLabelCount, "the baker's labels are the package's");
+        for (size_t l = 0; l < format::kLabelCount; ++l)
             r.likelihood[l] = {finiteLog(d.logGeom[l]), finiteLog(d.logPhoto[l]), finiteLog(d.logPosterior[l])};
         records.push_back(r);
         labels.push_back(static_cast<uint8_t>(d.label));
@@ -157,6 +159,16 @@ Result<format::ViewContent> packView(const PackInput& input) {
                                             t[2] + range.firstVertex});
             meshes.ranges.push_back(range);
         }
+        // Every grid, whatever the label: mesh mode and the editor may draw any of them.
+        if (g.depthGrid) {
+            const ibr::DepthGrid& grid = *g.depthGrid;
+            depthMeshes.cellSize = static_cast<float>(grid.cellSize);
+            depthMeshes.meshes.push_back({static_cast<uint32_t>(i), static_cast<int32_t>(grid.origin.x()),
+                                          static_cast<int32_t>(grid.origin.y()), static_cast<uint32_t>(grid.cols),
+                                          static_cast<uint32_t>(grid.rows),
+                                          static_cast<uint32_t>(depthMeshes.depths.size())});
+            for (double z : grid.depth) depthMeshes.depths.push_back(static_cast<float>(z));
+        }
     }
     std::vector<format::LikelihoodTerm> terms;
     terms.reserve(selection.terms.size());
@@ -164,7 +176,7 @@ Result<format::ViewContent> packView(const PackInput& input) {
         format::LikelihoodTerm out{};
         out.superpixel = t.superpixel;
         out.targetView = t.targetView;
-        for (size_t l = 0; l < 3; ++l) {
+        for (size_t l = 0; l < format::kLabelCount; ++l) {
             out.logGeom[l] = finiteLog(t.logGeom[l]);
             out.logPhoto[l] = finiteLog(t.logPhoto[l]);
         }
@@ -175,6 +187,9 @@ Result<format::ViewContent> packView(const PackInput& input) {
     content.depthSamples = std::move(samples);
     content.warpMeshes = std::move(meshes);
     content.likelihoodTerms = std::move(terms);
+    // Always written (empty without grids, e.g. --no-mesh): the stream's TOC size is fixed.
+    if (depthMeshes.meshes.empty()) depthMeshes.cellSize = 1.0f;
+    content.depthMeshes = std::move(depthMeshes);
     return content;
 }
 

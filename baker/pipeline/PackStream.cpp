@@ -6,8 +6,9 @@ namespace tessera::baker {
 namespace {
 
 // packView() fills every optional of a view (camera, image, label map, superpixels,
-// labels, depth samples, warp meshes, likelihood terms): the TOC's size is known up front.
-constexpr uint32_t kChunksPerView = 8;
+// labels, depth samples, warp meshes, likelihood terms, depth meshes): the TOC's size is
+// known up front.
+constexpr uint32_t kChunksPerView = 9;
 
 }  // namespace
 

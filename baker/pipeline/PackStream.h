@@ -21,7 +21,7 @@ namespace tessera::baker {
 
 struct EncodedView {
     std::vector<format::EncodedChunk> chunks;
-    std::array<uint32_t, 3> labelCounts{};  // superpixels per label
+    std::array<uint32_t, kLabelCount> labelCounts{};  // superpixels per label
     uint64_t bytes() const;
 };
 

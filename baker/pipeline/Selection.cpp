@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "tessera/core/Progress.h"
+#include "tessera/ibr/DepthMesh.h"
 #include "tessera/ibr/Quad.h"
 #include "tessera/ibr/WarpPlausibility.h"
 
@@ -250,6 +251,19 @@ struct Evaluator {
             [&](int k) { return through(g.warp->sampleLocation(static_cast<size_t>(k))); });
     }
 
+    // MESH: each pixel on the drawn surface of its depth grid, projected into view i.
+    ViewEvidence meshed(int j, int s, int i, const std::vector<char>& visible) const {
+        const auto& vj = views[static_cast<size_t>(j)];
+        const ibr::DepthGrid& grid = *vj.geometry->superpixels[static_cast<size_t>(s)].depthGrid;
+        const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
+        const ibr::Camera& source = vj.view->camera;
+        const ibr::Camera& target = views[static_cast<size_t>(i)].view->camera;
+        auto through = [&](const Eigen::Vector2d& p) { return target.project(ibr::pointAt(source, grid, p)); };
+        return evaluate(
+            j, s, i, Label::Mesh, visible, [&](int, const Eigen::Vector2d& p) { return through(p); },
+            [&](int k) { return through(samples.samples[static_cast<size_t>(k)].pixel); });
+    }
+
     void decide(int j, int s, const std::vector<int>& neighbours, SuperpixelDecision& decision,
                 std::vector<TargetTerms>& terms) const {
         const auto& vj = views[static_cast<size_t>(j)];
@@ -257,6 +271,7 @@ struct Evaluator {
         LabelPosterior posterior(options.likelihood);
         if (!g.hasPlane) posterior.markImpossible(Label::Plan);
         if (!g.warp) posterior.markImpossible(Label::SWarp);
+        if (!g.depthGrid) posterior.markImpossible(Label::Mesh);
         if (g.hasDepth) {
             // Per evaluated pixel, the same for every target: where it lies in the source
             // mesh, and its 3D point on the superpixel's best plane (for occlusion tests).
@@ -285,9 +300,12 @@ struct Evaluator {
                 evidence[0] = planar(j, s, i, Label::FPlan, fronto, visible);
                 if (g.hasPlane) evidence[1] = planar(j, s, i, Label::Plan, g.plane, visible);
                 if (g.warp) evidence[2] = warped(j, s, i, locations, visible);
+                if (g.depthGrid) evidence[3] = meshed(j, s, i, visible);
                 for (Label l : kAllLabels) {
                     const int li = labelIndex(l);
-                    if ((l == Label::Plan && !g.hasPlane) || (l == Label::SWarp && !g.warp)) continue;
+                    if ((l == Label::Plan && !g.hasPlane) || (l == Label::SWarp && !g.warp) ||
+                        (l == Label::Mesh && !g.depthGrid))
+                        continue;
                     posterior.add(l, evidence[static_cast<size_t>(li)]);
                     t.logGeom[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logGeom);
                     t.logPhoto[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logPhoto);

@@ -8,6 +8,7 @@ add_library(tessera_ibr
   src/WarpMesh.cpp
   src/WarpSystem.cpp
   src/WarpPlausibility.cpp
+  src/DepthMesh.cpp
   src/ViewSelection.cpp
   src/ViewIndex.cpp
   src/BlendWeights.cpp

@@ -57,7 +57,7 @@ TEST(EditScreenshot, OverlayCarriesThePackagesLabelColours) {
     ASSERT_EQ(std::stoi(m[5]), d.width);
     const auto& labels = (*scene)->storedLabels()[0];
     // Pixels 2 away from any other superpixel (no boundary line, no filtering across).
-    std::array<int, 3> checked{}, matched{};
+    std::array<int, format::kLabelCount> checked{}, matched{};
     for (int y = 2; y < d.height - 2; y += 3)
         for (int x = 2; x < d.width - 2; x += 3) {
             const uint32_t id = d.labelMap.ids[size_t(y) * size_t(d.width) + size_t(x)];
@@ -74,11 +74,11 @@ TEST(EditScreenshot, OverlayCarriesThePackagesLabelColours) {
             for (int c = 0; c < 3; ++c) same = same && std::abs(int(p[c]) - int(want[size_t(c)])) <= 1;
             matched[labels[id]] += same ? 1 : 0;
         }
-    for (int l = 0; l < 3; ++l) {
+    for (size_t l = 0; l < format::kLabelCount; ++l) {
         std::cout << "label " << l << ": " << matched[size_t(l)] << " of " << checked[size_t(l)] << " pixels\n";
         EXPECT_EQ(matched[size_t(l)], checked[size_t(l)]) << "label " << l;
     }
-    EXPECT_GT(checked[0] + checked[1] + checked[2], 100);
+    EXPECT_GT(checked[0] + checked[1] + checked[2] + checked[3], 100);
     EXPECT_GT(checked[0] * checked[2], 0) << "the scene should have FPLAN and SWARP superpixels";
 
     // The novel view shows a rendered scene, not a flat colour.

@@ -157,17 +157,19 @@ TEST_F(EditorScene_, GltfExportHoldsEveryLabelledSuperpixel) {
     const fs::path out = testPackage().dir / "view0.glb";
     auto stats = exporter::exportPackageViewGltf(m_scene->reader(), 0, m_scene->storedLabels()[0], out);
     ASSERT_TRUE(stats.ok()) << stats.error().message;
-    std::array<uint32_t, 3> counts{};
+    std::array<uint32_t, 4> counts{};
     for (uint8_t l : m_scene->storedLabels()[0]) ++counts[l];
-    EXPECT_EQ(stats->superpixels[0] + stats->superpixels[1] + stats->superpixels[2],
-              counts[0] + counts[1] + counts[2]);
+    EXPECT_EQ(stats->superpixels[0] + stats->superpixels[1] + stats->superpixels[2] + stats->superpixels[3],
+              counts[0] + counts[1] + counts[2] + counts[3]);
     EXPECT_EQ(stats->superpixels[2], counts[2]);
+    EXPECT_EQ(stats->superpixels[3], counts[3]);  // every MESH superpixel has its grid
 
     tinygltf::TinyGLTF loader;
     tinygltf::Model model;
     std::string err, warn;
     ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, out.string())) << err;
-    ASSERT_EQ(model.materials.size(), 3u);
+    ASSERT_EQ(model.materials.size(), 4u);
+    EXPECT_EQ(model.materials[3].name, "MESH");
     EXPECT_EQ(model.materials[1].name, "PLAN");
     EXPECT_EQ(model.materials[2].alphaMode, "MASK");
     ASSERT_EQ(model.images.size(), 1u);

@@ -83,8 +83,9 @@ TEST(LabelDocument, SavedStateAndBadInput) {
 
     EXPECT_FALSE(doc.setLabel(2, 0, RenderLabel::Plan).ok());
     EXPECT_FALSE(doc.setLabel(0, 4, RenderLabel::Plan).ok());
-    EXPECT_FALSE(doc.setLabel(0, 0, static_cast<RenderLabel>(3)).ok());
-    EXPECT_FALSE(LabelDocument::fromLabels({{0, 3}}).ok());
+    EXPECT_TRUE(doc.setLabel(0, 0, RenderLabel::Mesh).ok());
+    EXPECT_FALSE(doc.setLabel(0, 0, static_cast<RenderLabel>(4)).ok());
+    EXPECT_FALSE(LabelDocument::fromLabels({{0, 4}}).ok());
 }
 
 }  // namespace

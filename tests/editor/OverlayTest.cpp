@@ -46,6 +46,7 @@ TEST(Overlay, ToggledOffLabelsAndAlternativeOverlays) {
     r.likelihood[0].logPosterior = -5;
     r.likelihood[1].logPosterior = -1;
     r.likelihood[2].logPosterior = -3;
+    r.likelihood[3].logPosterior = -3.4e38f;  // MESH impossible
     OverlaySettings s;
     s.showLabel[1] = false;
     EXPECT_FALSE(superpixelColour(s, RenderLabel::Plan, r).has_value());

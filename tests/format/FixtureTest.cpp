@@ -1,5 +1,5 @@
-// The committed v1.0 fixture must keep reading, with the content it was made from.
-// Regenerate only for a new format version (see MakeFixture.cpp).
+// The committed fixtures of every format version must keep reading, with the content they
+// were made from. Write a new one only for a new format version (see MakeFixture.cpp).
 #include <gtest/gtest.h>
 
 #include "SamplePackage.h"
@@ -15,9 +15,11 @@ TEST(PackageFixture, Version1_0StillReads) {
     EXPECT_EQ(reader->header().minor, 0);
     ASSERT_EQ(reader->viewCount(), kSampleViews);
     EXPECT_EQ(*reader->metadata(), sampleMetadata());
-    EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
+    LabelStatistics stats10;
+    for (uint32_t v = 0; v < kSampleViews; ++v) stats10.push_back({v, {2, 1, 1, 0}});
+    EXPECT_EQ(*reader->labelStatistics(), stats10);
     for (uint32_t v = 0; v < kSampleViews; ++v) {
-        const ViewContent expected = sampleView(v);
+        const ViewContent expected = sampleView10(v);
         auto camera = reader->camera(v);
         ASSERT_TRUE(camera.ok()) << camera.error().message;
         EXPECT_EQ(*camera, expected.camera);
@@ -29,5 +31,27 @@ TEST(PackageFixture, Version1_0StillReads) {
         auto meshes = reader->warpMeshes(v);
         ASSERT_TRUE(meshes.ok()) << meshes.error().message;
         EXPECT_EQ(meshes->triangles, expected.warpMeshes->triangles);
+        auto depth = reader->depthMeshes(v);
+        ASSERT_TRUE(depth.ok()) << depth.error().message;
+        EXPECT_FALSE(depth->has_value());
+    }
+}
+
+TEST(PackageFixture, Version1_1StillReads) {
+    auto reader = PackageReader::open(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_1.tpk");
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->header().major, 1);
+    EXPECT_EQ(reader->header().minor, 1);
+    ASSERT_EQ(reader->viewCount(), kSampleViews);
+    EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
+    for (uint32_t v = 0; v < kSampleViews; ++v) {
+        const ViewContent expected = sampleView(v);
+        EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
+        EXPECT_EQ(*reader->labels(v), *expected.labels);
+        EXPECT_EQ(*reader->likelihoodTerms(v), *expected.likelihoodTerms);
+        auto depth = reader->depthMeshes(v);
+        ASSERT_TRUE(depth.ok()) << depth.error().message;
+        ASSERT_TRUE(depth->has_value());
+        EXPECT_EQ(**depth, *expected.depthMeshes);
     }
 }

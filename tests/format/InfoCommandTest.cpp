@@ -28,7 +28,7 @@ TEST(InfoCommand, PrintsHeaderViewsAndChunkSizes) {
     ASSERT_TRUE(tessera::format::testing::sampleWriter().write(path).ok());
     const InfoRun text = runInfo(path.string());
     EXPECT_EQ(text.exitCode, 0) << text.output;
-    EXPECT_NE(text.output.find("version 1.0"), std::string::npos) << text.output;
+    EXPECT_NE(text.output.find("version 1.1"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("view_1.jpg"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("WARP_MESHES"), std::string::npos) << text.output;
 

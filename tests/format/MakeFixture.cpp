@@ -1,5 +1,6 @@
-// Writes tests/format/fixtures/v1_0.tpk from SamplePackage.h. Run once per format version:
-//   build/bin/tessera_make_format_fixture tests/format/fixtures/v1_0.tpk
+// Writes the fixture of the current format version from SamplePackage.h. Run once per
+// format version (1.0 and 1.1 are committed):
+//   build/bin/tessera_make_format_fixture tests/format/fixtures/v1_1.tpk
 #include <cstdio>
 
 #include "SamplePackage.h"

@@ -123,7 +123,7 @@ TEST(PackageCorruption, WrongMajorRejectedMinorBumpAccepted) {
     FileHeader h = headerOf(bytes);
     h.major = 2;
     reseal(bytes, h);
-    EXPECT_TRUE(contains(openError(bytes), "version 2.0 is not supported"));
+    EXPECT_TRUE(contains(openError(bytes), fmt::format("version 2.{} is not supported", kMinorVersion)));
     h.major = kMajorVersion;
     h.minor = kMinorVersion + 5;
     reseal(bytes, h);
@@ -198,6 +198,25 @@ TEST(PackageCorruption, SemanticChecks) {
         EXPECT_TRUE(contains(reader.camera(0).error().message, "non-finite"));
         EXPECT_FALSE(reader.superpixels(0).ok());
     }
+    // Depth meshes: each hostile field is named.
+    auto meshError = [](auto change) {
+        PackageWriter writer;
+        ViewContent view = sampleView(0);
+        change(*view.depthMeshes);
+        writer.addView(view);
+        auto meshes = readerFor(writer).depthMeshes(0);
+        return meshes.ok() ? std::string("no error") : meshes.error().message;
+    };
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.depths[3] = -1.0f; }), "depth 3"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.depths[0] = std::numeric_limits<float>::infinity(); }), "depth 0"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.meshes[0].superpixel = 9; }), "superpixel id"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.meshes[0].cols = 0; }), "cells"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.meshes[0].rows = 100000; }), "cells"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.meshes[1].firstDepth = 4; m.meshes[1].cols = m.meshes[1].rows = 3; }),
+                         "outside the chunk"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.meshes[0].x0 = -100; }), "outside the"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { m.cellSize = 0.0f; }), "cell size"));
+    EXPECT_TRUE(contains(meshError([](DepthMeshes& m) { std::swap(m.meshes[0], m.meshes[1]); }), "sorted"));
     {
         PackageWriter writer;
         ViewContent view = sampleView(0);

@@ -37,6 +37,10 @@ void expectSameView(const PackageReader& reader, uint32_t v) {
     auto terms = reader.likelihoodTerms(v);
     ASSERT_TRUE(terms.ok()) << terms.error().message;
     EXPECT_EQ(*terms, *expected.likelihoodTerms);
+    auto depth = reader.depthMeshes(v);
+    ASSERT_TRUE(depth.ok()) << depth.error().message;
+    ASSERT_TRUE(depth->has_value());
+    EXPECT_EQ(**depth, *expected.depthMeshes);
 
     auto meshes = reader.warpMeshes(v);
     ASSERT_TRUE(meshes.ok()) << meshes.error().message;

@@ -47,6 +47,8 @@ inline ViewContent sampleView(uint32_t v) {
     std::vector<uint8_t> labels;
     std::vector<DepthSample> samples;
     WarpMeshes meshes;
+    DepthMeshes depth;
+    depth.cellSize = 8.0f;
     std::vector<LikelihoodTerm> terms;
     for (uint32_t s = 0; s < 4; ++s) {
         SuperpixelRecord r{};
@@ -71,7 +73,7 @@ inline ViewContent sampleView(uint32_t v) {
         for (uint32_t l = 0; l < kLabelCount; ++l)
             r.likelihood[l] = {-1.0f - float(l + s), -2.0f - float(l), -0.5f * float(l + 1)};
         superpixels.push_back(r);
-        labels.push_back(uint8_t(s % 3));
+        labels.push_back(uint8_t(s % kLabelCount));
         for (uint32_t k = 0; k < 3; ++k) {
             const bool synthetic = k == 2;
             samples.push_back({float(r.x0) + 1.5f * float(k + 1), float(r.y0) + 2.0f,
@@ -93,15 +95,32 @@ inline ViewContent sampleView(uint32_t v) {
                 meshes.triangles.push_back({a, a + 4, a + 3});
             }
         meshes.ranges.push_back({s, first, 9, firstTriangle, 8});
+        // MESH grids on the odd superpixels: 2x2 cells of 8 pixels, 9 depths.
+        if (s % 2 == 1) {
+            depth.meshes.push_back({s, r.x0, r.y0, 2, 2, uint32_t(depth.depths.size())});
+            for (int k = 0; k < 9; ++k) depth.depths.push_back(r.fplanDepth + 0.05f * float(k));
+        }
         for (uint32_t t = 0; t < kSampleViews; ++t)
             if (t != v)
-                terms.push_back({s, t, {-1.0f, -2.0f, -3.0f}, {-0.5f * float(s), -1.5f, -2.5f}});
+                terms.push_back({s, t, {-1.0f, -2.0f, -3.0f, -4.0f}, {-0.5f * float(s), -1.5f, -2.5f, -3.5f}});
     }
     view.superpixels = superpixels;
     view.labels = labels;
     view.depthSamples = samples;
     view.warpMeshes = meshes;
     view.likelihoodTerms = terms;
+    view.depthMeshes = depth;
+    return view;
+}
+
+// What a 1.1 reader gives of view v of the 1.0 fixture (written from the 1.0 version of
+// sampleView): three labels, MESH absent from every record, no depth meshes.
+inline ViewContent sampleView10(uint32_t v) {
+    ViewContent view = sampleView(v);
+    for (auto& r : *view.superpixels) r.likelihood[3] = {0.0f, 0.0f, -3.4e38f};
+    for (size_t s = 0; s < view.labels->size(); ++s) (*view.labels)[s] = uint8_t(s % 3);
+    for (auto& t : *view.likelihoodTerms) t.logGeom[3] = t.logPhoto[3] = 0.0f;
+    view.depthMeshes.reset();
     return view;
 }
 
@@ -124,7 +143,7 @@ inline nlohmann::json sampleMetadata() {
 
 inline LabelStatistics sampleStatistics() {
     LabelStatistics stats;
-    for (uint32_t v = 0; v < kSampleViews; ++v) stats.push_back({v, {2, 1, 1}});
+    for (uint32_t v = 0; v < kSampleViews; ++v) stats.push_back({v, {1, 1, 1, 1}});
     return stats;
 }
 

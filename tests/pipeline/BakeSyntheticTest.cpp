@@ -74,11 +74,13 @@ TEST(BakeSynthetic, SlantedPlanesArePlanFoliageAndGlossyAreNot) {
     ASSERT_TRUE(b.report.confusion.has_value());
     const LabelConfusion& c = *b.report.confusion;
     std::cout << c.format();
-    // Textured slanted planes and facades: mostly PLAN.
+    // Textured slanted planes and facades: mostly on their true surface, PLAN or MESH (a
+    // depth grid of a plane is that plane).
     for (const char* cls : {"slanted", "facade"}) {
         const int i = classIndex(cls);
-        EXPECT_GT(c.fraction(i, Label::Plan), 0.5) << cls;
-        EXPECT_GT(c.fraction(i, Label::Plan), c.fraction(i, Label::SWarp)) << cls;
+        const double onSurface = c.fraction(i, Label::Plan) + c.fraction(i, Label::Mesh);
+        EXPECT_GT(onSurface, 0.5) << cls;
+        EXPECT_GT(onSurface, c.fraction(i, Label::SWarp)) << cls;
     }
     // Poorly reconstructed foliage and the glossy car: hardly ever PLAN; mostly SWARP or
     // FPLAN with synthetic depth.
@@ -92,11 +94,12 @@ TEST(BakeSynthetic, SlantedPlanesArePlanFoliageAndGlossyAreNot) {
             c.fraction(i, Label::SWarp) + static_cast<double>(c.fplanSynthetic[static_cast<size_t>(i)]) / total;
         EXPECT_GT(swarpOrSynthetic, 0.5) << cls;
     }
-    // Overall, planar methods carry most superpixels (the paper: 70-90 %).
+    // Overall, the methods without a per-frame solve carry most superpixels (the paper's
+    // planar ones: 70-90 %; MESH is drawn the same way).
     uint64_t planar = 0, all = 0;
     for (const auto& counts : b.report.labelCounts) {
-        planar += counts[0] + counts[1];
-        all += counts[0] + counts[1] + counts[2];
+        planar += counts[0] + counts[1] + counts[3];
+        all += counts[0] + counts[1] + counts[2] + counts[3];
     }
     EXPECT_GT(static_cast<double>(planar) / all, 0.6);
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "pipeline/Likelihood.h"
@@ -30,7 +32,35 @@ TEST(Likelihood, PlanarLabelLosesWhenItsErrorIsClearlyLarger) {
         posterior.add(Label::Plan, {0.0, logPhotometric(0.04, Label::Plan, options)});
         posterior.add(Label::SWarp, {0.0, logPhotometric(0.005, Label::SWarp, options)});
     }
+    posterior.markImpossible(Label::Mesh);  // no depth grid
     EXPECT_EQ(posterior.best(), Label::SWarp);
+}
+
+TEST(Likelihood, MeshSitsBetweenPlanAndSwarpInCost) {
+    LikelihoodOptions options;
+    // A tie of all four: FPLAN. A tie of PLAN and MESH only: PLAN; of MESH and SWARP: MESH.
+    auto bestOf = [&](std::initializer_list<Label> allowed, double mse) {
+        LabelPosterior posterior(options);
+        for (Label l : kAllLabels) {
+            if (std::find(allowed.begin(), allowed.end(), l) == allowed.end()) posterior.markImpossible(l);
+            // The same photometric value for every label (the planar sigma for all).
+            posterior.add(l, {-1.0, logPhotometric(mse, Label::Plan, options)});
+        }
+        return posterior.best();
+    };
+    EXPECT_EQ(bestOf({Label::FPlan, Label::Plan, Label::SWarp, Label::Mesh}, 0.01), Label::FPlan);
+    EXPECT_EQ(bestOf({Label::Plan, Label::Mesh}, 0.01), Label::Plan);
+    EXPECT_EQ(bestOf({Label::SWarp, Label::Mesh}, 0.01), Label::Mesh);
+    // A clearly better MESH beats PLAN; MESH is scored with the planar sigma.
+    LabelPosterior posterior(options);
+    posterior.markImpossible(Label::SWarp);
+    for (int view = 0; view < 4; ++view) {
+        posterior.add(Label::FPlan, {0.0, logPhotometric(0.03, Label::FPlan, options)});
+        posterior.add(Label::Plan, {0.0, logPhotometric(0.02, Label::Plan, options)});
+        posterior.add(Label::Mesh, {0.0, logPhotometric(0.004, Label::Mesh, options)});
+    }
+    EXPECT_EQ(posterior.best(), Label::Mesh);
+    EXPECT_DOUBLE_EQ(logPhotometric(0.01, Label::Mesh, options), logPhotometric(0.01, Label::Plan, options));
 }
 
 TEST(Likelihood, PlanWithoutPlaneIsImpossible) {
@@ -51,7 +81,7 @@ TEST(Likelihood, GeometricTermPrefersSmallerReprojection) {
 
 TEST(Likelihood, PriorShiftsTheDecision) {
     LikelihoodOptions options;
-    options.prior = {0.0, 0.0, 1.0};  // only SWARP allowed
+    options.prior = {0.0, 0.0, 1.0, 0.0};  // only SWARP allowed
     LabelPosterior posterior(options);
     for (Label l : kAllLabels) posterior.add(l, {0.0, logPhotometric(0.001, l, options)});
     EXPECT_EQ(posterior.best(), Label::SWarp);

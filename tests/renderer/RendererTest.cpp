@@ -157,10 +157,11 @@ TEST_F(RendererTest, GoldenImages) {
     const bool update = std::getenv("TESSERA_UPDATE_GOLDEN") != nullptr;
     const fs::path goldenDir = fs::path(TESSERA_SOURCE_DIR) / "tests" / "renderer" / "golden";
     const fs::path outDir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "golden";
-    for (int variant = 0; variant < 5; ++variant) {
+    constexpr size_t modes = renderer::kAllModes.size();
+    for (size_t variant = 0; variant <= modes; ++variant) {
         // Each mode, then the selective mode with the label tint.
-        const RenderMode mode = renderer::kAllModes[size_t(variant % 4)];
-        const bool tint = variant == 4;
+        const RenderMode mode = renderer::kAllModes[variant % modes];
+        const bool tint = variant == modes;
         const ibr::Camera& c = r->testCameras()[0].camera;
         const ibr::Camera camera(c.intrinsics().scaled(160, 112), c.rotation(), c.translation());
         auto out = r->renderToPixels(camera, {mode, tint});
@@ -316,15 +317,16 @@ TEST_F(RendererTest, EveryModeRenders720pAndCountsWhatItDrew) {
             ASSERT_TRUE(ring->waitAll().ok());
             const auto s = r->lastStats();
             std::printf("[ 720p ] %-9s gpu planar %.2f warp %.2f blend %.2f fill %.2f total %.2f ms, "
-                        "cpu warp solve %.2f record %.2f ms, drawn %u/%u/%u\n",
+                        "cpu warp solve %.2f record %.2f ms, drawn %u/%u/%u/%u\n",
                         renderer::modeName(mode), s.gpuPlanarMs, s.gpuWarpMs, s.gpuBlendMs,
                         s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs, s.cpuRecordMs,
-                        s.superpixelsDrawn[0], s.superpixelsDrawn[1], s.superpixelsDrawn[2]);
+                        s.superpixelsDrawn[0], s.superpixelsDrawn[1], s.superpixelsDrawn[2], s.superpixelsDrawn[3]);
             const auto& n = s.superpixelsDrawn;
             switch (mode) {
-                case RenderMode::FPlan: EXPECT_GT(n[0], 0u); EXPECT_EQ(n[1] + n[2], 0u); break;
-                case RenderMode::Plan: EXPECT_GT(n[0] + n[1], 0u); EXPECT_EQ(n[2], 0u); break;
-                case RenderMode::SWarp: EXPECT_GT(n[2], 0u); EXPECT_EQ(n[0] + n[1], 0u); break;
+                case RenderMode::FPlan: EXPECT_GT(n[0], 0u); EXPECT_EQ(n[1] + n[2] + n[3], 0u); break;
+                case RenderMode::Plan: EXPECT_GT(n[0] + n[1], 0u); EXPECT_EQ(n[2] + n[3], 0u); break;
+                case RenderMode::SWarp: EXPECT_GT(n[2], 0u); EXPECT_EQ(n[0] + n[1] + n[3], 0u); break;
+                case RenderMode::Mesh: EXPECT_GT(n[3], 0u); EXPECT_EQ(n[1] + n[2], 0u); break;
                 case RenderMode::Selective:
                     EXPECT_GT(n[0], 0u);
                     EXPECT_GT(n[1], 0u);

@@ -9,13 +9,15 @@
 #include <cmath>
 
 #include "tessera/editor/LabelShares.h"
+#include "tessera/format/LabelColours.h"
 #include "tessera/editor/Pick.h"
 
 namespace tessera::edit {
 namespace {
 
 using format::RenderLabel;
-const char* const kLabelNames[3] = {"FPLAN", "PLAN", "SWARP"};
+constexpr int kLabels = int(format::kLabelCount);
+const auto& kLabelNames = format::kLabelNames;
 
 ImVec4 colourOf(editor::Rgb c) { return ImVec4(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1.f); }
 // A label's colour for text on the dark theme: FPLAN's dark red is unreadable as it is, so
@@ -123,7 +125,7 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("opacity", &o.opacity, 0, 1);
-    for (int l = 0; l < 3; ++l) {
+    for (int l = 0; l < kLabels; ++l) {
         ImGui::PushStyleColor(ImGuiCol_Text, textColourOf(editor::kLabelColours[size_t(l)]));
         ImGui::Checkbox(kLabelNames[l], &o.showLabel[size_t(l)]);
         ImGui::PopStyleColor();
@@ -135,7 +137,7 @@ void inputViewPanel(EditorState& s, PanelOutput& out) {
     if (s.brush) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
-        ImGui::Combo("label (1/2/3)", &s.brushLabel, kLabelNames, 3);
+        ImGui::Combo("label (1-4)", &s.brushLabel, kLabelNames.data(), kLabels);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(90);
         ImGui::SliderFloat("##radius", &s.brushRadius, 1, 40, "radius %.0f px");
@@ -203,7 +205,7 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
     else
         ImGui::TextUnformatted("PLAN: no plane fitted");
     ImGui::Text("set label:");
-    for (int l = 0; l < 3; ++l) {
+    for (int l = 0; l < kLabels; ++l) {
         ImGui::SameLine();
         ImGui::PushStyleColor(ImGuiCol_Button, colourOf(editor::kLabelColours[size_t(l)]));
         const std::string button = fmt::format("{} ({})##set{}", kLabelNames[l], l + 1, l);
@@ -216,7 +218,7 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
     if (ImGui::BeginTable("sums", 4, ImGuiTableFlags_Borders)) {
         for (const char* h : {"label", "sum log p_geom", "sum log p_photo", "log posterior"}) ImGui::TableSetupColumn(h);
         ImGui::TableHeadersRow();
-        for (int l = 0; l < 3; ++l) {
+        for (int l = 0; l < kLabels; ++l) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextColored(textColourOf(editor::kLabelColours[size_t(l)]), "%s", kLabelNames[l]);
@@ -232,7 +234,7 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
     float lo = 1e30f, hi = -1e30f;
     for (const auto& l : r.likelihood) lo = std::min(lo, l.logPosterior), hi = std::max(hi, l.logPosterior);
     const float span = std::max(1e-6f, hi - lo);
-    for (int l = 0; l < 3; ++l) {
+    for (int l = 0; l < kLabels; ++l) {
         ImGui::PushStyleColor(ImGuiCol_PlotHistogram, colourOf(editor::kLabelColours[size_t(l)]));
         ImGui::ProgressBar(0.05f + 0.95f * (r.likelihood[size_t(l)].logPosterior - lo) / span, {-1, 12}, kLabelNames[l]);
         ImGui::PopStyleColor();
@@ -293,20 +295,21 @@ void statisticsPanel(EditorState& s) {
     }
     const editor::LabelShares shares = editor::computeLabelShares(s.doc.allLabels());
     ImGui::Text("%% superpixels per label (Table 1), %zu edited", s.doc.changedCount());
-    if (ImGui::BeginTable("stats", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY)) {
+    if (ImGui::BeginTable("stats", 1 + kLabels, ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY)) {
         ImGui::TableSetupScrollFreeze(0, 2);
-        for (const char* h : {"view", "FPLAN", "PLAN", "SWARP"}) ImGui::TableSetupColumn(h);
+        ImGui::TableSetupColumn("view");
+        for (const char* h : kLabelNames) ImGui::TableSetupColumn(h);
         ImGui::TableHeadersRow();
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::TextUnformatted("mean ± sd");
-        for (size_t l = 0; l < 3; ++l)
+        for (size_t l = 0; l < format::kLabelCount; ++l)
             ImGui::TableNextColumn(), ImGui::Text("%.1f ± %.1f", shares.meanPercent[l], shares.sdPercent[l]);
         for (size_t v = 0; v < shares.viewPercent.size(); ++v) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::Text("%zu", v);
-            for (size_t l = 0; l < 3; ++l) ImGui::TableNextColumn(), ImGui::Text("%.1f", shares.viewPercent[v][l]);
+            for (size_t l = 0; l < format::kLabelCount; ++l) ImGui::TableNextColumn(), ImGui::Text("%.1f", shares.viewPercent[v][l]);
         }
         ImGui::EndTable();
     }
@@ -440,7 +443,7 @@ PanelOutput drawPanels(EditorState& s, const PanelInput& in) {
         if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) s.doc.undo();
         if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) s.doc.redo();
         if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_B)) s.brush = !s.brush;
-        for (int l = 0; l < 3 && s.scene; ++l) {
+        for (int l = 0; l < kLabels && s.scene; ++l) {
             if (io.KeyCtrl || !ImGui::IsKeyPressed(GLFW_KEY_1 + l)) continue;
             if (s.brush) s.brushLabel = l;
             else if (s.pinned) (void)s.doc.setLabel(s.pinned->view, s.pinned->superpixel, RenderLabel(l));

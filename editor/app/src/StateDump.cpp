@@ -1,12 +1,13 @@
 #include "StateDump.h"
 
 #include "tessera/core/FileIO.h"
+#include "tessera/format/LabelColours.h"
 
 namespace tessera::edit {
 namespace {
 
 using Json = nlohmann::json;
-const char* const kLabelNames[3] = {"FPLAN", "PLAN", "SWARP"};
+const auto& kLabelNames = format::kLabelNames;
 
 Json refJson(const std::optional<SuperpixelRef>& r) {
     if (!r) return nullptr;
@@ -47,7 +48,7 @@ Json stateJson(const EditorState& s, const DumpContext& c) {
     } else {
         j["inspector"] = nullptr;
     }
-    j["brush"] = {{"on", s.brush}, {"label", kLabelNames[std::clamp(s.brushLabel, 0, 2)]}, {"radius", s.brushRadius}};
+    j["brush"] = {{"on", s.brush}, {"label", kLabelNames[size_t(std::clamp(s.brushLabel, 0, int(format::kLabelCount) - 1))]}, {"radius", s.brushRadius}};
     Json changed = Json::array();
     if (s.scene) {
         const auto& stored = s.scene->storedLabels();

@@ -19,7 +19,7 @@ namespace {
 
 constexpr int kGrid = 4;       // quads are exported as kGrid x kGrid cells
 constexpr int kGutter = 1;     // transparent pixels between atlas crops (no bleeding)
-const char* const kLabelNames[3] = {"FPLAN", "PLAN", "SWARP"};
+using format::kLabelNames;
 
 struct Rect {
     int x = 0, y = 0, w = 0, h = 0;
@@ -116,6 +116,23 @@ struct Builder {
             for (uint32_t k : {tri[0], tri[2], tri[1]}) prim.indices.push_back(base + (k - range.firstVertex));
         }
     }
+
+    // MESH: the grid's vertices at their depths, each cell the format's two triangles.
+    void addDepthMesh(Primitive& prim, const format::SuperpixelRecord& r, const Rect& rect,
+                      const format::DepthMeshes& grids, const format::DepthMeshRecord& m) const {
+        const uint32_t base = prim.vertexCount(), stride = m.cols + 1;
+        for (uint32_t j = 0; j <= m.rows; ++j)
+            for (uint32_t i = 0; i <= m.cols; ++i) {
+                const double x = m.x0 + grids.cellSize * i, y = m.y0 + grids.cellSize * j;
+                const auto [u, v] = uv(r, rect, x, y);
+                prim.add(camera.unproject({x, y}, grids.depths[m.firstDepth + j * stride + i]), u, v);
+            }
+        for (uint32_t j = 0; j < m.rows; ++j)
+            for (uint32_t i = 0; i < m.cols; ++i) {
+                const uint32_t a = base + j * stride + i, b = a + 1, d = a + stride, c = d + 1;
+                prim.indices.insert(prim.indices.end(), {a, c, b, a, d, c});  // as addQuad winds
+            }
+    }
 };
 
 // Appends bytes to the buffer (4-byte aligned) and returns their buffer view.
@@ -187,13 +204,20 @@ Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::files
 
     const ibr::Camera& camera = in.camera;
     const Builder builder{camera, stats.atlasWidth, stats.atlasHeight};
-    std::array<Primitive, 3> prims;
+    std::vector<const format::DepthMeshRecord*> gridOf(in.superpixels.size(), nullptr);
+    if (in.depthMeshes)
+        for (const auto& m : in.depthMeshes->meshes)
+            if (m.superpixel < gridOf.size()) gridOf[m.superpixel] = &m;
+    std::array<Primitive, format::kLabelCount> prims;
     for (size_t s = 0; s < in.superpixels.size(); ++s) {
         const auto& r = in.superpixels[s];
         if (r.pixelCount == 0) continue;
-        const auto label = std::min<uint8_t>(labels[s], 2);
+        const auto label = std::min<uint8_t>(labels[s], uint8_t(format::kLabelCount - 1));
         bool done = false;
-        if (label == 2 && meshOf[s] && r.fplanDepth > 0) {
+        if (label == uint8_t(format::RenderLabel::Mesh) && gridOf[s] && r.fplanDepth > 0) {
+            builder.addDepthMesh(prims[label], r, rects[s], *in.depthMeshes, *gridOf[s]);
+            done = true;
+        } else if (label == 2 && meshOf[s] && r.fplanDepth > 0) {
             builder.addMesh(prims[label], r, rects[s], meshes, *meshOf[s]);
             done = true;
         } else if (label == 1 && (r.flags & format::kSuperpixelHasPlane)) {
@@ -308,6 +332,7 @@ Result<GltfExportStats> exportPackageViewGltf(const format::PackageReader& reade
                          labelMap.height, w, h);
     TESSERA_TRY(const auto superpixels, reader.superpixels(view));
     TESSERA_TRY(const auto meshes, reader.warpMeshes(view));
+    TESSERA_TRY(const auto depthMeshes, reader.depthMeshes(view));
     std::vector<uint8_t> stored;
     if (labels.empty()) {
         TESSERA_TRY(stored, reader.labels(view));
@@ -324,6 +349,7 @@ Result<GltfExportStats> exportPackageViewGltf(const format::PackageReader& reade
     in.labelIds = labelMap.ids;
     in.superpixels = superpixels;
     in.meshes = &meshes;
+    in.depthMeshes = depthMeshes ? &*depthMeshes : nullptr;
     in.labels = labels;
     return exportViewGltf(in, out);
 }

@@ -38,6 +38,66 @@ std::vector<T> copyRecords(std::span<const std::byte> raw, uint64_t count) {
     return out;
 }
 
+// 1.0 records: three labels where 1.1 has four. Read into the 1.1 types with MESH absent
+// (no likelihood, no superpixels).
+constexpr float kAbsentLog = -3.4e38f;  // what the baker stores for an impossible label
+
+template <class T>
+T recordAt(std::span<const std::byte> raw, size_t i, size_t stride) {
+    T out;
+    std::memcpy(&out, raw.data() + i * stride, sizeof(T));
+    return out;
+}
+
+std::vector<SuperpixelRecord> superpixelRecords(std::span<const std::byte> raw, uint64_t count,
+                                                uint32_t stride) {
+    if (stride == sizeof(SuperpixelRecord)) return copyRecords<SuperpixelRecord>(raw, count);
+    // 1.0: everything up to the likelihoods, three of them, then `reserved`.
+    constexpr size_t head = offsetof(SuperpixelRecord, likelihood);
+    std::vector<SuperpixelRecord> out(count);
+    for (size_t i = 0; i < count; ++i) {
+        SuperpixelRecord& r = out[i];
+        std::memcpy(&r, raw.data() + i * stride, head);
+        std::memcpy(r.likelihood.data(), raw.data() + i * stride + head, kLabelCount10 * sizeof(LabelLikelihood));
+        r.likelihood[kLabelCount10] = {0, 0, kAbsentLog};
+        r.reserved = 0;
+    }
+    return out;
+}
+
+std::vector<LikelihoodTerm> likelihoodRecords(std::span<const std::byte> raw, uint64_t count,
+                                              uint32_t stride) {
+    if (stride == sizeof(LikelihoodTerm)) return copyRecords<LikelihoodTerm>(raw, count);
+    struct Term10 {
+        uint32_t superpixel, targetView;
+        std::array<float, kLabelCount10> logGeom, logPhoto;
+    };
+    static_assert(sizeof(Term10) == kLikelihoodTermSize10);
+    std::vector<LikelihoodTerm> out(count);
+    for (size_t i = 0; i < count; ++i) {
+        const auto t = recordAt<Term10>(raw, i, stride);
+        out[i] = {t.superpixel, t.targetView, {t.logGeom[0], t.logGeom[1], t.logGeom[2], 0},
+                  {t.logPhoto[0], t.logPhoto[1], t.logPhoto[2], 0}};
+    }
+    return out;
+}
+
+std::vector<ViewLabelCounts> countRecords(std::span<const std::byte> raw, uint64_t count,
+                                          uint32_t stride) {
+    if (stride == sizeof(ViewLabelCounts)) return copyRecords<ViewLabelCounts>(raw, count);
+    struct Counts10 {
+        uint32_t view;
+        std::array<uint32_t, kLabelCount10> counts;
+    };
+    static_assert(sizeof(Counts10) == kViewLabelCountsSize10);
+    std::vector<ViewLabelCounts> out(count);
+    for (size_t i = 0; i < count; ++i) {
+        const auto c = recordAt<Counts10>(raw, i, stride);
+        out[i] = {c.view, {c.counts[0], c.counts[1], c.counts[2], 0}};
+    }
+    return out;
+}
+
 }  // namespace
 
 Result<nlohmann::json> PackageReader::metadata() const {
@@ -129,7 +189,7 @@ Result<LabelMap> PackageReader::labelMap(uint32_t view) const {
 Result<std::vector<SuperpixelRecord>> PackageReader::superpixels(uint32_t view) const {
     TESSERA_TRY(const size_t index, require(ChunkType::Superpixels, view));
     TESSERA_TRY(auto stored, storedBytes(index));
-    auto records = copyRecords<SuperpixelRecord>(stored, m_entries[index].elementCount);
+    auto records = superpixelRecords(stored, m_entries[index].elementCount, m_entries[index].elementStride);
     TESSERA_TRY(const auto cam, camera(view));
     for (size_t i = 0; i < records.size(); ++i) {
         const SuperpixelRecord& r = records[i];
@@ -146,7 +206,7 @@ Result<std::vector<SuperpixelRecord>> PackageReader::superpixels(uint32_t view) 
         if (r.pixelCount > uint64_t(r.x1 - r.x0) * uint64_t(r.y1 - r.y0))
             return fail("pixel count exceeds its bounding box");
         const std::array<float, 3> scalars{r.fplanDepth, r.planInlierRatio, 0.0f};
-        std::array<float, 9> likelihood{};
+        std::array<float, 3 * kLabelCount> likelihood{};
         for (uint32_t l = 0; l < kLabelCount; ++l) {
             likelihood[l * 3] = r.likelihood[l].logGeom;
             likelihood[l * 3 + 1] = r.likelihood[l].logPhoto;
@@ -169,7 +229,7 @@ Result<std::vector<uint8_t>> PackageReader::labels(uint32_t view) const {
     for (size_t i = 0; i < labels.size(); ++i)
         if (labels[i] >= kLabelCount)
             return chunkError(
-                index, fmt::format("superpixel {} has label {} (not 0, 1 or 2)", i, labels[i]));
+                index, fmt::format("superpixel {} has label {} (not 0 to {})", i, labels[i], kLabelCount - 1));
     return labels;
 }
 
@@ -239,11 +299,12 @@ Result<std::vector<LikelihoodTerm>> PackageReader::likelihoodTermsAt(size_t inde
     const TocEntry& e = m_entries[index];
     // Checked at open for a LIKELIHOOD_TERMS chunk; not for a chunk of another type.
     if (e.view == kSceneLevel || e.codec != static_cast<uint32_t>(Codec::Zstd) ||
-        e.elementStride != sizeof(LikelihoodTerm) || e.elementCount > e.rawSize / sizeof(LikelihoodTerm) ||
-        e.rawSize != e.elementCount * sizeof(LikelihoodTerm))
+        (e.elementStride != sizeof(LikelihoodTerm) &&
+         !(m_header.minor == 0 && e.elementStride == kLikelihoodTermSize10)) ||
+        e.elementCount > e.rawSize / e.elementStride || e.rawSize != e.elementCount * e.elementStride)
         return chunkError(index, "not a chunk of likelihood terms (view, codec, stride or size)");
     TESSERA_TRY(auto raw, rawBytes(index));
-    auto terms = copyRecords<LikelihoodTerm>(raw, e.elementCount);
+    auto terms = likelihoodRecords(raw, e.elementCount, e.elementStride);
     const uint64_t count = superpixelCount(e.view).value_or(0);
     for (size_t i = 0; i < terms.size(); ++i) {
         const LikelihoodTerm& t = terms[i];
@@ -259,12 +320,62 @@ Result<std::vector<LikelihoodTerm>> PackageReader::likelihoodTermsAt(size_t inde
 Result<LabelStatistics> PackageReader::labelStatistics() const {
     TESSERA_TRY(const size_t index, require(ChunkType::LabelStatistics, kSceneLevel));
     TESSERA_TRY(auto stored, storedBytes(index));
-    auto stats = copyRecords<ViewLabelCounts>(stored, m_entries[index].elementCount);
+    auto stats = countRecords(stored, m_entries[index].elementCount, m_entries[index].elementStride);
     for (const ViewLabelCounts& s : stats)
         if (s.view >= viewCount())
             return chunkError(
                 index, fmt::format("statistics for view {} >= view count {}", s.view, viewCount()));
     return stats;
+}
+
+Result<std::optional<DepthMeshes>> PackageReader::depthMeshes(uint32_t view) const {
+    if (view >= viewCount()) return makeError("{}: view {} does not exist ({} views)", m_name, view, viewCount());
+    const auto index = find(ChunkType::DepthMeshes, view);
+    if (!index) return std::optional<DepthMeshes>{};  // a 1.0 package, or a view without meshes
+    const TocEntry& e = m_entries[*index];
+    TESSERA_TRY(auto raw, rawBytes(*index));
+    ByteReader in(raw, "depth meshes");
+    auto header = in.read<DepthMeshHeader>();
+    if (!header) return chunkError(*index, header.error().message);
+    const DepthMeshHeader h = header.value();
+    const uint64_t expectedRaw = sizeof(DepthMeshHeader) + uint64_t{h.meshCount} * sizeof(DepthMeshRecord) +
+                                 uint64_t{h.depthCount} * sizeof(float);
+    if (h.meshCount != e.elementCount || expectedRaw != e.rawSize)
+        return chunkError(*index, "depth mesh header does not match the table of contents entry");
+    if (!(std::isfinite(h.cellSize) && h.cellSize >= 0.5f && h.cellSize <= 1024.0f))
+        return chunkError(*index, fmt::format("cell size {} is not in [0.5, 1024] pixels", h.cellSize));
+    DepthMeshes meshes;
+    meshes.cellSize = h.cellSize;
+    TESSERA_TRY(auto recordBytes, in.take(uint64_t{h.meshCount} * sizeof(DepthMeshRecord)));
+    meshes.meshes = copyRecords<DepthMeshRecord>(recordBytes, h.meshCount);
+    TESSERA_TRY(auto depthBytes, in.take(uint64_t{h.depthCount} * sizeof(float)));
+    meshes.depths = copyRecords<float>(depthBytes, h.depthCount);
+    for (size_t i = 0; i < meshes.depths.size(); ++i)
+        if (!(std::isfinite(meshes.depths[i]) && meshes.depths[i] > 0))
+            return chunkError(*index, fmt::format("depth {} is {} (not finite and positive)", i, meshes.depths[i]));
+    TESSERA_TRY(const auto cam, camera(view));
+    const uint64_t count = superpixelCount(view).value_or(0);
+    uint32_t previous = 0;
+    for (size_t i = 0; i < meshes.meshes.size(); ++i) {
+        const DepthMeshRecord& m = meshes.meshes[i];
+        auto fail = [&](std::string_view what) {
+            return chunkError(*index, fmt::format("mesh {} (superpixel {}): {}", i, m.superpixel, what));
+        };
+        if (m.superpixel >= count) return fail(fmt::format("superpixel id >= {}", count));
+        if (i > 0 && m.superpixel <= previous) return fail("meshes are not sorted by superpixel");
+        previous = m.superpixel;
+        if (m.cols == 0 || m.rows == 0 || m.cols > kMaxDepthMeshCells || m.rows > kMaxDepthMeshCells)
+            return fail(fmt::format("{}x{} cells (1 to {} per side)", m.cols, m.rows, kMaxDepthMeshCells));
+        // The grid must overlap the image: a vertex beyond it by more than a cell is hostile.
+        const double x1 = m.x0 + double(m.cols) * h.cellSize, y1 = m.y0 + double(m.rows) * h.cellSize;
+        if (m.x0 < -h.cellSize || m.y0 < -h.cellSize || x1 > cam.width + 2.0 * h.cellSize ||
+            y1 > cam.height + 2.0 * h.cellSize)
+            return fail(fmt::format("grid [{},{})x[{},{}) lies outside the {}x{} image", m.x0, x1, m.y0, y1,
+                                    cam.width, cam.height));
+        if (!rangeInside(m.firstDepth, uint64_t{m.cols + 1} * (m.rows + 1), h.depthCount))
+            return fail("its depths lie outside the chunk");
+    }
+    return std::optional<DepthMeshes>(std::move(meshes));
 }
 
 }  // namespace tessera::format

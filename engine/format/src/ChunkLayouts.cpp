@@ -24,6 +24,8 @@ std::string_view chunkTypeName(uint32_t type) {
             return "LIKELIHOOD_TERMS";
         case ChunkType::LabelStatistics:
             return "LABEL_STATISTICS";
+        case ChunkType::DepthMeshes:
+            return "DEPTH_MESHES";
     }
     return "UNKNOWN";
 }

@@ -24,6 +24,7 @@ Codec expectedCodec(ChunkType type, uint32_t actual) {
         case ChunkType::LabelMap:
         case ChunkType::DepthSamples:
         case ChunkType::LikelihoodTerms:
+        case ChunkType::DepthMeshes:
             return Codec::Zstd;
         case ChunkType::WarpMeshes:
             return Codec::Draco;
@@ -37,6 +38,7 @@ struct Shape {
     uint32_t stride;
     uint64_t headerBytes;  // bytes before the records in the raw content
     bool exact;            // raw == headerBytes + count * stride
+    uint32_t stride10 = 0; // the record size of a 1.0 package, where it differs
 };
 
 Shape shapeOf(ChunkType type) {
@@ -48,7 +50,7 @@ Shape shapeOf(ChunkType type) {
         case ChunkType::LabelMap:
             return {sizeof(uint32_t), sizeof(ImageHeader), true};
         case ChunkType::Superpixels:
-            return {sizeof(SuperpixelRecord), 0, true};
+            return {sizeof(SuperpixelRecord), 0, true, kSuperpixelRecordSize10};
         case ChunkType::Labels:
             return {1, 0, true};
         case ChunkType::DepthSamples:
@@ -56,9 +58,11 @@ Shape shapeOf(ChunkType type) {
         case ChunkType::WarpMeshes:
             return {sizeof(WarpMeshRange), sizeof(WarpMeshHeader), false};
         case ChunkType::LikelihoodTerms:
-            return {sizeof(LikelihoodTerm), 0, true};
+            return {sizeof(LikelihoodTerm), 0, true, kLikelihoodTermSize10};
         case ChunkType::LabelStatistics:
-            return {sizeof(ViewLabelCounts), 0, true};
+            return {sizeof(ViewLabelCounts), 0, true, kViewLabelCountsSize10};
+        case ChunkType::DepthMeshes:
+            return {sizeof(DepthMeshRecord), sizeof(DepthMeshHeader), false};
         case ChunkType::Metadata:
             return {0, 0, false};
     }
@@ -203,15 +207,19 @@ Status PackageReader::validateEntry(size_t index, uint64_t previousEnd) const {
         return fail(fmt::format("large chunk offset {} is not {}-byte aligned", e.offset,
                                 kLargeChunkAlignment));
     const Shape shape = shapeOf(type);
-    if (shape.stride != 0 && e.elementStride != shape.stride)
+    // A 1.0 package's records have three labels, not four; only a 1.0 package may say so.
+    const bool stride10 = m_header.minor == 0 && shape.stride10 != 0 && e.elementStride == shape.stride10;
+    if (shape.stride != 0 && e.elementStride != shape.stride && !stride10)
         return fail(fmt::format("element stride {} (expected {})", e.elementStride, shape.stride));
+    if (m_header.minor == 0 && type == ChunkType::DepthMeshes)
+        return fail("a 1.0 package cannot hold depth meshes");
     uint64_t records = 0;
-    if (mulOverflows(e.elementCount, shape.stride, records) ||
+    if (mulOverflows(e.elementCount, e.elementStride, records) ||
         addOverflows(records, shape.headerBytes, records))
         return fail(fmt::format("element count {} overflows", e.elementCount));
     if (shape.exact ? e.rawSize != records : e.rawSize < records)
         return fail(fmt::format("raw size {} does not fit {} elements of {} bytes", e.rawSize,
-                                e.elementCount, shape.stride));
+                                e.elementCount, e.elementStride));
     return {};
 }
 

@@ -26,6 +26,7 @@ Status decodeChunk(const PackageReader& reader, const TocEntry& e) {
         case ChunkType::WarpMeshes: return check(reader.warpMeshes(e.view));
         case ChunkType::LikelihoodTerms: return check(reader.likelihoodTerms(e.view));
         case ChunkType::LabelStatistics: return check(reader.labelStatistics());
+        case ChunkType::DepthMeshes: return check(reader.depthMeshes(e.view));
     }
     return {};
 }

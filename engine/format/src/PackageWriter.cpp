@@ -111,6 +111,20 @@ Result<std::vector<Chunk>> viewChunks(const ViewContent& view, uint32_t index,
     if (view.likelihoodTerms)
         chunks.push_back(recordChunk(ChunkType::LikelihoodTerms, index, false,
                                      *view.likelihoodTerms, options.zstdLevel));
+    if (view.depthMeshes) {
+        // Required: a MESH label cannot be drawn without it (a reader that skipped it would
+        // draw those superpixels wrongly, not fail).
+        const DepthMeshes& meshes = *view.depthMeshes;
+        ByteWriter out;
+        out.write(DepthMeshHeader{static_cast<uint32_t>(meshes.meshes.size()),
+                                  static_cast<uint32_t>(meshes.depths.size()), meshes.cellSize, 0});
+        out.append(asBytes(meshes.meshes));
+        out.append(asBytes(meshes.depths));
+        const std::vector<std::byte> raw = out.take();
+        chunks.push_back(makeChunk(ChunkType::DepthMeshes, index, Codec::Zstd, true,
+                                   detail::zstdCompress(raw, std::max(1, options.zstdLevel)), raw.size(),
+                                   meshes.meshes.size(), sizeof(DepthMeshRecord)));
+    }
     return chunks;
 }
 

@@ -75,6 +75,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                         1.0f / float(c.height())}};
         m_stats.superpixelsDrawn[0] += data.back()->modes[mode].fplanCount;
         m_stats.superpixelsDrawn[1] += data.back()->modes[mode].planCount;
+        m_stats.superpixelsDrawn[3] += data.back()->modes[mode].meshSuperpixels;
     }
     std::memcpy(m_uniforms[slot].mapped(), &u, sizeof(u));
     TESSERA_CHECK(vk::flushMapped(m_device, m_uniforms[slot].allocation));
@@ -142,8 +143,9 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0,
                                     2, sets.data(), 0, nullptr);
             const ModeBatches& b = data[i]->modes[mode];
-            const std::array<std::array<uint32_t, 3>, 2> batches{
-                {{b.fplanFirst, b.fplanCount, 1}, {b.planFirst, b.planCount, 2}}};
+            // The label code (alpha = code / 4 in the layer) is the label + 1.
+            const std::array<std::array<uint32_t, 3>, 3> batches{
+                {{b.fplanFirst, b.fplanCount, 1}, {b.planFirst, b.planCount, 2}, {b.meshFirst, b.meshCount, 4}}};
             for (const auto& [firstQuad, quads, label] : batches) {
                 if (quads == 0) continue;
                 gpu::LayerPush push{{uint32_t(i), firstQuad, label, 0}};

@@ -8,6 +8,7 @@ const char* modeName(RenderMode mode) {
         case RenderMode::FPlan: return "fplan";
         case RenderMode::Plan: return "plan";
         case RenderMode::SWarp: return "swarp";
+        case RenderMode::Mesh: return "mesh";
     }
     return "selective";
 }
@@ -15,7 +16,7 @@ const char* modeName(RenderMode mode) {
 Result<RenderMode> modeFromName(const std::string& name) {
     for (RenderMode m : kAllModes)
         if (name == modeName(m)) return m;
-    return makeError("unknown render mode '{}' (selective, fplan, plan, swarp)", name);
+    return makeError("unknown render mode '{}' (selective, fplan, plan, swarp, mesh)", name);
 }
 
 }  // namespace tessera::renderer

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kSyntheticSampleWeight = 0.5;  // as the baker (GeometryOptions)
 
-enum class Method { None, FPlan, Plan, SWarp };
+enum class Method { None, FPlan, Plan, SWarp, Mesh };
 
 gpu::QuadRecord quadRecord(const std::array<std::array<float, 3>, 4>& corners, uint32_t id) {
     gpu::QuadRecord q{};
@@ -21,14 +21,17 @@ gpu::QuadRecord quadRecord(const std::array<std::array<float, 3>, 4>& corners, u
     return q;
 }
 
-Method methodFor(RenderMode mode, uint8_t label, bool hasPlane, bool hasWarp) {
+Method methodFor(RenderMode mode, uint8_t label, const SuperpixelDraw& d) {
+    const bool hasWarp = d.warp >= 0, hasMesh = d.meshCount > 0;
     switch (mode) {
         case RenderMode::FPlan: return Method::FPlan;
-        case RenderMode::Plan: return hasPlane ? Method::Plan : Method::FPlan;
+        case RenderMode::Plan: return d.hasPlane ? Method::Plan : Method::FPlan;
         case RenderMode::SWarp: return hasWarp ? Method::SWarp : Method::FPlan;
+        case RenderMode::Mesh: return hasMesh ? Method::Mesh : Method::FPlan;
         case RenderMode::Selective:
-            if (label == uint8_t(format::RenderLabel::Plan) && hasPlane) return Method::Plan;
+            if (label == uint8_t(format::RenderLabel::Plan) && d.hasPlane) return Method::Plan;
             if (label == uint8_t(format::RenderLabel::Swarp) && hasWarp) return Method::SWarp;
+            if (label == uint8_t(format::RenderLabel::Mesh) && hasMesh) return Method::Mesh;
             return Method::FPlan;
     }
     return Method::FPlan;
@@ -51,7 +54,8 @@ Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint3
 
 uint64_t hostBytesOf(const ViewData& view) {
     uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + view.labelIds.capacity() * sizeof(uint32_t) +
-                     view.quads.capacity() * sizeof(gpu::QuadRecord) + view.draws.capacity() * sizeof(SuperpixelDraw) +
+                     (view.quads.capacity() + view.meshCells.capacity()) * sizeof(gpu::QuadRecord) +
+                     view.draws.capacity() * sizeof(SuperpixelDraw) +
                      view.labels.capacity();
     for (const ModeBatches& m : view.modes) bytes += m.warps.capacity() * sizeof(uint32_t);
     for (const SuperpixelWarp& w : view.warps)
@@ -85,6 +89,7 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
     }
     TESSERA_TRY(auto samples, reader.depthSamples(view));
     TESSERA_TRY(auto meshes, reader.warpMeshes(view));
+    TESSERA_TRY(auto depthMeshes, reader.depthMeshes(view));
     const size_t n = superpixels.size();
     if (labels.size() != n)
         return makeError("{}: {} labels for {} superpixels", what, labels.size(), n);
@@ -147,6 +152,29 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
         d.fplanQuad = sp.fplanQuad;
         d.planQuad = sp.planQuad;
     }
+    // MESH: each grid's vertices pushed out to their depths once, here; a cell is a quad
+    // record whose two triangles (0, 1, 2) and (0, 2, 3) are the format's (00, 10, 11) and
+    // (00, 11, 01).
+    if (depthMeshes) {
+        const double cell = depthMeshes->cellSize;
+        for (const format::DepthMeshRecord& m : depthMeshes->meshes) {
+            SuperpixelDraw& d = data->draws[m.superpixel];
+            if (!d.hasDepth) continue;
+            const uint32_t stride = m.cols + 1;
+            auto corner = [&](uint32_t c, uint32_t r) {
+                const Eigen::Vector2d pixel(m.x0 + cell * c, m.y0 + cell * r);
+                const Eigen::Vector3d w =
+                    data->camera.unproject(pixel, depthMeshes->depths[m.firstDepth + r * stride + c]);
+                return std::array<float, 3>{float(w.x()), float(w.y()), float(w.z())};
+            };
+            d.meshFirst = uint32_t(data->meshCells.size());
+            for (uint32_t r = 0; r < m.rows; ++r)
+                for (uint32_t c = 0; c < m.cols; ++c)
+                    data->meshCells.push_back(quadRecord(
+                        {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)}, m.superpixel));
+            d.meshCount = uint32_t(data->meshCells.size()) - d.meshFirst;
+        }
+    }
     rebuildBatches(*data, labels);
     return data;
 }
@@ -156,7 +184,7 @@ Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const st
         return makeError("{}: {} labels for {} superpixels", what, labels.size(), superpixels);
     for (size_t i = 0; i < labels.size(); ++i)
         if (labels[i] >= format::kLabelCount)
-            return makeError("{}: superpixel {} has label {} (not FPLAN, PLAN or SWARP)", what, i,
+            return makeError("{}: superpixel {} has label {} (not FPLAN, PLAN, SWARP or MESH)", what, i,
                              int(labels[i]));
     return {};
 }
@@ -173,7 +201,7 @@ void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
             for (size_t i = 0; i < n; ++i) {
                 const SuperpixelDraw& d = data.draws[i];
                 if (!d.hasDepth) continue;
-                if (methodFor(mode, data.labels[i], d.hasPlane, d.warp >= 0) != pass) continue;
+                if (methodFor(mode, data.labels[i], d) != pass) continue;
                 data.quads.push_back(
                     quadRecord(pass == Method::Plan ? d.planQuad : d.fplanQuad, uint32_t(i)));
             }
@@ -181,9 +209,18 @@ void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
             (pass == Method::FPlan ? batches.fplanFirst : batches.planFirst) = first;
             (pass == Method::FPlan ? batches.fplanCount : batches.planCount) = count;
         }
+        batches.meshFirst = uint32_t(data.quads.size());
         for (size_t i = 0; i < n; ++i) {
             const SuperpixelDraw& d = data.draws[i];
-            if (d.hasDepth && methodFor(mode, data.labels[i], d.hasPlane, d.warp >= 0) == Method::SWarp)
+            if (!d.hasDepth || methodFor(mode, data.labels[i], d) != Method::Mesh) continue;
+            data.quads.insert(data.quads.end(), data.meshCells.begin() + d.meshFirst,
+                              data.meshCells.begin() + d.meshFirst + d.meshCount);
+            ++batches.meshSuperpixels;
+        }
+        batches.meshCount = uint32_t(data.quads.size()) - batches.meshFirst;
+        for (size_t i = 0; i < n; ++i) {
+            const SuperpixelDraw& d = data.draws[i];
+            if (d.hasDepth && methodFor(mode, data.labels[i], d) == Method::SWarp)
                 batches.warps.push_back(uint32_t(d.warp));
         }
     }

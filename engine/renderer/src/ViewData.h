@@ -32,10 +32,13 @@ struct SuperpixelWarp {
     double sourceDepth = 0;  // median sample depth in the input view: the FPLAN fallback
 };
 
-// Where one mode's draws of a view are: quad ranges per planar label, warps by index.
+// Where one mode's draws of a view are: quad ranges per planar label (MESH: its cells, each
+// a quad of the same records), warps by index.
 struct ModeBatches {
     uint32_t fplanFirst = 0, fplanCount = 0;
     uint32_t planFirst = 0, planCount = 0;
+    uint32_t meshFirst = 0, meshCount = 0;  // cells
+    uint32_t meshSuperpixels = 0;
     std::vector<uint32_t> warps;  // indices into ViewData::warps
 };
 
@@ -45,6 +48,7 @@ struct SuperpixelDraw {
     bool hasPlane = false;
     int warp = -1;          // index into ViewData::warps, -1: no warp system
     std::array<std::array<float, 3>, 4> fplanQuad{}, planQuad{};
+    uint32_t meshFirst = 0, meshCount = 0;  // its cells in ViewData::meshCells; 0: no MESH
 };
 
 struct ViewData {
@@ -54,7 +58,8 @@ struct ViewData {
     std::vector<uint8_t> rgba;        // width * height * 4
     std::vector<uint32_t> labelIds;   // width * height
     std::vector<gpu::QuadRecord> quads;
-    std::array<ModeBatches, 4> modes;  // by RenderMode
+    std::array<ModeBatches, 5> modes;  // by RenderMode
+    std::vector<gpu::QuadRecord> meshCells;  // every MESH grid's cells, 3D corners
     std::vector<SuperpixelWarp> warps;
     std::vector<SuperpixelDraw> draws;  // per superpixel
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow

@@ -8,10 +8,11 @@ namespace tessera::ui {
 namespace {
 
 // The label colours of the paper's Figure 4, as the renderer's tint uses them.
-const std::array<ImVec4, 3> kLabelColours{ImVec4(0.45f, 0.0f, 0.0f, 1.0f),
+const std::array<ImVec4, 4> kLabelColours{ImVec4(0.45f, 0.0f, 0.0f, 1.0f),
                                           ImVec4(0.85f, 0.25f, 0.25f, 1.0f),
-                                          ImVec4(0.2f, 0.35f, 0.95f, 1.0f)};
-const std::array<const char*, 3> kLabelNames{"FPLAN", "PLAN", "SWARP"};
+                                          ImVec4(0.2f, 0.35f, 0.95f, 1.0f),
+                                          ImVec4(0.15f, 0.7f, 0.3f, 1.0f)};
+const std::array<const char*, 4> kLabelNames{"FPLAN", "PLAN", "SWARP", "MESH"};
 
 void passTimes(const PanelInput& in) {
     const renderer::FrameStats& s = in.stats;

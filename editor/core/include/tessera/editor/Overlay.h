@@ -43,7 +43,7 @@ double posteriorMargin(const format::SuperpixelRecord& record);
 struct OverlaySettings {
     OverlayKind kind = OverlayKind::Labels;
     float opacity = 0.6f;  // tint weight over the image, 0..1
-    std::array<bool, format::kLabelCount> showLabel{true, true, true};
+    std::array<bool, format::kLabelCount> showLabel{true, true, true, true};
     bool boundaries = true;
 };
 std::optional<Rgb> superpixelColour(const OverlaySettings& settings, format::RenderLabel label,

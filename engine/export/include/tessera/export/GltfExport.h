@@ -6,7 +6,7 @@
 // unprojected at the superpixel's FPLAN (median) depth, falling back to the FPLAN quad where
 // a superpixel has no mesh. Textured from one atlas holding each superpixel's bounding-box
 // crop of the input image with its superpixel mask as alpha (alphaMode MASK), one material
-// per label ("FPLAN", "PLAN", "SWARP") tinted with the label colour at 25 %.
+// per label ("FPLAN", "PLAN", "SWARP", "MESH": its depth grid) tinted with the label colour at 25 %.
 //
 // Shared by tessera-bake export-gltf (the stored labels) and tessera-edit (the edited ones):
 // it lives in engine/ and needs only the package format and the ibr geometry.
@@ -25,7 +25,7 @@
 namespace tessera::exporter {
 
 struct GltfExportStats {
-    std::array<uint32_t, 3> superpixels{};  // per label
+    std::array<uint32_t, 4> superpixels{};  // per label
     uint32_t triangles = 0;
     uint32_t vertices = 0;
     int atlasWidth = 0, atlasHeight = 0;
@@ -43,6 +43,7 @@ struct GltfViewInput {
     std::span<const uint32_t> labelIds;                   // width * height
     std::span<const format::SuperpixelRecord> superpixels;
     const format::WarpMeshes* meshes = nullptr;
+    const format::DepthMeshes* depthMeshes = nullptr;  // MESH grids; none: MESH drawn as FPLAN
     std::span<const uint8_t> labels;                      // one per superpixel
 };
 

@@ -21,7 +21,9 @@ static_assert(std::endian::native == std::endian::little,
 // conversion, ^Z stops a DOS `type`.
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'T', 'P', 'K', '\r', '\n', 0x1a, '\n'};
 inline constexpr uint16_t kMajorVersion = 1;  // incompatible changes bump this
-inline constexpr uint16_t kMinorVersion = 0;  // additive changes bump this
+inline constexpr uint16_t kMinorVersion = 1;  // additive changes bump this
+// 1.1 added MESH (label 3, DEPTH_MESHES chunks, a fourth entry in the per-label records);
+// 1.0 packages are read as packages without meshes (PackageReader converts their records).
 
 inline constexpr uint32_t kSceneLevel = 0xFFFFFFFFu;  // view index of scene-level chunks
 inline constexpr uint32_t kChunkRequired = 1u << 0;   // TocEntry::flags
@@ -63,8 +65,9 @@ enum class ChunkType : uint32_t {
     WarpMeshes = 8,        // per view, draco
     LikelihoodTerms = 9,   // per view, zstd
     LabelStatistics = 10,  // scene-level
+    DepthMeshes = 11,      // per view, zstd (1.1)
 };
-inline constexpr uint32_t kLastKnownChunkType = 10;
+inline constexpr uint32_t kLastKnownChunkType = 11;
 
 enum class Codec : uint32_t { None = 0, Zstd = 1, Draco = 2, Jpeg = 3, Png = 4, Json = 5 };
 inline constexpr uint32_t kLastKnownCodec = 5;
@@ -118,8 +121,11 @@ inline constexpr uint32_t kSuperpixelSyntheticDepth = 1u << 1;
 inline constexpr uint32_t kSuperpixelSky = 1u << 2;
 inline constexpr uint32_t kSuperpixelNoDepth = 1u << 3;
 
-enum class RenderLabel : uint8_t { Fplan = 0, Plan = 1, Swarp = 2 };
-inline constexpr uint32_t kLabelCount = 3;
+// MESH (1.1): the superpixel as a grid of fixed 3D vertices at its view's per-pixel depth
+// (DEPTH_MESHES), drawn like PLAN's quad but with a depth per vertex.
+enum class RenderLabel : uint8_t { Fplan = 0, Plan = 1, Swarp = 2, Mesh = 3 };
+inline constexpr uint32_t kLabelCount = 4;
+inline constexpr uint32_t kLabelCount10 = 3;  // labels of a 1.0 package's records
 
 struct LabelLikelihood {
     float logGeom;   // summed log p_geom over the evaluated target views
@@ -141,11 +147,12 @@ struct SuperpixelRecord {
     std::array<float, 4> planPlane;                 // world normal xyz, d
     std::array<std::array<float, 3>, 4> planQuad;   // world xyz
     float planInlierRatio;
-    std::array<LabelLikelihood, kLabelCount> likelihood;  // FPLAN, PLAN, SWARP
+    std::array<LabelLikelihood, kLabelCount> likelihood;  // FPLAN, PLAN, SWARP, MESH
     uint32_t reserved;
     bool operator==(const SuperpixelRecord&) const = default;
 };
-static_assert(sizeof(SuperpixelRecord) == 200 && std::is_trivially_copyable_v<SuperpixelRecord>);
+static_assert(sizeof(SuperpixelRecord) == 212 && std::is_trivially_copyable_v<SuperpixelRecord>);
+inline constexpr uint32_t kSuperpixelRecordSize10 = 200;  // 1.0: three likelihoods
 
 // Labels (codec None): one RenderLabel byte per superpixel.
 
@@ -189,7 +196,8 @@ struct LikelihoodTerm {
     std::array<float, kLabelCount> logPhoto;
     bool operator==(const LikelihoodTerm&) const = default;
 };
-static_assert(sizeof(LikelihoodTerm) == 32 && std::is_trivially_copyable_v<LikelihoodTerm>);
+static_assert(sizeof(LikelihoodTerm) == 40 && std::is_trivially_copyable_v<LikelihoodTerm>);
+inline constexpr uint32_t kLikelihoodTermSize10 = 32;  // 1.0: three labels
 
 // LabelStatistics (scene-level, codec None): one record per view.
 struct ViewLabelCounts {
@@ -197,6 +205,29 @@ struct ViewLabelCounts {
     std::array<uint32_t, kLabelCount> counts;  // superpixels per label
     bool operator==(const ViewLabelCounts&) const = default;
 };
-static_assert(sizeof(ViewLabelCounts) == 16 && std::is_trivially_copyable_v<ViewLabelCounts>);
+static_assert(sizeof(ViewLabelCounts) == 20 && std::is_trivially_copyable_v<ViewLabelCounts>);
+inline constexpr uint32_t kViewLabelCountsSize10 = 16;  // 1.0: three labels
+
+// DepthMeshes (1.1, codec Zstd): DepthMeshHeader, meshCount DepthMeshRecord (elementCount),
+// then depthCount floats. Superpixel s's mesh is a grid of cols x rows square cells of
+// `cellSize` pixels whose corner (0, 0) is source pixel (x0, y0); its (cols+1)(rows+1)
+// vertex depths (camera z, row-major) start at firstDepth. Each cell is two triangles,
+// (00, 10, 11) and (00, 11, 01); the label map masks what lies outside the superpixel.
+struct DepthMeshHeader {
+    uint32_t meshCount;
+    uint32_t depthCount;
+    float cellSize;  // pixels, > 0
+    uint32_t reserved;
+};
+static_assert(sizeof(DepthMeshHeader) == 16);
+struct DepthMeshRecord {
+    uint32_t superpixel;
+    int32_t x0, y0;  // source pixel of vertex (0, 0)
+    uint32_t cols, rows;
+    uint32_t firstDepth;
+    bool operator==(const DepthMeshRecord&) const = default;
+};
+static_assert(sizeof(DepthMeshRecord) == 24 && std::is_trivially_copyable_v<DepthMeshRecord>);
+inline constexpr uint32_t kMaxDepthMeshCells = 4096;  // per side: caps an untrusted grid
 
 }  // namespace tessera::format

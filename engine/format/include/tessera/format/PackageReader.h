@@ -55,6 +55,8 @@ public:
     Result<std::vector<DepthSample>> depthSamples(uint32_t view) const;
     Result<WarpMeshes> warpMeshes(uint32_t view) const;
     Result<std::vector<LikelihoodTerm>> likelihoodTerms(uint32_t view) const;
+    // The view's MESH grids; none (not an error) when the view has no DEPTH_MESHES chunk.
+    Result<std::optional<DepthMeshes>> depthMeshes(uint32_t view) const;
     // The likelihood terms held by chunk `index`, whatever its type says (a shard package
     // stores them under a type of its own), with the checks likelihoodTerms() makes except
     // that target views must be below `targetViews` (the views of the whole bake).

@@ -51,6 +51,16 @@ struct WarpMeshes {
     bool operator==(const WarpMeshes&) const = default;
 };
 
+// The MESH grids of one view (ChunkLayouts.h DepthMeshes); vertex (c, r) of mesh m lies at
+// source pixel (x0 + c * cellSize, y0 + r * cellSize) at depth
+// depths[firstDepth + r * (cols + 1) + c].
+struct DepthMeshes {
+    float cellSize = 0;
+    std::vector<DepthMeshRecord> meshes;
+    std::vector<float> depths;
+    bool operator==(const DepthMeshes&) const = default;
+};
+
 // Everything a view may carry; absent optionals write no chunk.
 struct ViewContent {
     CameraRecord camera;  // always present
@@ -61,6 +71,7 @@ struct ViewContent {
     std::optional<std::vector<DepthSample>> depthSamples;
     std::optional<WarpMeshes> warpMeshes;
     std::optional<std::vector<LikelihoodTerm>> likelihoodTerms;
+    std::optional<DepthMeshes> depthMeshes;
 };
 
 using LabelStatistics = std::vector<ViewLabelCounts>;

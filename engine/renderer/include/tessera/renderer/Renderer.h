@@ -34,10 +34,10 @@ namespace tessera::renderer {
 // Which method draws each superpixel. Selective uses the baked labels; the others force one
 // method for every superpixel (PLAN falls back to FPLAN where a superpixel has no plane,
 // SWARP falls back to FPLAN where it has no mesh).
-enum class RenderMode : uint8_t { Selective = 0, FPlan = 1, Plan = 2, SWarp = 3 };
-constexpr std::array<RenderMode, 4> kAllModes{RenderMode::Selective, RenderMode::FPlan,
-                                              RenderMode::Plan, RenderMode::SWarp};
-const char* modeName(RenderMode mode);  // "selective", "fplan", "plan", "swarp"
+enum class RenderMode : uint8_t { Selective = 0, FPlan = 1, Plan = 2, SWarp = 3, Mesh = 4 };
+constexpr std::array<RenderMode, 5> kAllModes{RenderMode::Selective, RenderMode::FPlan, RenderMode::Plan,
+                                              RenderMode::SWarp, RenderMode::Mesh};
+const char* modeName(RenderMode mode);  // "selective", "fplan", "plan", "swarp", "mesh"
 Result<RenderMode> modeFromName(const std::string& name);
 
 struct RenderSettings {
@@ -64,7 +64,7 @@ struct RendererOptions {
 // What happened in the last frame: for the debug panel, --bench and tests.
 struct FrameStats {
     std::array<int, 4> viewsUsed{-1, -1, -1, -1};  // input view indices, -1 = none
-    std::array<uint32_t, 3> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP
+    std::array<uint32_t, 4> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP, MESH
     // GPU time per pass in milliseconds (0 when timestamps are unsupported).
     double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
     // CPU time per stage in milliseconds.
