@@ -35,6 +35,12 @@ Samples sampleBox(int x0, int y0, int w, int h, int count, Depth depth, unsigned
     return s;
 }
 
+DepthGridOptions sixPixelCells() {
+    DepthGridOptions options;
+    options.cellSize = 6;
+    return options;
+}
+
 }  // namespace
 
 TEST(DepthMesh, APlaneComesBackExactly) {
@@ -42,6 +48,7 @@ TEST(DepthMesh, APlaneComesBackExactly) {
     auto depth = [](const Eigen::Vector2d& p) { return 1.0 / (0.2 + 0.0004 * p.x() - 0.0003 * p.y()); };
     const Samples s = sampleBox(300, 200, 30, 26, 40, depth);
     DepthGridOptions options;
+    options.cellSize = 6;
     auto grid = fitDepthGrid(300, 200, 330, 226, s.pixels, s.depths, options);
     ASSERT_TRUE(grid.has_value());
     EXPECT_EQ(grid->cols, 5);
@@ -61,7 +68,7 @@ TEST(DepthMesh, ACurvedSurfaceIsFollowedWhereOnePlaneCannot) {
         return 5.0 - 0.3 * std::exp(-r2);
     };
     const Samples s = sampleBox(300, 200, 30, 30, 120, depth);
-    auto grid = fitDepthGrid(300, 200, 330, 230, s.pixels, s.depths, DepthGridOptions{});
+    auto grid = fitDepthGrid(300, 200, 330, 230, s.pixels, s.depths, sixPixelCells());
     ASSERT_TRUE(grid.has_value());
     // The best plane in the least-squares sense, for comparison.
     Eigen::MatrixXd a(static_cast<Eigen::Index>(s.pixels.size()), 3);
@@ -90,7 +97,7 @@ TEST(DepthMesh, DepthAtIsTheDrawnTriangles) {
     const Camera camera = test::lookAt({0, 0, -5}, {0, 0, 0});
     auto depth = [](const Eigen::Vector2d& p) { return 4.0 + 0.02 * std::sin(p.x()) + 0.001 * p.y(); };
     const Samples s = sampleBox(100, 100, 24, 24, 60, depth);
-    auto grid = fitDepthGrid(100, 100, 124, 124, s.pixels, s.depths, DepthGridOptions{});
+    auto grid = fitDepthGrid(100, 100, 124, 124, s.pixels, s.depths, sixPixelCells());
     ASSERT_TRUE(grid.has_value());
     auto world = [&](int c, int r) { return camera.unproject(grid->vertexPixel(c, r), grid->at(c, r)); };
     for (int r = 0; r < grid->rows; ++r)

@@ -31,7 +31,7 @@ struct DepthGrid {
 };
 
 struct DepthGridOptions {
-    double cellSize = 6;      // pixels
+    double cellSize = 12;     // pixels: 6 gave the same PSNR at twice the frame time
     int minSamples = 8;       // real samples a superpixel needs for a mesh
     // Gaussian reach of a sample, in cells: wider averages noise, narrower follows creases.
     // Where the samples are sparse it widens to the distance of the reachSamples-th nearest
