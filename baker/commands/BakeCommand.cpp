@@ -67,7 +67,7 @@ Command registerBakeCommand(CLI::App& root) {
     struct Options {
         std::string capture;
         std::string out;
-        std::string prior = "1,1,1,1";
+        std::string prior = "1,1,1,0";
         bool noMesh = false;
         std::string slic = "slic";
         int threads = 0;
@@ -149,7 +149,7 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--sigma-photo-planar", b.selection.likelihood.sigmaPhotoPlanar,
                     "Photometric sigma2 for FPLAN and PLAN (smaller: planar wins ties)")
         ->capture_default_str()->group(sel);
-    app->add_option("--prior", o->prior, "Prior p(l) for FPLAN,PLAN,SWARP,MESH")->capture_default_str()->group(sel);
+    app->add_option("--prior", o->prior, "Prior p(l) for FPLAN,PLAN,SWARP,MESH (1,1,1,1 lets the selection choose MESH)")->capture_default_str()->group(sel);
     app->add_option("--neighbours", b.selection.neighbours,
                     "Score against the K nearest views (0: all when <= 30 views, else 30)")
         ->capture_default_str()->group(sel);

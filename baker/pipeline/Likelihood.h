@@ -23,8 +23,11 @@ struct LikelihoodOptions {
     // Defaults chosen on the synthetic street against its ground-truth classes
     // (docs/selection-tuning.md).
     double sigmaPhotoPlanar = 0.02;
-    // Prior p(l) for FPLAN, PLAN, SWARP, MESH (normalised internally); uniform by default.
-    std::array<double, kLabelCount> prior{1.0, 1.0, 1.0, 1.0};
+    // Prior p(l) for FPLAN, PLAN, SWARP, MESH (normalised internally). The paper's three are
+    // uniform; MESH is 0 by default, so the selection does not choose it: it measured at most
+    // +0.03 dB for about twice the frame time on lavapipe (README "MESH"). Its grids are still
+    // baked, for mesh mode, the editor and a bake with a MESH prior > 0.
+    std::array<double, kLabelCount> prior{1.0, 1.0, 1.0, 0.0};
 };
 
 // log N_sigma(x) of a normalised, zero-mean Gaussian: -log(sigma) - x^2 / (2 sigma^2) - log(2 pi)/2.

@@ -36,8 +36,18 @@ TEST(Likelihood, PlanarLabelLosesWhenItsErrorIsClearlyLarger) {
     EXPECT_EQ(posterior.best(), Label::SWarp);
 }
 
+TEST(Likelihood, MeshIsNotChosenByDefault) {
+    LikelihoodOptions options;
+    LabelPosterior posterior(options);
+    for (Label l : kAllLabels) posterior.add(l, {0.0, logPhotometric(0.04, l, options)});
+    posterior.add(Label::Mesh, {0.0, 100.0});  // far better, but its prior is 0
+    EXPECT_NE(posterior.best(), Label::Mesh);
+    EXPECT_TRUE(std::isinf(posterior.logPosterior(Label::Mesh)));
+}
+
 TEST(Likelihood, MeshSitsBetweenPlanAndSwarpInCost) {
     LikelihoodOptions options;
+    options.prior = {1.0, 1.0, 1.0, 1.0};
     // A tie of all four: FPLAN. A tie of PLAN and MESH only: PLAN; of MESH and SWARP: MESH.
     auto bestOf = [&](std::initializer_list<Label> allowed, double mse) {
         LabelPosterior posterior(options);

@@ -259,10 +259,10 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
 
 void novelPanel(EditorState& s, const PanelInput& in, PanelOutput& out) {
     window("Novel view", 610, 20, 670, 390, true);
-    const char* modes[] = {"selective", "fplan", "plan", "swarp"};
+    const char* modes[] = {"selective", "fplan", "plan", "swarp", "mesh"};  // by RenderMode
     int mode = int(s.render.mode);
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("mode", &mode, modes, 4)) s.render.mode = renderer::RenderMode(mode);
+    if (ImGui::Combo("mode", &mode, modes, int(renderer::kAllModes.size()))) s.render.mode = renderer::RenderMode(mode);
     ImGui::SameLine();
     ImGui::Checkbox("label tint", &s.render.labelTint);
     ImGui::SameLine();

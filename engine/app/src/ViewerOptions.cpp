@@ -8,8 +8,8 @@ namespace tessera::app {
 
 void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_option("package", o.package, "Scene package (.tpk) made by tessera-bake")->required();
-    app.add_option("--mode", o.mode, "Rendering mode: selective (the baked labels), fplan, plan, swarp")
-        ->check(CLI::IsMember({"selective", "fplan", "plan", "swarp"}))
+    app.add_option("--mode", o.mode, "Rendering mode: selective (the baked labels), fplan, plan, swarp, mesh (the depth grids, FPLAN without one)")
+        ->check(CLI::IsMember({"selective", "fplan", "plan", "swarp", "mesh"}))
         ->capture_default_str();
     app.add_option("--device", o.device, "Vulkan device index (default: the best device; a discrete GPU first)");
     app.add_option("--gpu-budget", o.gpuBudgetMb, "GPU memory budget for resident views, in MiB (LRU eviction)")
