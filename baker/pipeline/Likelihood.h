@@ -26,7 +26,8 @@ struct LikelihoodOptions {
     // Prior p(l) for FPLAN, PLAN, SWARP, MESH (normalised internally). The paper's three are
     // uniform; MESH is 0 by default, so the selection does not choose it: it measured at most
     // +0.03 dB for about twice the frame time on lavapipe (README "MESH"). Its grids are still
-    // baked, for mesh mode, the editor and a bake with a MESH prior > 0.
+    // baked, for mesh mode, the editor and a bake with a MESH prior > 0; a label with prior 0
+    // is not scored (its terms are stored as for a superpixel without a grid).
     std::array<double, kLabelCount> prior{1.0, 1.0, 1.0, 0.0};
 };
 

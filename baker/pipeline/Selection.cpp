@@ -271,7 +271,10 @@ struct Evaluator {
         LabelPosterior posterior(options.likelihood);
         if (!g.hasPlane) posterior.markImpossible(Label::Plan);
         if (!g.warp) posterior.markImpossible(Label::SWarp);
-        if (!g.depthGrid) posterior.markImpossible(Label::Mesh);
+        // A label with prior 0 cannot be chosen: MESH is then not scored at all (the default
+        // bake saves its projections; its grids are still baked for mesh mode and the editor).
+        const bool scoreMesh = g.depthGrid && options.likelihood.prior[labelIndex(Label::Mesh)] > 0;
+        if (!scoreMesh) posterior.markImpossible(Label::Mesh);
         if (g.hasDepth) {
             // Per evaluated pixel, the same for every target: where it lies in the source
             // mesh, and its 3D point on the superpixel's best plane (for occlusion tests).
@@ -300,11 +303,11 @@ struct Evaluator {
                 evidence[0] = planar(j, s, i, Label::FPlan, fronto, visible);
                 if (g.hasPlane) evidence[1] = planar(j, s, i, Label::Plan, g.plane, visible);
                 if (g.warp) evidence[2] = warped(j, s, i, locations, visible);
-                if (g.depthGrid) evidence[3] = meshed(j, s, i, visible);
+                if (scoreMesh) evidence[3] = meshed(j, s, i, visible);
                 for (Label l : kAllLabels) {
                     const int li = labelIndex(l);
                     if ((l == Label::Plan && !g.hasPlane) || (l == Label::SWarp && !g.warp) ||
-                        (l == Label::Mesh && !g.depthGrid))
+                        (l == Label::Mesh && !scoreMesh))
                         continue;
                     posterior.add(l, evidence[static_cast<size_t>(li)]);
                     t.logGeom[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logGeom);

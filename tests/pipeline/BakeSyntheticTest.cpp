@@ -63,6 +63,12 @@ TEST(BakeSynthetic, PackageHoldsEveryViewAndTheTestCameras) {
         size_t planes = 0;
         for (const auto& r : *sp) planes += (r.flags & format::kSuperpixelHasPlane) != 0;
         EXPECT_GT(planes, sp->size() / 10);  // the street is largely planar and textured
+        // The default MESH prior is 0: MESH is not scored, so no term holds a MESH value.
+        const size_t mesh = static_cast<size_t>(labelIndex(Label::Mesh));
+        size_t scored = 0;
+        for (const auto& t : *terms) scored += t.logGeom[mesh] != 0 || t.logPhoto[mesh] != 0;
+        EXPECT_EQ(scored, 0u);
+        for (const auto& r : *sp) EXPECT_LT(r.likelihood[mesh].logPosterior, -1e30f);
     }
     auto stats = reader->labelStatistics();
     ASSERT_TRUE(stats.ok());
