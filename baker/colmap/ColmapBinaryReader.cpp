@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "colmap/ColmapModel.h"
+#include "colmap/ModelScan.h"
 #include "tessera/core/FileIO.h"
 
 namespace tessera::colmap {
@@ -86,7 +87,7 @@ constexpr uint64_t kObservationBytes = 8 + 8 + 8;
 constexpr uint64_t kPointMinBytes = 8 + 3 * 8 + 3 + 8 + 8;
 constexpr uint64_t kTrackElementBytes = 4 + 4;
 
-Status parseCameras(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
+Status parseCameras(std::span<const std::byte> bytes, const fs::path& file, const RecordSink<Camera>& add) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("camera count", kCameraMinBytes));
     for (uint64_t c = 0; c < count; ++c) {
@@ -104,14 +105,13 @@ Status parseCameras(std::span<const std::byte> bytes, const fs::path& file, Mode
         for (double& param : camera.params) {
             TESSERA_TRY(param, in.readFinite("camera parameter"));
         }
-        const uint32_t id = camera.id;
-        if (!model.cameras.emplace(id, std::move(camera)).second)
-            return in.error(at, fmt::format("duplicate CAMERA_ID {}", id));
+        if (Status added = add(std::move(camera)); !added) return in.error(at, added.error().message);
     }
     return in.expectEnd();
 }
 
-Status parseImages(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
+Status parseImages(std::span<const std::byte> bytes, const fs::path& file, const RecordSink<Image>& add,
+                   PageDropper dropper) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("image count", kImageMinBytes));
     for (uint64_t n = 0; n < count; ++n) {
@@ -136,14 +136,14 @@ Status parseImages(std::span<const std::byte> bytes, const fs::path& file, Model
             TESSERA_TRY(observation.xy.y(), in.readFinite("Y"));
             TESSERA_TRY(observation.point3DId, in.read<uint64_t>("POINT3D_ID"));
         }
-        const uint32_t id = image.id;
-        if (!model.images.emplace(id, std::move(image)).second)
-            return in.error(at, fmt::format("duplicate IMAGE_ID {}", id));
+        if (Status added = add(std::move(image)); !added) return in.error(at, added.error().message);
+        dropper.at(in.offset());
     }
     return in.expectEnd();
 }
 
-Status parsePoints(std::span<const std::byte> bytes, const fs::path& file, Model& model) {
+Status parsePoints(std::span<const std::byte> bytes, const fs::path& file, const RecordSink<Point3D>& add,
+                   PageDropper dropper) {
     Cursor in(bytes, file);
     TESSERA_TRY(uint64_t count, in.readCount("point count", kPointMinBytes));
     for (uint64_t n = 0; n < count; ++n) {
@@ -164,9 +164,8 @@ Status parsePoints(std::span<const std::byte> bytes, const fs::path& file, Model
             TESSERA_TRY(element.imageId, in.read<uint32_t>("IMAGE_ID"));
             TESSERA_TRY(element.observationIndex, in.read<uint32_t>("POINT2D_IDX"));
         }
-        const uint64_t id = point.id;
-        if (!model.points.emplace(id, std::move(point)).second)
-            return in.error(at, fmt::format("duplicate POINT3D_ID {}", id));
+        if (Status added = add(std::move(point)); !added) return in.error(at, added.error().message);
+        dropper.at(in.offset());
     }
     return in.expectEnd();
 }
@@ -184,12 +183,25 @@ Result<Model> parseBinaryModel(std::span<const std::byte> cameras,
                                std::span<const std::byte> images, std::span<const std::byte> points,
                                const fs::path& dir) {
     Model model;
-    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.bin", model));
-    TESSERA_CHECK(parseImages(images, dir / "images.bin", model));
-    TESSERA_CHECK(parsePoints(points, dir / "points3D.bin", model));
+    const ModelSinks sinks = modelSinks(model);
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.bin", sinks.camera));
+    TESSERA_CHECK(parseImages(images, dir / "images.bin", sinks.image, {}));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.bin", sinks.point, {}));
     TESSERA_CHECK(validateModel(model, (dir / "cameras.bin").string(),
                                 (dir / "images.bin").string(), (dir / "points3D.bin").string()));
     return model;
+}
+
+Status scanBinaryModelFile(const fs::path& dir, ModelFile which, const ModelSinks& sinks) {
+    const char* names[] = {"cameras.bin", "images.bin", "points3D.bin"};
+    const fs::path file = dir / names[static_cast<int>(which)];
+    TESSERA_TRY(const MappedFile mapped, MappedFile::open(file));
+    switch (which) {
+        case ModelFile::Cameras: return parseCameras(mapped.bytes(), file, sinks.camera);
+        case ModelFile::Images: return parseImages(mapped.bytes(), file, sinks.image, PageDropper{&mapped});
+        case ModelFile::Points: return parsePoints(mapped.bytes(), file, sinks.point, PageDropper{&mapped});
+    }
+    return {};
 }
 
 }  // namespace tessera::colmap

@@ -2,6 +2,7 @@
 #include <system_error>
 
 #include "colmap/ColmapModel.h"
+#include "colmap/ModelScan.h"
 
 namespace tessera::colmap {
 namespace fs = std::filesystem;
@@ -49,6 +50,33 @@ Result<Model> readModel(const fs::path& dir) {
     fs::path resolved;
     TESSERA_TRY(ModelFormat format, detectModel(dir, resolved));
     return format == ModelFormat::Text ? readTextModel(resolved) : readBinaryModel(resolved);
+}
+
+Status scanModelFile(const fs::path& dir, ModelFile file, const ModelSinks& sinks) {
+    fs::path resolved;
+    TESSERA_TRY(ModelFormat format, detectModel(dir, resolved));
+    return format == ModelFormat::Text ? scanTextModelFile(resolved, file, sinks)
+                                       : scanBinaryModelFile(resolved, file, sinks);
+}
+
+ModelSinks modelSinks(Model& model) {
+    ModelSinks sinks;
+    sinks.camera = [&model](Camera&& camera) -> Status {
+        const uint32_t id = camera.id;
+        if (!model.cameras.emplace(id, std::move(camera)).second) return makeError("duplicate CAMERA_ID {}", id);
+        return {};
+    };
+    sinks.image = [&model](Image&& image) -> Status {
+        const uint32_t id = image.id;
+        if (!model.images.emplace(id, std::move(image)).second) return makeError("duplicate IMAGE_ID {}", id);
+        return {};
+    };
+    sinks.point = [&model](Point3D&& point) -> Status {
+        const uint64_t id = point.id;
+        if (!model.points.emplace(id, std::move(point)).second) return makeError("duplicate POINT3D_ID {}", id);
+        return {};
+    };
+    return sinks;
 }
 
 Status writeModel(const Model& model, const fs::path& dir, ModelFormat format) {

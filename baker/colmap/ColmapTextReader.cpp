@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "colmap/ColmapModel.h"
+#include "colmap/ModelScan.h"
 #include "tessera/core/FileIO.h"
 
 namespace tessera::colmap {
@@ -39,6 +40,7 @@ public:
         return false;
     }
     size_t line() const { return m_line; }
+    size_t position() const { return m_pos; }
 
 private:
     std::string_view m_text;
@@ -90,7 +92,7 @@ Error atLine(const fs::path& file, size_t line, const Error& error) {
     return error.withContext(fmt::format("{}:{}", file.string(), line));
 }
 
-Status parseCameras(std::string_view text, const fs::path& file, Model& model) {
+Status parseCameras(std::string_view text, const fs::path& file, const RecordSink<Camera>& add) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
@@ -112,10 +114,7 @@ Status parseCameras(std::string_view text, const fs::path& file, Model& model) {
                 TESSERA_TRY(double value, parseDouble(fields[i], "camera parameter"));
                 camera.params.push_back(value);
             }
-            const uint32_t id = camera.id;
-            if (!model.cameras.emplace(id, std::move(camera)).second)
-                return makeError("duplicate CAMERA_ID {}", id);
-            return {};
+            return add(std::move(camera));
         };
         if (Status status = parse(); !status) return atLine(file, lines.line(), status.error());
     }
@@ -156,7 +155,8 @@ Status parseObservations(std::string_view line, Image& image) {
     return {};
 }
 
-Status parseImages(std::string_view text, const fs::path& file, Model& model) {
+Status parseImages(std::string_view text, const fs::path& file, const RecordSink<Image>& add,
+                   PageDropper dropper) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
@@ -170,9 +170,9 @@ Status parseImages(std::string_view text, const fs::path& file, Model& model) {
             if (Status status = parseObservations(points, image); !status)
                 return atLine(file, lines.line(), status.error());
         }
-        const uint32_t id = image.id;
-        if (!model.images.emplace(id, std::move(image)).second)
-            return atLine(file, imageLine, makeError("duplicate IMAGE_ID {}", id));
+        if (Status added = add(std::move(image)); !added)
+            return atLine(file, imageLine, added.error());
+        dropper.at(lines.position());
     }
     return {};
 }
@@ -203,16 +203,17 @@ Status parsePointLine(std::string_view line, Point3D& point) {
     return {};
 }
 
-Status parsePoints(std::string_view text, const fs::path& file, Model& model) {
+Status parsePoints(std::string_view text, const fs::path& file, const RecordSink<Point3D>& add,
+                   PageDropper dropper) {
     LineCursor lines(text);
     std::string_view line;
     while (lines.nextData(line)) {
         Point3D point;
         if (Status status = parsePointLine(line, point); !status)
             return atLine(file, lines.line(), status.error());
-        const uint64_t id = point.id;
-        if (!model.points.emplace(id, std::move(point)).second)
-            return atLine(file, lines.line(), makeError("duplicate POINT3D_ID {}", id));
+        if (Status added = add(std::move(point)); !added)
+            return atLine(file, lines.line(), added.error());
+        dropper.at(lines.position());
     }
     return {};
 }
@@ -223,12 +224,13 @@ Result<Model> readTextModel(const fs::path& dir) {
     // Each file is read just before it is parsed, so that the first problem is the one
     // reported (a malformed cameras.txt before a missing images.txt).
     Model model;
+    const ModelSinks sinks = modelSinks(model);
     TESSERA_TRY(const std::string cameras, readTextFile(dir / "cameras.txt"));
-    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", model));
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", sinks.camera));
     TESSERA_TRY(const std::string images, readTextFile(dir / "images.txt"));
-    TESSERA_CHECK(parseImages(images, dir / "images.txt", model));
+    TESSERA_CHECK(parseImages(images, dir / "images.txt", sinks.image, {}));
     TESSERA_TRY(const std::string points, readTextFile(dir / "points3D.txt"));
-    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", model));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", sinks.point, {}));
     TESSERA_CHECK(validateModel(model, (dir / "cameras.txt").string(),
                                 (dir / "images.txt").string(), (dir / "points3D.txt").string()));
     return model;
@@ -237,12 +239,26 @@ Result<Model> readTextModel(const fs::path& dir) {
 Result<Model> parseTextModel(std::string_view cameras, std::string_view images,
                              std::string_view points, const fs::path& dir) {
     Model model;
-    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", model));
-    TESSERA_CHECK(parseImages(images, dir / "images.txt", model));
-    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", model));
+    const ModelSinks sinks = modelSinks(model);
+    TESSERA_CHECK(parseCameras(cameras, dir / "cameras.txt", sinks.camera));
+    TESSERA_CHECK(parseImages(images, dir / "images.txt", sinks.image, {}));
+    TESSERA_CHECK(parsePoints(points, dir / "points3D.txt", sinks.point, {}));
     TESSERA_CHECK(validateModel(model, (dir / "cameras.txt").string(),
                                 (dir / "images.txt").string(), (dir / "points3D.txt").string()));
     return model;
+}
+
+Status scanTextModelFile(const fs::path& dir, ModelFile which, const ModelSinks& sinks) {
+    const char* names[] = {"cameras.txt", "images.txt", "points3D.txt"};
+    const fs::path file = dir / names[static_cast<int>(which)];
+    TESSERA_TRY(const MappedFile mapped, MappedFile::open(file));
+    const std::string_view text(reinterpret_cast<const char*>(mapped.bytes().data()), mapped.bytes().size());
+    switch (which) {
+        case ModelFile::Cameras: return parseCameras(text, file, sinks.camera);
+        case ModelFile::Images: return parseImages(text, file, sinks.image, PageDropper{&mapped});
+        case ModelFile::Points: return parsePoints(text, file, sinks.point, PageDropper{&mapped});
+    }
+    return {};
 }
 
 }  // namespace tessera::colmap

@@ -10,7 +10,6 @@
 #include <map>
 #include <optional>
 
-#include "colmap/ColmapModel.h"
 #include "densify/DenseCloudWriter.h"
 #include "densify/DepthMapFile.h"
 #include "densify/ViewStream.h"
@@ -64,25 +63,15 @@ std::vector<size_t> shardViews(const std::vector<StereoView>& views, const baker
 Result<DensifySummary> runDensify(const DensifyOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     if (options.shard && options.fuse) return makeError("densify: --shard and --fuse are two steps: give one");
-    std::map<std::string, uint32_t> visIndexOf;  // the .vis order: images sorted by id
-    std::map<std::string, std::pair<uint64_t, uint64_t>> originalSizeOf;
     DensifySummary summary;
-    {
-        // The model is read for the .vis order and the original image sizes only, and dropped.
-        TESSERA_TRY(colmap::Model model, colmap::readModel(options.capture / "sparse"));
-        for (const auto& [id, image] : model.images) {
-            visIndexOf[image.name] = static_cast<uint32_t>(visIndexOf.size());
-            const colmap::Camera& camera = model.cameras.at(image.cameraId);
-            originalSizeOf[image.name] = {camera.width, camera.height};
-        }
-        summary.sparsePoints = model.points.size();
-    }
     baker::ImportOptions import;
     import.maxSize = options.maxSize;
     import.holdout = options.holdout;
     import.useDense = false;
     import.loadImages = false;  // each view's image is loaded when a sweep first needs it
+    import.loadObservations = false;  // read one view at a time below, for the depth ranges and neighbours
     TESSERA_TRY(baker::Capture capture, baker::importCapture(options.capture, import));
+    summary.sparsePoints = capture.modelPoints;
     {
         rusage usage{};
         getrusage(RUSAGE_SELF, &usage);
@@ -97,14 +86,15 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         baker::InputView& in = capture.views[v];
         StereoView& sv = views[v];
         sv.name = in.name;
-        sv.visIndex = visIndexOf.at(in.name);
+        sv.visIndex = in.modelIndex;
         sv.camera = in.camera;
-        const auto [width, height] = originalSizeOf.at(in.name);
+        const uint64_t width = in.source.camera.width, height = in.source.camera.height;
         sv.scaleToOriginal = static_cast<double>(width) / in.camera.width();
         summary.megapixels += static_cast<double>(width * height) / 1e6;
-        setDepthRange(sv, in.observations);
+        TESSERA_TRY(const auto observations, baker::loadObservations(in));
+        setDepthRange(sv, observations);
         std::vector<uint64_t> ids;
-        for (const auto& o : in.observations) {
+        for (const auto& o : observations) {
             ids.push_back(o.pointId);
             positionOf.emplace(o.pointId, o.world);
         }
@@ -113,7 +103,6 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         summary.sparseObservations += ids.size();
         sparse.pointsOfView.push_back(std::move(ids));
         cameras.push_back(sv.camera);
-        in.observations = {};  // what the stereo needs of them is taken
     }
     for (const auto& [id, position] : positionOf) {
         sparse.pointIds.push_back(id);

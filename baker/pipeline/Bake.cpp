@@ -155,7 +155,7 @@ public:
         for (size_t v = 0; v < m_states.size(); ++v) {
             const auto& s = m_states[v];
             inputs.push_back({&m_capture.views[v], s ? &s->image : nullptr, s ? &s->superpixels : nullptr,
-                              s ? &s->geometry : nullptr});
+                              s ? &s->geometry : nullptr, s ? &s->pointIds : nullptr});
         }
         return inputs;
     }
@@ -224,6 +224,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     ImportOptions import = options.import;
     import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
     import.loadImages = false;  // each view's image is loaded when the view is computed
+    import.loadObservations = false;  // and its observations, from the import's temporary file
     TESSERA_TRY(Capture capture, importCapture(capturePath, import));
     const size_t n = capture.views.size();
     std::vector<Eigen::Vector3d> centres;

@@ -8,6 +8,7 @@ target_sources(tessera_baker_lib PRIVATE
   Geometry.cpp
   GroundTruthReport.cpp
   ImageFile.cpp
+  ObservationStore.cpp
   LabelTable.cpp
   Likelihood.cpp
   Merge.cpp

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "colmap/ColmapModel.h"
+#include "colmap/ModelScan.h"
 #include "pipeline/DensePoints.h"
 #include "pipeline/Undistort.h"
 #include "tessera/core/Log.h"
@@ -22,9 +23,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// An image of the model without its observations (those are in the observation file).
+struct ImageEntry {
+    colmap::Image image;
+    size_t record = 0;
+};
+
 struct ImageSlot {
     const colmap::Image* image = nullptr;
     const colmap::Camera* camera = nullptr;
+    size_t record = 0;
 };
 
 // The scale from original pixels to baked pixels for a max-size policy.
@@ -150,6 +158,11 @@ Result<std::vector<std::string>> heldOutNames(const std::vector<std::string>& so
     return out;
 }
 
+Result<std::vector<PointObservation>> loadObservations(const InputView& view) {
+    if (!view.observationStore) return view.observations;
+    return view.observationStore->read(view.observationRecord);
+}
+
 Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options) {
     if (!fs::is_directory(dir)) return makeError("{}: not a capture folder", dir.string());
     if (!fs::is_directory(dir / "images"))
@@ -157,31 +170,70 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
     const fs::path sparse = dir / "sparse";
     if (!fs::is_directory(sparse))
         return makeError("{}: capture has no sparse/ folder (a COLMAP model)", dir.string());
-    TESSERA_TRY(colmap::Model model, colmap::readModel(sparse));
-    if (model.images.empty())
-        return makeError("{}: the model has no registered images", sparse.string());
 
-    // Sorted by name: the order of views in the package and of the every-8th holdout.
-    std::vector<ImageSlot> slots;
-    for (const auto& [id, image] : model.images) {
-        auto cam = model.cameras.find(image.cameraId);
-        if (cam == model.cameras.end())
-            return makeError("{}: image {} refers to unknown camera {}", sparse.string(),
-                             image.name, image.cameraId);
-        if (Status supported = checkSupported(cam->second); !supported)
-            return supported.error().withContext(sparse.string());
+    // The model in one pass per file: the cameras, the points' positions (to a mapped
+    // temporary file), then the images one at a time, each checked and its observations
+    // mapped into its pinhole pixels and written to the observation file.
+    std::map<uint32_t, colmap::Camera> cameras;
+    colmap::ModelSinks sinks;
+    sinks.camera = [&](colmap::Camera&& camera) -> Status {
+        const uint32_t id = camera.id;
+        if (!cameras.emplace(id, std::move(camera)).second) return makeError("duplicate CAMERA_ID {}", id);
+        return {};
+    };
+    TESSERA_CHECK(colmap::scanModelFile(sparse, colmap::ModelFile::Cameras, sinks));
+    TESSERA_TRY(PointTable points, PointTable::create());
+    sinks.point = [&](colmap::Point3D&& point) { return points.add(point.id, point.position); };
+    TESSERA_CHECK(colmap::scanModelFile(sparse, colmap::ModelFile::Points, sinks));
+    TESSERA_CHECK(points.finish(sparse / "points3D"));
+    TESSERA_TRY(std::shared_ptr<ObservationStore> store, ObservationStore::create());
+    std::map<uint32_t, ImageEntry> images;  // by id: the .vis order of dense points
+    sinks.image = [&](colmap::Image&& image) -> Status {
+        if (images.contains(image.id)) return makeError("duplicate IMAGE_ID {}", image.id);
+        auto cam = cameras.find(image.cameraId);
+        if (cam == cameras.end())
+            return makeError("image {} ({}) refers to unknown camera {}", image.id, image.name, image.cameraId);
+        if (Status supported = checkSupported(cam->second); !supported) return supported;
         // What the runtime could not render is refused here, not after the bake; what is too
         // large or too small before any photo is decoded.
         Status usable = checkCameraSize(cam->second, options);
         if (usable)
-            usable = ibr::checkCamera(undistortedIntrinsics(cam->second), image.rotation,
-                                      image.translation);
+            usable = ibr::checkCamera(undistortedIntrinsics(cam->second), image.rotation, image.translation);
         if (!usable)
-            return usable.error().withContext(fmt::format("{}: image {} ({}), camera {}",
-                                                          sparse.string(), image.id, image.name,
-                                                          image.cameraId));
-        slots.push_back({&image, &cam->second});
-    }
+            return usable.error().withContext(
+                fmt::format("image {} ({}), camera {}", image.id, image.name, image.cameraId));
+        // Sparse observations, mapped into the image's pinhole pixels at the baked scale.
+        const double baseScale = scaleFor(cam->second.width, cam->second.height, options.maxSize);
+        const ibr::Camera pinhole = pinholeCamera(cam->second, image, baseScale);
+        const double scale = pinhole.width() / static_cast<double>(cam->second.width);
+        std::vector<PointObservation> kept;
+        for (size_t i = 0; i < image.observations.size(); ++i) {
+            const colmap::Observation& obs = image.observations[i];
+            if (obs.point3DId == colmap::kInvalidPoint3D) continue;
+            const std::optional<size_t> point = points.find(obs.point3DId);
+            if (!point)
+                return makeError("image {} ({}) observation {} refers to unknown point {}", image.id, image.name, i,
+                                 obs.point3DId);
+            const Eigen::Vector3d position = points.positionAt(*point);
+            auto projected = pinhole.project(position);
+            const Eigen::Vector2d pixel = undistortPoint(obs.xy, cam->second) * scale;
+            if (!projected || (*projected - pixel).norm() > options.maxReprojectionError * scale) continue;
+            kept.push_back(PointObservation{obs.point3DId, position, pixel});
+        }
+        points.dropPages();  // what this image read of the table
+        const size_t record = store->addRecord();
+        TESSERA_CHECK(store->append(record, kept));
+        image.observations = {};
+        images.emplace(image.id, ImageEntry{std::move(image), record});
+        return {};
+    };
+    TESSERA_CHECK(colmap::scanModelFile(sparse, colmap::ModelFile::Images, sinks));
+    if (images.empty()) return makeError("{}: the model has no registered images", sparse.string());
+
+    // Sorted by name: the order of views in the package and of the every-8th holdout.
+    std::vector<ImageSlot> slots;
+    for (const auto& [id, entry] : images)
+        slots.push_back({&entry.image, &cameras.at(entry.image.cameraId), entry.record});
     std::sort(slots.begin(), slots.end(),
               [](const ImageSlot& a, const ImageSlot& b) { return a.image->name < b.image->name; });
     // One photo registered twice would be baked as two views of the same pixels.
@@ -221,7 +273,10 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
 
     std::map<uint32_t, size_t> viewOfImageId;
     for (size_t i = 0; i < baked.size(); ++i) {
-        capture.views.push_back(describeView(dir, baked[i], options));
+        InputView& view = capture.views.emplace_back(describeView(dir, baked[i], options));
+        view.observationStore = store;
+        view.observationRecord = baked[i].record;
+        view.modelIndex = static_cast<uint32_t>(std::distance(images.begin(), images.find(baked[i].image->id)));
         viewOfImageId[baked[i].image->id] = i;
     }
     if (options.loadImages) {
@@ -230,50 +285,60 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
         TESSERA_CHECK(loadImages(capture, all));
     }
 
-    // Sparse observations, mapped into each baked image's pinhole pixels.
-    std::set<uint64_t> usedPoints;
-    for (size_t i = 0; i < baked.size(); ++i) {
-        const colmap::Image& image = *baked[i].image;
-        InputView& view = capture.views[i];
-        const double scale = view.camera.width() / static_cast<double>(baked[i].camera->width);
-        for (const auto& obs : image.observations) {
-            if (obs.point3DId == colmap::kInvalidPoint3D) continue;
-            auto point = model.points.find(obs.point3DId);
-            if (point == model.points.end()) continue;  // validated by the reader
-            auto projected = view.camera.project(point->second.position);
-            const Eigen::Vector2d pixel = undistortPoint(obs.xy, *baked[i].camera) * scale;
-            if (!projected ||
-                (*projected - pixel).norm() > options.maxReprojectionError * scale)
-                continue;
-            view.observations.push_back(PointObservation{obs.point3DId, point->second.position, pixel});
-            usedPoints.insert(obs.point3DId);
+    // The points with a baked observation, one bit per point of the table.
+    std::vector<bool> usedPoints(points.size(), false);
+    uint64_t pointCount = 0;
+    for (const InputView& view : capture.views) {
+        TESSERA_TRY(const auto observations, loadObservations(view));
+        for (const PointObservation& o : observations) {
+            const size_t index = *points.find(o.pointId);  // checked in the pass over the images
+            if (!usedPoints[index]) usedPoints[index] = true, ++pointCount;
         }
+        points.dropPages();
     }
 
-    // Dense points, if any: their observation is their projection.
+    // Dense points, if any: their observation is their projection. A view's go to the
+    // observation file after its sparse ones, in point order, a few thousand at a time.
     const fs::path dense = findDenseCloud(dir, options);
     if (!dense.empty()) {
         TESSERA_TRY(auto densePoints, readDensePoints(dense));
         std::vector<uint32_t> idsInOrder;  // COLMAP dense workspace order: by image id
-        for (const auto& [id, image] : model.images) idsInOrder.push_back(id);
-        const uint64_t firstId = model.points.empty() ? 1 : model.points.rbegin()->first + 1;
+        for (const auto& [id, entry] : images) idsInOrder.push_back(id);
+        const uint64_t firstId = points.size() == 0 ? 1 : points.maxId() + 1;
+        std::vector<std::vector<PointObservation>> pending(capture.views.size());
+        auto flush = [&](size_t v) -> Status {
+            TESSERA_CHECK(store->append(capture.views[v].observationRecord, pending[v]));
+            pending[v].clear();
+            return {};
+        };
         for (size_t p = 0; p < densePoints.size(); ++p) {
+            bool used = false;
             for (uint32_t index : densePoints[p].visibleIn) {
                 if (index >= idsInOrder.size())
                     return makeError("{}.vis: point {} names image index {} of {}", dense.string(),
                                      p, index, idsInOrder.size());
                 auto v = viewOfImageId.find(idsInOrder[index]);
                 if (v == viewOfImageId.end()) continue;  // held out
-                InputView& view = capture.views[v->second];
+                const InputView& view = capture.views[v->second];
                 auto projected = view.camera.project(densePoints[p].position);
                 if (!projected || !view.camera.inImage(*projected)) continue;
-                view.observations.push_back(PointObservation{firstId + p, densePoints[p].position, *projected});
-                usedPoints.insert(firstId + p);
+                pending[v->second].push_back(PointObservation{firstId + p, densePoints[p].position, *projected});
+                used = true;
+                if (pending[v->second].size() >= 4096) TESSERA_CHECK(flush(v->second));
             }
+            pointCount += used;
         }
+        for (size_t v = 0; v < pending.size(); ++v) TESSERA_CHECK(flush(v));
         logInfo("import: {} dense points from {}", densePoints.size(), dense.string());
     }
-    capture.pointCount = usedPoints.size();
+    if (options.loadObservations) {
+        for (InputView& view : capture.views) {
+            TESSERA_TRY(view.observations, store->read(view.observationRecord));
+            view.observationStore.reset();
+        }
+    }
+    capture.pointCount = pointCount;
+    capture.modelPoints = points.size();
 
     // A synthetic capture's ground-truth test cameras.
     const fs::path gt = dir / "gt";

@@ -8,12 +8,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "colmap/ColmapModel.h"
 #include "pipeline/ImageFile.h"
+#include "pipeline/ObservationStore.h"
 #include "stages/DepthSamples.h"
 #include "tessera/core/Result.h"
 #include "tessera/ibr/Camera.h"
@@ -33,8 +35,13 @@ struct InputView {
     std::filesystem::path imagePath;   // where it was read from
     cv::Mat image;                     // CV_8UC3 BGR, undistorted, resized (empty until loaded)
     ibr::Camera camera;                // pinhole, matching `image`
+    // In memory (ImportOptions::loadObservations), or else in the capture's observation
+    // file: loadObservations() reads them either way.
     std::vector<PointObservation> observations;
+    std::shared_ptr<const ObservationStore> observationStore;
+    size_t observationRecord = 0;
     ImageSource source;
+    uint32_t modelIndex = 0;  // of its image among the model's, sorted by id (the .vis numbering)
 };
 
 // A camera kept out of the bake; its photo is the ground truth for evaluation.
@@ -49,6 +56,7 @@ struct Capture {
     std::vector<InputView> views;      // sorted by name
     std::vector<HeldOutView> heldOut;  // sorted by name
     uint64_t pointCount = 0;           // 3D points with at least one baked observation
+    uint64_t modelPoints = 0;          // 3D points in the sparse model
     bool hasGroundTruth = false;       // a synthetic capture's gt/ folder
 };
 
@@ -76,16 +84,26 @@ struct ImportOptions {
     // Decode every view's image at import. Off: cameras and observations only; the caller
     // loads the images it needs with loadImages() (a shard's views and their neighbours).
     bool loadImages = true;
+    // Keep every view's observations in InputView::observations. Off: they stay in a
+    // temporary file and loadObservations() reads a view's when it is needed, so that the
+    // capture's memory does not grow with its observations.
+    bool loadObservations = true;
 };
 
 // Reads and validates the capture. Errors name the file (and line) and what is wrong.
-// Safe for untrusted input.
+// Safe for untrusted input. The sparse model is read one record at a time (colmap/ModelScan.h):
+// what the import holds does not grow with the model, beyond one small record per image
+// (and the dense points, when there are any). The model's tracks are not read beyond their
+// syntax: the bake reads the images' observations.
 Result<Capture> importCapture(const std::filesystem::path& dir, const ImportOptions& options);
 
 // Decodes (undistorted, resized) the images of the given views of a capture imported
 // without them, in parallel with a progress bar; errors name the photo, the first in view
 // order wins.
 Status loadImages(Capture& capture, std::span<const size_t> views);
+
+// A view's point observations (sparse, then dense), from memory or the observation file.
+Result<std::vector<PointObservation>> loadObservations(const InputView& view);
 
 // One view's image, decoded from its photo (undistorted, resized), for a bake that loads
 // images when a view needs them. Errors name the photo.

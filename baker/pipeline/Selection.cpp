@@ -108,7 +108,6 @@ struct Evaluator {
     std::span<const SelectionInput> views;
     const PixelLists& sourcePixels;               // of the view being decided
     std::span<const cv::Mat* const> depthMaps;    // of it and the views it is scored against
-    const std::unordered_map<uint64_t, std::vector<int>>& pointViews;
     const SelectionOptions& options;
 
     // Is superpixel s of view j (without real points) visible in view i? Its centre at its
@@ -146,14 +145,15 @@ struct Evaluator {
         const auto& samples = views[static_cast<size_t>(j)].geometry->samples[static_cast<size_t>(s)];
         std::vector<int> targets;
         if (samples.realCount > 0) {
-            std::vector<char> seen(views.size(), 0);
-            for (int k = 0; k < samples.realCount; ++k) {
-                auto it = pointViews.find(samples.samples[static_cast<size_t>(k)].pointId);
-                if (it == pointViews.end()) continue;
-                for (int v : it->second) seen[static_cast<size_t>(v)] = 1;
+            // The neighbours that observe one of its real points.
+            for (int i : neighbours) {
+                const std::vector<uint64_t>& ids = *views[static_cast<size_t>(i)].pointIds;
+                for (int k = 0; k < samples.realCount; ++k)
+                    if (std::binary_search(ids.begin(), ids.end(), samples.samples[static_cast<size_t>(k)].pointId)) {
+                        targets.push_back(i);
+                        break;
+                    }
             }
-            for (int i : neighbours)
-                if (seen[static_cast<size_t>(i)]) targets.push_back(i);
         } else {
             for (int i : neighbours)
                 if (visibleByDepth(j, s, i)) targets.push_back(i);
@@ -347,6 +347,15 @@ std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> cent
     return out;
 }
 
+std::vector<uint64_t> sortedPointIds(std::span<const PointObservation> observations) {
+    std::vector<uint64_t> ids;
+    ids.reserve(observations.size());
+    for (const PointObservation& o : observations) ids.push_back(o.pointId);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
+}
+
 cv::Mat surfaceDepthMap(const SelectionInput& view) {
     return depthMapOf(view);
 }
@@ -357,12 +366,6 @@ Result<LabelSelector> LabelSelector::create(std::span<const SelectionInput> view
         return makeError("selection: sigmas must be positive");
     LabelSelector selector;
     selector.m_options = options;
-    for (size_t v = 0; v < views.size(); ++v)
-        for (const auto& obs : views[v].view->observations) selector.m_pointViews[obs.pointId].push_back(static_cast<int>(v));
-    for (auto& [id, list] : selector.m_pointViews) {
-        std::sort(list.begin(), list.end());
-        list.erase(std::unique(list.begin(), list.end()), list.end());
-    }
     std::vector<Eigen::Vector3d> centres;
     for (const auto& v : views) centres.push_back(v.view->camera.centre());
     selector.m_neighbours = nearestViews(centres, options.neighbours);
@@ -372,7 +375,7 @@ Result<LabelSelector> LabelSelector::create(std::span<const SelectionInput> view
 ViewSelection LabelSelector::select(size_t j, std::span<const SelectionInput> views,
                                     std::span<const cv::Mat* const> depthMaps) const {
     const PixelLists lists = buildPixelLists(*views[j].superpixels);
-    const Evaluator evaluator{views, lists, depthMaps, m_pointViews, m_options};
+    const Evaluator evaluator{views, lists, depthMaps, m_options};
     ViewSelection out;
     const int n = views[j].superpixels->count();
     std::vector<std::vector<TargetTerms>> terms(static_cast<size_t>(n));
@@ -385,9 +388,18 @@ ViewSelection LabelSelector::select(size_t j, std::span<const SelectionInput> vi
     return out;
 }
 
-Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> views,
+Result<std::vector<ViewSelection>> selectLabels(std::span<const SelectionInput> givenViews,
                                                 const SelectionOptions& options,
                                                 std::span<const size_t> which) {
+    // The point ids of the views given without them, from their observations.
+    std::vector<SelectionInput> views(givenViews.begin(), givenViews.end());
+    std::vector<std::vector<uint64_t>> pointIds(views.size());
+    for (size_t v = 0; v < views.size(); ++v) {
+        if (views[v].pointIds) continue;
+        TESSERA_TRY(const auto observations, loadObservations(*views[v].view));
+        pointIds[v] = sortedPointIds(observations);
+        views[v].pointIds = &pointIds[v];
+    }
     TESSERA_TRY(LabelSelector selector, LabelSelector::create(views, options));
     std::vector<size_t> all;
     if (which.empty()) {

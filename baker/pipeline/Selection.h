@@ -63,7 +63,13 @@ struct SelectionInput {
     const cv::Mat* image = nullptr;  // the view's baked image (null: view->image)
     const SuperpixelResult* superpixels = nullptr;
     const ViewGeometry* geometry = nullptr;
+    // The ids of the points the view observes, sorted and unique (sortedPointIds): a
+    // superpixel with real points is scored against the neighbours that see one of them.
+    const std::vector<uint64_t>* pointIds = nullptr;
 };
+
+// Sorted, unique point ids of a view's observations.
+std::vector<uint64_t> sortedPointIds(std::span<const PointObservation> observations);
 
 // The views each view is scored against: its K nearest others by camera centre (ties by
 // index), sorted by index; k <= 0: all others when there are at most 31 views, else 30.
@@ -75,25 +81,24 @@ std::vector<std::vector<int>> nearestViews(std::span<const Eigen::Vector3d> cent
 cv::Mat surfaceDepthMap(const SelectionInput& view);
 
 // The selection one view at a time, for a bake that keeps only some views in memory: built
-// once from every view's camera and observations (which views see each point, each view's
-// neighbours), it decides a view from its own data and its neighbours'.
+// once from every view's camera (each view's neighbours), it decides a view from its own
+// data and its neighbours' (which of them see its points: their pointIds).
 class LabelSelector {
 public:
-    // Reads only each view's InputView (camera, observations).
+    // Reads only each view's InputView (camera).
     static Result<LabelSelector> create(std::span<const SelectionInput> views, const SelectionOptions& options);
 
     const std::vector<int>& neighboursOf(size_t view) const { return m_neighbours[view]; }
     const std::vector<std::vector<int>>& neighbours() const { return m_neighbours; }
 
-    // Decides view j. views[i] must hold superpixels and geometry, and depthMaps[i] its
-    // surfaceDepthMap, for i = j and every neighbour of j (the rest may be null).
+    // Decides view j. views[i] must hold superpixels, geometry and pointIds, and depthMaps[i]
+    // its surfaceDepthMap, for i = j and every neighbour of j (the rest may be null).
     // Deterministic whatever the thread count (parallel over superpixels).
     ViewSelection select(size_t j, std::span<const SelectionInput> views,
                          std::span<const cv::Mat* const> depthMaps) const;
 
 private:
     SelectionOptions m_options;
-    std::unordered_map<uint64_t, std::vector<int>> m_pointViews;
     std::vector<std::vector<int>> m_neighbours;
 };
 

@@ -97,8 +97,9 @@ Result<uint64_t> captureFingerprint(const Capture& capture) {
         const auto size = fs::file_size(v.imagePath, ec);
         if (ec) return makeError("{}: cannot read its size: {}", v.imagePath.string(), ec.message());
         put(bytes, static_cast<uint64_t>(size));
-        put(bytes, v.observations.size());
-        for (const PointObservation& o : v.observations) {
+        TESSERA_TRY(const auto observations, loadObservations(v));
+        put(bytes, observations.size());
+        for (const PointObservation& o : observations) {
             put(bytes, o.pointId);
             for (int i = 0; i < 3; ++i) put(bytes, o.world[i]);
             for (int i = 0; i < 2; ++i) put(bytes, o.pixel[i]);

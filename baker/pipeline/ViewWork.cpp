@@ -63,7 +63,9 @@ Result<ViewState> computeViewState(const InputView& view, const ViewWorkOptions&
     TESSERA_TRY(state.superpixels, computeSuperpixels(state.image, options.superpixels));
     times.superpixels += secondsSince(t0);
     t0 = std::chrono::steady_clock::now();
-    TESSERA_TRY(auto samples, computeDepthSamples(state.superpixels, view.camera, view.observations,
+    TESSERA_TRY(const auto observations, loadObservations(view));
+    state.pointIds = sortedPointIds(observations);
+    TESSERA_TRY(auto samples, computeDepthSamples(state.superpixels, view.camera, observations,
                                                   options.depthSamples));
     times.samples += secondsSince(t0);
     t0 = std::chrono::steady_clock::now();
@@ -72,7 +74,7 @@ Result<ViewState> computeViewState(const InputView& view, const ViewWorkOptions&
     t0 = std::chrono::steady_clock::now();
     TESSERA_TRY(state.geometry,
                 buildGeometry(view.camera, state.superpixels, samples, synthetic, options.geometry));
-    const SelectionInput self{&view, &state.image, &state.superpixels, &state.geometry};
+    const SelectionInput self{&view, &state.image, &state.superpixels, &state.geometry, &state.pointIds};
     state.depthMap = surfaceDepthMap(self);
     times.geometry += secondsSince(t0);
     state.bytes = approxBytes(state);
@@ -92,6 +94,7 @@ void keepTargetData(ViewState& state) {
 uint64_t approxBytes(const ViewState& state) {
     uint64_t bytes = matBytes(state.image) + matBytes(state.superpixels.labels) + matBytes(state.depthMap);
     bytes += vectorBytes(state.superpixels.superpixels) + vectorBytes(state.superpixels.neighbours);
+    bytes += vectorBytes(state.pointIds);
     for (const auto& n : state.superpixels.neighbours) bytes += vectorBytes(n);
     return bytes + geometryBytes(state.geometry);
 }

@@ -36,17 +36,19 @@ struct ViewState {
     SuperpixelResult superpixels;
     ViewGeometry geometry;
     cv::Mat depthMap;   // surfaceDepthMap(): read when the view is a selection target
+    std::vector<uint64_t> pointIds;  // the points it observes, sorted (SelectionInput::pointIds)
     uint64_t bytes = 0; // approximate memory held (approxBytes)
 };
 
-// The view's image (loaded unless `view.image` is already), then superpixels -> depth
+// The view's image (loaded unless `view.image` is already) and observations (read from the
+// observation file, dropped after the depth samples but for their point ids), then superpixels -> depth
 // samples -> synthesis -> geometry -> its depth map. The depth samples and synthesis results
 // are dropped once the geometry holds what later stages read of them.
 Result<ViewState> computeViewState(const InputView& view, const ViewWorkOptions& options,
                                    ViewStageTimes& times);
 
 // Keeps only what the selection reads of a view as a target of other views (its image,
-// label map, depth map and per-superpixel depth and plane): once the view itself is decided
+// label map, depth map, point ids and per-superpixel depth and plane): once the view itself is decided
 // and packed, its depth samples, warp meshes and warp systems are not read again. A small
 // fraction of the state (the warp systems' factorisations dominate it).
 void keepTargetData(ViewState& state);

@@ -251,6 +251,11 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
 
 MappedFile::~MappedFile() { release(); }
 
+void MappedFile::dropPages() const {
+    if (m_data != nullptr && m_size > 0)
+        ::madvise(const_cast<std::byte*>(m_data), m_size, MADV_DONTNEED);  // advice: no error to handle
+}
+
 void MappedFile::release() {
     if (m_data != nullptr && m_size > 0)
         ::munmap(const_cast<std::byte*>(m_data), m_size);

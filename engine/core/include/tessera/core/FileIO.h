@@ -78,6 +78,10 @@ public:
 
     std::span<const std::byte> bytes() const { return {m_data, m_size}; }
     const std::filesystem::path& path() const { return m_path; }
+    // Takes the pages read so far out of the process's resident set (MADV_DONTNEED): a
+    // reader that walks a large file once keeps only what it reads next resident. The bytes
+    // stay valid; pages touched again are read back from the file (the page cache).
+    void dropPages() const;
 
 private:
     MappedFile() = default;
