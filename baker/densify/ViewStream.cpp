@@ -209,29 +209,26 @@ Status ViewStream::computeRaw(const std::vector<size_t>& views) {
     });
     m_report.sweepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     TESSERA_CHECK(firstError(errors));
-    for (size_t v : views) {
-        ++m_report.sweeps;
-        if (m_rawDone[v]) {
-            ++m_report.recomputed;
-            continue;
-        }
-        m_rawDone[v] = 1;
-        if (m_rawTally) TESSERA_CHECK(m_rawTally->add(m_views[v], m_raw[v].depth));
-    }
-    return {};
+    m_report.sweeps += views.size();
+    return noteComputed(views, m_raw, m_rawDone, m_rawTally);
 }
 
 Status ViewStream::computeFiltered(const std::vector<size_t>& views) {
     tbb::parallel_for(size_t{0}, views.size(), [&](size_t i) {
         m_filtered[views[i]] = filterView(m_views, m_raw, views[i], m_options.consistency);
     });
+    return noteComputed(views, m_filtered, m_filteredDone, m_filteredTally);
+}
+
+Status ViewStream::noteComputed(const std::vector<size_t>& views, const std::vector<DepthMap>& maps,
+                                std::vector<char>& done, std::optional<AccuracyTally>& tally) {
     for (size_t v : views) {
-        if (m_filteredDone[v]) {
+        if (done[v]) {
             ++m_report.recomputed;
             continue;
         }
-        m_filteredDone[v] = 1;
-        if (m_filteredTally) TESSERA_CHECK(m_filteredTally->add(m_views[v], m_filtered[v].depth));
+        done[v] = 1;
+        if (tally) TESSERA_CHECK(tally->add(m_views[v], maps[v].depth));
     }
     return {};
 }

@@ -56,6 +56,10 @@ private:
     uint64_t depthMapKey(size_t v) const;
     Status computeRaw(const std::vector<size_t>& views);
     Status computeFiltered(const std::vector<size_t>& views);
+    // After `views`' maps (raw or filtered) are computed: a view computed before counts as a
+    // recomputation; the first time, its map is marked done and tallied against the ground truth.
+    Status noteComputed(const std::vector<size_t>& views, const std::vector<DepthMap>& maps,
+                        std::vector<char>& done, std::optional<AccuracyTally>& tally);
     bool filteredNeeded(size_t u) const;
     bool rawNeeded(size_t w) const;
     bool greyNeeded(size_t w) const;
