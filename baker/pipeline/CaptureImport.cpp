@@ -223,7 +223,7 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
         points.dropPages();  // what this image read of the table
         const size_t record = store->addRecord();
         TESSERA_CHECK(store->append(record, kept));
-        image.observations = {};
+        std::vector<colmap::Observation>().swap(image.observations);  // '= {}' would keep the capacity
         images.emplace(image.id, ImageEntry{std::move(image), record});
         return {};
     };
