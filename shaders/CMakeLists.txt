@@ -13,5 +13,6 @@ tessera_add_shaders(tessera_shaders
   fill_push.comp
   fill_output.comp
   fill_list_tiles.comp
+  warp_solve.comp
 )
 add_library(tessera::shaders ALIAS tessera_shaders)

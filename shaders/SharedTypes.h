@@ -50,6 +50,32 @@ struct LayerPush {
     uvec4 params;  // x: layer, y: first QuadRecord, z: label code (1 FPLAN, 2 PLAN, 3 SWARP)
 };
 
+// The SWARP solve on the device (warp_solve.comp, engine/renderer/src/WarpGpuData.h): per
+// view, built at load, one record per warp system; per frame only the camera changes.
+// The solve is the explicit operator M (row-major, 2V rows by 2K columns, computed in double
+// at load): V' = V + M (p - s), p the projected samples, s their source positions.
+struct WarpHeader {
+    uvec4 samples;    // x: first sample, y: sample count, z: first vertex, w: vertex count
+    uvec4 triangles;  // x: first triangle, y: triangle count, z: first operator float, w: id
+};
+struct WarpSampleRecord {
+    vec4 point;   // xyz: world point relative to the view's camera centre
+    vec4 source;  // xy: the sample in the source mesh (snapped into it)
+};
+struct WarpVertexRecord {
+    vec4 source;  // xy: source pixel
+    vec4 fronto;  // xyz: the vertex on the fronto-parallel plane, relative to the camera centre
+};
+TESSERA_CONST kWarpSolveGroup = 64;
+// Per dispatch: the novel camera relative to the view's centre (rows of [R | R c + t]), its
+// intrinsics, the draw list range and the plausibility bound.
+struct WarpSolvePush {
+    vec4 row0, row1, row2;
+    vec4 intrinsics;  // fx, fy, cx, cy
+    uvec4 draws;      // x: first draw (uvec4: warp, first output vertex), y: count
+    vec4 bound;       // x: maxTriangleAreaRatio
+};
+
 #ifdef __cplusplus
 }  // namespace tessera::renderer::gpu
 #endif

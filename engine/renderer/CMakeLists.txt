@@ -6,6 +6,8 @@ add_library(tessera_renderer STATIC
   src/ViewData.cpp
   src/ViewLoader.cpp
   src/WarpSolve.cpp
+  src/WarpGpuData.cpp
+  src/WarpDispatch.cpp
   src/GpuView.cpp
   src/RendererPipelines.cpp
   src/FrameTargets.cpp

@@ -4,5 +4,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB_TEST REQUIRED IMPORTED_TARGET stb)
 tessera_add_test(test_renderer WHOLE
-  SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp RelabelTest.cpp
+  SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp RelabelTest.cpp WarpOnDeviceTest.cpp
   LIBS tessera::renderer tessera::baker tessera::vulkan tessera::editor_core PkgConfig::STB_TEST)

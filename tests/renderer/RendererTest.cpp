@@ -220,8 +220,17 @@ TEST_F(RendererTest, FramesThroughRingAreValidationClean) {
 }
 
 TEST_F(RendererTest, TinyBudgetAndCorruptView) {
+    // About two views: a view's image and labels (8 bytes a pixel), quads and SWARP records.
+    uint64_t viewBytes = 0;
+    {
+        auto all = open();
+        ASSERT_TRUE(all);
+        ASSERT_TRUE(all->renderToPixels(all->testCameras()[0].camera, {}).ok());
+        ASSERT_GT(all->lastStats().residentViews, 0);
+        viewBytes = all->lastStats().gpuBytesResident / uint64_t(all->lastStats().residentViews);
+    }
     renderer::RendererOptions options;
-    options.gpuBudgetBytes = 2 * 320 * 224 * 8 + (64 << 10);  // about two views
+    options.gpuBudgetBytes = 2 * viewBytes + (64 << 10);
     auto r = open(options);
     ASSERT_TRUE(r);
     auto out = r->renderToPixels(r->testCameras()[0].camera, {});

@@ -30,6 +30,7 @@ void addCpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
 void addGpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
     p.planar.push_back(s.gpuPlanarMs);
     p.warp.push_back(s.gpuWarpMs);
+    p.warpSolve.push_back(s.gpuWarpSolveMs);
     p.blend.push_back(s.gpuBlendMs);
     p.holes.push_back(s.gpuHoleFillMs);
     p.gpuTotal.push_back(s.gpuTotalMs);
@@ -73,6 +74,7 @@ Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& render
             path.cameraAt(path.startTime() + path.duration() * i / std::max(1, count - 1), w, h);
         renderer::RenderSettings settings;
         settings.blendViews = o.blendViews;
+        settings.warpOnDevice = !o.cpuWarp;
         const auto start = std::chrono::steady_clock::now();
         TESSERA_TRY(vk::Frame frame, frames.begin());
         TESSERA_CHECK(renderer.recordFrame(frame.cmd, camera, settings));
@@ -145,6 +147,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
         renderer::RenderSettings settings;
         settings.mode = renderer::kAllModes[mode];
         settings.blendViews = o.blendViews;
+        settings.warpOnDevice = !o.cpuWarp;
         const auto start = std::chrono::steady_clock::now();
         const double hostStart = threadCpuMs();
         TESSERA_TRY(vk::Frame frame, frames->begin());

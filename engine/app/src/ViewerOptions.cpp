@@ -30,6 +30,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Leave the holes (pixels no input view covers) unfilled: black with alpha 0 in the PNG frames, "
                  "so that other tools can score only the covered pixels");
 
+    app.add_flag("--cpu-warp", o.cpuWarp,
+                 "Solve the SWARP warps on the CPU, the reference path, instead of one compute dispatch "
+                 "per layer (every mode, --eval and --bench included)");
     app.add_option("--blend-views", o.blendViews,
                    "Views blended per pixel, the best by ULR penalty of the frame's 4 (for measuring the "
                    "blend; every mode, --eval and --bench included)")

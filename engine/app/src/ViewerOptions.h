@@ -35,6 +35,7 @@ struct ViewerOptions {
     bool labelTint = false;
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
     int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
+    bool cpuWarp = false;  // --cpu-warp: the SWARP solve on the CPU (RenderSettings::warpOnDevice)
     bool panel = false;  // --panel: the debug panel over headless frames
     bool bench = false;  // --bench: FPS and time per pass of every mode
     int benchFrames = 60;  // --frames (alias --bench-frames)

@@ -22,7 +22,7 @@ int modeIndex(const BenchResults& r, const std::string& name) {
 }  // namespace
 
 std::vector<std::pair<const char*, const std::vector<double>*>> PassSamples::named() const {
-    return {{"planar", &planar},       {"warp", &warp},          {"blend", &blend},
+    return {{"planar", &planar},       {"warp", &warp},          {"warp_solve", &warpSolve}, {"blend", &blend},
             {"holes", &holes},         {"gpu_total", &gpuTotal}, {"cpu_solve", &cpuSolve},
             {"cpu_record", &cpuRecord}};
 }
@@ -62,8 +62,8 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
 
 std::string benchTable(const BenchResults& r) {
     std::string out =
-        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
-                    "mode", "FPS", "frame ms", "p90 ms", "host ms", "planar", "warp", "blend",
+        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
+                    "mode", "FPS", "frame ms", "p90 ms", "host ms", "planar", "warp", "solve GPU", "blend",
                     "holes", "GPU all", "solve CPU", "rec CPU");
     for (size_t m = 0; m < r.modes.size(); ++m) {
         const double med = median(r.frameMs[m]);
@@ -74,7 +74,10 @@ std::string benchTable(const BenchResults& r) {
             const auto named = r.passes[m].named();
             for (size_t i = 0; i < named.size(); ++i)
                 out += fmt::format(" {:>{}.2f}", median(*named[i].second),
-                                   named[i].first == std::string("cpu_solve") ? 9 : 8);
+                                   named[i].first == std::string("cpu_solve") ||
+                                           named[i].first == std::string("warp_solve")
+                                       ? 9
+                                       : 8);
         }
         out += "\n";
     }

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "SelectiveRenderer.h"
+#include "WarpDispatch.h"
 #include "WarpSolve.h"
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/Device.h"
@@ -80,16 +81,27 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     std::memcpy(m_uniforms[slot].mapped(), &u, sizeof(u));
     TESSERA_CHECK(vk::flushMapped(m_device, m_uniforms[slot].allocation));
 
-    // SWARP: solve on worker threads, one vertex range per layer.
+    // SWARP: on the device (recorded below; each layer draws its view's whole triangle list,
+    // counting the superpixels given to the solve), or the CPU reference on worker threads,
+    // one vertex range per layer.
     const auto solveStart = Clock::now();
     std::vector<WarpVertex> vertices;
     std::array<uint32_t, gpu::kMaxLayers> first{}, count{};
     for (size_t i = 0; i < data.size(); ++i) {
+        if (settings.warpOnDevice) {
+            count[i] = data[i]->modes[mode].warpVertexCount;
+            m_stats.superpixelsDrawn[2] += data[i]->modes[mode].warpDrawCount;
+            continue;
+        }
         first[i] = uint32_t(vertices.size());
         m_stats.superpixelsDrawn[2] +=
             solveWarps(*data[i], data[i]->modes[mode].warps, camera, vertices);
         count[i] = uint32_t(vertices.size()) - first[i];
     }
+    for (size_t i = 0; i < m_lastWarp.size(); ++i)
+        m_lastWarp[i] = i < data.size() ? WarpBatch{settings.warpOnDevice, chosen[i], slot, first[i],
+                                                    count[i]}
+                                        : WarpBatch{};
     m_stats.cpuWarpSolveMs =
         std::chrono::duration<double, std::milli>(Clock::now() - solveStart).count();
     vk::Buffer& vb = m_warpVertices[slot];
@@ -123,6 +135,16 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                           0},
                          {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT});
     }
+
+    m_timer->begin(cmd, kTimerWarpSolve);
+    if (settings.warpOnDevice) {
+        warpSolveBarrierBefore(cmd);
+        for (size_t i = 0; i < data.size(); ++i)
+            recordWarpSolve(cmd, p, *m_gpuViews[size_t(chosen[i])], *data[i], data[i]->modes[mode],
+                            camera);
+        warpSolveBarrierAfter(cmd);
+    }
+    m_timer->end(cmd, kTimerWarpSolve);
 
     // Planar batches: every layer is cleared (the blend samples all of them).
     std::array<VkClearValue, 3> clears{};
@@ -173,7 +195,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         const std::array sets{m_frameSets[slot], m_gpuViews[size_t(chosen[i])]->set};
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0, 2,
                                 sets.data(), 0, nullptr);
-        const VkBuffer buffer = vb.get();
+        const VkBuffer buffer =
+            settings.warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
         gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};

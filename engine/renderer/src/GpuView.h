@@ -16,6 +16,12 @@ struct GpuView {
     vk::Buffer quads;
     vk::Owned<VkDescriptorPool> pool;
     VkDescriptorSet set = VK_NULL_HANDLE;
+    // The device SWARP solve (WarpGpuData, warp_solve.comp): the records, fixed at load; the
+    // draw lists (they follow the labels, as the quads); scratch; the triangle list the warp
+    // batches draw (every warp's range, the largest mode's batch).
+    vk::Buffer warpHeaders, warpSamples, warpVertices, warpTriangles, warpOperator;
+    vk::Buffer warpDraws, warpSampleScratch, warpVertexScratch, warpOutput;
+    VkDescriptorSet warpSet = VK_NULL_HANDLE;  // from `pool`
     uint64_t bytes = 0;
     uint64_t lastUsed = 0;  // frame counter, for LRU eviction
 };

@@ -125,6 +125,11 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
                                   binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute)};
     TESSERA_TRY(p.fillSet, vk::createDescriptorSetLayout(device, fillBindings, "fill set"));
+    std::array<VkDescriptorSetLayoutBinding, 9> warpBindings{};
+    for (uint32_t b = 0; b < warpBindings.size(); ++b)
+        warpBindings[b] = binding(b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute);
+    TESSERA_TRY(p.warpSolveSet,
+                vk::createDescriptorSetLayout(device, warpBindings, "warp solve set"));
 
     const std::array layerSets{p.frameSet.get(), p.viewSet.get()};
     const std::array layerPush{VkPushConstantRange{graphics, 0, sizeof(gpu::LayerPush)}};
@@ -134,6 +139,13 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     TESSERA_TRY(p.blendLayout, vk::createPipelineLayout(device, blendSets, {}, "blend layout"));
     const std::array fillSets{p.fillSet.get()};
     TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, {}, "fill layout"));
+    const std::array warpSets{p.warpSolveSet.get()};
+    const std::array warpPush{VkPushConstantRange{compute, 0, sizeof(gpu::WarpSolvePush)}};
+    TESSERA_TRY(p.warpSolveLayout,
+                vk::createPipelineLayout(device, warpSets, warpPush, "warp solve layout"));
+    TESSERA_TRY(p.warpSolve, vk::createComputePipeline(device, p.warpSolveLayout.get(),
+                                                       shaders::warp_solve_comp,
+                                                       "warp solve pipeline"));
 
     vk::GraphicsPipelineDesc desc;
     desc.layout = p.layerLayout.get();

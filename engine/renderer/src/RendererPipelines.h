@@ -27,7 +27,9 @@ struct RendererPipelines {
     vk::Owned<VkDescriptorSetLayout> viewSet;   // 0 image (sampled), 1 labels (storage), 2 quads
     vk::Owned<VkDescriptorSetLayout> blendSet;  // 0 frame, 1 colours, 2 depths
     vk::Owned<VkDescriptorSetLayout> fillSet;   // 0 fine, 1 coarse, 2 output, 3 hole tiles
-    vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout;
+    vk::Owned<VkDescriptorSetLayout> warpSolveSet;  // warp_solve.comp's 9 storage buffers
+    vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout, warpSolveLayout;
+    vk::Owned<VkPipeline> warpSolve;  // the SWARP solve on the device
     vk::Owned<VkPipeline> planar, warp, blend;
     vk::Owned<VkPipeline> fillListTiles, fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
     vk::Owned<VkSampler> linearSampler;  // the views' images

@@ -248,6 +248,7 @@ void SelectiveRenderer::readTimer(uint32_t slot) {
     auto ms = [&](uint32_t pass) { return (*times)[pass].value_or(0.0); };
     m_stats.gpuPlanarMs = ms(kTimerPlanar);
     m_stats.gpuWarpMs = ms(kTimerWarp);
+    m_stats.gpuWarpSolveMs = ms(kTimerWarpSolve);
     m_stats.gpuBlendMs = ms(kTimerBlend);
     m_stats.gpuHoleFillMs = ms(kTimerFill);
     m_stats.gpuTotalMs = ms(kTimerTotal);
@@ -306,6 +307,30 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     m_stats.viewsDecoded = m_loader->decodesDone();
     m_stats.gpuBytesResident = m_residentBytes;
     return {};
+}
+
+Result<std::vector<std::array<float, 2>>> SelectiveRenderer::lastWarpVertices(int layer) {
+    if (layer < 0 || layer >= gpu::kMaxLayers) return makeError("renderer: no layer {}", layer);
+    const WarpBatch& b = m_lastWarp[size_t(layer)];
+    std::vector<WarpVertex> vertices(b.count);
+    if (b.count > 0 && b.onDevice) {
+        if (b.view < 0 || !m_gpuViews[size_t(b.view)])
+            return makeError("renderer: layer {}: its view is no longer resident", layer);
+        TESSERA_VK_CHECK(vkQueueWaitIdle, m_device.queue());
+        TESSERA_TRY(auto bytes, vk::readbackBuffer(m_device, m_gpuViews[size_t(b.view)]->warpOutput,
+                                                   0, b.count * sizeof(WarpVertex)));
+        std::memcpy(vertices.data(), bytes.data(), bytes.size());
+    } else if (b.count > 0) {
+        TESSERA_VK_CHECK(vkQueueWaitIdle, m_device.queue());
+        TESSERA_CHECK(vk::invalidateMapped(m_device, m_warpVertices[b.slot].allocation));
+        std::memcpy(vertices.data(),
+                    static_cast<const WarpVertex*>(m_warpVertices[b.slot].mapped()) + b.first,
+                    b.count * sizeof(WarpVertex));
+    }
+    std::vector<std::array<float, 2>> out;
+    for (const WarpVertex& v : vertices)
+        if (v.depth > 0) out.push_back({v.novel[0], v.novel[1]});  // 0: not drawn (device)
+    return out;
 }
 
 Result<std::vector<uint8_t>> SelectiveRenderer::renderToPixels(const ibr::Camera& camera,

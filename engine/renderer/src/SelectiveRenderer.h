@@ -21,7 +21,7 @@ namespace tessera::renderer {
 
 // GPU timer passes.
 enum TimerPass : uint32_t { kTimerPlanar, kTimerWarp, kTimerBlend, kTimerFill, kTimerTotal,
-                            kTimerPasses };
+                            kTimerWarpSolve, kTimerPasses };
 
 class SelectiveRenderer final : public Renderer {
 public:
@@ -45,6 +45,7 @@ public:
     Result<std::vector<uint8_t>> renderToPixels(const ibr::Camera& camera,
                                                 const RenderSettings& settings) override;
     Status setViewLabels(uint32_t view, std::span<const uint8_t> labels) override;
+    Result<std::vector<std::array<float, 2>>> lastWarpVertices(int layer) override;
 
 private:
     explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
@@ -88,6 +89,13 @@ private:
     std::vector<vk::Buffer> m_holeCounters;  // per slot: pixels the blend left empty
     std::vector<uint64_t> m_slotPixels;      // per slot: output pixels of its last frame
     std::vector<vk::Buffer> m_warpVertices;  // per slot, grown on demand
+    // The last frame's warp batch per layer (lastWarpVertices): device or host, its range.
+    struct WarpBatch {
+        bool onDevice = false;
+        int view = -1;
+        uint32_t slot = 0, first = 0, count = 0;
+    };
+    std::array<WarpBatch, gpu::kMaxLayers> m_lastWarp{};
     vk::Owned<VkDescriptorPool> m_framePool;
     std::vector<VkDescriptorSet> m_frameSets;  // per slot
     std::optional<FrameTargets> m_targets;

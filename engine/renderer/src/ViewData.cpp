@@ -58,6 +58,12 @@ uint64_t hostBytesOf(const ViewData& view) {
                      view.draws.capacity() * sizeof(SuperpixelDraw) +
                      view.labels.capacity();
     for (const ModeBatches& m : view.modes) bytes += m.warps.capacity() * sizeof(uint32_t);
+    const WarpGpuData& g = view.warpGpu;
+    bytes += g.headers.capacity() * sizeof(gpu::WarpHeader) +
+             g.samples.capacity() * sizeof(gpu::WarpSampleRecord) +
+             g.vertices.capacity() * sizeof(gpu::WarpVertexRecord) +
+             g.triangles.capacity() * sizeof(gpu::uvec4) + g.operatorWeights.capacity() * sizeof(float) +
+             view.warpDraws.capacity() * sizeof(gpu::uvec4);
     for (const SuperpixelWarp& w : view.warps)
         bytes += sizeof(SuperpixelWarp) + w.system.bytes() + w.sourceVertices.capacity() * sizeof(Eigen::Vector2d) +
                  w.triangles.capacity() * sizeof(w.triangles[0]) + w.worldPoints.capacity() * sizeof(Eigen::Vector3d);
@@ -142,6 +148,8 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
                                              std::move(world), *sourceDepth});
     }
 
+    data->warpGpu = buildWarpGpuData(*data);
+
     data->draws.resize(n);
     for (size_t i = 0; i < n; ++i) {
         const auto& sp = superpixels[i];
@@ -192,6 +200,7 @@ Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const st
 void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
     data.labels.assign(labels.begin(), labels.end());
     data.quads.clear();
+    data.warpDraws.clear();
     const size_t n = data.draws.size();
     for (RenderMode mode : kAllModes) {
         ModeBatches& batches = data.modes[size_t(mode)];
@@ -223,8 +232,15 @@ void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
             if (d.hasDepth && methodFor(mode, data.labels[i], d) == Method::SWarp)
                 batches.warps.push_back(uint32_t(d.warp));
         }
+        batches.warpDrawFirst = uint32_t(data.warpDraws.size());
+        for (uint32_t w : batches.warps) {
+            data.warpDraws.push_back({w, batches.warpVertexCount, 0, 0});
+            batches.warpVertexCount += 3 * uint32_t(data.warps[w].triangles.size());
+        }
+        batches.warpDrawCount = uint32_t(batches.warps.size());
     }
     if (data.quads.empty()) data.quads.push_back(gpu::QuadRecord{});  // no empty buffers
+    if (data.warpDraws.empty()) data.warpDraws.push_back({});
 }
 
 }  // namespace tessera::renderer

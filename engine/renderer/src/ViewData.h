@@ -40,6 +40,20 @@ struct ModeBatches {
     uint32_t meshFirst = 0, meshCount = 0;  // cells
     uint32_t meshSuperpixels = 0;
     std::vector<uint32_t> warps;  // indices into ViewData::warps
+    // The same warps for the device solve: a range of ViewData::warpDraws and the vertices
+    // they write (3 per triangle, in this order).
+    uint32_t warpDrawFirst = 0, warpDrawCount = 0, warpVertexCount = 0;
+};
+
+// Every warp system of a view as the device solve reads it (shaders/SharedTypes.h): built
+// once at load (the dense operators computed in double, stored as float).
+struct WarpGpuData {
+    std::vector<gpu::WarpHeader> headers;  // per ViewData::warps entry
+    std::vector<gpu::WarpSampleRecord> samples;
+    std::vector<gpu::WarpVertexRecord> vertices;
+    std::vector<gpu::uvec4> triangles;
+    std::vector<float> operatorWeights;
+    uint32_t outputVertices = 0;  // 3 per triangle of every warp: the largest mode's batch
 };
 
 // What a superpixel can be drawn with, whatever its label.
@@ -61,12 +75,17 @@ struct ViewData {
     std::array<ModeBatches, 5> modes;  // by RenderMode
     std::vector<gpu::QuadRecord> meshCells;  // every MESH grid's cells, 3D corners
     std::vector<SuperpixelWarp> warps;
+    WarpGpuData warpGpu;
+    std::vector<gpu::uvec4> warpDraws;  // every mode's: (warp, first output vertex)
     std::vector<SuperpixelDraw> draws;  // per superpixel
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
 };
 
 // Host memory a decoded view holds (its vectors and warp factors), for the loader's budget.
 uint64_t hostBytesOf(const ViewData& view);
+
+// The device solve's records of `view.warps` (its camera and systems must be set).
+WarpGpuData buildWarpGpuData(const ViewData& view);
 
 // Decodes view `view` of the package; errors name the package, the view and the problem.
 // `labels`, when given, replace the package's (one per superpixel). Thread-safe (the reader is).

@@ -32,7 +32,7 @@ void passTimes(const PanelInput& in) {
     };
     row("view selection", -1, s.cpuSelectMs);
     row("planar batch", s.gpuPlanarMs, -1);
-    row("warp solve", -1, s.cpuWarpSolveMs);
+    row("warp solve", s.gpuWarpSolveMs, s.cpuWarpSolveMs);
     row("warp batch", s.gpuWarpMs, -1);
     row("blend", s.gpuBlendMs, -1);
     row("hole fill", s.gpuHoleFillMs, -1);

@@ -16,7 +16,7 @@
 namespace tessera::eval {
 
 struct PassSamples {
-    std::vector<double> planar, warp, blend, holes, gpuTotal, cpuSolve, cpuRecord;
+    std::vector<double> planar, warp, warpSolve, blend, holes, gpuTotal, cpuSolve, cpuRecord;
     // (name, samples) in table order.
     std::vector<std::pair<const char*, const std::vector<double>*>> named() const;
 };

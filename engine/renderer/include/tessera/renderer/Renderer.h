@@ -50,6 +50,10 @@ struct RenderSettings {
     // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
     // Chaurasia et al. blend the two best.
     int blendViews = 2;
+    // The per-frame SWARP work (project the samples, solve, plausibility check) in one
+    // compute dispatch per layer; false: on the CPU, the reference the device path matches
+    // (tests/renderer WarpOnDevice; tessera-view --cpu-warp).
+    bool warpOnDevice = true;
 };
 
 struct RendererOptions {
@@ -67,6 +71,7 @@ struct FrameStats {
     std::array<uint32_t, 4> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP, MESH
     // GPU time per pass in milliseconds (0 when timestamps are unsupported).
     double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
+    double gpuWarpSolveMs = 0;  // the SWARP solve's dispatches (warpOnDevice)
     // CPU time per stage in milliseconds.
     double cpuSelectMs = 0, cpuWarpSolveMs = 0, cpuRecordMs = 0;
     // Fraction of output pixels that needed hole filling.
@@ -134,6 +139,13 @@ public:
     virtual Status setViewLabels(uint32_t view, std::span<const uint8_t> labels) {
         (void)labels;
         return makeError("renderer: view {}: this renderer cannot take new labels", view);
+    }
+
+    // For tests (the CPU and device SWARP paths agree): the novel-image positions of the
+    // vertices the last frame's SWARP batch of layer `layer` drew, in drawing order, without
+    // the superpixels it did not draw. Call after the frame finished (renderToPixels); blocks.
+    virtual Result<std::vector<std::array<float, 2>>> lastWarpVertices(int layer) {
+        return makeError("renderer: layer {}: this renderer keeps no warp vertices", layer);
     }
 
     // Convenience for headless use: waits for the views, records, submits, waits, reads back

@@ -1,0 +1,81 @@
+// The SWARP solve on the device (shaders/warp_solve.comp) against the CPU reference
+// (engine/renderer/src/WarpSolve.cpp): the same frames rendered both ways agree within 1/255
+// per channel (but for the rare pixel on a triangle edge, below), and every warped vertex
+// within 1e-3 px, the plausibility fallback included.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "RendererTestCapture.h"
+#include "tessera/renderer/Renderer.h"
+#include "vulkan/VulkanFixture.h"
+
+using namespace tessera;
+using renderer::RenderMode;
+
+namespace {
+
+class WarpOnDeviceTest : public vk::test::VulkanFixture {};
+
+TEST_F(WarpOnDeviceTest, MatchesTheCpuReference) {
+    ASSERT_TRUE(rendererCapture().error.empty()) << rendererCapture().error;
+    auto opened = renderer::Renderer::open(device(), rendererCapture().package);
+    ASSERT_TRUE(opened.ok()) << opened.error().message;
+    renderer::Renderer& r = **opened;
+    ASSERT_FALSE(r.testCameras().empty());
+    size_t vertices = 0;
+    for (const auto& test : r.testCameras())
+        for (RenderMode mode : {RenderMode::SWarp, RenderMode::Selective}) {
+            std::array<std::vector<uint8_t>, 2> pixels;
+            std::array<std::array<std::vector<std::array<float, 2>>, 4>, 2> warped;
+            for (int onDevice = 0; onDevice < 2; ++onDevice) {
+                renderer::RenderSettings settings{mode};
+                settings.warpOnDevice = onDevice == 1;
+                auto out = r.renderToPixels(test.camera, settings);
+                ASSERT_TRUE(out.ok()) << out.error().message;
+                pixels[size_t(onDevice)] = std::move(*out);
+                for (int layer = 0; layer < 4; ++layer) {
+                    auto v = r.lastWarpVertices(layer);
+                    ASSERT_TRUE(v.ok()) << v.error().message;
+                    warped[size_t(onDevice)][size_t(layer)] = std::move(*v);
+                }
+            }
+            const std::string what = std::string(renderer::modeName(mode)) + " at " + test.name;
+            ASSERT_EQ(pixels[0].size(), pixels[1].size()) << what;
+            int worstPixel = 0;
+            size_t over = 0;
+            for (size_t i = 0; i < pixels[0].size(); ++i) {
+                const int d = std::abs(int(pixels[0][i]) - int(pixels[1][i]));
+                worstPixel = std::max(worstPixel, d);
+                over += d > 1 ? 1 : 0;
+            }
+            // Within 1/255 but where a pixel centre lies within the vertices' float error
+            // (~1e-4 px) of a triangle edge: it goes to the neighbouring superpixel, which
+            // textures it from nearly the same place. Measured on this capture: one pixel of
+            // 71680 at 2/255 (swarp at test_000), every other channel within 1/255.
+            EXPECT_LE(over * 10000, pixels[0].size())
+                << what << ": " << over << " channels over 1/255";
+            EXPECT_LE(worstPixel, 4) << what;
+            double worstVertex = 0;
+            for (size_t layer = 0; layer < 4; ++layer) {
+                const auto& cpu = warped[0][layer];
+                const auto& gpu = warped[1][layer];
+                ASSERT_EQ(cpu.size(), gpu.size()) << what << ", layer " << layer;
+                for (size_t i = 0; i < cpu.size(); ++i)
+                    for (size_t c = 0; c < 2; ++c)
+                        worstVertex =
+                            std::max(worstVertex, double(std::abs(cpu[i][c] - gpu[i][c])));
+                vertices += cpu.size();
+            }
+            EXPECT_LE(worstVertex, 1e-3) << what;
+            std::printf(
+                "[ warp ] %-9s %-12s largest difference %d/255 (%zu channels over 1/255), "
+                "%.2g px\n",
+                renderer::modeName(mode), test.name.c_str(), worstPixel, over, worstVertex);
+        }
+    EXPECT_GT(vertices, 0u) << "no SWARP superpixel drawn: the test compares nothing";
+}
+
+}  // namespace
