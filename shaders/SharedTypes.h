@@ -14,7 +14,7 @@ using uvec4 = std::array<uint32_t, 4>;
 #define TESSERA_CONST const int
 #endif
 
-TESSERA_CONST kMaxLayers = 4;
+TESSERA_CONST kMaxLayers = 8;
 // fill_pull_output.comp flags the 16x16 tiles of the output that hold a hole,
 // fill_list_tiles.comp lists them, the output fill runs on those only. Hole tile buffer:
 // uvec4 (indirect dispatch x, y, z; the output's hole count), then one flag word per tile,

@@ -13,7 +13,8 @@ FakeRenderer::FakeRenderer(vk::Device& device, std::filesystem::path heldOutImag
     }
     const ibr::Intrinsics in{50, 50, 40, 30, 80, 60};
     m_tests.push_back({"held_out", std::move(heldOutImage), ibr::Camera(in, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0, 0))});
-    m_stats.viewsUsed = {0, 1, 2, -1};
+    m_stats.viewsUsed.fill(-1);
+    for (int i = 0; i < 3; ++i) m_stats.viewsUsed[size_t(i)] = i;
     m_stats.superpixelsDrawn = {10, 20, 30};
     m_stats.residentViews = 3;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 using namespace tessera::ibr;
@@ -52,4 +53,27 @@ TEST(BlendWeights, TiesAndDegenerateCounts) {
     EXPECT_EQ(blendWeights(zero, 1, 4, weights), 1);
     EXPECT_FLOAT_EQ(weights[0], 1.0f);
     EXPECT_EQ(blendWeights(zero, 0, 4, weights), 0);
+}
+
+TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
+    const float inf = std::numeric_limits<float>::infinity();
+    // One view's misplaced fragment at 2, three views agree on the wall at 10-11.
+    const float floater[5] = {10.5f, 2.0f, 10.0f, 11.0f, inf};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(floater, 5, 0.3f), 10.0f);
+    // Two views agreeing in front are a real surface: the nearest of them.
+    const float front[4] = {2.0f, 10.0f, 2.2f, 10.5f};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(front, 4, 0.3f), 2.0f);
+    // No two agree: the nearest, as a plain depth test.
+    const float apart[3] = {5.0f, 2.0f, 9.0f};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(apart, 3, 0.3f), 2.0f);
+    // One layer, none, and the uncovered marker of the layers (1e30).
+    const float one[2] = {7.0f, 1e30f};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(one, 2, 0.3f), 7.0f);
+    EXPECT_GE(blendSurfaceDepth(one + 1, 1, 0.3f), 1e30f);
+    EXPECT_GE(blendSurfaceDepth(one, 0, 0.3f), 1e30f);
+    // The tolerance is relative to the nearer of the two: 10 and 13 agree at 0.3, 10 and 13.1 not.
+    const float edge[3] = {13.0f, 10.0f, 1.0f};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(edge, 3, 0.3f), 10.0f);
+    const float beyond[3] = {13.1f, 10.0f, 1.0f};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(beyond, 3, 0.3f), 1.0f);
 }

@@ -120,8 +120,9 @@ TEST_F(RendererTest, ModesAgainstGroundTruth) {
 }
 
 // Issue 4's criterion: selective within 0.3 dB of the best single mode on average over the
-// test cameras. Measured: selective 22.27 dB, best single mode PLAN 22.12 dB (before the SWARP
-// plausibility check, ibr/WarpPlausibility.h: 21.12 dB, -1.0 dB).
+// test cameras. Measured: selective 22.30 dB, best single mode PLAN 22.12 dB (22.27 before the
+// blend's surface consensus, ibr::blendSurfaceDepth; before the SWARP plausibility check,
+// ibr/WarpPlausibility.h: 21.12 dB, -1.0 dB).
 TEST_F(RendererTest, SelectiveWithinBestSingleMode) {
     ASSERT_GE(s_selectiveGap, -100.0) << "run ModesAgainstGroundTruth first";
     EXPECT_LE(s_selectiveGap, 0.3);

@@ -11,13 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "EditorState.h"
+#include "tessera/renderer/Renderer.h"
 
 namespace tessera::edit {
 
 struct DumpContext {
     int frame = 0;
     const ibr::Camera* novelCamera = nullptr;  // the novel view's camera this frame
-    std::array<int, 4> viewsUsed{-1, -1, -1, -1};
+    std::array<int, renderer::kMaxViewsPerFrame> viewsUsed{-1, -1, -1, -1, -1, -1, -1, -1};
 };
 
 nlohmann::json stateJson(const EditorState& state, const DumpContext& context);

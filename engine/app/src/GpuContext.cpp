@@ -48,6 +48,7 @@ Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFact
     renderer::RendererOptions rendererOptions;
     rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
     rendererOptions.hostBudgetBytes = o.hostBudgetMb << 20;
+    rendererOptions.viewsPerFrame = o.layers;
     TESSERA_TRY(gpu.renderer, factory(*gpu.device, o.package, rendererOptions));
     return gpu;
 }

@@ -34,9 +34,15 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Solve the SWARP warps on the CPU, the reference path, instead of one compute dispatch "
                  "per layer (every mode, --eval and --bench included)");
     app.add_option("--blend-views", o.blendViews,
-                   "Views blended per pixel, the best by ULR penalty of the frame's 4 (for measuring the "
-                   "blend; every mode, --eval and --bench included)")
-        ->check(CLI::Range(1, 4))
+                   "Views blended per pixel: of the frame's layers that show the pixel's surface, the best "
+                   "by ULR penalty (every mode, --eval and --bench included)")
+        ->check(CLI::Range(1, 8))
+        ->capture_default_str();
+    app.add_option("--layers", o.layers,
+                   "Input views drawn per frame, each into its own layer, the nearest by distance and angle "
+                   "(ibr::selectViews); more layers cover more and blend more views, at a frame cost about "
+                   "proportional")
+        ->check(CLI::Range(1, 8))
         ->capture_default_str();
 
     const char* headless = "Headless";

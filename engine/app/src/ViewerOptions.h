@@ -34,6 +34,7 @@ struct ViewerOptions {
     std::string cameraOf;
     bool labelTint = false;
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
+    int layers = 4;       // --layers: input views drawn per frame (RendererOptions::viewsPerFrame)
     int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
     bool cpuWarp = false;  // --cpu-warp: the SWARP solve on the CPU (RenderSettings::warpOnDevice)
     bool panel = false;  // --panel: the debug panel over headless frames

@@ -70,4 +70,20 @@ int blendWeights(const float* penalties, int count, int k, float* weights) {
     return nonZero;
 }
 
+float blendSurfaceDepth(const float* depths, int count, float tolerance) {
+    count = std::clamp(count, 0, kMaxBlendViews);
+    constexpr float kUncovered = 1e30f;
+    float nearest = kUncovered, surface = kUncovered;
+    for (int i = 0; i < count; ++i) {
+        const float d = depths[i];
+        if (!(d < kUncovered)) continue;
+        nearest = std::min(nearest, d);
+        int support = 0;  // the layers that agree with d, itself included
+        for (int j = 0; j < count; ++j)
+            if (std::abs(depths[j] - d) <= tolerance * std::min(depths[j], d)) ++support;
+        if (support >= 2) surface = std::min(surface, d);
+    }
+    return surface < kUncovered ? surface : nearest;
+}
+
 }  // namespace tessera::ibr

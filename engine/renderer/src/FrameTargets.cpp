@@ -9,11 +9,12 @@
 #include "tessera/vulkan/RenderPass.h"
 
 namespace tessera::renderer {
-Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
+Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent, int layerCount,
                                           const RendererPipelines& pipelines,
                                           const std::vector<vk::Buffer>& uniforms) {
     FrameTargets t;
     t.extent = extent;
+    t.layers.resize(size_t(std::clamp(layerCount, 1, gpu::kMaxLayers)));
     const VkImageUsageFlags attachment =
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
     for (size_t i = 0; i < t.layers.size(); ++i) {
@@ -71,10 +72,13 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                              slots * 2 * gpu::kMaxLayers + 3 * (levels + 1)}};
     TESSERA_TRY(t.pool,
                 vk::createDescriptorPool(device, slots + levels + 1, sizes, "frame targets"));
+    // The blend's arrays have kMaxLayers slots; those past the layers in use alias layer 0
+    // (valid descriptors, never read: the blend reads only the frame's layer count).
     std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
-    for (size_t i = 0; i < t.layers.size(); ++i) {
-        colours[i] = {VK_NULL_HANDLE, t.layers[i].colour.view.get(), VK_IMAGE_LAYOUT_GENERAL};
-        depths[i] = {VK_NULL_HANDLE, t.layers[i].depthOut.view.get(), VK_IMAGE_LAYOUT_GENERAL};
+    for (size_t i = 0; i < colours.size(); ++i) {
+        const Layer& l = t.layers[i < t.layers.size() ? i : 0];
+        colours[i] = {VK_NULL_HANDLE, l.colour.view.get(), VK_IMAGE_LAYOUT_GENERAL};
+        depths[i] = {VK_NULL_HANDLE, l.depthOut.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     }
     const VkDescriptorImageInfo out{VK_NULL_HANDLE, t.output.view.get(), VK_IMAGE_LAYOUT_GENERAL};
     for (uint32_t s = 0; s < slots; ++s) {

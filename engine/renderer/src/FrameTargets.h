@@ -1,6 +1,7 @@
 #pragma once
 // The per-size GPU targets of a frame, reused frame to frame and recreated when the output
-// size changes: 4 layers (colour, novel depth, depth buffer + framebuffer), the pull-push
+// size changes: one layer per view drawn (colour, novel depth, depth buffer + framebuffer;
+// RendererOptions::viewsPerFrame of them, at most kMaxLayers), the pull-push
 // level chain, the output image, the list of its tiles with holes, and the descriptor sets of the blend (one per frame slot,
 // each with its own uniform buffer) and of the fill (one per level).
 
@@ -20,7 +21,7 @@ struct Layer {
 
 struct FrameTargets {
     VkExtent2D extent{};
-    std::array<Layer, gpu::kMaxLayers> layers;
+    std::vector<Layer> layers;
     std::vector<vk::Image> levels;  // pull-push levels: 0 at half size, each next one half
     vk::Image output;
     vk::Owned<VkFramebuffer> outputFramebuffer;  // the blend draws into the output
@@ -32,7 +33,7 @@ struct FrameTargets {
     std::vector<VkDescriptorSet> fillSets;   // per level: fine = level i, coarse = i + 1
     VkDescriptorSet outputFillSet = VK_NULL_HANDLE;  // coarse = level 0, the output
 
-    static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent,
+    static Result<FrameTargets> create(vk::Device& device, VkExtent2D extent, int layerCount,
                                        const RendererPipelines& pipelines,
                                        const std::vector<vk::Buffer>& uniforms);
 };

@@ -54,6 +54,8 @@ Result<std::unique_ptr<Renderer>> Renderer::open(vk::Device& device,
     return SelectiveRenderer::create(device, package, options);
 }
 
+static_assert(kMaxViewsPerFrame == gpu::kMaxLayers, "one layer per view drawn");
+
 Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
                                                             const std::filesystem::path& package,
                                                             const RendererOptions& options) {
@@ -232,7 +234,8 @@ Status SelectiveRenderer::ensureTargets(VkExtent2D extent) {
         m_targets->extent.height == extent.height)
         return {};
     m_targets.reset();
-    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, *m_pipelines, m_uniforms));
+    TESSERA_TRY(m_targets, FrameTargets::create(m_device, extent, m_options.viewsPerFrame, *m_pipelines,
+                                                m_uniforms));
     return {};
 }
 
@@ -292,8 +295,8 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     m_loader->trim(keep);
     const auto selected = Clock::now();
 
-    m_stats.viewsUsed = {-1, -1, -1, -1};
-    for (size_t i = 0; i < chosen.size() && i < 4; ++i) m_stats.viewsUsed[i] = chosen[i];
+    m_stats.viewsUsed.fill(-1);
+    for (size_t i = 0; i < chosen.size() && i < m_stats.viewsUsed.size(); ++i) m_stats.viewsUsed[i] = chosen[i];
     TESSERA_CHECK(record(cmd, slot, camera, settings, chosen));
 
     m_stats.cpuSelectMs = std::chrono::duration<double, std::milli>(selected - start).count();

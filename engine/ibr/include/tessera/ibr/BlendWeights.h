@@ -33,4 +33,12 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 // weights.
 int blendWeights(const float* penalties, int count, int k, float* weights);
 
+// The surface a pixel shows, from the depths of the frame's layers there (count <=
+// kMaxBlendViews; an uncovered layer holds +infinity or any value >= 1e30): the nearest depth
+// that another layer agrees with, |a - b| <= tolerance * min(a, b), so that one view's
+// misplaced fragment in front does not hide the surface the other views draw; where no two
+// layers agree, the nearest. The blend then keeps the layers with depth in
+// [surface, surface * (1 + tolerance)]. Returns >= 1e30 where no layer covers the pixel.
+float blendSurfaceDepth(const float* depths, int count, float tolerance);
+
 }  // namespace tessera::ibr

@@ -56,6 +56,9 @@ struct RenderSettings {
     bool warpOnDevice = true;
 };
 
+// The most input views a frame draws (shaders/SharedTypes.h kMaxLayers).
+inline constexpr int kMaxViewsPerFrame = 8;
+
 struct RendererOptions {
     uint64_t gpuBudgetBytes = 1024ull << 20;  // --gpu-budget: resident views are evicted (LRU)
     // --host-budget: decoded views beyond it are dropped (LRU), except those drawn or
@@ -67,7 +70,8 @@ struct RendererOptions {
 
 // What happened in the last frame: for the debug panel, --bench and tests.
 struct FrameStats {
-    std::array<int, 4> viewsUsed{-1, -1, -1, -1};  // input view indices, -1 = none
+    // Input view indices, -1 = none.
+    std::array<int, kMaxViewsPerFrame> viewsUsed{-1, -1, -1, -1, -1, -1, -1, -1};
     std::array<uint32_t, 4> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP, MESH
     // GPU time per pass in milliseconds (0 when timestamps are unsupported).
     double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
