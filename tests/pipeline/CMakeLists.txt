@@ -1,5 +1,6 @@
 tessera_add_test(test_pipeline
   SOURCES LikelihoodTest.cpp ImportTest.cpp HostileCaptureTest.cpp BakeCommandTest.cpp BoundedBakeTest.cpp
+          ObservationStoreTest.cpp
           BakeScheduleTest.cpp
   LIBS tessera::baker)
 add_dependencies(test_pipeline tessera-bake)
