@@ -52,8 +52,9 @@ struct LayerPush {
 
 // The SWARP solve on the device (warp_solve.comp, engine/renderer/src/WarpGpuData.h): per
 // view, built at load, one record per warp system; per frame only the camera changes.
-// The solve is the explicit operator M (row-major, 2V rows by 2K columns, computed in double
-// at load): V' = V + M (p - s), p the projected samples, s their source positions.
+// The solve is the explicit operator M (2V rows by 2K columns, computed in double at load):
+// V' = V + M (p - s), p the projected samples, s their source positions. Its 2x2 blocks are
+// scaled rotations, stored as (a, b) per vertex and sample, row-major by vertex.
 struct WarpHeader {
     uvec4 samples;    // x: first sample, y: sample count, z: first vertex, w: vertex count
     uvec4 triangles;  // x: first triangle, y: triangle count, z: first operator float, w: id

@@ -98,17 +98,16 @@ void main() {
         for (uint k = 1u; k < mid; ++k) below = max(below, sampleScratch[s0 + k].w);
         depth = 0.5 * (below + depth);
     }
-    // The solve (row-major operator: one row per output coordinate) and the fronto-parallel
-    // mesh (none when a vertex is behind the camera).
-    const uint cols = 2u * nk;
+    // The solve (the operator's blocks [[a, -b], [b, a]] as (a, b), row-major by vertex) and
+    // the fronto-parallel mesh (none when a vertex is behind the camera).
     bool fronto = true;
     for (uint v = 0u; v < nv; ++v) {
         vec2 acc = vec2(0.0);
-        const uint rx = m0 + (2u * v) * cols, ry = rx + cols;
+        const uint row = m0 + 2u * v * nk;
         for (uint k = 0u; k < nk; ++k) {
             const vec2 q = sampleScratch[s0 + k].xy;
-            acc.x += weights[rx + 2u * k] * q.x + weights[rx + 2u * k + 1u] * q.y;
-            acc.y += weights[ry + 2u * k] * q.x + weights[ry + 2u * k + 1u] * q.y;
+            const vec2 ab = vec2(weights[row + 2u * k], weights[row + 2u * k + 1u]);
+            acc += vec2(ab.x * q.x - ab.y * q.y, ab.y * q.x + ab.x * q.y);
         }
         const vec2 solved = vertices[v0 + v].source.xy + acc;
         const vec3 c = toNovel(vertices[v0 + v].fronto.xyz);

@@ -37,10 +37,17 @@ WarpGpuData buildWarpGpuData(const ViewData& view) {
             g.vertices.push_back({{float(v.x()), float(v.y()), 0.0f, 0.0f},
                                   point(view.camera.unproject(v, w.sourceDepth) - centre)});
         for (const auto& t : w.triangles) g.triangles.push_back({t[0], t[1], t[2], 0});
-        // Row-major: one invocation reads a row per output coordinate.
+        // Each 2x2 block of the operator (vertex v, sample k) is a scaled rotation
+        // [[a, -b], [b, a]]: the energy does not change when the targets and the mesh turn
+        // together (the data and prior terms are isotropic, the similarity term commutes with
+        // R90), so (a, b) per block is all of it, half of the operator. Row-major by vertex.
         const Eigen::MatrixXd m = w.system.denseOperator();
-        for (Eigen::Index r = 0; r < m.rows(); ++r)
-            for (Eigen::Index c = 0; c < m.cols(); ++c) g.operatorWeights.push_back(float(m(r, c)));
+        for (size_t v = 0; v < nv; ++v)
+            for (size_t k = 0; k < nk; ++k) {
+                const auto r = Eigen::Index(2 * v), c = Eigen::Index(2 * k);
+                g.operatorWeights.push_back(float(0.5 * (m(r, c) + m(r + 1, c + 1))));
+                g.operatorWeights.push_back(float(0.5 * (m(r + 1, c) - m(r, c + 1))));
+            }
         g.outputVertices += 3 * uint32_t(w.triangles.size());
     }
     return g;
