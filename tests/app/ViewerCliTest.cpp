@@ -100,9 +100,12 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
         EXPECT_EQ(r.exitCode, 1) << r.output;
         EXPECT_NE(r.output.find(message), std::string::npos) << message << "\n" << r.output;
     }
-    const RunResult blend = run({fixturePackage().string(), "--blend-views", "5"});
+    const RunResult blend = run({fixturePackage().string(), "--blend-views", "9"});
     EXPECT_NE(blend.exitCode, 0) << blend.output;
     EXPECT_NE(blend.output.find("--blend-views"), std::string::npos) << blend.output;
+    const RunResult moreThanDrawn = run({fixturePackage().string(), "--blend-views", "5"});
+    EXPECT_EQ(moreThanDrawn.exitCode, 1) << moreThanDrawn.output;
+    EXPECT_NE(moreThanDrawn.output.find("more than the 4 layers drawn"), std::string::npos) << moreThanDrawn.output;
     const RunResult mode = run({fixturePackage().string(), "--mode", "photo"});
     EXPECT_NE(mode.exitCode, 0) << mode.output;
     EXPECT_NE(mode.output.find("--mode"), std::string::npos) << mode.output;

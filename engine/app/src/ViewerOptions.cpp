@@ -115,6 +115,9 @@ Status validateOptions(const ViewerOptions& o) {
     if (!o.report.empty() && !o.eval) return makeError("--report DIR goes with --eval");
     if (!o.json.empty() && !o.eval && !o.bench) return makeError("--json FILE goes with --eval or --bench");
     if (!o.plot.empty() && !o.bench) return makeError("--plot FILE goes with --bench");
+    if (o.blendViews > o.layers)
+        return makeError("--blend-views {} is more than the {} layers drawn: raise --layers or lower --blend-views",
+                         o.blendViews, o.layers);
     if (o.eval) {
         if (o.bench) return makeError("use either --eval or --bench, not both");
         if (o.headless || !o.out.empty() || !o.screenshot.empty() || !o.video.empty() || !o.cameraOf.empty() ||
