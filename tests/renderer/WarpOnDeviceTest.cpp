@@ -32,7 +32,7 @@ TEST_F(WarpOnDeviceTest, MatchesTheCpuReference) {
             std::array<std::array<std::vector<std::array<float, 2>>, 4>, 2> warped;
             for (int onDevice = 0; onDevice < 2; ++onDevice) {
                 renderer::RenderSettings settings{mode};
-                settings.warpOnDevice = onDevice == 1;
+                settings.warpSolve = onDevice == 1 ? renderer::WarpSolve::Device : renderer::WarpSolve::Cpu;
                 auto out = r.renderToPixels(test.camera, settings);
                 ASSERT_TRUE(out.ok()) << out.error().message;
                 pixels[size_t(onDevice)] = std::move(*out);

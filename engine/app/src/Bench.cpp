@@ -74,7 +74,7 @@ Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& render
             path.cameraAt(path.startTime() + path.duration() * i / std::max(1, count - 1), w, h);
         renderer::RenderSettings settings;
         settings.blendViews = o.blendViews;
-        settings.warpOnDevice = !o.cpuWarp;
+        settings.warpSolve = o.warpSolve();
         const auto start = std::chrono::steady_clock::now();
         TESSERA_TRY(vk::Frame frame, frames.begin());
         TESSERA_CHECK(renderer.recordFrame(frame.cmd, camera, settings));
@@ -147,7 +147,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
         renderer::RenderSettings settings;
         settings.mode = renderer::kAllModes[mode];
         settings.blendViews = o.blendViews;
-        settings.warpOnDevice = !o.cpuWarp;
+        settings.warpSolve = o.warpSolve();
         const auto start = std::chrono::steady_clock::now();
         const double hostStart = threadCpuMs();
         TESSERA_TRY(vk::Frame frame, frames->begin());

@@ -82,7 +82,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             renderer::RenderSettings settings;
             settings.mode = mode;
             settings.blendViews = o.blendViews;
-            settings.warpOnDevice = !o.cpuWarp;
+            settings.warpSolve = o.warpSolve();
             const auto start = std::chrono::steady_clock::now();
             TESSERA_TRY(std::vector<uint8_t> pixels,
                         renderer->renderToPixels(test.camera, settings));
@@ -111,7 +111,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             renderer::RenderSettings tint;
             tint.labelTint = true;
             tint.blendViews = o.blendViews;
-            tint.warpOnDevice = !o.cpuWarp;
+            tint.warpSolve = o.warpSolve();
             TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, tint));
             images.tinted =
                 eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));

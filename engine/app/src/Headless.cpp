@@ -88,7 +88,7 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
     settings.blendViews = o.blendViews;
-    settings.warpOnDevice = !o.cpuWarp;
+    settings.warpSolve = o.warpSolve();
     logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
             plan.width, plan.height, o.mode, o.out);
     std::unique_ptr<HeadlessPanel> panel;

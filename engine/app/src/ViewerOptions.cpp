@@ -31,8 +31,11 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "so that other tools can score only the covered pixels");
 
     app.add_flag("--cpu-warp", o.cpuWarp,
-                 "Solve the SWARP warps on the CPU, the reference path, instead of one compute dispatch "
-                 "per layer (every mode, --eval and --bench included)");
+                 "Solve the SWARP warps on the CPU worker threads, the reference path (every mode, --eval and "
+                 "--bench included); default: on the device when it is a GPU, on the CPU when the Vulkan "
+                 "device is the CPU itself (lavapipe, where the shader solve is slower)");
+    app.add_flag("--device-warp", o.deviceWarp,
+                 "Solve the SWARP warps in one compute dispatch per layer even on a CPU device (lavapipe)");
     app.add_option("--blend-views", o.blendViews,
                    "Views blended per pixel: of the frame's layers that show the pixel's surface, the best "
                    "by ULR penalty (every mode, --eval and --bench included)")
@@ -115,6 +118,7 @@ Status validateOptions(const ViewerOptions& o) {
     if (!o.report.empty() && !o.eval) return makeError("--report DIR goes with --eval");
     if (!o.json.empty() && !o.eval && !o.bench) return makeError("--json FILE goes with --eval or --bench");
     if (!o.plot.empty() && !o.bench) return makeError("--plot FILE goes with --bench");
+    if (o.cpuWarp && o.deviceWarp) return makeError("use either --cpu-warp or --device-warp, not both");
     if (o.blendViews > o.layers)
         return makeError("--blend-views {} is more than the {} layers drawn: raise --layers or lower --blend-views",
                          o.blendViews, o.layers);

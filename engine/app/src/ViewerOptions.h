@@ -36,7 +36,13 @@ struct ViewerOptions {
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
     int layers = 4;       // --layers: input views drawn per frame (RendererOptions::viewsPerFrame)
     int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
-    bool cpuWarp = false;  // --cpu-warp: the SWARP solve on the CPU (RenderSettings::warpOnDevice)
+    // --cpu-warp / --device-warp: where the SWARP solve runs (RenderSettings::warpSolve);
+    // neither: on the device when it is a GPU, on the CPU under lavapipe.
+    bool cpuWarp = false;
+    bool deviceWarp = false;
+    renderer::WarpSolve warpSolve() const {
+        return cpuWarp ? renderer::WarpSolve::Cpu : deviceWarp ? renderer::WarpSolve::Device : renderer::WarpSolve::Auto;
+    }
     bool panel = false;  // --panel: the debug panel over headless frames
     bool bench = false;  // --bench: FPS and time per pass of every mode
     int benchFrames = 60;  // --frames (alias --bench-frames)

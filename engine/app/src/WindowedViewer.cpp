@@ -90,7 +90,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
     settings.blendViews = o.blendViews;
-    settings.warpOnDevice = !o.cpuWarp;
+    settings.warpSolve = o.warpSolve();
     ViewerSession session(*d.renderer, settings);
     ui::FrameTimeGraph frameTimes;
     KeyEdges keys;

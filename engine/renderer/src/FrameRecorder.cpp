@@ -87,8 +87,10 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     const auto solveStart = Clock::now();
     std::vector<WarpVertex> vertices;
     std::array<uint32_t, gpu::kMaxLayers> first{}, count{};
+    const bool warpOnDevice = settings.warpSolve == WarpSolve::Device ||
+                              (settings.warpSolve == WarpSolve::Auto && !m_cpuDevice);
     for (size_t i = 0; i < data.size(); ++i) {
-        if (settings.warpOnDevice) {
+        if (warpOnDevice) {
             count[i] = data[i]->modes[mode].warpVertexCount;
             m_stats.superpixelsDrawn[2] += data[i]->modes[mode].warpDrawCount;
             continue;
@@ -99,7 +101,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         count[i] = uint32_t(vertices.size()) - first[i];
     }
     for (size_t i = 0; i < m_lastWarp.size(); ++i)
-        m_lastWarp[i] = i < data.size() ? WarpBatch{settings.warpOnDevice, chosen[i], slot, first[i],
+        m_lastWarp[i] = i < data.size() ? WarpBatch{warpOnDevice, chosen[i], slot, first[i],
                                                     count[i]}
                                         : WarpBatch{};
     m_stats.cpuWarpSolveMs =
@@ -137,7 +139,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
 
     m_timer->begin(cmd, kTimerWarpSolve);
-    if (settings.warpOnDevice) {
+    if (warpOnDevice) {
         warpSolveBarrierBefore(cmd);
         for (size_t i = 0; i < data.size(); ++i)
             recordWarpSolve(cmd, p, *m_gpuViews[size_t(chosen[i])], *data[i], data[i]->modes[mode],
@@ -196,7 +198,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0, 2,
                                 sets.data(), 0, nullptr);
         const VkBuffer buffer =
-            settings.warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
+            warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
         gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};

@@ -61,6 +61,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
                                                             const RendererOptions& options) {
     std::unique_ptr<SelectiveRenderer> r(new SelectiveRenderer(device));
     r->m_options = options;
+    r->m_cpuDevice = device.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     r->m_options.viewsPerFrame = std::clamp(options.viewsPerFrame, 1, gpu::kMaxLayers);
     TESSERA_TRY(auto reader, format::PackageReader::open(package));
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));

@@ -71,6 +71,8 @@ private:
                   const RenderSettings& settings, const std::vector<int>& chosen);
 
     vk::Device& m_device;
+    // The Vulkan device is the CPU (lavapipe): WarpSolve::Auto solves on worker threads.
+    bool m_cpuDevice = false;
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
     std::unique_ptr<ViewLoader> m_loader;

@@ -40,6 +40,8 @@ constexpr std::array<RenderMode, 5> kAllModes{RenderMode::Selective, RenderMode:
 const char* modeName(RenderMode mode);  // "selective", "fplan", "plan", "swarp", "mesh"
 Result<RenderMode> modeFromName(const std::string& name);
 
+enum class WarpSolve : uint8_t { Auto, Device, Cpu };
+
 struct RenderSettings {
     RenderMode mode = RenderMode::Selective;
     // Tint every pixel by the label of the superpixel it came from (FPLAN dark red, PLAN
@@ -50,10 +52,13 @@ struct RenderSettings {
     // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
     // Chaurasia et al. blend the two best.
     int blendViews = 2;
-    // The per-frame SWARP work (project the samples, solve, plausibility check) in one
-    // compute dispatch per layer; false: on the CPU, the reference the device path matches
-    // (tests/renderer WarpOnDevice; tessera-view --cpu-warp).
-    bool warpOnDevice = true;
+    // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
+    // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
+    // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
+    // GPU and on the CPU when the Vulkan device is the CPU itself (lavapipe: there the shader
+    // solve costs about 3x the threaded one, README Speed). tessera-view --cpu-warp,
+    // --device-warp.
+    WarpSolve warpSolve = WarpSolve::Auto;
 };
 
 // The most input views a frame draws (shaders/SharedTypes.h kMaxLayers).
@@ -75,7 +80,7 @@ struct FrameStats {
     std::array<uint32_t, 4> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP, MESH
     // GPU time per pass in milliseconds (0 when timestamps are unsupported).
     double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
-    double gpuWarpSolveMs = 0;  // the SWARP solve's dispatches (warpOnDevice)
+    double gpuWarpSolveMs = 0;  // the SWARP solve's dispatches (when it runs on the device)
     // CPU time per stage in milliseconds.
     double cpuSelectMs = 0, cpuWarpSolveMs = 0, cpuRecordMs = 0;
     // Fraction of output pixels that needed hole filling.
