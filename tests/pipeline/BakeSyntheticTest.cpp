@@ -68,7 +68,7 @@ TEST(BakeSynthetic, PackageHoldsEveryViewAndTheTestCameras) {
         size_t scored = 0;
         for (const auto& t : *terms) scored += t.logGeom[mesh] != 0 || t.logPhoto[mesh] != 0;
         EXPECT_EQ(scored, 0u);
-        for (const auto& r : *sp) EXPECT_LT(r.likelihood[mesh].logPosterior, -1e30f);
+        for (const auto& r : *sp) EXPECT_LE(r.likelihood[mesh].logPosterior, -1e30f);  // impossible: the floor Pack stores
     }
     auto stats = reader->labelStatistics();
     ASSERT_TRUE(stats.ok());
