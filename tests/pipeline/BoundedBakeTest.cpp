@@ -7,8 +7,10 @@
 // Under the sanitizers (support/SanitizerRun.h) the matrix is reduced to the cases that take
 // distinct paths through the bake: a one-byte budget with 2 threads (views dropped and
 // recomputed while others are computed in parallel) and a budget of four views (dropped by
-// the budget, not at once); the default budget is the synthetic bake of test_bake. The
-// Release suite runs every case.
+// the budget, not at once), which must give the same bytes; the default budget is the
+// synthetic bake of test_bake, and the stage-by-stage reference calls the same stages the
+// bake does, so it is not baked there. The Release suite runs every case against the
+// reference.
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -91,18 +93,25 @@ std::vector<std::byte> bytesOf(const fs::path& path) {
 TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
     const fs::path dir = pipeline_test::scratch("bounded-out");
     const BakeOptions options = smallOptions();
-    referenceBake(streetCapture(), dir / "reference.tpk", options);
-    const auto expected = bytesOf(dir / "reference.tpk");
-    ASSERT_FALSE(expected.empty());
+    const bool sanitizers = tessera::test::sanitizerRun();
+    // Under the sanitizers the first bounded bake's bytes are the reference the four-view
+    // bake must match.
+    std::vector<std::byte> expected;
+    if (!sanitizers) {
+        referenceBake(streetCapture(), dir / "reference.tpk", options);
+        expected = bytesOf(dir / "reference.tpk");
+        ASSERT_FALSE(expected.empty());
+    }
 
     struct Case {
         uint64_t budget;
         int threads;
     };
     std::vector<Case> cases{{0, 2}, {1, 1}, {1, 2}, {0, 1}};
-    if (tessera::test::sanitizerRun()) {
+    if (sanitizers) {
         cases = {{1, 2}};
-        std::cout << "under the sanitizers: budgets 1 (2 threads) and four views only; the Release suite runs all\n";
+        std::cout << "under the sanitizers: budgets 1 (2 threads) and four views, compared with each other;"
+                     " the Release suite runs all against the stage-by-stage reference\n";
     }
     uint64_t largest = 0;
     for (const Case c : cases) {
@@ -112,6 +121,10 @@ TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
         const fs::path out = dir / ("budget-" + std::to_string(c.budget) + "-t" + std::to_string(c.threads) + ".tpk");
         auto report = bakeCapture(streetCapture(), out, options, run);
         ASSERT_TRUE(report.ok()) << report.error().message;
+        if (expected.empty()) {
+            expected = bytesOf(out);
+            ASSERT_FALSE(expected.empty());
+        }
         EXPECT_TRUE(bytesOf(out) == expected) << "budget " << c.budget << ", " << c.threads << " threads";
         EXPECT_EQ(report->views, 10u);
         if (c.budget == 1) {

@@ -1,9 +1,13 @@
 // Every real capture in ../shared/datasets bakes without error (downscaled and with a few
-// views, to stay fast; the full-size bakes are benchmark runs).
+// views, to stay fast; the full-size bakes are benchmark runs). The four share one layout
+// (JPEG photos, one PINHOLE camera, a COLMAP text model), so under the sanitizers
+// (support/SanitizerRun.h) one of them takes that path through the import and the bake;
+// the Release suite bakes all four.
 #include <gtest/gtest.h>
 
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
+#include "support/SanitizerRun.h"
 #include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"
 
@@ -16,6 +20,8 @@ class DatasetBake : public ::testing::TestWithParam<const char*> {};
 TEST_P(DatasetBake, BakesWithoutError) {
     const fs::path capture = fs::path(TESSERA_SHARED_DIR) / "datasets" / GetParam();
     if (!fs::is_directory(capture)) GTEST_SKIP() << capture << " is absent (no ../shared here)";
+    if (tessera::test::sanitizerRun() && std::string(GetParam()) != "lundstreet")
+        GTEST_SKIP() << "under the sanitizers: lundstreet only; the Release suite bakes every capture";
     Progress::setQuiet(true);
     BakeOptions options;
     options.import.maxSize = 480;

@@ -6,6 +6,8 @@
 #include <numeric>
 #include <random>
 
+#include "support/SanitizerRun.h"
+
 using namespace tessera::baker;
 
 namespace {
@@ -107,13 +109,16 @@ TEST(Superpixels, Chi2OfDisjointHistogramsIsTwo) {
 
 TEST(Superpixels, DeterministicRunToRun) {
     const cv::Mat img = testImage();
+    // Under the sanitizers (support/SanitizerRun.h) each algorithm runs twice, not three
+    // times: the repeat takes no path the second run did not.
+    const int repeats = tessera::test::sanitizerRun() ? 1 : 2;
     for (SlicAlgorithm algorithm :
          {SlicAlgorithm::Slic, SlicAlgorithm::Slico, SlicAlgorithm::Mslic}) {
         SuperpixelOptions options;
         options.algorithm = algorithm;
         auto first = computeSuperpixels(img, options);
         ASSERT_TRUE(first.ok());
-        for (int run = 0; run < 2; ++run) {
+        for (int run = 0; run < repeats; ++run) {
             auto again = computeSuperpixels(img, options);
             ASSERT_TRUE(again.ok());
             ASSERT_EQ(cv::countNonZero(first->labels != again->labels), 0)
