@@ -50,6 +50,10 @@ Command registerDensifyCommand(CLI::App& root) {
         ->capture_default_str();
     app->add_option("--neighbours", o->neighbours.count, "Views each view is matched against")
         ->capture_default_str();
+    app->add_option("--neighbour-candidates", o->neighbours.candidates,
+                    "Views compared with each view to choose them: its nearest by camera centre "
+                    "(0: every view; time and memory grow with the capture then)")
+        ->capture_default_str();
     app->add_option("--window", o->sweep.windowRadius, "ZNCC window radius in pixels")
         ->capture_default_str();
     app->add_option("--min-zncc", o->sweep.minScore, "Photo-consistency a depth needs (-1..1)")
@@ -99,6 +103,7 @@ Command registerDensifyCommand(CLI::App& root) {
             if (o->maxSize > 0 && o->maxSize < 64) return makeError("--max-size must be 0 or >= 64");
             if (o->neighbours.count < 1 || o->neighbours.count > 8)
                 return makeError("--neighbours must be between 1 and 8");
+            if (o->neighbours.candidates < 0) return makeError("--neighbour-candidates must be >= 0");
             if (o->sweep.windowRadius < 1 || o->sweep.windowRadius > 15)
                 return makeError("--window must be between 1 and 15");
             if (o->consistency.minConsistentViews < 1 ||

@@ -7,6 +7,7 @@ target_sources(tessera_baker_lib PRIVATE
   Fusion.cpp
   DenseCloudWriter.cpp
   DepthAccuracy.cpp
+  ErrorHistogram.cpp
   DepthMapFile.cpp
   DensifySchedule.cpp
   ViewStream.cpp

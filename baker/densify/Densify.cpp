@@ -7,14 +7,16 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <optional>
+#include <span>
 
 #include "densify/DenseCloudWriter.h"
 #include "densify/DepthMapFile.h"
+#include "densify/ErrorHistogram.h"
 #include "densify/ViewStream.h"
 #include "pipeline/Bake.h"
 #include "pipeline/CaptureImport.h"
+#include "pipeline/Selection.h"
 #include "pipeline/SpatialOrder.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
@@ -43,12 +45,23 @@ void setDepthRange(StereoView& view, const std::vector<baker::PointObservation>&
     view.maxDepth = depths[depths.size() - 1 - depths.size() / 50] * 1.33;
 }
 
-double median(std::vector<float> values) {
-    if (values.empty()) return 0;
-    auto mid = values.begin() + static_cast<long>(values.size() / 2);
-    std::nth_element(values.begin(), mid, values.end());
-    return *mid;
-}
+// The fused points go straight to the output files; of their reprojection errors only a
+// histogram is kept (bins of 1/1024 px up to 64 px), for the median the summary reports:
+// a capture's points and observations need not fit in memory.
+class StreamedCloud final : public FusionSink {
+public:
+    explicit StreamedCloud(DenseCloudWriter& writer) : m_writer(writer) {}
+
+    void add(FusedPoint&& point, std::span<const float> errors) override {
+        m_writer.add(point);
+        for (float e : errors) m_errors.add(e);
+    }
+    const ErrorHistogram& errors() const { return m_errors; }
+
+private:
+    DenseCloudWriter& m_writer;
+    ErrorHistogram m_errors{1.0 / 1024, 64};
+};
 
 // The shard's views: the views along a space-filling curve of their centres, cut into
 // `count` blocks, as the bake's shards are.
@@ -79,9 +92,7 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
     }
 
     std::vector<StereoView> views(capture.views.size());
-    SparseVisibility sparse;
     std::vector<ibr::Camera> cameras;
-    std::map<uint64_t, Eigen::Vector3d> positionOf;
     for (size_t v = 0; v < views.size(); ++v) {
         baker::InputView& in = capture.views[v];
         StereoView& sv = views[v];
@@ -93,24 +104,24 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         summary.megapixels += static_cast<double>(width * height) / 1e6;
         TESSERA_TRY(const auto observations, baker::loadObservations(in));
         setDepthRange(sv, observations);
-        std::vector<uint64_t> ids;
-        for (const auto& o : observations) {
-            ids.push_back(o.pointId);
-            positionOf.emplace(o.pointId, o.world);
-        }
-        std::sort(ids.begin(), ids.end());
-        ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-        summary.sparseObservations += ids.size();
-        sparse.pointsOfView.push_back(std::move(ids));
+        summary.sparseObservations += baker::sortedPointIds(observations).size();
         cameras.push_back(sv.camera);
     }
-    for (const auto& [id, position] : positionOf) {
-        sparse.pointIds.push_back(id);
-        sparse.positions.push_back(position);
-    }
-    positionOf.clear();
-    const auto neighbours = selectNeighbours(cameras, sparse, options.neighbours);
-    sparse = {};
+    // A view's points, read again from the import's observation file when the neighbour
+    // choice needs them (it keeps a few dozen views' at a time).
+    const ViewPointsLoader loadPoints = [&](size_t v) -> Result<ViewPoints> {
+        TESSERA_TRY(auto observations, baker::loadObservations(capture.views[v]));
+        std::sort(observations.begin(), observations.end(),
+                  [](const auto& a, const auto& b) { return a.pointId < b.pointId; });
+        ViewPoints points;
+        for (const auto& o : observations)
+            if (points.ids.empty() || points.ids.back() != o.pointId) {
+                points.ids.push_back(o.pointId);
+                points.positions.push_back(o.world);
+            }
+        return points;
+    };
+    TESSERA_TRY(const auto neighbours, selectNeighbours(cameras, loadPoints, options.neighbours));
     for (size_t v = 0; v < views.size(); ++v) {
         views[v].neighbours = neighbours[v];
         if (neighbours[v].empty())
@@ -160,22 +171,23 @@ Result<DensifySummary> runDensify(const DensifyOptions& options) {
         summary.seconds = secondsSince(start);
         return summary;
     }
-    TESSERA_TRY(const FusionResult fused, stream.fuseAll());
-    summary.sweepSeconds = stream.report().sweepSeconds;
-    takeReport();
-    summary.densePoints = fused.points.size();
-    summary.denseObservations = fused.reprojectionErrors.size();
-    summary.medianReprojectionError = median(fused.reprojectionErrors);
-    summary.rawAccuracy = stream.rawAccuracy();
-    summary.filteredAccuracy = stream.filteredAccuracy();
-
     summary.written = options.out.empty() ? options.capture / "dense" / "points.ply" : options.out;
     std::error_code ec;
     fs::create_directories(summary.written.parent_path(), ec);
     if (ec)
         return makeError("{}: cannot create folder: {}", summary.written.parent_path().string(),
                          ec.message());
-    TESSERA_CHECK(writeDenseCloud(summary.written, fused.points));
+    TESSERA_TRY(DenseCloudWriter writer, DenseCloudWriter::create(summary.written));
+    StreamedCloud cloud(writer);
+    TESSERA_CHECK(stream.fuseAll(cloud));
+    TESSERA_CHECK(writer.finish());
+    summary.sweepSeconds = stream.report().sweepSeconds;
+    takeReport();
+    summary.densePoints = writer.points();
+    summary.denseObservations = cloud.errors().count();
+    summary.medianReprojectionError = cloud.errors().median();
+    summary.rawAccuracy = stream.rawAccuracy();
+    summary.filteredAccuracy = stream.filteredAccuracy();
     summary.seconds = secondsSince(start);
     return summary;
 }

@@ -10,12 +10,7 @@ namespace tessera::densify {
 
 namespace {
 
-struct Tally {
-    std::vector<float> errors;
-    size_t surface = 0;
-};
-
-void tally(const cv::Mat& estimate, const cv::Mat& truth, Tally& t) {
+void tally(const cv::Mat& estimate, const cv::Mat& truth, DepthTally& t) {
     cv::Mat gt;
     cv::resize(truth, gt, estimate.size(), 0, 0, cv::INTER_NEAREST);
     for (int y = 0; y < gt.rows; ++y)
@@ -24,30 +19,30 @@ void tally(const cv::Mat& estimate, const cv::Mat& truth, Tally& t) {
             if (!(g > 0)) continue;
             ++t.surface;
             const float d = estimate.at<float>(y, x);
-            if (d > 0) t.errors.push_back(std::abs(d - g) / g);
+            if (d > 0) {
+                const float e = std::abs(d - g) / g;
+                t.errors.add(e);
+                if (e < 0.01f) ++t.within1Percent;
+            }
         }
 }
 
-DepthAccuracy summarise(Tally& t) {
+DepthAccuracy summarise(const DepthTally& t) {
     DepthAccuracy a;
     a.surfacePixels = t.surface;
-    a.estimatedPixels = t.errors.size();
-    if (!t.errors.empty()) {
-        const auto within = std::count_if(t.errors.begin(), t.errors.end(),
-                                          [](float e) { return e < 0.01f; });
-        a.within1Percent = static_cast<double>(within) / static_cast<double>(t.errors.size());
-        auto mid = t.errors.begin() + static_cast<long>(t.errors.size() / 2);
-        std::nth_element(t.errors.begin(), mid, t.errors.end());
-        a.medianRelativeError = *mid;
+    a.estimatedPixels = t.errors.count();
+    if (t.errors.count() > 0) {
+        a.within1Percent = static_cast<double>(t.within1Percent) / static_cast<double>(t.errors.count());
+        a.medianRelativeError = t.errors.median();
     }
-    if (t.surface) a.completeness = static_cast<double>(t.errors.size()) / static_cast<double>(t.surface);
+    if (t.surface) a.completeness = static_cast<double>(t.errors.count()) / static_cast<double>(t.surface);
     return a;
 }
 
 }  // namespace
 
 DepthAccuracy compareDepth(const cv::Mat& estimate, const cv::Mat& truth) {
-    Tally t;
+    DepthTally t;
     tally(estimate, truth, t);
     return summarise(t);
 }
@@ -57,20 +52,14 @@ Status AccuracyTally::add(const StereoView& view, const cv::Mat& depth) {
     if (!std::filesystem::exists(file)) return {};
     const cv::Mat truth = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
     if (truth.empty() || truth.type() != CV_32FC1) return makeError("{}: not a 32-bit float depth image", file.string());
-    Tally t{std::move(m_errors), m_surface};
-    tally(depth, truth, t);
-    m_errors = std::move(t.errors);
-    m_surface = t.surface;
+    tally(depth, truth, m_tally);
     m_any = true;
     return {};
 }
 
-std::optional<DepthAccuracy> AccuracyTally::result() {
+std::optional<DepthAccuracy> AccuracyTally::result() const {
     if (!m_any) return std::nullopt;
-    Tally t{std::move(m_errors), m_surface};
-    const DepthAccuracy a = summarise(t);
-    m_errors = std::move(t.errors);
-    return a;
+    return summarise(m_tally);
 }
 
 Result<std::optional<DepthAccuracy>> compareWithGroundTruth(const std::filesystem::path& gtDepthDir,

@@ -5,9 +5,10 @@
 namespace tessera::densify {
 
 void fuseView(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps, std::vector<cv::Mat>& used,
-              size_t v, const ConsistencyOptions& consistency, const FusionOptions& options, FusionResult& result) {
+              size_t v, const ConsistencyOptions& consistency, const FusionOptions& options, FusionSink& sink) {
     const int step = std::max(1, options.step);
     const cv::Mat& depth = maps[v].depth;
+    std::vector<float> errors;
     for (int y = step / 2; y < depth.rows; y += step)
         for (int x = step / 2; x < depth.cols; x += step) {
             const float d = depth.at<float>(y, x);
@@ -28,17 +29,18 @@ void fuseView(const std::vector<StereoView>& views, const std::vector<DepthMap>&
             }
             const Eigen::Vector3d mean = sum / static_cast<double>(samples.size());
             FusedPoint point;
+            errors.clear();
             point.position = mean.cast<float>();
             const cv::Vec3b bgr = views[v].colour.at<cv::Vec3b>(y, x);
             point.rgb = {bgr[2], bgr[1], bgr[0]};
             for (const Sample& s : samples) {
                 point.visibleIn.push_back(views[s.view].visIndex);
                 if (auto p = views[s.view].camera.project(mean))
-                    result.reprojectionErrors.push_back(
+                    errors.push_back(
                         static_cast<float>((*p - s.pixel).norm() * views[s.view].scaleToOriginal));
             }
             std::sort(point.visibleIn.begin(), point.visibleIn.end());
-            result.points.push_back(std::move(point));
+            sink.add(std::move(point), errors);
         }
 }
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "densify/ConsistencyFilter.h"
@@ -22,11 +23,24 @@ struct FusionOptions {
     int step = 2;  // emit at most one point per step x step working pixels of a view
 };
 
-struct FusionResult {
+// Where fused points go, in the order they are fused: kept in memory (FusionResult) or
+// streamed to the output (Densify.cpp), so that a capture's points need not fit in memory.
+class FusionSink {
+public:
+    virtual ~FusionSink() = default;
+    // reprojectionErrors: distances (original-image pixels) between the point's projection
+    // and the pixel it was measured at, one per view it projects into.
+    virtual void add(FusedPoint&& point, std::span<const float> reprojectionErrors) = 0;
+};
+
+struct FusionResult final : FusionSink {
     std::vector<FusedPoint> points;
-    // Distances (original-image pixels) between each fused point's projection and the
-    // pixel it was measured at, one per (point, view): the reprojection error.
-    std::vector<float> reprojectionErrors;
+    std::vector<float> reprojectionErrors;  // all points', in order
+
+    void add(FusedPoint&& point, std::span<const float> errors) override {
+        points.push_back(std::move(point));
+        reprojectionErrors.insert(reprojectionErrors.end(), errors.begin(), errors.end());
+    }
 };
 
 // Fuses view v's map (one step of fuseDepthMaps, which fuses the views in index order), for
@@ -35,7 +49,7 @@ struct FusionResult {
 // allocated (zeros, CV_8UC1 of the map's size, when first allocated). The used mask of a
 // view fused already is empty or not: nothing reads it again, an empty one is not written.
 void fuseView(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps, std::vector<cv::Mat>& used,
-              size_t v, const ConsistencyOptions& consistency, const FusionOptions& options, FusionResult& result);
+              size_t v, const ConsistencyOptions& consistency, const FusionOptions& options, FusionSink& sink);
 
 FusionResult fuseDepthMaps(const std::vector<StereoView>& views, const std::vector<DepthMap>& maps,
                            const ConsistencyOptions& consistency, const FusionOptions& options);

@@ -233,9 +233,8 @@ Status ViewStream::noteComputed(const std::vector<size_t>& views, const std::vec
     return {};
 }
 
-Result<FusionResult> ViewStream::fuseAll() {
+Status ViewStream::fuseAll(FusionSink& sink) {
     const size_t n = m_views.size();
-    FusionResult result;
     Progress progress(m_fromFiles ? "densify: read and fuse depth maps" : "densify: sweep and fuse", n, "views");
     // What fusing views [from, to) needs, and the bytes of it all and of what is missing.
     struct Needs {
@@ -298,14 +297,14 @@ Result<FusionResult> ViewStream::fuseAll() {
             if (u >= m_next && m_used[u].empty()) m_used[u] = cv::Mat::zeros(m_filtered[u].depth.size(), CV_8UC1);
         notePeak();
         for (size_t v = m_next; v < to; ++v) {
-            fuseView(m_views, m_filtered, m_used, v, m_options.consistency, m_options.fusion, result);
+            fuseView(m_views, m_filtered, m_used, v, m_options.consistency, m_options.fusion, sink);
             m_used[v] = cv::Mat();
         }
         progress.advance(to - m_next);
         m_next = to;
         dropUnneeded();
     }
-    return result;
+    return {};
 }
 
 Result<size_t> ViewStream::sweepShard(const std::vector<size_t>& todo) {

@@ -39,8 +39,8 @@ public:
                uint64_t budget, size_t blockViews, bool fromFiles);
 
     // Fuses every view, in index order. Tallies the maps against the ground truth when the
-    // capture has one (gt/depth).
-    Result<FusionResult> fuseAll();
+    // capture has one (gt/depth). The points go to `sink` as they are fused.
+    Status fuseAll(FusionSink& sink);
     // A shard: sweeps the views of `todo` (keeping a map already on disk with the right key)
     // and writes them to CAPTURE/dense/depth/. Returns how many were kept.
     Result<size_t> sweepShard(const std::vector<size_t>& todo);

@@ -43,7 +43,7 @@ void referenceDensify(const DensifyOptions& options, const fs::path& out) {
         cameraOf[image.name] = &model->cameras.at(image.cameraId);
     }
     std::vector<StereoView> views(capture->views.size());
-    SparseVisibility sparse;
+    std::vector<ViewPoints> sparse;
     std::vector<ibr::Camera> cameras;
     for (size_t v = 0; v < views.size(); ++v) {
         baker::InputView& in = capture->views[v];
@@ -68,15 +68,16 @@ void referenceDensify(const DensifyOptions& options, const fs::path& out) {
         for (const auto& o : in.observations) ids.push_back(o.pointId);
         std::sort(ids.begin(), ids.end());
         ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-        sparse.pointsOfView.push_back(std::move(ids));
+        ViewPoints points;
+        for (uint64_t id : ids) points.positions.push_back(model->points.at(id).position);
+        points.ids = std::move(ids);
+        sparse.push_back(std::move(points));
         cameras.push_back(sv.camera);
     }
-    for (const auto& [id, point] : model->points) {
-        sparse.pointIds.push_back(id);
-        sparse.positions.push_back(point.position);
-    }
-    const auto neighbours = selectNeighbours(cameras, sparse, options.neighbours);
-    for (size_t v = 0; v < views.size(); ++v) views[v].neighbours = neighbours[v];
+    const auto neighbours =
+        selectNeighbours(cameras, [&](size_t v) -> Result<ViewPoints> { return sparse[v]; }, options.neighbours);
+    ASSERT_TRUE(neighbours.ok()) << neighbours.error().message;
+    for (size_t v = 0; v < views.size(); ++v) views[v].neighbours = (*neighbours)[v];
     std::vector<DepthMap> raw(views.size());
     tbb::parallel_for(size_t{0}, views.size(), [&](size_t v) { raw[v] = sweepDepth(views, v, options.sweep); });
     const auto filtered = filterConsistent(views, raw, options.consistency);

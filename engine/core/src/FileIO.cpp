@@ -166,10 +166,10 @@ Result<AtomicFile> AtomicFile::create(const fs::path& path) {
     TESSERA_CHECK(checkReplaceable(path, "output"));
     fs::path temp = tempSibling(path);
     // An unnamed file in the output's folder: the kernel frees it if we die before commit().
-    int fd = ::open(folderOf(path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    int fd = ::open(folderOf(path).c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0644);
     if (fd >= 0) return AtomicFile(path, temp, fd, true);
     // File systems without O_TMPFILE: a named sibling.
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    fd = ::open(temp.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return ioError(path, "cannot create");
     return AtomicFile(path, temp, fd, false);
 }

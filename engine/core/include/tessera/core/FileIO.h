@@ -53,7 +53,8 @@ public:
     // fsync + rename over the final path.
     Status commit();
     // The open temporary, for a writer that needs a descriptor (another process writing
-    // through /dev/fd/N of a dup()); still owned by this object.
+    // through /dev/fd/N of a dup(), or a writer reading back what it wrote: the file is
+    // open for reading too); still owned by this object.
     int descriptor() const { return m_fd; }
 
 private:
