@@ -301,34 +301,46 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
     // observation file after its sparse ones, in point order, a few thousand at a time.
     const fs::path dense = findDenseCloud(dir, options);
     if (!dense.empty()) {
-        TESSERA_TRY(auto densePoints, readDensePoints(dense));
+        TESSERA_TRY(DensePointReader densePoints, DensePointReader::open(dense));
         std::vector<uint32_t> idsInOrder;  // COLMAP dense workspace order: by image id
         for (const auto& [id, entry] : images) idsInOrder.push_back(id);
         const uint64_t firstId = points.size() == 0 ? 1 : points.maxId() + 1;
+        // Each view's observations wait in `pending` until all views' together reach a
+        // bound, then go to the observation file: what is held does not grow with the views.
+        constexpr size_t kPendingObservations = 1 << 18;
         std::vector<std::vector<PointObservation>> pending(capture.views.size());
-        auto flush = [&](size_t v) -> Status {
-            TESSERA_CHECK(store->append(capture.views[v].observationRecord, pending[v]));
-            pending[v].clear();
+        size_t pendingCount = 0;
+        auto flushAll = [&]() -> Status {
+            for (size_t v = 0; v < pending.size(); ++v)
+                if (!pending[v].empty()) {
+                    TESSERA_CHECK(store->append(capture.views[v].observationRecord, pending[v]));
+                    std::vector<PointObservation>().swap(pending[v]);
+                }
+            pendingCount = 0;
+            densePoints.dropPages();
             return {};
         };
-        for (size_t p = 0; p < densePoints.size(); ++p) {
+        DensePoint point;
+        for (uint64_t p = 0;; ++p) {
+            TESSERA_TRY(const bool more, densePoints.next(point));
+            if (!more) break;
             bool used = false;
-            for (uint32_t index : densePoints[p].visibleIn) {
+            for (uint32_t index : point.visibleIn) {
                 if (index >= idsInOrder.size())
                     return makeError("{}.vis: point {} names image index {} of {}", dense.string(),
                                      p, index, idsInOrder.size());
                 auto v = viewOfImageId.find(idsInOrder[index]);
                 if (v == viewOfImageId.end()) continue;  // held out
                 const InputView& view = capture.views[v->second];
-                auto projected = view.camera.project(densePoints[p].position);
+                auto projected = view.camera.project(point.position);
                 if (!projected || !view.camera.inImage(*projected)) continue;
-                pending[v->second].push_back(PointObservation{firstId + p, densePoints[p].position, *projected});
+                pending[v->second].push_back(PointObservation{firstId + p, point.position, *projected});
                 used = true;
-                if (pending[v->second].size() >= 4096) TESSERA_CHECK(flush(v->second));
+                if (++pendingCount >= kPendingObservations) TESSERA_CHECK(flushAll());
             }
             pointCount += used;
         }
-        for (size_t v = 0; v < pending.size(); ++v) TESSERA_CHECK(flush(v));
+        TESSERA_CHECK(flushAll());
         logInfo("import: {} dense points from {}", densePoints.size(), dense.string());
     }
     if (options.loadObservations) {

@@ -1,22 +1,16 @@
 #include "pipeline/DensePoints.h"
 
 #include <charconv>
+#include <cstring>
 #include <sstream>
 #include <string>
 
 #include "tessera/core/ByteReader.h"
-#include "tessera/core/FileIO.h"
 
 namespace tessera::baker {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct PlyProperty {
-    std::string name;
-    std::string type;
-    int size = 0;
-};
 
 int plyTypeSize(const std::string& t) {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
@@ -39,18 +33,59 @@ double readScalar(const std::byte* p, const std::string& type) {
     return v;
 }
 
-Result<std::vector<DensePoint>> parsePly(std::span<const std::byte> bytes, const std::string& where) {
+template <class T>
+T readAt(std::span<const std::byte> bytes, size_t at) {
+    T v;
+    std::memcpy(&v, bytes.data() + at, sizeof(T));
+    return v;
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+Result<DensePointReader> DensePointReader::open(const fs::path& ply) {
+    DensePointReader r;
+    r.m_plyName = ply.string();
+    r.m_visName = ply.string() + ".vis";
+    TESSERA_TRY(MappedFile plyFile, MappedFile::open(ply));
+    r.m_plyFile.emplace(std::move(plyFile));
+    r.m_ply = r.m_plyFile->bytes();
+    TESSERA_CHECK(r.parseHeader());
+    TESSERA_TRY(MappedFile visFile, MappedFile::open(r.m_visName));
+    r.m_visFile.emplace(std::move(visFile));
+    r.m_vis = r.m_visFile->bytes();
+    TESSERA_CHECK(r.openVisibility());
+    return r;
+}
+
+Result<DensePointReader> DensePointReader::fromBytes(std::span<const std::byte> ply, std::span<const std::byte> vis,
+                                                     std::string_view plyName) {
+    DensePointReader r;
+    r.m_plyName = std::string(plyName);
+    r.m_visName = std::string(plyName) + ".vis";
+    r.m_ply = ply;
+    r.m_vis = vis;
+    TESSERA_CHECK(r.parseHeader());
+    TESSERA_CHECK(r.openVisibility());
+    return r;
+}
+
+Status DensePointReader::parseHeader() {
+    const std::string& where = m_plyName;
     // Header: text lines up to "end_header\n".
-    const std::string_view text(reinterpret_cast<const char*>(bytes.data()),
-                                std::min<size_t>(bytes.size(), 64 * 1024));
+    const std::string_view text(reinterpret_cast<const char*>(m_ply.data()), std::min<size_t>(m_ply.size(), 64 * 1024));
     const size_t headerEnd = text.find("end_header\n");
     if (text.substr(0, 4) != "ply\n" || headerEnd == std::string_view::npos)
         return makeError("{}: not a PLY file (missing 'ply' or 'end_header')", where);
     std::istringstream header{std::string(text.substr(0, headerEnd))};
     std::string line, format;
-    uint64_t vertexCount = 0;
     bool inVertex = false;
-    std::vector<PlyProperty> props;
+    struct Declared {
+        std::string name, type;
+        int size = 0;
+    };
+    std::vector<Declared> props;
     int lineNo = 0;
     while (std::getline(header, line)) {
         ++lineNo;
@@ -63,112 +98,140 @@ Result<std::vector<DensePoint>> parsePly(std::span<const std::byte> bytes, const
             std::string name;
             words >> name;
             inVertex = name == "vertex";
-            if (inVertex && !(words >> vertexCount))
-                return makeError("{}:{}: bad vertex count", where, lineNo);
+            if (inVertex && !(words >> m_count)) return makeError("{}:{}: bad vertex count", where, lineNo);
         } else if (key == "property" && inVertex) {
-            PlyProperty p;
+            Declared p;
             words >> p.type;
             if (p.type == "list")
-                return makeError("{}:{}: list properties on vertices are not supported", where,
-                                 lineNo);
+                return makeError("{}:{}: list properties on vertices are not supported", where, lineNo);
             words >> p.name;
             p.size = plyTypeSize(p.type);
             if (p.size == 0) return makeError("{}:{}: unknown type '{}'", where, lineNo, p.type);
             props.push_back(p);
         }
     }
-    int ix = -1, iy = -1, iz = -1;
+    int found[3] = {-1, -1, -1};
     size_t stride = 0;
-    std::vector<size_t> offsets;
     for (size_t i = 0; i < props.size(); ++i) {
-        offsets.push_back(stride);
+        for (int c = 0; c < 3; ++c)
+            if (props[i].name == std::string(1, static_cast<char>('x' + c))) {
+                found[c] = static_cast<int>(i);
+                m_xyz[static_cast<size_t>(c)] = {props[i].type, stride};
+                m_xyzIndex[static_cast<size_t>(c)] = i;
+            }
         stride += static_cast<size_t>(props[i].size);
-        if (props[i].name == "x") ix = static_cast<int>(i);
-        if (props[i].name == "y") iy = static_cast<int>(i);
-        if (props[i].name == "z") iz = static_cast<int>(i);
     }
-    if (ix < 0 || iy < 0 || iz < 0) return makeError("{}: vertices lack x, y or z", where);
-    for (int i : {ix, iy, iz}) {
-        const auto& t = props[static_cast<size_t>(i)].type;
+    if (found[0] < 0 || found[1] < 0 || found[2] < 0) return makeError("{}: vertices lack x, y or z", where);
+    for (int c = 0; c < 3; ++c) {
+        const std::string& t = m_xyz[static_cast<size_t>(c)].type;
         if (t != "float" && t != "float32" && t != "double" && t != "float64")
-            return makeError("{}: coordinate '{}' must be float or double", where,
-                             props[static_cast<size_t>(i)].name);
+            return makeError("{}: coordinate '{}' must be float or double", where, static_cast<char>('x' + c));
     }
-    const size_t dataStart = headerEnd + std::string_view("end_header\n").size();
-    std::vector<DensePoint> points;
+    m_stride = stride;
+    m_properties = props.size();
+    m_plyAt = headerEnd + std::string_view("end_header\n").size();
+    const uint64_t body = m_ply.size() - m_plyAt;
     if (format == "binary_little_endian") {
         uint64_t need = 0;
-        if (mulOverflows(vertexCount, stride, need) || need > bytes.size() - dataStart)
-            return makeError("{}: {} vertices do not fit in the file", where, vertexCount);
-        points.resize(vertexCount);
-        for (uint64_t v = 0; v < vertexCount; ++v) {
-            const std::byte* row = bytes.data() + dataStart + v * stride;
-            points[v].position = Eigen::Vector3d(
-                readScalar(row + offsets[static_cast<size_t>(ix)], props[static_cast<size_t>(ix)].type),
-                readScalar(row + offsets[static_cast<size_t>(iy)], props[static_cast<size_t>(iy)].type),
-                readScalar(row + offsets[static_cast<size_t>(iz)], props[static_cast<size_t>(iz)].type));
-        }
+        if (mulOverflows(m_count, static_cast<uint64_t>(stride), need) || need > body)
+            return makeError("{}: {} vertices do not fit in the file", where, m_count);
     } else if (format == "ascii") {
         // Each vertex line needs at least 2 bytes per property: bounds the count.
-        if (vertexCount > (bytes.size() - dataStart) / (2 * props.size()) + 1)
-            return makeError("{}: {} vertices do not fit in the file", where, vertexCount);
-        std::istringstream body(std::string(reinterpret_cast<const char*>(bytes.data()) + dataStart,
-                                            bytes.size() - dataStart));
-        points.resize(vertexCount);
-        for (uint64_t v = 0; v < vertexCount; ++v) {
-            std::vector<double> values(props.size());
-            for (auto& value : values)
-                if (!(body >> value))
-                    return makeError("{}: vertex {}: malformed or missing values", where, v);
-            points[v].position = Eigen::Vector3d(values[static_cast<size_t>(ix)],
-                                                 values[static_cast<size_t>(iy)],
-                                                 values[static_cast<size_t>(iz)]);
-        }
+        m_ascii = true;
+        if (m_count > body / (2 * props.size()) + 1)
+            return makeError("{}: {} vertices do not fit in the file", where, m_count);
     } else {
         return makeError("{}: unsupported PLY format '{}'", where, format);
     }
-    for (const auto& p : points)
-        if (!p.position.allFinite()) return makeError("{}: non-finite coordinate", where);
-    return points;
+    return {};
 }
 
-Status parseVisibility(std::span<const std::byte> vis, const std::string& visName,
-                       std::vector<DensePoint>& points) {
-    ByteReader reader(vis, visName);
-    TESSERA_TRY(uint64_t count, reader.read<uint64_t>());
-    if (count != points.size())
-        return makeError("{}: has {} points, the PLY has {}", visName, count, points.size());
-    for (auto& p : points) {
-        TESSERA_TRY(uint32_t n, reader.read<uint32_t>());
-        if (static_cast<uint64_t>(n) * 4 > reader.remaining())
-            return makeError("{}: visibility list of {} entries is truncated", visName, n);
-        p.visibleIn.resize(n);
-        for (auto& index : p.visibleIn) {
-            TESSERA_TRY(index, reader.read<uint32_t>());
-        }
-    }
+Status DensePointReader::openVisibility() {
+    if (m_vis.size() < 8)
+        return makeError("{}: truncated at byte 0 (need 8 more, have {})", m_visName, m_vis.size());
+    const uint64_t count = readAt<uint64_t>(m_vis, 0);
+    if (count != m_count) return makeError("{}: has {} points, the PLY has {}", m_visName, count, m_count);
+    m_visAt = 8;
     return {};
+}
+
+Result<double> DensePointReader::nextAsciiValue() {
+    const char* text = reinterpret_cast<const char*>(m_ply.data());
+    while (m_plyAt < m_ply.size() && isSpace(text[m_plyAt])) ++m_plyAt;
+    size_t at = m_plyAt;
+    if (at < m_ply.size() && text[at] == '+') ++at;  // as an istream reads a number
+    double value = 0;
+    const auto [end, ec] = std::from_chars(text + at, text + m_ply.size(), value);
+    if (ec != std::errc() || at == m_ply.size()) return makeError("malformed or missing values");
+    m_plyAt = static_cast<size_t>(end - text);
+    return value;
+}
+
+Result<Eigen::Vector3d> DensePointReader::nextPosition() {
+    Eigen::Vector3d p;
+    if (!m_ascii) {
+        const std::byte* row = m_ply.data() + m_plyAt;
+        for (int c = 0; c < 3; ++c)
+            p[c] = readScalar(row + m_xyz[static_cast<size_t>(c)].offset, m_xyz[static_cast<size_t>(c)].type);
+        m_plyAt += m_stride;
+        return p;
+    }
+    for (size_t i = 0; i < m_properties; ++i) {
+        auto value = nextAsciiValue();
+        if (!value) return makeError("{}: vertex {}: malformed or missing values", m_plyName, m_read);
+        for (int c = 0; c < 3; ++c)
+            if (m_xyzIndex[static_cast<size_t>(c)] == i) p[c] = *value;
+    }
+    return p;
+}
+
+Result<bool> DensePointReader::next(DensePoint& point) {
+    if (m_read == m_count) return false;
+    TESSERA_TRY(point.position, nextPosition());
+    if (!point.position.allFinite()) return makeError("{}: vertex {}: non-finite coordinate", m_plyName, m_read);
+    if (m_vis.size() - m_visAt < 4)
+        return makeError("{}: truncated at byte {} (point {} of {})", m_visName, m_visAt, m_read, m_count);
+    const uint32_t n = readAt<uint32_t>(m_vis, m_visAt);
+    m_visAt += 4;
+    if (static_cast<uint64_t>(n) * 4 > m_vis.size() - m_visAt)
+        return makeError("{}: visibility list of {} entries is truncated", m_visName, n);
+    point.visibleIn.resize(n);
+    if (n > 0) std::memcpy(point.visibleIn.data(), m_vis.data() + m_visAt, 4 * static_cast<size_t>(n));
+    m_visAt += 4 * static_cast<size_t>(n);
+    ++m_read;
+    return true;
+}
+
+void DensePointReader::dropPages() const {
+    if (m_plyFile) m_plyFile->dropPages();
+    if (m_visFile) m_visFile->dropPages();
+}
+
+namespace {
+
+Result<std::vector<DensePoint>> readAll(DensePointReader& reader) {
+    std::vector<DensePoint> points;
+    points.reserve(reader.size());
+    DensePoint p;
+    for (;;) {
+        TESSERA_TRY(const bool more, reader.next(p));
+        if (!more) break;
+        points.push_back(std::move(p));
+    }
+    return points;
 }
 
 }  // namespace
 
 Result<std::vector<DensePoint>> readDensePoints(const fs::path& ply) {
-    // The PLY is read and parsed before the .vis is looked for, so that a bad PLY is the
-    // error reported even when the .vis is missing.
-    TESSERA_TRY(const auto bytes, readFile(ply));
-    TESSERA_TRY(auto points, parsePly(bytes, ply.string()));
-    const fs::path visPath = fs::path(ply.string() + ".vis");
-    TESSERA_TRY(const auto vis, readFile(visPath));
-    TESSERA_CHECK(parseVisibility(vis, visPath.string(), points));
-    return points;
+    TESSERA_TRY(DensePointReader reader, DensePointReader::open(ply));
+    return readAll(reader);
 }
 
-Result<std::vector<DensePoint>> parseDensePoints(std::span<const std::byte> ply,
-                                                 std::span<const std::byte> vis,
+Result<std::vector<DensePoint>> parseDensePoints(std::span<const std::byte> ply, std::span<const std::byte> vis,
                                                  std::string_view plyName) {
-    TESSERA_TRY(auto points, parsePly(ply, std::string(plyName)));
-    TESSERA_CHECK(parseVisibility(vis, std::string(plyName) + ".vis", points));
-    return points;
+    TESSERA_TRY(DensePointReader reader, DensePointReader::fromBytes(ply, vis, plyName));
+    return readAll(reader);
 }
 
 }  // namespace tessera::baker
