@@ -31,6 +31,10 @@ Command registerSynthCommand(CLI::App& root) {
         ->capture_default_str();
     app->add_option("--threads", s.threads, "Worker threads (0: all cores); output is the same")
         ->capture_default_str();
+    app->add_option("--point-spacing", s.pointSpacing,
+                    "Spacing of the SfM points' sampling grid, pixels of a 960-wide image (larger: "
+                    "fewer points; 32 gives a real capture's ~10,000 observations per view)")
+        ->capture_default_str();
     return Command{
         app, [options]() -> Status {
             synth::SynthOptions o = options->synth;

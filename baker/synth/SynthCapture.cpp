@@ -36,6 +36,8 @@ Status checkOptions(const SynthOptions& o) {
         return makeError("synth: --size must be between 16x16 and 8192x8192");
     if (o.samples < 1 || o.samples > 256) return makeError("synth: --samples must be in [1, 256]");
     if (o.threads < 0) return makeError("synth: --threads must be >= 0");
+    if (!(o.pointSpacing >= 1 && o.pointSpacing <= 256))
+        return makeError("synth: --point-spacing must be in [1, 256]");
     return {};
 }
 
@@ -171,8 +173,9 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
     PointCloudStats stats;
     {
         Progress progress("points", inputs.size(), "views");
-        stats = makePointCloud(scene, inputs, inputRenders, PointCloudOptions{}, o.seed, model,
-                               &progress);
+        PointCloudOptions points;
+        points.gridSpacingPx = o.pointSpacing;
+        stats = makePointCloud(scene, inputs, inputRenders, points, o.seed, model, &progress);
         progress.finish();
     }
     TESSERA_CHECK(colmap::writeModel(model, o.out / "sparse", colmap::ModelFormat::Text));
@@ -198,7 +201,8 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
           {"testViews", o.testViews},
           {"width", o.width},
           {"height", o.height},
-          {"samples", o.samples}}},
+          {"samples", o.samples},
+          {"pointSpacing", o.pointSpacing}}},
         {"depth",
          {{"file", "gt/depth/<image stem>.tiff"},
           {"type", "float32 camera z, metres"},

@@ -19,6 +19,11 @@ struct SynthOptions {
     int width = 960, height = 640;
     uint64_t seed = 1;
     int samples = 4;  // anti-aliasing samples per pixel
+    // Spacing of the SfM points' sampling grid, in pixels of a 960-pixel-wide image (scaled
+    // with the width, so that the points per view do not depend on the image size). The
+    // default gives about 140,000 observations per view of the long street, ten times a
+    // real capture's: a larger spacing makes a many-view capture that fits in memory.
+    double pointSpacing = 8;
     int threads = 0;  // 0: all cores
 };
 

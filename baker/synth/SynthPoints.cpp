@@ -132,7 +132,7 @@ PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthV
     // Merge in view order: ids and observation indices do not depend on scheduling.
     PointCloudStats stats;
     uint64_t nextId = 1;
-    for (auto& candidates : perView)
+    for (auto& candidates : perView) {
         for (Candidate& c : candidates) {
             colmap::Point3D p;
             p.id = nextId++;
@@ -151,6 +151,8 @@ PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthV
             }
             model.points.emplace(p.id, std::move(p));
         }
+        std::vector<Candidate>().swap(candidates);  // merged: the model holds it now
+    }
     stats.points = model.points.size();
     return stats;
 }
