@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "densify/DepthMapFile.h"
 #include "densify/Densify.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Progress.h"
 #include "DensifyFixture.h"
+#include "support/SanitizerRun.h"
 
 namespace fs = std::filesystem;
 using namespace tessera;
@@ -60,7 +62,10 @@ Result<densify::DensifySummary> fuse(const fs::path& capture) {
 
 TEST(ShardedDensify, FusedShardsGiveTheSingleProcessBytes) {
     const fs::path single = test::densified().capture / "dense" / "points.ply";
-    for (uint32_t n : {1u, 2u, 3u}) {
+    // Under the sanitizers (support/SanitizerRun.h) 3 shards only: 1 and 2 take the same
+    // code paths, and each count costs a whole densify's sweeps under ASan.
+    const std::vector<uint32_t> counts = test::sanitizerRun() ? std::vector<uint32_t>{3} : std::vector<uint32_t>{1, 2, 3};
+    for (uint32_t n : counts) {
         const fs::path capture = freshCopy("shards-" + std::to_string(n));
         ASSERT_TRUE(runShards(capture, n).ok()) << n << " shards";
         EXPECT_FALSE(fs::exists(capture / "dense" / "points.ply")) << "a shard wrote points";
