@@ -3,11 +3,12 @@
 // to the GPU and renders novel views of it. Contract shared by the viewer application, the
 // editor and the evaluation; the implementation lives in engine/renderer/src.
 //
-// A frame: choose the 4 input views nearest the camera (ibr::selectViews); draw each chosen
-// view's superpixels into its own layer (colour + depth) in one batch per label — FPLAN and
-// PLAN as quads with projective texturing from the input image, masked by the superpixel's
-// pixels in the label map; SWARP as meshes warped for the current camera (ibr::WarpSystem,
-// factored at load time; only the right-hand side changes per frame); blend the layers per
+// A frame: choose the input views nearest the camera (ibr::selectViews; 4 by default, up to
+// kMaxViewsPerFrame); draw each chosen view's superpixels into its own layer (colour +
+// depth) in one batch per label — FPLAN and PLAN as quads with projective texturing from the
+// input image, masked by the superpixel's pixels in the label map; SWARP as meshes warped for
+// the current camera (ibr::WarpSystem, factored at load time; only the right-hand side
+// changes per frame, solved on the device or on CPU threads); blend the layers per
 // pixel (soft depth test, ULR angle + resolution weights, ibr/BlendWeights.h mirrored in
 // GLSL); fill the remaining holes (pull-push); the result is an RGBA8 image of the requested
 // size.
