@@ -10,6 +10,7 @@ add_library(tessera_vulkan
   src/Device.cpp
   src/Instance.cpp
   src/FrameRing.cpp
+  src/FragmentCounter.cpp
   src/GpuTimer.cpp
   src/Memory.cpp
   src/OffscreenTarget.cpp

@@ -137,6 +137,29 @@ TEST(BenchResults, JsonMediansP90AndSpeedup) {
     const std::string table = benchTable(r);
     EXPECT_NE(table.find("\nselective "), std::string::npos) << table;
     EXPECT_NE(table.find("speed-up 1.91x"), std::string::npos) << table;
+    // No fragment counts: no key, no table.
+    EXPECT_FALSE(j.contains("fragments_per_pixel"));
+    EXPECT_EQ(table.find("fragments shaded"), std::string::npos) << table;
+}
+
+TEST(BenchResults, FragmentsPerPixelMediansPerMode) {
+    BenchResults r;
+    r.modes = {"selective", "fplan"};
+    r.frameMs = {{10, 11, 12}, {9, 9, 9}};
+    r.passes.resize(2);
+    r.passes[0].planarFragments = {1.5, 1.7, 1.6};
+    r.passes[0].warpFragments = {1.0, 0.8, 0.9};
+    r.passes[0].blendFragments = {1.01, 1.01, 1.01};
+    const nlohmann::ordered_json j = benchJson(r);
+    ASSERT_TRUE(j.contains("fragments_per_pixel"));
+    const auto& f = j["fragments_per_pixel"];
+    EXPECT_DOUBLE_EQ(f["selective"]["planar"].get<double>(), 1.6);
+    EXPECT_DOUBLE_EQ(f["selective"]["warp"].get<double>(), 0.9);
+    EXPECT_DOUBLE_EQ(f["selective"]["layer"].get<double>(), 2.5);  // per frame, then the median
+    EXPECT_DOUBLE_EQ(f["selective"]["blend"].get<double>(), 1.01);
+    EXPECT_FALSE(f.contains("fplan"));  // its counts never came back
+    const std::string table = benchTable(r);
+    EXPECT_NE(table.find("selective     1.600    0.900    2.500    1.010"), std::string::npos) << table;
 }
 
 TEST(BenchResults, MissingModesGiveNull) {

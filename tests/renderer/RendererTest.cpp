@@ -343,6 +343,24 @@ TEST_F(RendererTest, EveryModeRenders720pAndCountsWhatItDrew) {
                     EXPECT_GT(n[2], 0u);
                     break;
             }
+            // Fragment counts (lavapipe has pipeline statistics): the blend's full-screen
+            // triangle shades every pixel once (a few more for the rasteriser's blocks at the
+            // edges), and every drawn layer shades something in its batches.
+            if (!d.pipelineStatisticsEnabled()) continue;
+            ASSERT_TRUE(s.fragmentsCounted);
+            EXPECT_EQ(s.fragmentPixels, 1280u * 720u);
+            EXPECT_EQ(s.fragmentLayers, 4);
+            EXPECT_GE(s.blendFragments, s.fragmentPixels);
+            EXPECT_LE(double(s.blendFragments), 1.05 * double(s.fragmentPixels));
+            for (int i = 0; i < s.fragmentLayers; ++i) {
+                const bool warped = mode == RenderMode::SWarp;
+                EXPECT_GT(warped ? s.warpFragments[size_t(i)] : s.planarFragments[size_t(i)], 0u)
+                    << renderer::modeName(mode) << " layer " << i;
+                if (mode != RenderMode::Selective)
+                    EXPECT_EQ(warped ? s.planarFragments[size_t(i)] : s.warpFragments[size_t(i)], 0u)
+                        << renderer::modeName(mode) << " layer " << i;
+            }
+            EXPECT_EQ(s.planarFragments[4] + s.warpFragments[4], 0u);  // no fifth layer
         }
     }
     ASSERT_TRUE(d.waitIdle().ok());

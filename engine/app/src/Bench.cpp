@@ -34,6 +34,17 @@ void addGpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
     p.blend.push_back(s.gpuBlendMs);
     p.holes.push_back(s.gpuHoleFillMs);
     p.gpuTotal.push_back(s.gpuTotalMs);
+    if (s.fragmentsCounted && s.fragmentPixels > 0 && s.fragmentLayers > 0) {
+        uint64_t planar = 0, warp = 0;
+        for (size_t i = 0; i < s.planarFragments.size(); ++i) {
+            planar += s.planarFragments[i];
+            warp += s.warpFragments[i];
+        }
+        const double perLayer = double(s.fragmentPixels) * s.fragmentLayers;
+        p.planarFragments.push_back(double(planar) / perLayer);
+        p.warpFragments.push_back(double(warp) / perLayer);
+        p.blendFragments.push_back(double(s.blendFragments) / double(s.fragmentPixels));
+    }
 }
 
 Status writeBenchPlot(const std::string& path, const eval::BenchResults& r) {

@@ -19,6 +19,21 @@ int modeIndex(const BenchResults& r, const std::string& name) {
     return it == r.modes.end() ? -1 : static_cast<int>(it - r.modes.begin());
 }
 
+double layerFragments(const PassSamples& p) {
+    std::vector<double> sum(std::min(p.planarFragments.size(), p.warpFragments.size()));
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] = p.planarFragments[i] + p.warpFragments[i];
+    return median(sum);
+}
+
+nlohmann::ordered_json fragmentsJson(const PassSamples& p) {
+    nlohmann::ordered_json json;
+    json["planar"] = number(median(p.planarFragments));
+    json["warp"] = number(median(p.warpFragments));
+    json["layer"] = number(layerFragments(p));
+    json["blend"] = number(median(p.blendFragments));
+    return json;
+}
+
 }  // namespace
 
 std::vector<std::pair<const char*, const std::vector<double>*>> PassSamples::named() const {
@@ -37,7 +52,7 @@ double BenchResults::speedupOver(const std::string& numerator) const {
 nlohmann::ordered_json benchJson(const BenchResults& r) {
     nlohmann::ordered_json json;
     nlohmann::ordered_json med = nlohmann::ordered_json::object(), p90 = med, passes = med,
-                           host = med;
+                           host = med, fragments = med;
     for (size_t m = 0; m < r.modes.size(); ++m) {
         med[r.modes[m]] = number(median(r.frameMs[m]));
         host[r.modes[m]] = number(m < r.hostMs.size() ? median(r.hostMs[m]) : NAN);
@@ -47,6 +62,8 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
             for (const auto& [name, samples] : r.passes[m].named())
                 pass[name] = number(median(*samples));
         passes[r.modes[m]] = pass;
+        if (m < r.passes.size() && !r.passes[m].blendFragments.empty())
+            fragments[r.modes[m]] = fragmentsJson(r.passes[m]);
     }
     json["median_ms"] = med;
     json["p90_ms"] = p90;
@@ -57,6 +74,7 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
     json["device"] = r.device;
     json["size"] = {r.width, r.height};
     json["frames"] = r.frames;
+    if (!fragments.empty()) json["fragments_per_pixel"] = fragments;
     return json;
 }
 
@@ -86,6 +104,18 @@ std::string benchTable(const BenchResults& r) {
         "{:.2f}x)\n",
         1.0 / r.speedupOver("swarp"), r.speedupOver("swarp"), 1.0 / r.speedupOver("fplan"),
         r.speedupOver("fplan"));
+    bool counted = false;
+    for (const PassSamples& p : r.passes) counted = counted || !p.blendFragments.empty();
+    if (!counted) return out;
+    out += "fragments shaded per output pixel and layer (overdraw; the blend shades 1 per pixel):\n";
+    out += fmt::format("{:<10} {:>8} {:>8} {:>8} {:>8}\n", "mode", "planar", "warp", "layer", "blend");
+    for (size_t m = 0; m < r.modes.size() && m < r.passes.size(); ++m) {
+        const PassSamples& p = r.passes[m];
+        if (p.blendFragments.empty()) continue;
+        out += fmt::format("{:<10} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}\n", r.modes[m],
+                           median(p.planarFragments), median(p.warpFragments), layerFragments(p),
+                           median(p.blendFragments));
+    }
     return out;
 }
 

@@ -119,6 +119,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
 
     m_timer->beginFrame(cmd, slot);
+    m_fragments->beginFrame(cmd, slot);
     m_timer->begin(cmd, kTimerTotal);
     // The level chain and the output: first use, or last frame's compute / sampling done.
     if (!t.initialised) {
@@ -159,6 +160,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         begin.framebuffer = t.layers[i].framebuffer.get();
         begin.clearValueCount = 3;
         begin.pClearValues = clears.data();
+        if (i < data.size()) m_fragments->begin(cmd, fragmentsPlanar(i));
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         if (i < data.size()) {
             vk::setViewportAndScissor(cmd, extent);
@@ -180,6 +182,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
             }
         }
         vkCmdEndRenderPass(cmd);
+        if (i < data.size()) m_fragments->end(cmd, fragmentsPlanar(i));
     }
     m_timer->end(cmd, kTimerPlanar);
 
@@ -191,6 +194,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         begin.framebuffer = t.layers[i].framebuffer.get();
         begin.clearValueCount = 0;
         begin.pClearValues = nullptr;
+        m_fragments->begin(cmd, fragmentsWarp(i));
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         vk::setViewportAndScissor(cmd, extent);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.warp.get());
@@ -207,6 +211,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                            sizeof(push), &push);
         vkCmdDraw(cmd, count[i], 1, first[i], 0);
         vkCmdEndRenderPass(cmd);
+        m_fragments->end(cmd, fragmentsWarp(i));
     }
     m_timer->end(cmd, kTimerWarp);
 
@@ -231,6 +236,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     begin.framebuffer = t.outputFramebuffer.get();
     begin.clearValueCount = 0;
     begin.pClearValues = nullptr;
+    m_fragments->begin(cmd, kFragmentsBlend);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vk::setViewportAndScissor(cmd, extent);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blend.get());
@@ -238,6 +244,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                             &t.blendSets[slot], 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRenderPass(cmd);
+    m_fragments->end(cmd, kFragmentsBlend);
     m_timer->end(cmd, kTimerBlend);
 
     // Pull-push: pull level 0 from the output (counting the holes and flagging their tiles,

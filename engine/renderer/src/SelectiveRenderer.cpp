@@ -86,6 +86,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     TESSERA_TRY(r->m_pipelines, RendererPipelines::create(device));
     TESSERA_TRY(r->m_staging, vk::StagingRing::create(device, kStagingBytesPerFrame));
     TESSERA_TRY(r->m_timer, vk::GpuTimer::create(device, kTimerPasses));
+    TESSERA_TRY(r->m_fragments, vk::FragmentCounter::create(device, kFragmentCounters));
     const uint32_t slots = device.framesInFlight();
     const std::array sizes{VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots}};
     TESSERA_TRY(r->m_framePool, vk::createDescriptorPool(device, slots, sizes, "frame sets"));
@@ -256,6 +257,17 @@ void SelectiveRenderer::readTimer(uint32_t slot) {
     m_stats.gpuBlendMs = ms(kTimerBlend);
     m_stats.gpuHoleFillMs = ms(kTimerFill);
     m_stats.gpuTotalMs = ms(kTimerTotal);
+    auto fragments = m_fragments->read(slot);
+    if (!fragments) return;
+    m_stats.fragmentsCounted = m_fragments->supported();
+    m_stats.fragmentLayers = 0;
+    for (size_t i = 0; i < kMaxViewsPerFrame; ++i) {
+        if ((*fragments)[fragmentsPlanar(i)]) ++m_stats.fragmentLayers;
+        m_stats.planarFragments[i] = (*fragments)[fragmentsPlanar(i)].value_or(0);
+        m_stats.warpFragments[i] = (*fragments)[fragmentsWarp(i)].value_or(0);
+    }
+    m_stats.blendFragments = (*fragments)[kFragmentsBlend].value_or(0);
+    m_stats.fragmentPixels = m_slotPixels[slot];
 }
 
 Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& camera,

@@ -14,6 +14,7 @@
 #include "WarpVertex.h"
 #include "tessera/ibr/ViewIndex.h"
 #include "tessera/renderer/Renderer.h"
+#include "tessera/vulkan/FragmentCounter.h"
 #include "tessera/vulkan/GpuTimer.h"
 #include "tessera/vulkan/StagingRing.h"
 
@@ -22,6 +23,13 @@ namespace tessera::renderer {
 // GPU timer passes.
 enum TimerPass : uint32_t { kTimerPlanar, kTimerWarp, kTimerBlend, kTimerFill, kTimerTotal,
                             kTimerWarpSolve, kTimerPasses };
+
+// Fragment counters: each layer's planar and warp batches, and the blend (one fragment per
+// output pixel: the counts' yardstick).
+constexpr uint32_t fragmentsPlanar(size_t layer) { return uint32_t(layer); }
+constexpr uint32_t fragmentsWarp(size_t layer) { return uint32_t(kMaxViewsPerFrame + layer); }
+constexpr uint32_t kFragmentsBlend = 2 * kMaxViewsPerFrame;
+constexpr uint32_t kFragmentCounters = kFragmentsBlend + 1;
 
 class SelectiveRenderer final : public Renderer {
 public:
@@ -87,6 +95,7 @@ private:
     std::optional<RendererPipelines> m_pipelines;
     std::optional<vk::StagingRing> m_staging;
     std::optional<vk::GpuTimer> m_timer;
+    std::optional<vk::FragmentCounter> m_fragments;
     std::vector<vk::Buffer> m_uniforms;      // per slot
     std::vector<vk::Buffer> m_holeCounters;  // per slot: pixels the blend left empty
     std::vector<uint64_t> m_slotPixels;      // per slot: output pixels of its last frame

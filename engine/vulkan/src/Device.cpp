@@ -46,12 +46,15 @@ Result<std::unique_ptr<Device>> Device::create(const Instance& instance,
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    // Only what the renderer uses: anisotropic filtering when the device has it.
+    // Only what the renderer uses: anisotropic filtering and pipeline statistics (the
+    // fragment counts of --bench) when the device has them.
     VkPhysicalDeviceFeatures supported;
     vkGetPhysicalDeviceFeatures(chosen.handle, &supported);
     VkPhysicalDeviceFeatures features{};
     features.samplerAnisotropy = supported.samplerAnisotropy;
     device->m_anisotropy = supported.samplerAnisotropy == VK_TRUE;
+    features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+    device->m_pipelineStatistics = supported.pipelineStatisticsQuery == VK_TRUE;
 
     VkDeviceCreateInfo info{};
 

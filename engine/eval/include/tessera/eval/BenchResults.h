@@ -5,7 +5,10 @@
 // "speedup_vs_swarp" (swarp median / selective median), "speedup_vs_fplan" (fplan median /
 // selective median), "host_ms" {mode: median ms of the render thread's CPU time per frame:
 // view selection, solve, recording, submission}, "pass_ms" {mode: {pass: median ms}},
-// "device", "size" [w, h], "frames" (timed frames per mode).
+// "device", "size" [w, h], "frames" (timed frames per mode), and where the device counts
+// fragments "fragments_per_pixel" {mode: {"planar", "warp", "layer" (the two together):
+// median fragments shaded per output pixel in one layer; "blend": the same for the blend,
+// one per pixel, the yardstick}}.
 
 #include <string>
 #include <utility>
@@ -19,6 +22,9 @@ struct PassSamples {
     std::vector<double> planar, warp, warpSolve, blend, holes, gpuTotal, cpuSolve, cpuRecord;
     // (name, samples) in table order.
     std::vector<std::pair<const char*, const std::vector<double>*>> named() const;
+    // Fragments shaded per output pixel and layer (planar and warp batches) and in the blend,
+    // one sample per frame whose counts came back (none where the device has no counters).
+    std::vector<double> planarFragments, warpFragments, blendFragments;
 };
 
 struct BenchResults {

@@ -86,6 +86,14 @@ struct FrameStats {
     double cpuSelectMs = 0, cpuWarpSolveMs = 0, cpuRecordMs = 0;
     // Fraction of output pixels that needed hole filling.
     double holeFraction = 0;
+    // Fragment shader invocations (pipeline statistics; fragmentsCounted false where the
+    // device has none): per layer its planar and warp batches, and the blend, of a frame of
+    // fragmentPixels output pixels and fragmentLayers layers drawn. Fragments per pixel over
+    // 1 in a layer is overdraw. (From the same frame as the GPU times.)
+    bool fragmentsCounted = false;
+    int fragmentLayers = 0;
+    std::array<uint64_t, kMaxViewsPerFrame> planarFragments{}, warpFragments{};
+    uint64_t blendFragments = 0, fragmentPixels = 0;
     // Streaming state.
     int residentViews = 0, pendingLoads = 0, failedViews = 0;
     uint64_t gpuBytesResident = 0;

@@ -52,6 +52,8 @@ public:
     uint32_t timestampValidBits() const { return m_timestampValidBits; }
     bool hasSwapchain() const { return m_swapchain; }
     bool anisotropyEnabled() const { return m_anisotropy; }
+    // Pipeline statistics queries (FragmentCounter), enabled when the device has them.
+    bool pipelineStatisticsEnabled() const { return m_pipelineStatistics; }
 
     DeletionQueue& deletionQueue() { return *m_deletion; }
     uint32_t framesInFlight() const { return m_deletion->framesInFlight(); }
@@ -86,6 +88,7 @@ private:
     uint32_t m_timestampValidBits = 0;
     bool m_swapchain = false;
     bool m_anisotropy = false;
+    bool m_pipelineStatistics = false;
     PFN_vkSetDebugUtilsObjectNameEXT m_setName = nullptr;
     std::unique_ptr<DeletionQueue> m_deletion;
     std::atomic<uint64_t> m_bytesInUse{0};
