@@ -116,6 +116,37 @@ TEST_F(EvalFake, JsonTableAndReportHoldTheKnownScores) {
     EXPECT_NE(text.find("sheet_00_held_out.png"), std::string::npos);
 }
 
+// --render-scale 0.5: the views are rendered at 40x30 and upscaled bilinearly to the photo's
+// 80x60 before scoring; the report's full-size renders are the upscaled ones.
+TEST_F(EvalFake, RenderScaleScoresTheUpscaledRender) {
+    const fs::path photo = writePhoto("held_out.png", 9);
+    const fs::path json = m_dir / "eval.json", report = m_dir / "report";
+    ASSERT_EQ(view(photo, {"--render-scale", "0.5", "--json", json.string(), "--report",
+                           report.string()}),
+              0);
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_DOUBLE_EQ(j["render_scale"].get<double>(), 0.5);
+    EXPECT_EQ(j["size"], nlohmann::json({80, 60}));  // the photos' size, as before
+    const ibr::Camera c = heldOutCamera();
+    const ibr::Camera half(c.intrinsics().scaled(40, 30), c.rotation(), c.translation());
+    const eval::Image upscaled =
+        eval::resizeBilinear(eval::Image(40, 30, FakeRenderer::pixelsFor(half)), 80, 60);
+    const Png png = readPng(photo);
+    const eval::Image photoImage(png.width, png.height, png.rgba);
+    const double expectedPsnr = *eval::psnr(upscaled, photoImage);
+    const double fullPsnr = 10 * std::log10(255.0 * 255.0 / 27.0);
+    EXPECT_LT(expectedPsnr, fullPsnr);  // the fake's pattern loses detail at half size
+    for (const char* mode : {"selective", "fplan", "plan", "swarp"}) {
+        EXPECT_NEAR(j["views"][0]["psnr"][mode].get<double>(), expectedPsnr, 1e-9) << mode;
+        EXPECT_NEAR(j["views"][0]["ssim"][mode].get<double>(), *eval::ssim(upscaled, photoImage), 1e-12)
+            << mode;
+        const Png written = readPng(report / "full" / mode / "held_out.png");
+        EXPECT_EQ(written.width, 80) << mode;
+        EXPECT_EQ(written.rgba, upscaled.pixels) << mode;
+    }
+}
+
 TEST_F(EvalFake, MissingOrMisSizedPhotoIsAClearError) {
     testing::internal::CaptureStderr();
     testing::internal::CaptureStdout();

@@ -91,6 +91,7 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
         {{pkg, "--json", "x.json"}, "--json FILE goes with --eval or --bench"},
         {{pkg, "--bench", "--plot", "x.png", "--eval"}, "use either --eval or --bench"},
         {{pkg, "--plot", "x.png"}, "--plot FILE goes with --bench"},
+        {{pkg, "--render-scale", "0.5"}, "--render-scale goes with --eval"},
         {{pkg, "--eval", "--size", "64x48"}, "--eval renders each held-out camera at its photo's size"},
         {{pkg, "--eval", "--headless", "--out", m_dir.string()}, "--eval renders the held-out cameras on its own"},
         {{pkg, "--eval", "--no-fill"}, "--eval scores the hole-filled renders: drop --no-fill"},

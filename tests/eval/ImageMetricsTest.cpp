@@ -90,5 +90,25 @@ TEST(ImageMetrics, HeatMapScale) {
         EXPECT_GT(brightness(heatColour(t)), brightness(heatColour(t - 0.1)));
 }
 
+TEST(ImageResize, BilinearMapsPixelCentresAndClampsEdges) {
+    Image two(2, 1);
+    two.at(0, 0)[0] = 0;
+    two.at(1, 0)[0] = 100;
+    const Image four = resizeBilinear(two, 4, 1);
+    ASSERT_EQ(four.width, 4);
+    // Output centres 0.5, 1.5, 2.5, 3.5 land on source -0.25 (clamped), 0.25, 0.75, 1.25 (clamped).
+    EXPECT_EQ(four.at(0, 0)[0], 0);
+    EXPECT_EQ(four.at(1, 0)[0], 25);
+    EXPECT_EQ(four.at(2, 0)[0], 75);
+    EXPECT_EQ(four.at(3, 0)[0], 100);
+    EXPECT_EQ(four.at(2, 0)[3], 255);  // alpha filtered like colour
+    const Image flat(5, 3, Rgba{10, 20, 30, 40});
+    const Image up = resizeBilinear(flat, 13, 8);
+    for (int y = 0; y < up.height; ++y)
+        for (int x = 0; x < up.width; ++x) EXPECT_EQ(up.at(x, y)[2], 30);
+    EXPECT_EQ(resizeBilinear(flat, 5, 3).pixels, flat.pixels);  // same size: a copy
+    EXPECT_TRUE(resizeBilinear(Image(), 4, 4).empty());
+}
+
 }  // namespace
 }  // namespace tessera::eval::test

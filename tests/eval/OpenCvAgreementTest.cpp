@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/quality.hpp>
 
 #include "TestImages.h"
@@ -45,6 +46,27 @@ TEST(OpenCvAgreement, SsimAndPsnrMatchTheQualityModule) {
     expectAgreement(a, texturedImage(97, 61, 14), "another image");
     const Image small = texturedImage(9, 7, 15);  // smaller than the 11x11 window
     expectAgreement(small, addNoise(small, 20, 16), "9x7, under the window");
+}
+
+// resizeBilinear (--eval --render-scale's upscale) is OpenCV's INTER_LINEAR: the same
+// centre-to-centre mapping and clamped edges; OpenCV's weights are 11-bit fixed point, so a
+// sample may differ by 1.
+TEST(OpenCvAgreement, BilinearUpscaleMatchesInterLinear) {
+    const Image a = texturedImage(37, 23, 21);
+    for (const auto& [w, h] : {std::pair{74, 46}, std::pair{148, 92}, std::pair{50, 31}}) {
+        const Image ours = resizeBilinear(a, w, h);
+        cv::Mat expected;
+        cv::resize(toMat(a), expected, cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
+        ASSERT_EQ(ours.width, w);
+        ASSERT_EQ(ours.height, h);
+        int worst = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                for (int k = 0; k < 3; ++k)
+                    worst = std::max(worst, std::abs(int(ours.at(x, y)[k]) -
+                                                     int(expected.at<cv::Vec3b>(y, x)[k])));
+        EXPECT_LE(worst, 1) << w << "x" << h;
+    }
 }
 
 }  // namespace

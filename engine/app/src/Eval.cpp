@@ -1,7 +1,11 @@
 #include "Eval.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "EvalReport.h"
 #include "ImageInput.h"
@@ -65,8 +69,12 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
     results.device = device->info().name;
     results.width = tests.front().camera.width();
     results.height = tests.front().camera.height();
-    logInfo("{}: {} held-out view(s), {} modes, on {}", o.package, tests.size(),
-            results.modes.size(), results.device);
+    results.renderScale = o.renderScale;
+    logInfo("{}: {} held-out view(s), {} modes, on {}{}", o.package, tests.size(),
+            results.modes.size(), results.device,
+            o.renderScale != 1.0
+                ? fmt::format(", rendered at {:g} % of each photo's size and upscaled", 100 * o.renderScale)
+                : std::string());
 
     // One untimed render first: the output targets and the first use of the pipelines are
     // not part of any mode's frame time.
@@ -78,19 +86,31 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         ViewImages images;
         // Streaming is not what is measured: the views are resident before the clock starts.
         TESSERA_CHECK(renderer->waitForViews(test.camera));
+        // The camera rendered: the held-out one, or at --render-scale of its size.
+        const int w = test.camera.width(), h = test.camera.height();
+        const int scaledW = std::max(1, int(std::lround(w * o.renderScale)));
+        const int scaledH = std::max(1, int(std::lround(h * o.renderScale)));
+        const ibr::Camera camera =
+            scaledW == w && scaledH == h
+                ? test.camera
+                : ibr::Camera(test.camera.intrinsics().scaled(scaledW, scaledH),
+                              test.camera.rotation(), test.camera.translation());
+        // A render at the photo's size: upscaled as the window upscales a scaled frame.
+        auto atPhotoSize = [&](std::vector<uint8_t> pixels) {
+            return eval::resizeBilinear(eval::Image(scaledW, scaledH, std::move(pixels)), w, h);
+        };
         for (renderer::RenderMode mode : renderer::kAllModes) {
             renderer::RenderSettings settings;
             settings.mode = mode;
             settings.blendViews = o.blendViews;
             settings.warpSolve = o.warpSolve();
             const auto start = std::chrono::steady_clock::now();
-            TESSERA_TRY(std::vector<uint8_t> pixels,
-                        renderer->renderToPixels(test.camera, settings));
+            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(camera, settings));
             view.frameMs.push_back(
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count());
             view.holes.push_back(renderer->lastStats().holeFraction);
-            const eval::Image render(test.camera.width(), test.camera.height(), std::move(pixels));
+            const eval::Image render = atPhotoSize(std::move(pixels));
             TESSERA_TRY(double p, eval::psnr(render, photos[t]));
             TESSERA_TRY(double s, eval::ssim(render, photos[t]));
             view.psnr.push_back(p);
@@ -98,10 +118,8 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             if (report) {
                 // The same render without the fill (untimed), for scoring on covered pixels.
                 settings.fillHoles = false;
-                TESSERA_TRY(std::vector<uint8_t> raw,
-                            renderer->renderToPixels(test.camera, settings));
-                images.unfilled.emplace_back(test.camera.width(), test.camera.height(),
-                                             std::move(raw));
+                TESSERA_TRY(std::vector<uint8_t> raw, renderer->renderToPixels(camera, settings));
+                images.unfilled.push_back(atPhotoSize(std::move(raw)));
                 images.renders.push_back(render);
             }
             progress.advance();
@@ -112,9 +130,8 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             tint.labelTint = true;
             tint.blendViews = o.blendViews;
             tint.warpSolve = o.warpSolve();
-            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(test.camera, tint));
-            images.tinted =
-                eval::Image(test.camera.width(), test.camera.height(), std::move(pixels));
+            TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(camera, tint));
+            images.tinted = atPhotoSize(std::move(pixels));
             images.photo = std::move(photos[t]);
             TESSERA_CHECK(report->addView(results, t, images));
         }

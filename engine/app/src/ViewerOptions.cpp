@@ -87,6 +87,13 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                    "DIR/full/MODE/VIEW.png and unfilled (alpha 0 at holes) DIR/full/MODE/VIEW_nofill.png")
         ->option_text("DIR")
         ->group(measure);
+    app.add_option("--render-scale", o.renderScale,
+                   "With --eval: render each held-out view at this fraction of its size and upscale it bilinearly "
+                   "to the photo's size before scoring, as the window does under dynamic resolution: the quality "
+                   "a scale costs")
+        ->check(CLI::Range(0.05, 1.0))
+        ->capture_default_str()
+        ->group(measure);
     app.add_flag("--bench", o.bench,
                  "Time every mode along the default walkthrough, modes interleaved frame by frame after a "
                  "warm-up: median and p90 frame time, time per pass, selective/swarp and selective/fplan "
@@ -118,6 +125,7 @@ Status validateOptions(const ViewerOptions& o) {
     if (!o.report.empty() && !o.eval) return makeError("--report DIR goes with --eval");
     if (!o.json.empty() && !o.eval && !o.bench) return makeError("--json FILE goes with --eval or --bench");
     if (!o.plot.empty() && !o.bench) return makeError("--plot FILE goes with --bench");
+    if (o.renderScale != 1.0 && !o.eval) return makeError("--render-scale goes with --eval");
     if (o.cpuWarp && o.deviceWarp) return makeError("use either --cpu-warp or --device-warp, not both");
     if (o.blendViews > o.layers)
         return makeError("--blend-views {} is more than the {} layers drawn: raise --layers or lower --blend-views",

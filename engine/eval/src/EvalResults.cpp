@@ -84,6 +84,7 @@ nlohmann::ordered_json evalJson(const EvalResults& r) {
     json["frame_ms"] = byMode(r.modes, r.medianFrameMs());
     json["device"] = r.device;
     json["size"] = {r.width, r.height};
+    if (r.renderScale != 1.0) json["render_scale"] = r.renderScale;
     return json;
 }
 

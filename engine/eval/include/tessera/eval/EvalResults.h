@@ -7,7 +7,8 @@
 //   "frame_ms": {mode: median ms}
 //   "device":   the Vulkan device's name
 //   "size":     [w, h]
-// with the modes in the order they were rendered. "holes" is the fraction of the view's
+// and "render_scale" (--render-scale) when the views were rendered below their size, with
+// the modes in the order they were rendered. "holes" is the fraction of the view's
 // pixels that needed hole filling (0 = all covered by the input views), "coverage" the
 // fraction the input views covered, 1 - holes (issue 13: until then "coverage" held the
 // hole fraction). Non-finite numbers (PSNR of identical images) are written as null.
@@ -29,6 +30,9 @@ struct EvalResults {
     std::vector<View> views;
     std::string device;
     int width = 0, height = 0;
+    // The fraction of each photo's size the views were rendered at (upscaled to it to be
+    // scored; --render-scale); the JSON has "render_scale" only when it is not 1.
+    double renderScale = 1.0;
 
     // Means over views (per mode) and the median frame time over views (per mode).
     std::vector<double> meanPsnr() const;

@@ -30,4 +30,10 @@ private:
     }
 };
 
+// `source` resampled to width x height by bilinear filtering with clamped edges, pixel
+// centres mapped onto pixel centres: what vkCmdBlitImage with VK_FILTER_LINEAR does when the
+// window upscales a dynamic-resolution frame, so that --eval --render-scale scores what the
+// window shows. Alpha is filtered like the colour.
+Image resizeBilinear(const Image& source, int width, int height);
+
 }  // namespace tessera::eval
