@@ -8,6 +8,7 @@ add_library(tessera_ui
   src/ImGuiLayer.cpp
   src/FrameTimeGraph.cpp
   src/DynamicResolution.cpp
+  src/CameraResolution.cpp
   src/DebugPanel.cpp
 )
 add_library(tessera::ui ALIAS tessera_ui)

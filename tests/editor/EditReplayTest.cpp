@@ -182,8 +182,10 @@ TEST(EditReplay, GuiInteractionsDoWhatTheySay) {
     auto before = readFile(package);
     ASSERT_TRUE(before.ok());
     const fs::path finalDump = dir / "final.json";
-    const CommandResult r = runCommand(editorCommand(fmt::format("'{}' --replay '{}' --dump-state '{}'", package.string(),
-                                                                 script.string(), finalDump.string())));
+    // --target-fps 1000: no frame meets it, so dynamic resolution would scale the novel view
+    // down within a few frames if it were on; a replay must leave it off.
+    const CommandResult r = runCommand(editorCommand(fmt::format("'{}' --replay '{}' --dump-state '{}' --target-fps 1000",
+                                                                 package.string(), script.string(), finalDump.string())));
     if (r.output.find("no Vulkan device") != std::string::npos) GTEST_SKIP() << r.output;
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.output;
@@ -306,6 +308,14 @@ TEST(EditReplay, GuiInteractionsDoWhatTheySay) {
     EXPECT_FALSE(refused["confirm_overwrite"].get<bool>());
     EXPECT_FALSE(fs::exists(unwritable));
     EXPECT_TRUE(last["error"].get<std::string>().empty()) << "the error dialog's OK did not close it";
+    // Every dump on the way is of the full-size novel view (dynamic resolution off).
+    for (const Json* dumped : {&hover, &pick, &keys3, &path, &last}) {
+        const Json& render = (*dumped)["novel_render"];
+        EXPECT_FALSE(render["dynamic_resolution"].get<bool>()) << render;
+        EXPECT_EQ(render["scale"].get<double>(), 1.0) << render;
+        EXPECT_EQ(render["width"], (*dumped)["novel_camera"]["width"]) << dumped->dump();
+        EXPECT_EQ(render["height"], (*dumped)["novel_camera"]["height"]) << dumped->dump();
+    }
     size_t files = 0;
     for (const auto& entry : fs::directory_iterator(dir)) files += entry.path().extension() == ".tpk" ? 1 : 0;
     EXPECT_EQ(files, 1u) << "only the package saved as a new file";

@@ -93,11 +93,28 @@ TEST(EditScreenshot, OverlayCarriesThePackagesLabelColours) {
         }
     ASSERT_GT(n, 1000);
     EXPECT_GT(std::sqrt(sq / n - (sum / n) * (sum / n)), 10.0);
+    // A screenshot is of the full-size novel view: dynamic resolution is off.
+    const std::regex renderedLine(R"(novel: at \d+ \d+ size (\d+) (\d+) rendered (\d+)x(\d+))");
+    ASSERT_TRUE(std::regex_search(r.output, m, renderedLine)) << r.output;
+    EXPECT_EQ(std::stoi(m[3]), std::stoi(m[1]));
+    EXPECT_EQ(std::stoi(m[4]), std::stoi(m[2]));
+    EXPECT_EQ(r.output.find("dynamic resolution:"), std::string::npos) << r.output;
 
     const fs::path artifacts = fs::path(TESSERA_TEST_OUTPUT_DIR) / "screenshots";
     fs::create_directories(artifacts);
     fs::copy_file(shot, artifacts / "tessera-edit.png", fs::copy_options::overwrite_existing);
     std::cout << "screenshot: " << (artifacts / "tessera-edit.png").string() << "\n";
+}
+
+TEST(EditScreenshot, HelpNamesTheDynamicResolutionFlags) {
+    const std::string edit = (fs::path(TESSERA_BIN_DIR) / "tessera-edit").string();
+    const CommandResult help = run(fmt::format("'{}' --help", edit));
+    EXPECT_EQ(help.exitCode, 0) << help.output;
+    for (const char* flag : {"--target-fps", "--no-dynamic-resolution"})
+        EXPECT_NE(help.output.find(flag), std::string::npos) << flag << " missing from:\n" << help.output;
+    const CommandResult bad = run(fmt::format("'{}' --target-fps 0", edit));
+    EXPECT_NE(bad.exitCode, 0) << bad.output;
+    EXPECT_NE(bad.output.find("--target-fps"), std::string::npos) << bad.output;
 }
 
 TEST(EditScreenshot, BadPackageShowsAnErrorAndKeepsRunning) {

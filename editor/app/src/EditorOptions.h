@@ -16,6 +16,10 @@ struct EditorOptions {
     std::string dumpState;   // --dump-state FILE: the editor state as JSON at exit
     std::string size = "1280x800";
     float overlayOpacity = 0.6f;
+    // The novel view holds this frame rate by dynamic resolution (--target-fps; off with
+    // --no-dynamic-resolution, and always off for --screenshot, --replay and --dump-state).
+    double targetFps = 30;
+    bool dynamicResolution = true;
     bool validation = false;
     std::optional<uint32_t> device;
 };

@@ -11,6 +11,7 @@
 #include "tessera/editor/LabelShares.h"
 #include "tessera/format/LabelColours.h"
 #include "tessera/editor/Pick.h"
+#include "tessera/ui/CameraResolution.h"
 
 namespace tessera::edit {
 namespace {
@@ -267,6 +268,19 @@ void novelPanel(EditorState& s, const PanelInput& in, PanelOutput& out) {
     ImGui::Checkbox("label tint", &s.render.labelTint);
     ImGui::SameLine();
     ImGui::TextDisabled("left click: pick  right drag: look  WASD");
+    if (in.renderWidth > 0) {
+        // The scale on the same line (the picture keeps its area), the viewer's panel line
+        // in its tooltip.
+        ImGui::SameLine();
+        ImGui::Text("%.0f%% %dx%d", 100 * in.resolutionScale, in.renderWidth, in.renderHeight);
+        if (ImGui::IsItemHovered()) {
+            const std::string line = ui::resolutionText(in.dynamicResolution, in.resolutionScale, in.refining,
+                                                        in.targetFps, in.renderWidth, in.renderHeight);
+            ImGui::SetTooltip("%s%s", line.c_str(),
+                              in.dynamicResolution ? "" : "\ndynamic resolution off (--no-dynamic-resolution, "
+                                                          "or a screenshot, replay or state dump)");
+        }
+    }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const ImVec2 size{std::max(64.0f, std::floor(avail.x)), std::max(64.0f, std::floor(avail.y))};
     const ImVec2 p = ImGui::GetCursorScreenPos();

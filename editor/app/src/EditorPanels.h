@@ -39,7 +39,14 @@ struct PanelOutput {
 struct PanelInput {
     const renderer::FrameStats* stats = nullptr;
     float windowWidth = 0, windowHeight = 0;
-    int novelWidth = 0, novelHeight = 0;  // the size the last novel frame was rendered at
+    int novelWidth = 0, novelHeight = 0;  // the novel view's size (its picks are in these pixels)
+    // Dynamic resolution: the size the last novel frame was rendered at (a scale of the
+    // view's size, upscaled onto it), the scale and the rate it holds.
+    int renderWidth = 0, renderHeight = 0;
+    double resolutionScale = 1;
+    bool dynamicResolution = false;
+    bool refining = false;  // the camera stopped: refining to full resolution
+    double targetFps = 0;
 };
 
 PanelOutput drawPanels(EditorState& state, const PanelInput& input);

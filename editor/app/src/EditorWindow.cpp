@@ -23,6 +23,7 @@
 #include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/editor/Pick.h"
+#include "tessera/ui/CameraResolution.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/VulkanCheck.h"
@@ -67,9 +68,16 @@ struct DeviceObjects {
     std::filesystem::path rendererPackage;  // the open package
 };
 
+// Screenshots, replays and state dumps are of the full-size novel view, whatever the frame
+// times: dynamic resolution is off for them (as for tessera-view's screenshots).
+bool deterministicRun(const EditorOptions& o) {
+    return !o.screenshot.empty() || !o.replay.empty() || !o.dumpState.empty();
+}
+
 class Editor {
 public:
-    Editor(const EditorOptions& o, Gpu& gpu, DeviceObjects& d) : m_o(o), m_gpu(gpu), m_d(d) {}
+    Editor(const EditorOptions& o, Gpu& gpu, DeviceObjects& d)
+        : m_o(o), m_gpu(gpu), m_d(d), m_resolution(o.targetFps, o.dynamicResolution && !deterministicRun(o)) {}
     Status run();
 
 private:
@@ -79,16 +87,17 @@ private:
     void updateCamera(double seconds, const PanelOutput& out);
     void pickNovel(const Eigen::Vector2d& pixel);
     std::vector<Blit> blits(const PanelOutput& out);
-    // Whether the novel view must be rendered again: the camera, the settings or the labels
-    // changed, or views the frame wants were still streaming in. An idle editor renders nothing.
-    bool novelNeedsFrame(const renderer::RenderSettings& settings) const {
+    // Whether the novel view must be rendered again: the camera (or the size it is rendered
+    // at), the settings or the labels changed, or views the frame wants were still streaming
+    // in. An idle editor renders nothing.
+    bool novelNeedsFrame(const ibr::Camera& camera, const renderer::RenderSettings& settings) const {
         const NovelKey& k = m_novelKey;
         if (k.renderer != m_d.renderer.get() || k.revision != m_rendererRevision) return true;
         if (k.settings.mode != settings.mode || k.settings.labelTint != settings.labelTint ||
             k.settings.fillHoles != settings.fillHoles)
             return true;
         const ibr::Camera& a = k.camera;
-        const ibr::Camera& b = m_novelCamera;
+        const ibr::Camera& b = camera;
         if (a.width() != b.width() || a.height() != b.height() || a.rotation() != b.rotation() ||
             a.translation() != b.translation() || a.intrinsics().fx != b.intrinsics().fx ||
             a.intrinsics().fy != b.intrinsics().fy)
@@ -103,6 +112,10 @@ private:
         c.frame = frame;
         c.novelCamera = m_d.renderer ? &m_novelCamera : nullptr;
         if (m_d.renderer) c.viewsUsed = m_d.renderer->lastStats().viewsUsed;
+        c.renderWidth = m_renderW;
+        c.renderHeight = m_renderH;
+        c.resolutionScale = m_resolution.scale();
+        c.dynamicResolution = m_resolution.enabled();
         return c;
     }
 
@@ -120,8 +133,12 @@ private:
         std::optional<SuperpixelRef> hovered, pinned;
     } m_overlayKey;
     bool m_overlayBuilt = false;
-    ibr::Camera m_novelCamera;
-    int m_novelW = 0, m_novelH = 0;
+    ibr::Camera m_novelCamera;      // the novel view's camera at the view's size (picks, dumps)
+    int m_novelW = 0, m_novelH = 0;  // that size
+    // Dynamic resolution: the novel view is rendered at a scale of its size while the camera
+    // moves (the blit onto the canvas upscales it), at full size once it stops.
+    ui::CameraResolution m_resolution;
+    int m_renderW = 0, m_renderH = 0;  // the size its last frame was rendered at
     ScreenRect m_overlayRect;
     double m_lookX = 0, m_lookY = 0;
     bool m_looking = false;
@@ -197,8 +214,8 @@ std::vector<Blit> Editor::blits(const PanelOutput& out) {
         if (r.kind == PictureRequest::Kind::Novel) {
             if (!m_d.renderer) continue;
             b.source = m_d.renderer->outputImage();
-            b.width = m_novelW;
-            b.height = m_novelH;
+            b.width = m_renderW;  // upscaled to the view's area
+            b.height = m_renderH;
             b.sourceIsShaderRead = true;
             b.filter = VK_FILTER_LINEAR;
         } else if (r.kind == PictureRequest::Kind::Overlay) {
@@ -319,6 +336,7 @@ Status Editor::run() {
         m_rendererRevision = m_s.doc.revision();
     }
     int framesDone = 0;
+    double lastFrameMs = -1;  // the previous frame's time, for dynamic resolution
     auto last = Clock::now();
     int novelW = 640, novelH = 360;
     ScreenRect lastNovel{};
@@ -330,6 +348,7 @@ Status Editor::run() {
         }
         const double seconds = std::chrono::duration<double>(Clock::now() - last).count();
         last = Clock::now();
+        if (framesDone > 0) lastFrameMs = seconds * 1000.0;
 
         // A newly opened scene gets its renderer; edits reach the renderer once a stroke ends.
         if (m_s.scene && m_s.scene.get() != m_rendererScene) {
@@ -343,6 +362,13 @@ Status Editor::run() {
         }
 
         app::WindowFrames& wf = *m_d.window;
+        // Dynamic resolution, decided before the frame begins (as in tessera-view's window):
+        // from the frame before's time and whether its camera moved. A new scale re-creates
+        // the renderer's targets, which frames in flight may still use: they finish first.
+        if (m_d.renderer && m_resolution.beginFrame(m_s.fly.camera(novelW, novelH), lastFrameMs)) {
+            TESSERA_CHECK(wf.waitAll());
+            logInfo("dynamic resolution: novel view at {}", m_resolution.describe(novelW, novelH));
+        }
         TESSERA_TRY(app::WindowFrame frame, wf.begin());
         if (frame.image) {
             const VkExtent2D extent = frame.extent;
@@ -359,6 +385,15 @@ Status Editor::run() {
             in.windowHeight = float(extent.height);
             in.novelWidth = m_novelW;
             in.novelHeight = m_novelH;
+            if (m_d.renderer && m_novelW > 0) {
+                const ui::RenderSize size = m_resolution.renderSize(m_novelW, m_novelH);  // as this frame's
+                in.renderWidth = size.width;
+                in.renderHeight = size.height;
+            }
+            in.dynamicResolution = m_resolution.enabled();
+            in.resolutionScale = m_resolution.scale();
+            in.refining = m_resolution.refining();
+            in.targetFps = m_resolution.targetFps();
             const renderer::FrameStats stats = m_d.renderer ? m_d.renderer->lastStats() : renderer::FrameStats{};
             in.stats = &stats;
             const PanelOutput out = drawPanels(m_s, in);
@@ -377,16 +412,23 @@ Status Editor::run() {
             novelH = std::max(64, int(out.novelRect.y1 - out.novelRect.y0));
             if (m_d.renderer) {
                 m_novelCamera = m_s.fly.camera(novelW, novelH);
-                if (scripted) TESSERA_CHECK(m_d.renderer->waitForViews(m_novelCamera));
-                m_d.renderer->prefetch(m_novelCamera);
+                // The frame at the scale of the view's size (upscaled onto it by the blit).
+                const ui::RenderSize size = m_resolution.renderSize(novelW, novelH);
+                const bool resized = size.width != m_renderW || size.height != m_renderH;
+                const ibr::Camera renderCamera = m_s.fly.camera(size.width, size.height);
+                if (scripted) TESSERA_CHECK(m_d.renderer->waitForViews(renderCamera));
+                m_d.renderer->prefetch(renderCamera);
                 const renderer::RenderSettings settings = m_s.render;
-                if (novelNeedsFrame(settings)) {
+                if (novelNeedsFrame(renderCamera, settings)) {
                     // The renderer cycles its per-frame buffers with the frame ring's slots:
-                    // after frames without it, nothing of it may still be in flight.
-                    if (m_novelSkipped) TESSERA_VK_CHECK(vkQueueWaitIdle, device.queue());
+                    // after frames without it, nothing of it may still be in flight; nor may
+                    // anything use its render targets when a new size re-creates them.
+                    if (m_novelSkipped || resized) TESSERA_VK_CHECK(vkQueueWaitIdle, device.queue());
                     m_novelSkipped = false;
-                    TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, m_novelCamera, settings));
-                    m_novelKey = {m_d.renderer.get(), m_novelCamera, settings, m_rendererRevision};
+                    TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, renderCamera, settings));
+                    m_novelKey = {m_d.renderer.get(), renderCamera, settings, m_rendererRevision};
+                    m_renderW = size.width;
+                    m_renderH = size.height;
                 } else {
                     m_novelSkipped = true;  // the last frame is still in the output image
                 }
@@ -420,8 +462,8 @@ Status Editor::run() {
                     logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0,
                             m_overlayRect.y0, m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0,
                             m_d.overlay.width, m_d.overlay.height);
-                    logInfo("novel: at {} {} size {} {}", lastNovel.x0, lastNovel.y0, lastNovel.x1 - lastNovel.x0,
-                            lastNovel.y1 - lastNovel.y0);
+                    logInfo("novel: at {} {} size {} {} rendered {}x{}", lastNovel.x0, lastNovel.y0,
+                            lastNovel.x1 - lastNovel.x0, lastNovel.y1 - lastNovel.y0, m_renderW, m_renderH);
                 }
                 break;
             }

@@ -88,6 +88,10 @@ Json stateJson(const EditorState& s, const DumpContext& c) {
     }
     j["novel_camera"] = c.novelCamera ? cameraJson(*c.novelCamera) : Json(nullptr);
     j["views_used"] = c.viewsUsed;
+    j["novel_render"] = {{"width", c.renderWidth},
+                         {"height", c.renderHeight},
+                         {"scale", c.resolutionScale},
+                         {"dynamic_resolution", c.dynamicResolution}};
     j["renderer_refresh"] = {{"ms", s.rendererRefreshMs}, {"views", s.rendererRefreshViews}};
     return j;
 }

@@ -4,7 +4,6 @@
 #include <imgui.h>
 
 #include <chrono>
-#include <optional>
 
 #include "ImageOutput.h"
 #include "ViewerSession.h"
@@ -13,7 +12,7 @@
 #include "tessera/core/Log.h"
 #include "tessera/core/ThreadClock.h"
 #include "tessera/ui/DebugPanel.h"
-#include "tessera/ui/DynamicResolution.h"
+#include "tessera/ui/CameraResolution.h"
 #include "tessera/ui/FrameTimeGraph.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
@@ -105,11 +104,8 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         TESSERA_CHECK(d.renderer->waitForViews(session.camera(int(d.window->extent().width),
                                                               int(d.window->extent().height))));
     }
-    ui::DynamicResolutionOptions resolutionOptions;
-    resolutionOptions.targetMs = 1000.0 / o.targetFps;
     // A screenshot is of the full-size picture.
-    ui::DynamicResolution resolution(resolutionOptions, o.dynamicResolution && !screenshot);
-    std::optional<ibr::Camera> lastCamera;
+    ui::CameraResolution resolution(o.targetFps, o.dynamicResolution && !screenshot);
     double lastFrameMs = -1;
     int framesDone = 0;
     auto last = Clock::now();
@@ -141,26 +137,16 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         {
             const VkExtent2D window = d.window->extent();
             const ibr::Camera full = session.camera(int(window.width), int(window.height));
-            // The frame before took lastFrameMs at the scale it had; did the camera move since?
-            const bool moved = !lastCamera || !(lastCamera->centre().isApprox(full.centre(), 1e-9) &&
-                                                lastCamera->quaternion().isApprox(full.quaternion(), 1e-9) &&
-                                                lastCamera->width() == full.width());
-            lastCamera = full;
-            const double before = resolution.scale();
-            if (lastFrameMs >= 0) resolution.update(lastFrameMs, moved);
-            if (resolution.scale() != before) {
+            if (resolution.beginFrame(full, lastFrameMs)) {
                 TESSERA_CHECK(wf.waitAll());
-                logInfo("dynamic resolution: {:.0f}% of {}x{}, frames took {:.1f} ms (target {:.1f}){}",
-                        100 * resolution.scale(), window.width, window.height, resolution.smoothedMs(),
-                        1000.0 / o.targetFps, resolution.refining() ? ", camera still: refining" : "");
+                logInfo("dynamic resolution: {}", resolution.describe(int(window.width), int(window.height)));
             }
         }
         TESSERA_TRY(WindowFrame frame, wf.begin());
         if (frame.image) {
             const VkExtent2D extent = frame.extent;
-            const VkExtent2D renderExtent{
-                uint32_t(ui::DynamicResolution::scaled(int(extent.width), resolution.scale())),
-                uint32_t(ui::DynamicResolution::scaled(int(extent.height), resolution.scale()))};
+            const ui::RenderSize render = resolution.renderSize(int(extent.width), int(extent.height));
+            const VkExtent2D renderExtent{uint32_t(render.width), uint32_t(render.height)};
             const ibr::Camera camera = session.camera(int(renderExtent.width), int(renderExtent.height));
             const double hostStart = threadCpuMs();
             d.renderer->prefetch(camera);

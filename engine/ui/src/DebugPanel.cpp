@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "tessera/ui/CameraResolution.h"
+
 namespace tessera::ui {
 namespace {
 
@@ -110,12 +112,10 @@ PanelActions drawDebugPanel(const PanelInput& input, PanelState& state) {
         ImGui::Text("%.1f FPS  (%.2f ms)", input.frameTimes->fps(), input.frameTimes->meanMs());
         input.frameTimes->draw("##frametimes");
     }
-    if (input.dynamicResolution) {
-        ImGui::Text("resolution %.0f%% (%dx%d), %s %.0f FPS", 100 * input.resolutionScale, input.renderWidth,
-                    input.renderHeight, input.refining ? "still: refining; target" : "holding", input.targetFps);
-    } else if (input.renderWidth > 0) {
-        ImGui::Text("resolution 100%% (%dx%d)", input.renderWidth, input.renderHeight);
-    }
+    if (input.dynamicResolution || input.renderWidth > 0)
+        ImGui::TextUnformatted(resolutionText(input.dynamicResolution, input.resolutionScale, input.refining,
+                                              input.targetFps, input.renderWidth, input.renderHeight)
+                                   .c_str());
     if (ImGui::CollapsingHeader("Time per pass", ImGuiTreeNodeFlags_DefaultOpen)) passTimes(input);
     if (ImGui::CollapsingHeader("Superpixels drawn", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (size_t l = 0; l < kLabelNames.size(); ++l) {
