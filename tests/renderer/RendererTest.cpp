@@ -326,9 +326,9 @@ TEST_F(RendererTest, EveryModeRenders720pAndCountsWhatItDrew) {
             }
             ASSERT_TRUE(ring->waitAll().ok());
             const auto s = r->lastStats();
-            std::printf("[ 720p ] %-9s gpu planar %.2f warp %.2f blend %.2f fill %.2f total %.2f ms, "
+            std::printf("[ 720p ] %-9s gpu layers %.2f blend %.2f fill %.2f total %.2f ms, "
                         "cpu warp solve %.2f record %.2f ms, drawn %u/%u/%u/%u\n",
-                        renderer::modeName(mode), s.gpuPlanarMs, s.gpuWarpMs, s.gpuBlendMs,
+                        renderer::modeName(mode), s.gpuLayersMs, s.gpuBlendMs,
                         s.gpuHoleFillMs, s.gpuTotalMs, s.cpuWarpSolveMs, s.cpuRecordMs,
                         s.superpixelsDrawn[0], s.superpixelsDrawn[1], s.superpixelsDrawn[2], s.superpixelsDrawn[3]);
             const auto& n = s.superpixelsDrawn;

@@ -21,7 +21,9 @@ class WarpOnDeviceTest : public vk::test::VulkanFixture {};
 
 TEST_F(WarpOnDeviceTest, MatchesTheCpuReference) {
     ASSERT_TRUE(rendererCapture().error.empty()) << rendererCapture().error;
-    auto opened = renderer::Renderer::open(device(), rendererCapture().package);
+    renderer::RendererOptions options;
+    options.warpSolve = renderer::WarpSolve::Device;  // frames may then solve either way
+    auto opened = renderer::Renderer::open(device(), rendererCapture().package, options);
     ASSERT_TRUE(opened.ok()) << opened.error().message;
     renderer::Renderer& r = **opened;
     ASSERT_FALSE(r.testCameras().empty());
@@ -76,6 +78,41 @@ TEST_F(WarpOnDeviceTest, MatchesTheCpuReference) {
                 renderer::modeName(mode), test.name.c_str(), worstPixel, over, worstVertex);
         }
     EXPECT_GT(vertices, 0u) << "no SWARP superpixel drawn: the test compares nothing";
+}
+
+// A renderer opened to solve on the CPU decodes and uploads no device-solve data: the same
+// pixels as the CPU solve of one that has it, fewer bytes per resident view, and a frame that
+// asks for the device solve is refused with a message that says why.
+TEST_F(WarpOnDeviceTest, CpuOnlyRendererHoldsNoOperators) {
+    ASSERT_TRUE(rendererCapture().error.empty()) << rendererCapture().error;
+    std::array<uint64_t, 2> bytes{};
+    std::array<std::vector<uint8_t>, 2> pixels;
+    for (int withDevice = 0; withDevice < 2; ++withDevice) {
+        renderer::RendererOptions options;
+        options.warpSolve = withDevice ? renderer::WarpSolve::Device : renderer::WarpSolve::Cpu;
+        auto opened = renderer::Renderer::open(device(), rendererCapture().package, options);
+        ASSERT_TRUE(opened.ok()) << opened.error().message;
+        renderer::Renderer& r = **opened;
+        renderer::RenderSettings settings{RenderMode::SWarp};
+        settings.warpSolve = renderer::WarpSolve::Cpu;
+        auto out = r.renderToPixels(r.testCameras().front().camera, settings);
+        ASSERT_TRUE(out.ok()) << out.error().message;
+        pixels[size_t(withDevice)] = std::move(*out);
+        ASSERT_GT(r.lastStats().residentViews, 0);
+        bytes[size_t(withDevice)] =
+            r.lastStats().gpuBytesResident / uint64_t(r.lastStats().residentViews);
+        if (!withDevice) {
+            settings.warpSolve = renderer::WarpSolve::Device;
+            auto refused = r.renderToPixels(r.testCameras().front().camera, settings);
+            ASSERT_FALSE(refused.ok());
+            EXPECT_NE(refused.error().message.find("opened to solve on the CPU"), std::string::npos)
+                << refused.error().message;
+        }
+    }
+    EXPECT_EQ(pixels[0], pixels[1]);
+    EXPECT_LT(bytes[0] * 3, bytes[1] * 2) << bytes[0] << " against " << bytes[1];
+    std::printf("[ warp ] GPU bytes per resident view: %llu without the device solve's data, %llu with\n",
+                (unsigned long long)bytes[0], (unsigned long long)bytes[1]);
 }
 
 }  // namespace

@@ -28,8 +28,7 @@ void addCpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
 }
 
 void addGpuTimes(eval::PassSamples& p, const renderer::FrameStats& s) {
-    p.planar.push_back(s.gpuPlanarMs);
-    p.warp.push_back(s.gpuWarpMs);
+    p.layers.push_back(s.gpuLayersMs);
     p.warpSolve.push_back(s.gpuWarpSolveMs);
     p.blend.push_back(s.gpuBlendMs);
     p.holes.push_back(s.gpuHoleFillMs);

@@ -37,7 +37,7 @@ nlohmann::ordered_json fragmentsJson(const PassSamples& p) {
 }  // namespace
 
 std::vector<std::pair<const char*, const std::vector<double>*>> PassSamples::named() const {
-    return {{"planar", &planar},       {"warp", &warp},          {"warp_solve", &warpSolve}, {"blend", &blend},
+    return {{"warp_solve", &warpSolve}, {"layers", &layers},    {"blend", &blend},
             {"holes", &holes},         {"gpu_total", &gpuTotal}, {"cpu_solve", &cpuSolve},
             {"cpu_record", &cpuRecord}};
 }
@@ -80,8 +80,8 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
 
 std::string benchTable(const BenchResults& r) {
     std::string out =
-        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
-                    "mode", "FPS", "frame ms", "p90 ms", "host ms", "planar", "warp", "solve GPU", "blend",
+        fmt::format("{:<10} {:>8} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
+                    "mode", "FPS", "frame ms", "p90 ms", "host ms", "solve GPU", "layers", "blend",
                     "holes", "GPU all", "solve CPU", "rec CPU");
     for (size_t m = 0; m < r.modes.size(); ++m) {
         const double med = median(r.frameMs[m]);

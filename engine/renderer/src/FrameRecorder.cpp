@@ -87,8 +87,12 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     const auto solveStart = Clock::now();
     std::vector<WarpVertex> vertices;
     std::array<uint32_t, gpu::kMaxLayers> first{}, count{};
-    const bool warpOnDevice = settings.warpSolve == WarpSolve::Device ||
-                              (settings.warpSolve == WarpSolve::Auto && !m_cpuDevice);
+    if (settings.warpSolve == WarpSolve::Device && !m_deviceWarp)
+        return makeError("renderer: the frame asks for the SWARP solve on the device, but the "
+                         "renderer was opened to solve on the CPU (RendererOptions::warpSolve)");
+    const bool warpOnDevice =
+        m_deviceWarp && (settings.warpSolve == WarpSolve::Device ||
+                         (settings.warpSolve == WarpSolve::Auto && !m_cpuDevice));
     for (size_t i = 0; i < data.size(); ++i) {
         if (warpOnDevice) {
             count[i] = data[i]->modes[mode].warpVertexCount;
@@ -149,20 +153,23 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     }
     m_timer->end(cmd, kTimerWarpSolve);
 
-    // Planar batches: every layer is cleared (the blend samples all of them).
+    // Every layer in one render pass each: cleared (the blend samples all of them), its
+    // planar batches, then its warp batch over what they drew. One pass per layer, not one
+    // for the planar and another for the warp batches: each pass loads and stores the
+    // layer's attachments, which on lavapipe costs about a millisecond a pass at 1280x720.
     std::array<VkClearValue, 3> clears{};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     begin.renderArea = {{0, 0}, extent};
-    m_timer->begin(cmd, kTimerPlanar);
+    m_timer->begin(cmd, kTimerLayers);
     for (size_t i = 0; i < t.layers.size(); ++i) {
         begin.renderPass = p.clearPass.get();
         begin.framebuffer = t.layers[i].framebuffer.get();
         begin.clearValueCount = 3;
         begin.pClearValues = clears.data();
-        if (i < data.size()) m_fragments->begin(cmd, fragmentsPlanar(i));
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         if (i < data.size()) {
+            m_fragments->begin(cmd, fragmentsPlanar(i));
             vk::setViewportAndScissor(cmd, extent);
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.planar.get());
             const std::array sets{m_frameSets[slot], m_gpuViews[size_t(chosen[i])]->set};
@@ -180,40 +187,25 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                                    sizeof(push), &push);
                 vkCmdDraw(cmd, quads * 6, 1, 0, 0);
             }
+            m_fragments->end(cmd, fragmentsPlanar(i));
+            if (count[i] > 0) {
+                m_fragments->begin(cmd, fragmentsWarp(i));
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.warp.get());
+                const VkBuffer buffer =
+                    warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
+                const VkDeviceSize offset = 0;
+                vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+                gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};
+                vkCmdPushConstants(cmd, p.layerLayout.get(),
+                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof(push), &push);
+                vkCmdDraw(cmd, count[i], 1, first[i], 0);
+                m_fragments->end(cmd, fragmentsWarp(i));
+            }
         }
         vkCmdEndRenderPass(cmd);
-        if (i < data.size()) m_fragments->end(cmd, fragmentsPlanar(i));
     }
-    m_timer->end(cmd, kTimerPlanar);
-
-    // Warp batches, over what the planar batches drew.
-    m_timer->begin(cmd, kTimerWarp);
-    for (size_t i = 0; i < data.size(); ++i) {
-        if (count[i] == 0) continue;
-        begin.renderPass = p.loadPass.get();
-        begin.framebuffer = t.layers[i].framebuffer.get();
-        begin.clearValueCount = 0;
-        begin.pClearValues = nullptr;
-        m_fragments->begin(cmd, fragmentsWarp(i));
-        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-        vk::setViewportAndScissor(cmd, extent);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.warp.get());
-        const std::array sets{m_frameSets[slot], m_gpuViews[size_t(chosen[i])]->set};
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layerLayout.get(), 0, 2,
-                                sets.data(), 0, nullptr);
-        const VkBuffer buffer =
-            warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
-        const VkDeviceSize offset = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
-        gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};
-        vkCmdPushConstants(cmd, p.layerLayout.get(),
-                           VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(push), &push);
-        vkCmdDraw(cmd, count[i], 1, first[i], 0);
-        vkCmdEndRenderPass(cmd);
-        m_fragments->end(cmd, fragmentsWarp(i));
-    }
-    m_timer->end(cmd, kTimerWarp);
+    m_timer->end(cmd, kTimerLayers);
 
     // The hole tile list: an empty dispatch of 1x1 groups, no hole counted, no tile flagged
     // (after the last frame's output fill read them).

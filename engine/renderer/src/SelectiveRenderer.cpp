@@ -81,7 +81,10 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_relabelled.resize(r->m_views.size(), false);
     int threads = options.loaderThreads;
     if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
-    r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads, options.hostBudgetBytes);
+    r->m_deviceWarp = options.warpSolve == WarpSolve::Device ||
+                      (options.warpSolve == WarpSolve::Auto && !r->m_cpuDevice);
+    r->m_loader = std::make_unique<ViewLoader>(r->m_reader, threads, options.hostBudgetBytes,
+                                               r->m_deviceWarp);
 
     TESSERA_TRY(r->m_pipelines, RendererPipelines::create(device));
     TESSERA_TRY(r->m_staging, vk::StagingRing::create(device, kStagingBytesPerFrame));
@@ -251,8 +254,7 @@ void SelectiveRenderer::readTimer(uint32_t slot) {
     auto times = m_timer->read(slot);
     if (!times) return;
     auto ms = [&](uint32_t pass) { return (*times)[pass].value_or(0.0); };
-    m_stats.gpuPlanarMs = ms(kTimerPlanar);
-    m_stats.gpuWarpMs = ms(kTimerWarp);
+    m_stats.gpuLayersMs = ms(kTimerLayers);
     m_stats.gpuWarpSolveMs = ms(kTimerWarpSolve);
     m_stats.gpuBlendMs = ms(kTimerBlend);
     m_stats.gpuHoleFillMs = ms(kTimerFill);

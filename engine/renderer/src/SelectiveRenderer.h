@@ -21,8 +21,8 @@
 namespace tessera::renderer {
 
 // GPU timer passes.
-enum TimerPass : uint32_t { kTimerPlanar, kTimerWarp, kTimerBlend, kTimerFill, kTimerTotal,
-                            kTimerWarpSolve, kTimerPasses };
+enum TimerPass : uint32_t { kTimerLayers, kTimerBlend, kTimerFill, kTimerTotal, kTimerWarpSolve,
+                            kTimerPasses };
 
 // Fragment counters: each layer's planar and warp batches, and the blend (one fragment per
 // output pixel: the counts' yardstick).
@@ -81,6 +81,7 @@ private:
     vk::Device& m_device;
     // The Vulkan device is the CPU (lavapipe): WarpSolve::Auto solves on worker threads.
     bool m_cpuDevice = false;
+    bool m_deviceWarp = false;  // views carry the device solve's data (RendererOptions::warpSolve)
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
     std::unique_ptr<ViewLoader> m_loader;

@@ -71,7 +71,8 @@ uint64_t hostBytesOf(const ViewData& view) {
 }
 
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
-                                               const std::vector<uint8_t>* labelsOverride) {
+                                               const std::vector<uint8_t>* labelsOverride,
+                                               bool deviceWarp) {
     const std::string what = fmt::format("{}: view {}", reader.name(), view);
     auto data = std::make_shared<ViewData>();
     data->index = view;
@@ -148,7 +149,8 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
                                              std::move(world), *sourceDepth});
     }
 
-    data->warpGpu = buildWarpGpuData(*data);
+    data->deviceWarp = deviceWarp;
+    if (deviceWarp) data->warpGpu = buildWarpGpuData(*data);
 
     data->draws.resize(n);
     for (size_t i = 0; i < n; ++i) {

@@ -75,7 +75,8 @@ struct ViewData {
     std::array<ModeBatches, 5> modes;  // by RenderMode
     std::vector<gpu::QuadRecord> meshCells;  // every MESH grid's cells, 3D corners
     std::vector<SuperpixelWarp> warps;
-    WarpGpuData warpGpu;
+    WarpGpuData warpGpu;                // empty unless decoded for the device solve
+    bool deviceWarp = false;            // warpGpu was built (loadViewData's deviceWarp)
     std::vector<gpu::uvec4> warpDraws;  // every mode's: (warp, first output vertex)
     std::vector<SuperpixelDraw> draws;  // per superpixel
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
@@ -88,9 +89,13 @@ uint64_t hostBytesOf(const ViewData& view);
 WarpGpuData buildWarpGpuData(const ViewData& view);
 
 // Decodes view `view` of the package; errors name the package, the view and the problem.
-// `labels`, when given, replace the package's (one per superpixel). Thread-safe (the reader is).
+// `labels`, when given, replace the package's (one per superpixel). `deviceWarp`: also build
+// the device solve's records (warpGpu: its explicit operators cost about twice the rest of a
+// view, host and GPU), which a renderer that only solves on the CPU never reads.
+// Thread-safe (the reader is).
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
-                                               const std::vector<uint8_t>* labels = nullptr);
+                                               const std::vector<uint8_t>* labels = nullptr,
+                                               bool deviceWarp = true);
 
 // Checks `labels`: one per superpixel of a view of `superpixels`, each a RenderLabel; `what`
 // names the view in the error.

@@ -11,7 +11,7 @@
 namespace tessera::renderer {
 
 ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int threads,
-                       uint64_t hostBudgetBytes)
+                       uint64_t hostBudgetBytes, bool deviceWarp)
     : m_reader(std::move(reader)),
       m_state(m_reader->viewCount(), State::Idle),
       m_data(m_reader->viewCount()),
@@ -21,6 +21,7 @@ ViewLoader::ViewLoader(std::shared_ptr<const format::PackageReader> reader, int 
       m_hostBudget(hostBudgetBytes),
       m_bytes(m_reader->viewCount(), 0),
       m_lastUsed(m_reader->viewCount(), 0) {
+    m_deviceWarp = deviceWarp;
     for (int i = 0; i < std::max(1, threads); ++i) m_threads.emplace_back([this] { work(); });
 }
 
@@ -166,7 +167,8 @@ void ViewLoader::work() {
         // running out of memory decoding a view is that view's failure, like corrupt bytes.
         Result<std::shared_ptr<ViewData>> data = makeError("view {}: not decoded", view);
         try {
-            data = loadViewData(*m_reader, uint32_t(view), labels ? &*labels : nullptr);
+            data = loadViewData(*m_reader, uint32_t(view), labels ? &*labels : nullptr,
+                                m_deviceWarp);
         } catch (const std::bad_alloc&) {
             data = makeError("{}: view {}: out of memory decoding it", m_reader->name(), view);
         } catch (const std::exception& e) {

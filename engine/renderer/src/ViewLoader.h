@@ -25,8 +25,9 @@ namespace tessera::renderer {
 
 class ViewLoader {
 public:
+    // `deviceWarp`: decode the device solve's records too (loadViewData).
     ViewLoader(std::shared_ptr<const format::PackageReader> reader, int threads,
-               uint64_t hostBudgetBytes = UINT64_MAX);
+               uint64_t hostBudgetBytes = UINT64_MAX, bool deviceWarp = true);
     ~ViewLoader();
     ViewLoader(const ViewLoader&) = delete;
     ViewLoader& operator=(const ViewLoader&) = delete;
@@ -63,6 +64,7 @@ private:
     // Mutable here, shared as const: setLabels() edits a view in place when no frame holds
     // it (use_count 1 under the lock), else replaces it with an edited copy.
     std::vector<std::shared_ptr<ViewData>> m_data;
+    bool m_deviceWarp = true;
     std::vector<std::string> m_errors;
     std::vector<std::optional<std::vector<uint8_t>>> m_labels;  // set labels, per view
     std::vector<uint64_t> m_labelGeneration;                    // bumped by each setLabels

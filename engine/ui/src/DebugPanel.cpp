@@ -33,9 +33,8 @@ void passTimes(const PanelInput& in) {
         if (cpu >= 0) ImGui::Text("%.3f", cpu); else ImGui::TextUnformatted("-");
     };
     row("view selection", -1, s.cpuSelectMs);
-    row("planar batch", s.gpuPlanarMs, -1);
     row("warp solve", s.gpuWarpSolveMs, s.cpuWarpSolveMs);
-    row("warp batch", s.gpuWarpMs, -1);
+    row("layers (planar + warp)", s.gpuLayersMs, -1);
     row("blend", s.gpuBlendMs, -1);
     row("hole fill", s.gpuHoleFillMs, -1);
     row("record", -1, s.cpuRecordMs);

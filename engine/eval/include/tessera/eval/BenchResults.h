@@ -4,7 +4,8 @@
 // timestamps came back. JSON keys: "median_ms" {mode: ms}, "p90_ms" {mode: ms},
 // "speedup_vs_swarp" (swarp median / selective median), "speedup_vs_fplan" (fplan median /
 // selective median), "host_ms" {mode: median ms of the render thread's CPU time per frame:
-// view selection, solve, recording, submission}, "pass_ms" {mode: {pass: median ms}},
+// view selection, solve, recording, submission}, "pass_ms" {mode: {pass: median ms}} (passes
+// warp_solve, layers, blend, holes, gpu_total, cpu_solve, cpu_record),
 // "device", "size" [w, h], "frames" (timed frames per mode), and where the device counts
 // fragments "fragments_per_pixel" {mode: {"planar", "warp", "layer" (the two together):
 // median fragments shaded per output pixel in one layer; "blend": the same for the blend,
@@ -19,7 +20,8 @@
 namespace tessera::eval {
 
 struct PassSamples {
-    std::vector<double> planar, warp, warpSolve, blend, holes, gpuTotal, cpuSolve, cpuRecord;
+    // layers: per layer one render pass with its planar and warp batches.
+    std::vector<double> layers, warpSolve, blend, holes, gpuTotal, cpuSolve, cpuRecord;
     // (name, samples) in table order.
     std::vector<std::pair<const char*, const std::vector<double>*>> named() const;
     // Fragments shaded per output pixel and layer (planar and warp batches) and in the blend,

@@ -72,6 +72,11 @@ struct RendererOptions {
     uint64_t hostBudgetBytes = 2048ull << 20;
     int viewsPerFrame = 4;
     int loaderThreads = 0;  // 0: hardware concurrency - 1 (at least 1)
+    // Where frames may solve SWARP. The device solve's data (explicit operators: a resident
+    // street view takes 15 MB on the GPU with it, 5.5 without) is decoded and uploaded only
+    // when frames may use it: Device, or Auto on a GPU. Frames can always solve on the CPU;
+    // a frame that asks for the device solve of a renderer opened without it fails.
+    WarpSolve warpSolve = WarpSolve::Auto;
 };
 
 // What happened in the last frame: for the debug panel, --bench and tests.
@@ -80,7 +85,8 @@ struct FrameStats {
     std::array<int, kMaxViewsPerFrame> viewsUsed{-1, -1, -1, -1, -1, -1, -1, -1};
     std::array<uint32_t, 4> superpixelsDrawn{};     // per label FPLAN, PLAN, SWARP, MESH
     // GPU time per pass in milliseconds (0 when timestamps are unsupported).
-    double gpuPlanarMs = 0, gpuWarpMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
+    // The layers: per layer one render pass, cleared, its planar batches, its warp batch.
+    double gpuLayersMs = 0, gpuBlendMs = 0, gpuHoleFillMs = 0, gpuTotalMs = 0;
     double gpuWarpSolveMs = 0;  // the SWARP solve's dispatches (when it runs on the device)
     // CPU time per stage in milliseconds.
     double cpuSelectMs = 0, cpuWarpSolveMs = 0, cpuRecordMs = 0;
