@@ -8,6 +8,7 @@ tessera_add_shaders(tessera_shaders
   warp.vert
   warp.frag
   blend.frag
+  blend4.frag
   fill_pull.comp
   fill_pull_output.comp
   fill_push.comp

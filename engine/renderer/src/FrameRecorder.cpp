@@ -231,7 +231,9 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     m_fragments->begin(cmd, kFragmentsBlend);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vk::setViewportAndScissor(cmd, extent);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blend.get());
+    // Frames of up to 4 layers (the default) take the blend compiled for 4.
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      data.size() <= 4 ? p.blend4.get() : p.blend.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blendLayout.get(), 0, 1,
                             &t.blendSets[slot], 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);

@@ -179,6 +179,8 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     blendDesc.vertexSpirv = shaders::fullscreen_position_vert;
     blendDesc.fragmentSpirv = shaders::blend_frag;
     TESSERA_TRY(p.blend, vk::createGraphicsPipeline(device, blendDesc, "blend pipeline"));
+    blendDesc.fragmentSpirv = shaders::blend4_frag;
+    TESSERA_TRY(p.blend4, vk::createGraphicsPipeline(device, blendDesc, "blend pipeline, 4 layers"));
     TESSERA_TRY(p.fillListTiles,
                 vk::createComputePipeline(device, p.fillLayout.get(), shaders::fill_list_tiles_comp,
                                           "list hole tiles pipeline"));

@@ -30,7 +30,8 @@ struct RendererPipelines {
     vk::Owned<VkDescriptorSetLayout> warpSolveSet;  // warp_solve.comp's 9 storage buffers
     vk::Owned<VkPipelineLayout> layerLayout, blendLayout, fillLayout, warpSolveLayout;
     vk::Owned<VkPipeline> warpSolve;  // the SWARP solve on the device
-    vk::Owned<VkPipeline> planar, warp, blend;
+    // blend4: the blend compiled for frames of at most 4 layers (blend4.frag), blend for 8.
+    vk::Owned<VkPipeline> planar, warp, blend, blend4;
     vk::Owned<VkPipeline> fillListTiles, fillPull, fillPullOutput, fillPush, fillOutput;  // pull-push steps
     vk::Owned<VkSampler> linearSampler;  // the views' images
 

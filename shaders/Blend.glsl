@@ -1,0 +1,177 @@
+// Included by blend.frag (BLEND_LAYERS 8) and blend4.frag (BLEND_LAYERS 4): the blend for
+// frames of up to BLEND_LAYERS layers. With 4, layers 4-7 (the "b" half of every vector) are
+// known empty when the shader is compiled, so their loads, penalties and ranks are not in it:
+// the frames of the default 4 layers do not pay for the 8 the renderer can draw.
+//
+// Blends the layers per pixel (up to kMaxLayers, the frame's views), a full-screen triangle
+// into the output: a soft depth test keeps the fragments within a relative tolerance behind
+// the surface (the nearest fragment another layer agrees with), ULR weights
+// (ibr/BlendWeights.h: the same surface, ranks and weights) mix the best k of them. Alpha 1 where covered, 0 at
+// holes; fill_pull_output.comp counts the holes, flags their tiles and pulls the first
+// pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
+// full-screen draw costs about half a compute dispatch over the same pixels
+// (bench_device_floor). The layers are storage images: an imageLoad costs about a sixth of a
+// texelFetch through a sampler there.
+#include "SharedTypes.h"
+
+layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
+layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
+layout(location = 0) out vec4 outColour;
+
+const vec3 kTint[4] = vec3[4](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95),
+                              vec3(0.15, 0.7, 0.3));
+
+// ibr::blendPenalty: the angle between the rays from `point` to the input and the novel
+// centre, plus resolutionWeight * max(0, di - dn) / di, written as 1 - dn / di with one
+// inverse square root (dn and 1 / dn are the pixel's, shared by the layers).
+float blendPenalty(vec3 point, vec3 inputCentre, vec3 toNovel, float dn, float invDn,
+                   float resolutionWeight) {
+    vec3 toInput = inputCentre - point;
+    float di2 = dot(toInput, toInput);
+    if (!(di2 > 0.0)) return 0.0;
+    float invDi = inversesqrt(di2);
+    float angle = dn > 0.0 ? acos(clamp(dot(toInput, toNovel) * invDi * invDn, -1.0, 1.0)) : 0.0;
+    return angle + resolutionWeight * max(0.0, 1.0 - dn * invDi);
+}
+
+// 1 where candidate j (penalty pj) ranks before each of the four candidates `index` (penalties
+// pen) in (penalty, index) order.
+vec4 before(float pj, int j, vec4 pen, ivec4 index) {
+    vec4 tie = vec4(equal(vec4(pj), pen)) * vec4(greaterThan(index, ivec4(j)));
+    return min(vec4(lessThan(vec4(pj), pen)) + tie, vec4(1.0));
+}
+
+float sum4(vec4 v) { return v.x + v.y + v.z + v.w; }
+
+// The blended colour of pixel p, alpha 1; alpha 0 where no layer covers it. Layers 0-3 are
+// the "a" half of each vector, 4-7 the "b" half.
+vec4 blendPixel(ivec2 p) {
+    int count = int(frame.viewport.w);
+    vec4 colour[kMaxLayers];
+    float depth[kMaxLayers];
+    // Constant descriptor indices: a loop index into the image arrays makes lavapipe take
+    // its generic (dynamically indexed) path, several times slower per load.
+    colour[0] = count > 0 ? imageLoad(layerColour[0], p) : vec4(0.0);
+    colour[1] = count > 1 ? imageLoad(layerColour[1], p) : vec4(0.0);
+    colour[2] = count > 2 ? imageLoad(layerColour[2], p) : vec4(0.0);
+    colour[3] = count > 3 ? imageLoad(layerColour[3], p) : vec4(0.0);
+    depth[0] = colour[0].a > 0.0 ? imageLoad(layerDepth[0], p).r : 1e30;
+    depth[1] = colour[1].a > 0.0 ? imageLoad(layerDepth[1], p).r : 1e30;
+    depth[2] = colour[2].a > 0.0 ? imageLoad(layerDepth[2], p).r : 1e30;
+    depth[3] = colour[3].a > 0.0 ? imageLoad(layerDepth[3], p).r : 1e30;
+#if BLEND_LAYERS > 4
+    colour[4] = count > 4 ? imageLoad(layerColour[4], p) : vec4(0.0);
+    colour[5] = count > 5 ? imageLoad(layerColour[5], p) : vec4(0.0);
+    colour[6] = count > 6 ? imageLoad(layerColour[6], p) : vec4(0.0);
+    colour[7] = count > 7 ? imageLoad(layerColour[7], p) : vec4(0.0);
+    depth[4] = colour[4].a > 0.0 ? imageLoad(layerDepth[4], p).r : 1e30;
+    depth[5] = colour[5].a > 0.0 ? imageLoad(layerDepth[5], p).r : 1e30;
+    depth[6] = colour[6].a > 0.0 ? imageLoad(layerDepth[6], p).r : 1e30;
+    depth[7] = colour[7].a > 0.0 ? imageLoad(layerDepth[7], p).r : 1e30;
+#else
+    for (int i = 4; i < kMaxLayers; ++i) {
+        colour[i] = vec4(0.0);
+        depth[i] = 1e30;
+    }
+#endif
+    vec4 depthA = vec4(depth[0], depth[1], depth[2], depth[3]);
+    vec4 depthB = vec4(depth[4], depth[5], depth[6], depth[7]);
+    vec4 m = min(depthA, depthB);
+    float nearest = min(min(m.x, m.y), min(m.z, m.w));
+    if (nearest >= 1e30) return vec4(0.0);
+    // ibr::blendSurfaceDepth: the nearest fragment that another layer agrees with (within
+    // the tolerance), so that one view's misplaced fragment in front does not hide the
+    // surface the others draw; where no two layers agree, the nearest.
+    float tol = frame.blend.x;
+    float surface = 1e30;
+    for (int i = 0; i < BLEND_LAYERS; ++i) {
+        float d = depth[i];
+        vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
+        vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
+        if (d < 1e30 && sum4(agreeA) + sum4(agreeB) >= 2.0) surface = min(surface, d);
+    }
+    if (surface >= 1e30) surface = nearest;
+    vec3 pix = vec3(vec2(p) + 0.5, 1.0);
+    vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
+                    dot(frame.novelRay2.xyz, pix));
+    vec3 point = frame.novelCentre.xyz + surface * ray;
+    float limit = surface * (1.0 + tol);
+    // Candidates pass the soft depth test; the others get an infinite penalty. Written as
+    // vector selects, not branches and indexed loops: on lavapipe that halves the blend.
+    const float kNone = 1e30;
+    // Uncovered layers hold depth 1e30; fragments in front of the surface are outliers.
+    bvec4 validA = bvec4(vec4(lessThanEqual(depthA, vec4(limit))) * vec4(greaterThanEqual(depthA, vec4(surface))));
+#if BLEND_LAYERS > 4
+    bvec4 validB = bvec4(vec4(lessThanEqual(depthB, vec4(limit))) * vec4(greaterThanEqual(depthB, vec4(surface))));
+#else
+    const bvec4 validB = bvec4(false);
+#endif
+    vec3 toNovel = frame.novelCentre.xyz - point;
+    float dn = length(toNovel);
+    float invDn = dn > 0.0 ? 1.0 / dn : 0.0;
+    float rw = frame.blend.y;
+    vec4 penA = vec4(blendPenalty(point, frame.layers[0].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[1].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[2].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[3].centre.xyz, toNovel, dn, invDn, rw));
+#if BLEND_LAYERS > 4
+    vec4 penB = vec4(blendPenalty(point, frame.layers[4].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[5].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[6].centre.xyz, toNovel, dn, invDn, rw),
+                     blendPenalty(point, frame.layers[7].centre.xyz, toNovel, dn, invDn, rw));
+#else
+    vec4 penB = vec4(kNone);
+#endif
+    penA = mix(vec4(kNone), penA, validA);
+    penB = mix(vec4(kNone), penB, validB);
+    vec4 validFA = vec4(validA), validFB = vec4(validB);
+    int n = int(sum4(validFA) + sum4(validFB));
+    // blendWeights(pen, n, k) without sorting: a candidate's rank is the number of
+    // candidates before it in (penalty, index) order, the same order as the C++ sort.
+    int k = clamp(int(frame.blend.z), 1, n);
+    const ivec4 indexA = ivec4(0, 1, 2, 3), indexB = ivec4(4, 5, 6, 7);
+    vec4 rankFA = vec4(0.0), rankFB = vec4(0.0);
+    for (int j = 0; j < 4; ++j) {
+        rankFA += before(penA[j], j, penA, indexA) * validFA[j];
+#if BLEND_LAYERS > 4
+        rankFB += before(penA[j], j, penB, indexB) * validFA[j];
+        rankFA += before(penB[j], j + 4, penA, indexA) * validFB[j];
+        rankFB += before(penB[j], j + 4, penB, indexB) * validFB[j];
+#endif
+    }
+    ivec4 rankA = mix(ivec4(kMaxLayers), ivec4(rankFA + 0.5), validA);
+    ivec4 rankB = mix(ivec4(kMaxLayers), ivec4(rankFB + 0.5), validB);
+    vec4 penValidA = penA * validFA, penValidB = penB * validFB;  // 0 for the others
+    vec4 mx = max(penValidA, penValidB);
+    float worst = max(max(mx.x, mx.y), max(mx.z, mx.w));
+    float thresh = k < n ? dot(vec4(equal(rankA, ivec4(k))), penValidA) +
+                               dot(vec4(equal(rankB, ivec4(k))), penValidB)
+                         : worst + 1e-3;
+    float best = dot(vec4(equal(rankA, ivec4(0))), penValidA) +
+                 dot(vec4(equal(rankB, ivec4(0))), penValidB);
+    vec4 chosenA = vec4(lessThan(rankA, ivec4(k))), chosenB = vec4(lessThan(rankB, ivec4(k)));
+    vec4 wA = thresh > 0.0 ? chosenA * max(vec4(0.0), 1.0 - penValidA / thresh) : vec4(0.0);
+    vec4 wB = thresh > 0.0 ? chosenB * max(vec4(0.0), 1.0 - penValidB / thresh) : vec4(0.0);
+    float sum = sum4(wA) + sum4(wB);
+    if (!(sum > 0.0)) {
+        wA = chosenA * vec4(equal(penA, vec4(best)));
+        wB = chosenB * vec4(equal(penB, vec4(best)));
+        sum = sum4(wA) + sum4(wB);
+    }
+    wA /= sum;
+    wB /= sum;
+    vec3 rgb = wA.x * colour[0].rgb + wA.y * colour[1].rgb + wA.z * colour[2].rgb +
+               wA.w * colour[3].rgb + wB.x * colour[4].rgb + wB.y * colour[5].rgb +
+               wB.z * colour[6].rgb + wB.w * colour[7].rgb;
+    if (frame.blend.w > 0.5) {
+        // The label of the best candidate (rank 0).
+        vec4 isBestA = vec4(equal(rankA, ivec4(0))), isBestB = vec4(equal(rankB, ivec4(0)));
+        float alpha = dot(isBestA, vec4(colour[0].a, colour[1].a, colour[2].a, colour[3].a)) +
+                      dot(isBestB, vec4(colour[4].a, colour[5].a, colour[6].a, colour[7].a));
+        int label = clamp(int(alpha * 4.0 + 0.5) - 1, 0, 3);
+        rgb = mix(rgb, kTint[label], 0.6);
+    }
+    return vec4(rgb, 1.0);
+}
+
