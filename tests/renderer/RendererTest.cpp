@@ -356,9 +356,10 @@ TEST_F(RendererTest, EveryModeRenders720pAndCountsWhatItDrew) {
                 const bool warped = mode == RenderMode::SWarp;
                 EXPECT_GT(warped ? s.warpFragments[size_t(i)] : s.planarFragments[size_t(i)], 0u)
                     << renderer::modeName(mode) << " layer " << i;
-                if (mode != RenderMode::Selective)
+                if (mode != RenderMode::Selective) {
                     EXPECT_EQ(warped ? s.planarFragments[size_t(i)] : s.warpFragments[size_t(i)], 0u)
                         << renderer::modeName(mode) << " layer " << i;
+                }
             }
             EXPECT_EQ(s.planarFragments[4] + s.warpFragments[4], 0u);  // no fifth layer
         }
