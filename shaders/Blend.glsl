@@ -82,25 +82,16 @@ vec4 blendPixel(ivec2 p) {
     if (nearest >= 1e30) return vec4(0.0);
     // ibr::blendSurfaceDepth: the nearest fragment that another layer agrees with (within
     // the tolerance), so that one view's misplaced fragment in front does not hide the
-    // surface the others draw; where no two layers agree, the nearest. Decided by the 4
-    // nearest views (layers 0-3, the "a" half) where any of them draws, by the farther ones
-    // only where none does.
+    // surface the others draw; where no two layers agree, the nearest.
     float tol = frame.blend.x;
     float surface = 1e30;
-    float nearestA = min(min(depthA.x, depthA.y), min(depthA.z, depthA.w));
-#if BLEND_LAYERS > 4
-    vec4 deciding = nearestA < 1e30 ? depthA : depthB;
-    float nearestDeciding = nearestA < 1e30 ? nearestA : nearest;
-#else
-    vec4 deciding = depthA;
-    float nearestDeciding = nearestA;
-#endif
-    for (int i = 0; i < 4; ++i) {
-        float d = deciding[i];
-        vec4 agree = vec4(lessThanEqual(abs(deciding - d), tol * min(deciding, vec4(d))));
-        if (d < 1e30 && sum4(agree) >= 2.0) surface = min(surface, d);
+    for (int i = 0; i < BLEND_LAYERS; ++i) {
+        float d = depth[i];
+        vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
+        vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
+        if (d < 1e30 && sum4(agreeA) + sum4(agreeB) >= 2.0) surface = min(surface, d);
     }
-    if (surface >= 1e30) surface = nearestDeciding;
+    if (surface >= 1e30) surface = nearest;
     vec3 pix = vec3(vec2(p) + 0.5, 1.0);
     vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
                     dot(frame.novelRay2.xyz, pix));

@@ -77,23 +77,3 @@ TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float beyond[3] = {13.1f, 10.0f, 1.0f};
     EXPECT_FLOAT_EQ(blendSurfaceDepth(beyond, 3, 0.3f), 1.0f);
 }
-
-TEST(BlendWeights, SurfaceDepthIsTheNearestViewsWhereTheyDraw) {
-    static_assert(kSurfaceLayers == 4);
-    const float inf = std::numeric_limits<float>::infinity();
-    // Two farther views agree in front (2, 2.1) of the one near view that draws (10): the
-    // near view decides.
-    const float farAgreeInFront[6] = {inf, 10.0f, inf, inf, 2.0f, 2.1f};
-    EXPECT_FLOAT_EQ(blendSurfaceDepth(farAgreeInFront, 6, 0.3f), 10.0f);
-    // A farther view does not lend its agreement to a near view's lone fragment in front.
-    const float loneNear[8] = {2.0f, 10.0f, 10.5f, inf, 2.1f, inf, inf, inf};
-    EXPECT_FLOAT_EQ(blendSurfaceDepth(loneNear, 8, 0.3f), 10.0f);
-    // None of the near views draws: the farther ones decide, by the same rule.
-    const float farOnly[8] = {inf, inf, inf, 1e30f, 3.0f, 9.0f, 9.5f, inf};
-    EXPECT_FLOAT_EQ(blendSurfaceDepth(farOnly, 8, 0.3f), 9.0f);
-    const float farApart[6] = {inf, inf, inf, inf, 9.0f, 3.0f};
-    EXPECT_FLOAT_EQ(blendSurfaceDepth(farApart, 6, 0.3f), 3.0f);
-    // Up to kSurfaceLayers layers: as before.
-    const float four[4] = {10.5f, 2.0f, 10.0f, 11.0f};
-    EXPECT_FLOAT_EQ(blendSurfaceDepth(four, 4, 0.3f), 10.0f);
-}

@@ -70,10 +70,8 @@ int blendWeights(const float* penalties, int count, int k, float* weights) {
     return nonZero;
 }
 
-namespace {
-
-// blendSurfaceDepth over one group of layers.
-float agreedSurface(const float* depths, int count, float tolerance) {
+float blendSurfaceDepth(const float* depths, int count, float tolerance) {
+    count = std::clamp(count, 0, kMaxBlendViews);
     constexpr float kUncovered = 1e30f;
     float nearest = kUncovered, surface = kUncovered;
     for (int i = 0; i < count; ++i) {
@@ -86,16 +84,6 @@ float agreedSurface(const float* depths, int count, float tolerance) {
         if (support >= 2) surface = std::min(surface, d);
     }
     return surface < kUncovered ? surface : nearest;
-}
-
-}  // namespace
-
-float blendSurfaceDepth(const float* depths, int count, float tolerance) {
-    count = std::clamp(count, 0, kMaxBlendViews);
-    const int deciding = std::min(count, kSurfaceLayers);
-    const float surface = agreedSurface(depths, deciding, tolerance);
-    if (surface < 1e30f) return surface;
-    return agreedSurface(depths + deciding, count - deciding, tolerance);
 }
 
 }  // namespace tessera::ibr

@@ -33,21 +33,12 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 // weights.
 int blendWeights(const float* penalties, int count, int k, float* weights);
 
-// The layers that decide the surface where any of them covers the pixel: the frame's nearest
-// views (layers are in the frame's view order, nearest first).
-inline constexpr int kSurfaceLayers = 4;
-
 // The surface a pixel shows, from the depths of the frame's layers there (count <=
-// kMaxBlendViews, nearest view first; an uncovered layer holds +infinity or any value >=
-// 1e30): the nearest depth that another layer agrees with, |a - b| <= tolerance * min(a, b),
-// so that one view's misplaced fragment in front does not hide the surface the other views
-// draw; where no two layers agree, the nearest. Only the first kSurfaceLayers layers decide
-// where any of them covers the pixel, the others only where none does: with more layers a
-// pair of farther views' misplaced fragments would agree in front of the surface the
-// nearest views draw more often (the street with 8 layers, 2 blended: 23.51 dB with every
-// layer deciding, 24.01 with the nearest 4). The blend then keeps the layers with depth in
-// [surface, surface * (1 + tolerance)], farther views included. Returns >= 1e30 where no
-// layer covers the pixel.
+// kMaxBlendViews; an uncovered layer holds +infinity or any value >= 1e30): the nearest depth
+// that another layer agrees with, |a - b| <= tolerance * min(a, b), so that one view's
+// misplaced fragment in front does not hide the surface the other views draw; where no two
+// layers agree, the nearest. The blend then keeps the layers with depth in
+// [surface, surface * (1 + tolerance)]. Returns >= 1e30 where no layer covers the pixel.
 float blendSurfaceDepth(const float* depths, int count, float tolerance);
 
 }  // namespace tessera::ibr
