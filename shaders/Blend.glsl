@@ -151,8 +151,16 @@ vec4 blendPixel(ivec2 p) {
     float best = dot(vec4(equal(rankA, ivec4(0))), penValidA) +
                  dot(vec4(equal(rankB, ivec4(0))), penValidB);
     vec4 chosenA = vec4(lessThan(rankA, ivec4(k))), chosenB = vec4(lessThan(rankB, ivec4(k)));
-    vec4 wA = thresh > 0.0 ? chosenA * max(vec4(0.0), 1.0 - penValidA / thresh) : vec4(0.0);
-    vec4 wB = thresh > 0.0 ? chosenB * max(vec4(0.0), 1.0 - penValidB / thresh) : vec4(0.0);
+    // Each layer's alpha: its fragment's confidence (1..kFullConfidence) over its label code.
+    vec4 alphaA = vec4(colour[0].a, colour[1].a, colour[2].a, colour[3].a);
+    vec4 alphaB = vec4(colour[4].a, colour[5].a, colour[6].a, colour[7].a);
+    vec4 confA = vec4(1.0), confB = vec4(1.0);
+    if (frame.confidence.x > 0.5) {
+        confA = floor(alphaA * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
+        confB = floor(alphaB * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
+    }
+    vec4 wA = thresh > 0.0 ? chosenA * confA * max(vec4(0.0), 1.0 - penValidA / thresh) : vec4(0.0);
+    vec4 wB = thresh > 0.0 ? chosenB * confB * max(vec4(0.0), 1.0 - penValidB / thresh) : vec4(0.0);
     float sum = sum4(wA) + sum4(wB);
     if (!(sum > 0.0)) {
         wA = chosenA * vec4(equal(penA, vec4(best)));
@@ -167,9 +175,8 @@ vec4 blendPixel(ivec2 p) {
     if (frame.blend.w > 0.5) {
         // The label of the best candidate (rank 0).
         vec4 isBestA = vec4(equal(rankA, ivec4(0))), isBestB = vec4(equal(rankB, ivec4(0)));
-        float alpha = dot(isBestA, vec4(colour[0].a, colour[1].a, colour[2].a, colour[3].a)) +
-                      dot(isBestB, vec4(colour[4].a, colour[5].a, colour[6].a, colour[7].a));
-        int label = clamp(int(alpha * 4.0 + 0.5) - 1, 0, 3);
+        float alpha = dot(isBestA, alphaA) + dot(isBestB, alphaB);
+        int label = int(alpha * 255.0 + 0.5) & 3;
         rgb = mix(rgb, kTint[label], 0.6);
     }
     return vec4(rgb, 1.0);

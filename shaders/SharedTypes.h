@@ -15,6 +15,12 @@ using uvec4 = std::array<uint32_t, 4>;
 #endif
 
 TESSERA_CONST kMaxLayers = 8;
+// A layer fragment's superpixel word (QuadRecord::ids.x, the warp vertices' id): the
+// superpixel id in the low kSuperpixelIdBits, its blend confidence (1..kFullConfidence,
+// engine/renderer ViewData.h: from the bake's photo-consistency) in the bits above. The
+// layer's alpha carries the confidence to the blend (LayerShade.glsl).
+TESSERA_CONST kSuperpixelIdBits = 26;
+TESSERA_CONST kFullConfidence = 63;
 // fill_pull_output.comp flags the 16x16 tiles of the output that hold a hole,
 // fill_list_tiles.comp lists them, the output fill runs on those only. Hole tile buffer:
 // uvec4 (indirect dispatch x, y, z; the output's hole count), then one flag word per tile,
@@ -35,6 +41,7 @@ struct FrameUniforms {
     vec4 novelCentre;                         // xyz
     vec4 viewport;                            // width, height, near, layer count
     vec4 blend;  // relative depth tolerance, resolution weight, k, label tint (0/1)
+    vec4 confidence;  // x: 1 weighs the blend by the fragments' confidence, 0 ignores it
     LayerCamera layers[kMaxLayers];
 };
 
@@ -42,7 +49,7 @@ struct FrameUniforms {
 // bits are awkward in GLSL, the id is in `ids.x`).
 struct QuadRecord {
     vec4 corner0, corner1, corner2, corner3;
-    uvec4 ids;  // x: superpixel id
+    uvec4 ids;  // x: superpixel word (id and confidence, kSuperpixelIdBits)
 };
 
 // Per-draw constants of the layer passes.
@@ -57,7 +64,7 @@ struct LayerPush {
 // scaled rotations, stored as (a, b) per vertex and sample, row-major by vertex.
 struct WarpHeader {
     uvec4 samples;    // x: first sample, y: sample count, z: first vertex, w: vertex count
-    uvec4 triangles;  // x: first triangle, y: triangle count, z: first operator float, w: id
+    uvec4 triangles;  // x: first triangle, y: triangle count, z: first operator float, w: superpixel word
 };
 struct WarpSampleRecord {
     vec4 point;   // xyz: world point relative to the view's camera centre

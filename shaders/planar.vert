@@ -5,7 +5,7 @@
 
 layout(set = 1, binding = 2, std430) readonly buffer Quads { QuadRecord quads[]; };
 layout(location = 0) out vec3 outWorld;
-layout(location = 1) flat out uint outId;
+layout(location = 1) flat out uint outWord;
 
 const int kCorner[6] = int[6](0, 1, 2, 0, 2, 3);
 
@@ -16,6 +16,6 @@ void main() {
     vec4 w = vec4(x, 1.0);
     vec3 p = vec3(dot(frame.novelProj0, w), dot(frame.novelProj1, w), dot(frame.novelProj2, w));
     outWorld = x;
-    outId = q.ids.x;
+    outWord = q.ids.x;
     gl_Position = clipFromPixelTimesDepth(p);
 }

@@ -5,9 +5,9 @@
 #include "LayerShade.glsl"
 
 layout(location = 0) in vec2 inSource;
-layout(location = 1) flat in uint inId;
+layout(location = 1) flat in uint inWord;
 layout(location = 2) flat in float inDepth;
 
 void main() {
-    shadeLayer(inSource, inId, inDepth);
+    shadeLayer(inSource, inWord, inDepth);
 }

@@ -38,6 +38,10 @@ double logNormal(double x, double sigma);
 struct ViewEvidence {
     double logGeom = 0;   // sum over the real points seen in the target view
     double logPhoto = 0;  // log N(MSE)
+    // The MSE over the evaluated pixels that land visible inside the target, without the
+    // outside penalty: how well the label's surface explains the target's colours there
+    // (the runtime's blend confidence). -1 when none lands inside.
+    double visibleMse = -1;
 };
 
 // Eq. 12 for one label in one target view: errors are the pixel distances between where the

@@ -130,8 +130,10 @@ Result<format::ViewContent> packView(const PackInput& input) {
             r.planInlierRatio = static_cast<float>(g.inlierRatio);
         }
         static_assert(kLabelCount == format::kLabelCount, "the baker's labels are the package's");
-        for (size_t l = 0; l < format::kLabelCount; ++l)
+        for (size_t l = 0; l < format::kLabelCount; ++l) {
             r.likelihood[l] = {finiteLog(d.logGeom[l]), finiteLog(d.logPhoto[l]), finiteLog(d.logPosterior[l])};
+            r.photoError[l] = format::encodePhotoError(d.photoError[l]);
+        }
         records.push_back(r);
         labels.push_back(static_cast<uint8_t>(d.label));
 

@@ -172,6 +172,8 @@ struct Evaluator {
         const int stride = strideOf(end - begin);
         double sum = 0;
         int used = 0;
+        std::vector<double> inside;
+        inside.reserve(static_cast<size_t>((end - begin) / stride + 1));
         for (int k = begin, e = 0; k < end; k += stride, ++e) {
             if (!visible[static_cast<size_t>(e)]) continue;  // occluded in the target view
             const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
@@ -179,13 +181,21 @@ struct Evaluator {
             auto q = mapPixel(e, source);
             std::optional<Eigen::Vector3f> target;
             if (q) target = sampleColour(imageOf(vi), *q);
-            if (target)
-                sum += (pixelColour(imageOf(vj), p) - *target).squaredNorm() / 3.0;
-            else
+            if (target) {
+                const double e2 = (pixelColour(imageOf(vj), p) - *target).squaredNorm() / 3.0;
+                sum += e2;
+                inside.push_back(e2);
+            } else {
                 sum += options.outsidePenalty;
+            }
             ++used;
         }
         ViewEvidence evidence;
+        if (!inside.empty()) {
+            auto mid = inside.begin() + static_cast<std::ptrdiff_t>(inside.size() / 2);
+            std::nth_element(inside.begin(), mid, inside.end());
+            evidence.visibleMse = *mid;
+        }
         evidence.logPhoto = logPhotometric(used ? sum / used : options.outsidePenalty, label,
                                            options.likelihood);
         const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
@@ -275,6 +285,7 @@ struct Evaluator {
         // bake saves its projections; its grids are still baked for mesh mode and the editor).
         const bool scoreMesh = g.depthGrid && options.likelihood.prior[labelIndex(Label::Mesh)] > 0;
         if (!scoreMesh) posterior.markImpossible(Label::Mesh);
+        std::array<std::vector<double>, kLabelCount> visibleMse;
         if (g.hasDepth) {
             // Per evaluated pixel, the same for every target: where it lies in the source
             // mesh, and its 3D point on the superpixel's best plane (for occlusion tests).
@@ -310,6 +321,8 @@ struct Evaluator {
                         (l == Label::Mesh && !scoreMesh))
                         continue;
                     posterior.add(l, evidence[static_cast<size_t>(li)]);
+                    if (evidence[static_cast<size_t>(li)].visibleMse >= 0)
+                        visibleMse[static_cast<size_t>(li)].push_back(evidence[static_cast<size_t>(li)].visibleMse);
                     t.logGeom[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logGeom);
                     t.logPhoto[static_cast<size_t>(li)] = static_cast<float>(evidence[static_cast<size_t>(li)].logPhoto);
                 }
@@ -323,6 +336,14 @@ struct Evaluator {
             decision.logGeom[li] = posterior.logGeom(l);
             decision.logPhoto[li] = posterior.logPhoto(l);
             decision.logPosterior[li] = posterior.logPosterior(l);
+            std::vector<double>& m = visibleMse[li];
+            if (!m.empty()) {
+                // The median target (the lower one of an even count): one occluder or
+                // reflection in a single target does not make a surface look wrong.
+                auto mid = m.begin() + static_cast<std::ptrdiff_t>((m.size() - 1) / 2);
+                std::nth_element(m.begin(), mid, m.end());
+                decision.photoError[li] = std::sqrt(*mid);
+            }
         }
     }
 };

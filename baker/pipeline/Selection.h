@@ -49,6 +49,10 @@ struct SuperpixelDecision {
     std::array<double, kLabelCount> logGeom{};
     std::array<double, kLabelCount> logPhoto{};
     std::array<double, kLabelCount> logPosterior{};
+    // Per label: the RMS colour error of its mapping into the targets, over the pixels that
+    // land visible inside them (median of the targets' ViewEvidence::visibleMse, square
+    // root); -1 where no target saw it. The package's SuperpixelRecord::photoError.
+    std::array<double, kLabelCount> photoError{-1, -1, -1, -1};
     int targets = 0;  // views evaluated
 };
 

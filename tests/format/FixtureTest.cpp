@@ -45,6 +45,25 @@ TEST(PackageFixture, Version1_1StillReads) {
     ASSERT_EQ(reader->viewCount(), kSampleViews);
     EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
     for (uint32_t v = 0; v < kSampleViews; ++v) {
+        const ViewContent expected = sampleView11(v);
+        EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
+        EXPECT_EQ(*reader->labels(v), *expected.labels);
+        EXPECT_EQ(*reader->likelihoodTerms(v), *expected.likelihoodTerms);
+        auto depth = reader->depthMeshes(v);
+        ASSERT_TRUE(depth.ok()) << depth.error().message;
+        ASSERT_TRUE(depth->has_value());
+        EXPECT_EQ(**depth, *expected.depthMeshes);
+    }
+}
+
+TEST(PackageFixture, Version1_2StillReads) {
+    auto reader = PackageReader::open(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_2.tpk");
+    ASSERT_TRUE(reader.ok()) << reader.error().message;
+    EXPECT_EQ(reader->header().major, 1);
+    EXPECT_EQ(reader->header().minor, 2);
+    ASSERT_EQ(reader->viewCount(), kSampleViews);
+    EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
+    for (uint32_t v = 0; v < kSampleViews; ++v) {
         const ViewContent expected = sampleView(v);
         EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
         EXPECT_EQ(*reader->labels(v), *expected.labels);

@@ -1,5 +1,6 @@
 // Runs the real `tessera-bake info` binary on a package and on a corrupt file.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -28,7 +29,8 @@ TEST(InfoCommand, PrintsHeaderViewsAndChunkSizes) {
     ASSERT_TRUE(tessera::format::testing::sampleWriter().write(path).ok());
     const InfoRun text = runInfo(path.string());
     EXPECT_EQ(text.exitCode, 0) << text.output;
-    EXPECT_NE(text.output.find("version 1.1"), std::string::npos) << text.output;
+    EXPECT_NE(text.output.find(fmt::format("version 1.{}", tessera::format::kMinorVersion)), std::string::npos)
+        << text.output;
     EXPECT_NE(text.output.find("view_1.jpg"), std::string::npos) << text.output;
     EXPECT_NE(text.output.find("WARP_MESHES"), std::string::npos) << text.output;
 

@@ -1,6 +1,6 @@
 // Writes the fixture of the current format version from SamplePackage.h. Run once per
-// format version (1.0 and 1.1 are committed):
-//   build/bin/tessera_make_format_fixture tests/format/fixtures/v1_1.tpk
+// format version (1.0, 1.1 and 1.2 are committed):
+//   build/bin/tessera_make_format_fixture tests/format/fixtures/v1_2.tpk
 #include <cstdio>
 
 #include "SamplePackage.h"

@@ -72,6 +72,8 @@ inline ViewContent sampleView(uint32_t v) {
         r.planInlierRatio = 0.75f;
         for (uint32_t l = 0; l < kLabelCount; ++l)
             r.likelihood[l] = {-1.0f - float(l + s), -2.0f - float(l), -0.5f * float(l + 1)};
+        // 1.2: photo-consistency per label; MESH not evaluated (0), as the default bake.
+        r.photoError = {uint8_t(1 + s), uint8_t(20 + s), uint8_t(255 - s), kPhotoErrorUnknown};
         superpixels.push_back(r);
         labels.push_back(uint8_t(s % kLabelCount));
         for (uint32_t k = 0; k < 3; ++k) {
@@ -113,10 +115,18 @@ inline ViewContent sampleView(uint32_t v) {
     return view;
 }
 
-// What a 1.1 reader gives of view v of the 1.0 fixture (written from the 1.0 version of
+// What a 1.2 reader gives of view v of the 1.1 fixture (written from the 1.1 version of
+// sampleView): no photo-consistency (the field was reserved, 0).
+inline ViewContent sampleView11(uint32_t v) {
+    ViewContent view = sampleView(v);
+    for (auto& r : *view.superpixels) r.photoError = {};
+    return view;
+}
+
+// What a 1.2 reader gives of view v of the 1.0 fixture (written from the 1.0 version of
 // sampleView): three labels, MESH absent from every record, no depth meshes.
 inline ViewContent sampleView10(uint32_t v) {
-    ViewContent view = sampleView(v);
+    ViewContent view = sampleView11(v);
     for (auto& r : *view.superpixels) r.likelihood[3] = {0.0f, 0.0f, -3.4e38f};
     for (size_t s = 0; s < view.labels->size(); ++s) (*view.labels)[s] = uint8_t(s % 3);
     for (auto& t : *view.likelihoodTerms) t.logGeom[3] = t.logPhoto[3] = 0.0f;

@@ -55,6 +55,37 @@ TEST(BlendWeights, TiesAndDegenerateCounts) {
     EXPECT_EQ(blendWeights(zero, 0, 4, weights), 0);
 }
 
+TEST(BlendWeights, ConfidenceFromPhotoError) {
+    EXPECT_FLOAT_EQ(blendConfidence(0.0f), 1.0f);
+    EXPECT_FLOAT_EQ(blendConfidence(-1.0f), 1.0f);  // not evaluated: nothing says it is wrong
+    EXPECT_NEAR(blendConfidence(0.1f), std::exp(-1.0f), 1e-6f);
+    EXPECT_GT(blendConfidence(0.05f), blendConfidence(0.1f));
+    EXPECT_LT(blendConfidence(0.3f), 0.001f);
+    EXPECT_EQ(blendConfidenceCode(0.0f), kFullConfidenceCode);
+    EXPECT_EQ(blendConfidenceCode(-1.0f), kFullConfidenceCode);
+    EXPECT_EQ(blendConfidenceCode(0.1f), 23);  // 63 * e^-1 = 23.2
+    EXPECT_EQ(blendConfidenceCode(1.0f), 1);  // never 0: a fragment keeps a weight
+}
+
+TEST(BlendWeights, ConfidenceShiftsWeightWithinTheChosenViews) {
+    // View 0 is the best by angle; its superpixel explained the other photos badly.
+    const float penalties[3] = {0.1f, 0.2f, 0.4f};
+    float plain[3], weighted[3];
+    blendWeights(penalties, 3, 2, plain);
+    const float confidence[3] = {0.05f, 1.0f, 1.0f};
+    EXPECT_EQ(blendWeights(penalties, 3, 2, weighted, confidence), 2);
+    EXPECT_GT(plain[0], plain[1]);
+    EXPECT_LT(weighted[0], weighted[1]);
+    EXPECT_NEAR(weighted[0] + weighted[1], 1.0f, 1e-6f);
+    EXPECT_EQ(weighted[2], 0.0f);  // the choice is by penalty alone
+    // w = (1 - p / p3) * c, normalised: 0.75 * 0.05 against 0.5.
+    EXPECT_NEAR(weighted[0], 0.0375f / 0.5375f, 1e-6f);
+    // Equal confidence is the plain blend.
+    const float same[3] = {0.4f, 0.4f, 0.4f};
+    blendWeights(penalties, 3, 2, weighted, same);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(weighted[i], plain[i], 1e-6f);
+}
+
 TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float inf = std::numeric_limits<float>::infinity();
     // One view's misplaced fragment at 2, three views agree on the wall at 10-11.

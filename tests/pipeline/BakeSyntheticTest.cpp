@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
 #include "support/SanitizerRun.h"
@@ -69,6 +72,25 @@ TEST(BakeSynthetic, PackageHoldsEveryViewAndTheTestCameras) {
         for (const auto& t : *terms) scored += t.logGeom[mesh] != 0 || t.logPhoto[mesh] != 0;
         EXPECT_EQ(scored, 0u);
         for (const auto& r : *sp) EXPECT_LE(r.likelihood[mesh].logPosterior, -1e30f);  // impossible: the floor Pack stores
+        // 1.2 photo-consistency: FPLAN is measured wherever targets were evaluated (unless
+        // every pixel landed outside them), MESH nowhere (not scored). The street's geometry
+        // explains most of its photos: the typical superpixel is a few levels off, the worst
+        // tenth (foliage, the glossy car, depth edges) far more.
+        const size_t fplan = static_cast<size_t>(labelIndex(Label::FPlan));
+        size_t withTargets = 0;
+        std::vector<double> rms;
+        for (const auto& r : *sp) {
+            EXPECT_EQ(r.photoError[mesh], format::kPhotoErrorUnknown);
+            if (r.targetViewsEvaluated == 0 || (r.flags & format::kSuperpixelNoDepth)) continue;
+            ++withTargets;
+            if (r.photoError[fplan] != format::kPhotoErrorUnknown)
+                rms.push_back(format::decodePhotoError(r.photoError[fplan]));
+        }
+        EXPECT_GE(rms.size() * 100, withTargets * 95);
+        ASSERT_FALSE(rms.empty());
+        std::sort(rms.begin(), rms.end());
+        EXPECT_LT(rms[rms.size() / 2], 0.05);
+        EXPECT_GT(rms[rms.size() * 9 / 10], 2 * rms[rms.size() / 2]);
     }
     auto stats = reader->labelStatistics();
     ASSERT_TRUE(stats.ok());

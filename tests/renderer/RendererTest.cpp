@@ -196,6 +196,36 @@ TEST_F(RendererTest, GoldenImages) {
     }
 }
 
+// The blend weighs fragments by their superpixel's photo-consistency (format 1.2,
+// ibr::blendConfidence) unless told not to: the two blends differ where a less consistent
+// superpixel yields, and neither is far from the ground truth on this clean capture.
+TEST_F(RendererTest, ConfidenceWeightsChangeTheBlendOnly) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    size_t differing = 0, total = 0;
+    for (const auto& test : r->testCameras()) {
+        renderer::RenderSettings on, off;
+        off.confidenceWeights = false;
+        auto a = r->renderToPixels(test.camera, on);
+        auto b = r->renderToPixels(test.camera, off);
+        ASSERT_TRUE(a.ok() && b.ok());
+        ASSERT_EQ(a->size(), b->size());
+        for (size_t i = 0; i < a->size(); i += 4) {
+            differing += (*a)[i] != (*b)[i] || (*a)[i + 1] != (*b)[i + 1] || (*a)[i + 2] != (*b)[i + 2];
+            // Coverage is the layers', not the weights': the same pixels are holes.
+            EXPECT_EQ((*a)[i + 3], (*b)[i + 3]);
+        }
+        total += a->size() / 4;
+        const Rgba gt = readPng(capture().dir / "gt" / "images" / test.name);
+        const double withConfidence = psnr(*a, gt.pixels), without = psnr(*b, gt.pixels);
+        std::printf("[ psnr ] %-12s confidence %.2f dB, ULR weights only %.2f dB\n", test.name.c_str(),
+                    withConfidence, without);
+        EXPECT_GT(withConfidence, without - 1.0) << test.name;
+    }
+    EXPECT_GT(differing, 0u) << "the bake's photo-consistency did not reach the blend";
+    EXPECT_LT(differing, total / 2);  // a reweighting, not a different picture
+}
+
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.
 TEST_F(RendererTest, FramesThroughRingAreValidationClean) {
     auto r = open();

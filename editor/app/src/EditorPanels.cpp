@@ -10,6 +10,7 @@
 
 #include "tessera/editor/LabelShares.h"
 #include "tessera/format/LabelColours.h"
+#include "tessera/ibr/BlendWeights.h"
 #include "tessera/editor/Pick.h"
 #include "tessera/ui/CameraResolution.h"
 
@@ -215,9 +216,11 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
         ImGui::PopStyleColor();
     }
     // The MAP decision: summed terms and the posterior per label, with a bar chart of the
-    // posteriors relative to the worst.
-    if (ImGui::BeginTable("sums", 4, ImGuiTableFlags_Borders)) {
-        for (const char* h : {"label", "sum log p_geom", "sum log p_photo", "log posterior"}) ImGui::TableSetupColumn(h);
+    // posteriors relative to the worst; and per label the photo-consistency the blend weighs
+    // the superpixel's fragments by (format 1.2; "-" where it was not evaluated).
+    if (ImGui::BeginTable("sums", 5, ImGuiTableFlags_Borders)) {
+        for (const char* h : {"label", "sum log p_geom", "sum log p_photo", "log posterior", "RMS error (blend weight)"})
+            ImGui::TableSetupColumn(h);
         ImGui::TableHeadersRow();
         for (int l = 0; l < kLabels; ++l) {
             ImGui::TableNextRow();
@@ -229,6 +232,12 @@ void inspectorPanel(EditorState& s, PanelOutput& out) {
             ImGui::Text("%.3f", r.likelihood[size_t(l)].logPhoto);
             ImGui::TableNextColumn();
             ImGui::Text("%.3f", r.likelihood[size_t(l)].logPosterior);
+            ImGui::TableNextColumn();
+            const double rms = format::decodePhotoError(r.photoError[size_t(l)]);
+            if (rms < 0)
+                ImGui::TextUnformatted("-");
+            else
+                ImGui::Text("%.3f (%.2f)", rms, ibr::blendConfidence(float(rms)));
         }
         ImGui::EndTable();
     }

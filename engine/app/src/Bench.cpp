@@ -82,10 +82,8 @@ Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& render
         const int h = ui::DynamicResolution::scaled(size.second, resolution.scale());
         const ibr::Camera camera =
             path.cameraAt(path.startTime() + path.duration() * i / std::max(1, count - 1), w, h);
-        renderer::RenderSettings settings;
-        settings.blendViews = o.blendViews;
-        settings.warpSolve = o.warpSolve();
-        const auto start = std::chrono::steady_clock::now();
+        renderer::RenderSettings settings = o.renderSettings();
+                const auto start = std::chrono::steady_clock::now();
         TESSERA_TRY(vk::Frame frame, frames.begin());
         TESSERA_CHECK(renderer.recordFrame(frame.cmd, camera, settings));
         TESSERA_CHECK(frames.submit());
@@ -154,10 +152,8 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     // Which mode each frame begun so far rendered (-1: warm-up or flush, not counted).
     std::vector<int> frameMode;
     auto renderOne = [&](const ibr::Camera& camera, size_t mode, bool timed) -> Status {
-        renderer::RenderSettings settings;
+        renderer::RenderSettings settings = o.renderSettings();
         settings.mode = renderer::kAllModes[mode];
-        settings.blendViews = o.blendViews;
-        settings.warpSolve = o.warpSolve();
         const auto start = std::chrono::steady_clock::now();
         const double hostStart = threadCpuMs();
         TESSERA_TRY(vk::Frame frame, frames->begin());

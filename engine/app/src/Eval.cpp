@@ -100,10 +100,8 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             return eval::resizeBilinear(eval::Image(scaledW, scaledH, std::move(pixels)), w, h);
         };
         for (renderer::RenderMode mode : renderer::kAllModes) {
-            renderer::RenderSettings settings;
+            renderer::RenderSettings settings = o.renderSettings();
             settings.mode = mode;
-            settings.blendViews = o.blendViews;
-            settings.warpSolve = o.warpSolve();
             const auto start = std::chrono::steady_clock::now();
             TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(camera, settings));
             view.frameMs.push_back(
@@ -126,10 +124,8 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         }
         results.views.push_back(std::move(view));
         if (report) {
-            renderer::RenderSettings tint;
+            renderer::RenderSettings tint = o.renderSettings();
             tint.labelTint = true;
-            tint.blendViews = o.blendViews;
-            tint.warpSolve = o.warpSolve();
             TESSERA_TRY(std::vector<uint8_t> pixels, renderer->renderToPixels(camera, tint));
             images.tinted = atPhotoSize(std::move(pixels));
             images.photo = std::move(photos[t]);

@@ -83,12 +83,10 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
         video.emplace(std::move(encoder));
     }
 
-    renderer::RenderSettings settings;
+    renderer::RenderSettings settings = o.renderSettings();
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
-    settings.blendViews = o.blendViews;
-    settings.warpSolve = o.warpSolve();
     logInfo("{}: rendering {} frame(s) of {}x{} ({} mode) into {}", o.package, plan.cameras.size(),
             plan.width, plan.height, o.mode, o.out);
     std::unique_ptr<HeadlessPanel> panel;

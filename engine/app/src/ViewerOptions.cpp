@@ -41,6 +41,10 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                    "by ULR penalty (every mode, --eval and --bench included)")
         ->check(CLI::Range(1, 8))
         ->capture_default_str();
+    app.add_flag("--no-confidence", o.noConfidence,
+                 "Blend the views by ULR penalty alone, not also by how well each superpixel's surface "
+                 "explained the other photos at bake time (its photo-consistency; every mode, --eval and "
+                 "--bench included)");
     app.add_option("--layers", o.layers,
                    "Input views drawn per frame, each into its own layer, the nearest by distance and angle "
                    "(ibr::selectViews); more layers cover more and blend more views, at a frame cost about "

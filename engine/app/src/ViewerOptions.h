@@ -43,6 +43,16 @@ struct ViewerOptions {
     renderer::WarpSolve warpSolve() const {
         return cpuWarp ? renderer::WarpSolve::Cpu : deviceWarp ? renderer::WarpSolve::Device : renderer::WarpSolve::Auto;
     }
+    bool noConfidence = false;  // --no-confidence (RenderSettings::confidenceWeights off)
+    // The blend and solve settings every render of this run shares (--blend-views,
+    // --no-confidence, --cpu-warp / --device-warp); mode, tint and fill are each caller's.
+    renderer::RenderSettings renderSettings() const {
+        renderer::RenderSettings s;
+        s.blendViews = blendViews;
+        s.confidenceWeights = !noConfidence;
+        s.warpSolve = warpSolve();
+        return s;
+    }
     bool panel = false;  // --panel: the debug panel over headless frames
     bool bench = false;  // --bench: FPS and time per pass of every mode
     int benchFrames = 60;  // --frames (alias --bench-frames)

@@ -84,12 +84,10 @@ Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
 
 Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
     vk::Device& device = *run.device;
-    renderer::RenderSettings settings;
+    renderer::RenderSettings settings = o.renderSettings();
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
     settings.labelTint = o.labelTint;
     settings.fillHoles = !o.noFill;
-    settings.blendViews = o.blendViews;
-    settings.warpSolve = o.warpSolve();
     ViewerSession session(*d.renderer, settings);
     ui::FrameTimeGraph frameTimes;
     KeyEdges keys;

@@ -60,7 +60,7 @@ std::vector<SuperpixelRecord> superpixelRecords(std::span<const std::byte> raw, 
         std::memcpy(&r, raw.data() + i * stride, head);
         std::memcpy(r.likelihood.data(), raw.data() + i * stride + head, kLabelCount10 * sizeof(LabelLikelihood));
         r.likelihood[kLabelCount10] = {0, 0, kAbsentLog};
-        r.reserved = 0;
+        r.photoError = {};  // not evaluated
     }
     return out;
 }

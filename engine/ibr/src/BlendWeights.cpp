@@ -30,7 +30,7 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
     return angle + resolutionWeight * resolution;
 }
 
-int blendWeights(const float* penalties, int count, int k, float* weights) {
+int blendWeights(const float* penalties, int count, int k, float* weights, const float* confidence) {
     count = std::clamp(count, 0, kMaxBlendViews);
     if (count == 0) return 0;
     k = std::clamp(k, 1, count);
@@ -49,7 +49,8 @@ int blendWeights(const float* penalties, int count, int k, float* weights) {
     for (int i = 0; i < count; ++i) weights[i] = 0.0f;
     for (int r = 0; r < k; ++r) {
         const int i = order[std::size_t(r)];
-        const float w = thresh > 0.0f ? std::max(0.0f, 1.0f - penalties[i] / thresh) : 0.0f;
+        float w = thresh > 0.0f ? std::max(0.0f, 1.0f - penalties[i] / thresh) : 0.0f;
+        if (confidence) w *= confidence[i];
         weights[i] = w;
         sum += w;
     }
@@ -68,6 +69,16 @@ int blendWeights(const float* penalties, int count, int k, float* weights) {
         if (weights[i] > 0.0f) ++nonZero;
     }
     return nonZero;
+}
+
+float blendConfidence(float rmsError) {
+    if (!(rmsError >= 0.0f)) return 1.0f;
+    return std::exp(-rmsError * rmsError / kConfidenceMse);
+}
+
+int blendConfidenceCode(float rmsError) {
+    const float c = blendConfidence(rmsError);
+    return std::clamp(int(std::lround(c * float(kFullConfidenceCode))), 1, kFullConfidenceCode);
 }
 
 float blendSurfaceDepth(const float* depths, int count, float tolerance) {

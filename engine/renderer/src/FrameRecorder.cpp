@@ -65,6 +65,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     u.blend = {kDepthTolerance, kResolutionWeight,
                float(std::clamp(settings.blendViews, 1, gpu::kMaxLayers)),
                settings.labelTint ? 1.0f : 0.0f};
+    u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "tessera/ibr/BlendWeights.h"
 #include "tessera/renderer/Renderer.h"
 
 namespace tessera::renderer {
@@ -13,12 +14,26 @@ constexpr double kSyntheticSampleWeight = 0.5;  // as the baker (GeometryOptions
 
 enum class Method { None, FPlan, Plan, SWarp, Mesh };
 
-gpu::QuadRecord quadRecord(const std::array<std::array<float, 3>, 4>& corners, uint32_t id) {
+gpu::QuadRecord quadRecord(const std::array<std::array<float, 3>, 4>& corners, uint32_t word) {
     gpu::QuadRecord q{};
     gpu::vec4* out[4] = {&q.corner0, &q.corner1, &q.corner2, &q.corner3};
     for (size_t c = 0; c < 4; ++c) *out[c] = {corners[c][0], corners[c][1], corners[c][2], 1.0f};
-    q.ids = {id, 0, 0, 0};
+    q.ids = {word, 0, 0, 0};
     return q;
+}
+
+// The blend confidence code of a superpixel drawn with `label`: from the bake's
+// photo-consistency of that label, else of FPLAN (MESH is scored only when it may be
+// chosen), else full (a package before 1.2, or a superpixel no other view saw).
+int confidenceCode(const format::SuperpixelRecord& sp, format::RenderLabel label) {
+    double rms = format::decodePhotoError(sp.photoError[size_t(label)]);
+    if (rms < 0) rms = format::decodePhotoError(sp.photoError[size_t(format::RenderLabel::Fplan)]);
+    return ibr::blendConfidenceCode(float(rms));
+}
+
+// The superpixel word a method draws with (SuperpixelDraw::words).
+uint32_t wordFor(const SuperpixelDraw& d, Method m) {
+    return d.words[size_t(int(m) - int(Method::FPlan))];
 }
 
 Method methodFor(RenderMode mode, uint8_t label, const SuperpixelDraw& d) {
@@ -100,6 +115,10 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
     const size_t n = superpixels.size();
     if (labels.size() != n)
         return makeError("{}: {} labels for {} superpixels", what, labels.size(), n);
+    // A layer carries the id in kSuperpixelIdBits (the confidence above it).
+    if (n > (size_t(1) << gpu::kSuperpixelIdBits))
+        return makeError("{}: {} superpixels, more than the renderer draws per view (2^{})", what, n,
+                         gpu::kSuperpixelIdBits);
 
     // Samples grouped by superpixel (the reader checked the ids are in range).
     std::vector<std::vector<const format::DepthSample*>> bySuperpixel(n);
@@ -144,7 +163,10 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
         const auto sourceDepth = ibr::medianDepth(data->camera, world);
         if (!sourceDepth) continue;
         warpOf[range.superpixel] = int(data->warps.size());
-        data->warps.push_back(SuperpixelWarp{range.superpixel, std::move(system).value(),
+        data->warps.push_back(SuperpixelWarp{range.superpixel,
+                                             superpixelWord(range.superpixel,
+                                                            confidenceCode(sp, format::RenderLabel::Swarp)),
+                                             std::move(system).value(),
                                              std::move(mesh.vertices), std::move(mesh.triangles),
                                              std::move(world), *sourceDepth});
     }
@@ -161,6 +183,9 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
         d.warp = warpOf[i];
         d.fplanQuad = sp.fplanQuad;
         d.planQuad = sp.planQuad;
+        for (format::RenderLabel l : {format::RenderLabel::Fplan, format::RenderLabel::Plan,
+                                      format::RenderLabel::Swarp, format::RenderLabel::Mesh})
+            d.words[size_t(l)] = superpixelWord(uint32_t(i), confidenceCode(sp, l));
     }
     // MESH: each grid's vertices pushed out to their depths once, here; a cell is a quad
     // record whose two triangles (0, 1, 2) and (0, 2, 3) are the format's (00, 10, 11) and
@@ -181,12 +206,17 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
             for (uint32_t r = 0; r < m.rows; ++r)
                 for (uint32_t c = 0; c < m.cols; ++c)
                     data->meshCells.push_back(quadRecord(
-                        {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)}, m.superpixel));
+                        {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)},
+                        wordFor(d, Method::Mesh)));
             d.meshCount = uint32_t(data->meshCells.size()) - d.meshFirst;
         }
     }
     rebuildBatches(*data, labels);
     return data;
+}
+
+uint32_t superpixelWord(uint32_t id, int confidenceCode) {
+    return id | (uint32_t(confidenceCode) << gpu::kSuperpixelIdBits);
 }
 
 Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const std::string& what) {
@@ -214,7 +244,7 @@ void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
                 if (!d.hasDepth) continue;
                 if (methodFor(mode, data.labels[i], d) != pass) continue;
                 data.quads.push_back(
-                    quadRecord(pass == Method::Plan ? d.planQuad : d.fplanQuad, uint32_t(i)));
+                    quadRecord(pass == Method::Plan ? d.planQuad : d.fplanQuad, wordFor(d, pass)));
             }
             const auto count = uint32_t(data.quads.size()) - first;
             (pass == Method::FPlan ? batches.fplanFirst : batches.planFirst) = first;

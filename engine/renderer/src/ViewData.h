@@ -23,8 +23,13 @@
 
 namespace tessera::renderer {
 
+// A layer fragment's superpixel word: `id` with its blend confidence code
+// (ibr::blendConfidenceCode) above shaders/SharedTypes.h kSuperpixelIdBits.
+uint32_t superpixelWord(uint32_t id, int confidenceCode);
+
 struct SuperpixelWarp {
     uint32_t id = 0;
+    uint32_t word = 0;  // superpixelWord of id and its SWARP confidence: what the batch draws
     ibr::WarpSystem system;
     std::vector<Eigen::Vector2d> sourceVertices;           // source pixels
     std::vector<std::array<uint32_t, 3>> triangles;        // into sourceVertices
@@ -63,6 +68,8 @@ struct SuperpixelDraw {
     int warp = -1;          // index into ViewData::warps, -1: no warp system
     std::array<std::array<float, 3>, 4> fplanQuad{}, planQuad{};
     uint32_t meshFirst = 0, meshCount = 0;  // its cells in ViewData::meshCells; 0: no MESH
+    // Per method (FPLAN, PLAN, SWARP, MESH): its superpixelWord, id and blend confidence.
+    std::array<uint32_t, 4> words{};
 };
 
 struct ViewData {

@@ -21,7 +21,7 @@ WarpGpuData buildWarpGpuData(const ViewData& view) {
         h.samples = {uint32_t(g.samples.size()), uint32_t(nk), uint32_t(g.vertices.size()),
                      uint32_t(nv)};
         h.triangles = {uint32_t(g.triangles.size()), uint32_t(w.triangles.size()),
-                       uint32_t(g.operatorWeights.size()), w.id};
+                       uint32_t(g.operatorWeights.size()), w.word};
         g.headers.push_back(h);
         for (size_t k = 0; k < nk; ++k) {
             // The sample as the source mesh sees it: the solve maps p - s, and V' = V at p = s.

@@ -37,7 +37,7 @@ std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& sour
             out.push_back(WarpVertex{{float(p.x()), float(p.y())},
                                      {float(s.x()), float(s.y())},
                                      float(*depth),
-                                     w.id});
+                                     w.word});
         }
     return out;
 }

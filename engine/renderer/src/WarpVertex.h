@@ -1,6 +1,7 @@
 #pragma once
 // One vertex of the per-frame SWARP batch: where the warp puts it in the novel image, where
-// it came from in the input view, the superpixel's median depth and its id (for the mask).
+// it came from in the input view, the superpixel's median depth and its superpixel word
+// (id and blend confidence, ViewData.h superpixelWord; the id is for the mask).
 
 #include <cstdint>
 

@@ -5,8 +5,10 @@
 // decoded in-memory type: they are copied in and out with memcpy (never by reinterpreting
 // a mapping), and static_asserts pin their sizes so a change cannot go unnoticed.
 
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -21,7 +23,7 @@ static_assert(std::endian::native == std::endian::little,
 // conversion, ^Z stops a DOS `type`.
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'T', 'P', 'K', '\r', '\n', 0x1a, '\n'};
 inline constexpr uint16_t kMajorVersion = 1;  // incompatible changes bump this
-inline constexpr uint16_t kMinorVersion = 1;  // additive changes bump this
+inline constexpr uint16_t kMinorVersion = 2;  // additive changes bump this
 // 1.1 added MESH (label 3, DEPTH_MESHES chunks, a fourth entry in the per-label records);
 // 1.0 packages are read as packages without meshes (PackageReader converts their records).
 
@@ -148,11 +150,26 @@ struct SuperpixelRecord {
     std::array<std::array<float, 3>, 4> planQuad;   // world xyz
     float planInlierRatio;
     std::array<LabelLikelihood, kLabelCount> likelihood;  // FPLAN, PLAN, SWARP, MESH
-    uint32_t reserved;
+    // 1.2, per label (FPLAN, PLAN, SWARP, MESH): the superpixel's photo-consistency, the RMS
+    // colour error of the label's mapping into its target views over the pixels that land
+    // visible inside them (median over the targets), encoded by encodePhotoError; 0: not
+    // evaluated (every record of a 1.0 or 1.1 package, where this was `reserved`).
+    std::array<uint8_t, kLabelCount> photoError;
     bool operator==(const SuperpixelRecord&) const = default;
 };
 static_assert(sizeof(SuperpixelRecord) == 212 && std::is_trivially_copyable_v<SuperpixelRecord>);
 inline constexpr uint32_t kSuperpixelRecordSize10 = 200;  // 1.0: three likelihoods
+
+// SuperpixelRecord::photoError: an RMS error in [0, 1] (colour in [0, 1]) as 1 + 254 * rms,
+// rounded, 1..255; a negative one (not evaluated) as 0. decodePhotoError gives -1 for 0.
+inline constexpr uint8_t kPhotoErrorUnknown = 0;
+inline uint8_t encodePhotoError(double rms) {
+    if (!(rms >= 0)) return kPhotoErrorUnknown;
+    return static_cast<uint8_t>(1 + static_cast<int>(std::lround(std::min(rms, 1.0) * 254.0)));
+}
+inline double decodePhotoError(uint8_t code) {
+    return code == kPhotoErrorUnknown ? -1.0 : (code - 1) / 254.0;
+}
 
 // Labels (codec None): one RenderLabel byte per superpixel.
 

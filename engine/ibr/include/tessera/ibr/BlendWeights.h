@@ -30,8 +30,26 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 // largest plus 1e-3 when there are at most k views; the others get 0; weights are
 // normalised to sum to 1. When all chosen weights vanish (equal penalties) the views tied
 // with the best share equally. count == 0 writes nothing. Returns the number of non-zero
-// weights.
-int blendWeights(const float* penalties, int count, int k, float* weights);
+// weights. `confidence`, when given (count values in (0, 1]), scales each chosen view's
+// weight before the normalisation (blendConfidence): of the k chosen, the views whose
+// superpixel explains the other photos better weigh more; the choice itself is by penalty.
+int blendWeights(const float* penalties, int count, int k, float* weights,
+                 const float* confidence = nullptr);
+
+// The blend confidence of a fragment from the photo-consistency of the superpixel it comes
+// from: the RMS colour error (colour in [0, 1]) of its surface mapped into the bake's target
+// views, over the pixels that land visible there (format::SuperpixelRecord::photoError).
+// exp(-rms^2 / kConfidenceMse): 1 for a surface that explains the others' colours, 0.37 at
+// an RMS of 0.1 (25 levels of 255), 0.02 at 0.2. A negative error (not evaluated) gives 1:
+// nothing says the surface is wrong. Misplaced superpixels (a wrong depth) are what it
+// finds: their colours land on other things in the other views.
+inline constexpr float kConfidenceMse = 0.01f;
+float blendConfidence(float rmsError);
+
+// blendConfidence quantised as the layers carry it (shaders/SharedTypes.h
+// kFullConfidence): 1..kFullConfidenceCode.
+inline constexpr int kFullConfidenceCode = 63;
+int blendConfidenceCode(float rmsError);
 
 // The surface a pixel shows, from the depths of the frame's layers there (count <=
 // kMaxBlendViews; an uncovered layer holds +infinity or any value >= 1e30): the nearest depth

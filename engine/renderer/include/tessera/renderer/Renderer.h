@@ -53,6 +53,12 @@ struct RenderSettings {
     // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
     // Chaurasia et al. blend the two best.
     int blendViews = 2;
+    // Of the blended views, weigh each also by its superpixel's photo-consistency at bake
+    // time (ibr::blendConfidence: how well its surface explained the other photos), so that a
+    // misplaced superpixel yields to the views that agree with the photos. Packages before
+    // 1.2 carry none: every fragment weighs 1, the blend is the ULR one. tessera-view
+    // --no-confidence turns it off.
+    bool confidenceWeights = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
