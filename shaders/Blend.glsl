@@ -6,9 +6,10 @@
 // Blends the layers per pixel (up to kMaxLayers, the frame's views), a full-screen triangle
 // into the output: a soft depth test keeps the fragments within a relative tolerance behind
 // the surface (the nearest fragment another layer agrees with), ULR weights
-// (ibr/BlendWeights.h: the same surface, ranks and weights) mix the best k of them. Alpha 1 where covered, 0 at
-// holes; fill_pull_output.comp counts the holes, flags their tiles and pulls the first
-// pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
+// (ibr/BlendWeights.h: the same surface, ranks and weights) mix the best k of them. Alpha 0
+// at holes, else the pixel's opacity (1, or from its blended confidences: ibr::blendOpacity);
+// fill_pull_output.comp counts the holes, flags the tiles holding a hole or a translucent
+// pixel and pulls the first pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
 // full-screen draw costs about half a compute dispatch over the same pixels
 // (bench_device_floor). The layers are storage images: an imageLoad costs about a sixth of a
 // texelFetch through a sampler there.
@@ -44,7 +45,7 @@ vec4 before(float pj, int j, vec4 pen, ivec4 index) {
 
 float sum4(vec4 v) { return v.x + v.y + v.z + v.w; }
 
-// The blended colour of pixel p, alpha 1; alpha 0 where no layer covers it. Layers 0-3 are
+// The blended colour of pixel p, alpha its opacity; alpha 0 where no layer covers it. Layers 0-3 are
 // the "a" half of each vector, 4-7 the "b" half.
 vec4 blendPixel(ivec2 p) {
     int count = int(frame.viewport.w);
@@ -172,6 +173,18 @@ vec4 blendPixel(ivec2 p) {
     vec3 rgb = wA.x * colour[0].rgb + wA.y * colour[1].rgb + wA.z * colour[2].rgb +
                wA.w * colour[3].rgb + wB.x * colour[4].rgb + wB.y * colour[5].rgb +
                wB.z * colour[6].rgb + wB.w * colour[7].rgb;
+    // ibr::blendOpacity: from the confidences of the views that blend here, faded in with
+    // their penalty; the hole fill (fill_output.comp) takes the rest. Never 0, which marks a
+    // hole.
+    float opacity = 1.0;
+    if (frame.confidence.y > 0.5 && frame.blend.w < 0.5) {  // the tint shows every label
+        vec4 fadeA = min(vec4(1.0), penValidA / frame.confidence.z);
+        vec4 fadeB = min(vec4(1.0), penValidB / frame.confidence.z);
+        vec4 oA = vec4(greaterThan(wA, vec4(0.0))) * (1.0 - (1.0 - confA) * fadeA);
+        vec4 oB = vec4(greaterThan(wB, vec4(0.0))) * (1.0 - (1.0 - confB) * fadeB);
+        vec4 o = max(oA, oB);
+        opacity = clamp(max(max(o.x, o.y), max(o.z, o.w)), 1.0 / 255.0, 1.0);
+    }
     if (frame.blend.w > 0.5) {
         // The label of the best candidate (rank 0).
         vec4 isBestA = vec4(equal(rankA, ivec4(0))), isBestB = vec4(equal(rankB, ivec4(0)));
@@ -179,6 +192,6 @@ vec4 blendPixel(ivec2 p) {
         int label = int(alpha * 255.0 + 0.5) & 3;
         rgb = mix(rgb, kTint[label], 0.6);
     }
-    return vec4(rgb, 1.0);
+    return vec4(rgb, opacity);
 }
 

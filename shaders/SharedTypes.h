@@ -41,7 +41,10 @@ struct FrameUniforms {
     vec4 novelCentre;                         // xyz
     vec4 viewport;                            // width, height, near, layer count
     vec4 blend;  // relative depth tolerance, resolution weight, k, label tint (0/1)
-    vec4 confidence;  // x: 1 weighs the blend by the fragments' confidence, 0 ignores it
+    // x: 1 weighs the blend by the fragments' confidence, 0 ignores it; y: 1 makes a pixel's
+    // opacity from its blended fragments' confidences (ibr::blendOpacity; the fill takes the
+    // rest), 0 makes it 1; z: ibr::kOpacityFadePenalty
+    vec4 confidence;
     LayerCamera layers[kMaxLayers];
 };
 
@@ -82,6 +85,12 @@ struct WarpSolvePush {
     vec4 intrinsics;  // fx, fy, cx, cy
     uvec4 draws;      // x: first draw (uvec4: warp, first output vertex), y: count
     vec4 bound;       // x: maxTriangleAreaRatio
+};
+
+// The output fill's push constant (fill_output.comp): x 1 fills the holes, 0 leaves them
+// (alpha 0) and only lays the translucent pixels over the fill.
+struct FillPush {
+    uvec4 mode;
 };
 
 #ifdef __cplusplus

@@ -86,6 +86,34 @@ TEST(BlendWeights, ConfidenceShiftsWeightWithinTheChosenViews) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(weighted[i], plain[i], 1e-6f);
 }
 
+TEST(BlendWeights, OpacityIsTheBestBlendedConfidence) {
+    // Far from every view (penalties beyond kOpacityFadePenalty) the opacity is the best
+    // confidence among the blended views.
+    const float penalties[3] = {0.1f, 0.2f, 0.4f};
+    float weights[3];
+    // The third view is consistent but not blended: it does not make the pixel opaque.
+    const float confidence[3] = {0.05f, 0.3f, 1.0f};
+    blendWeights(penalties, 3, 2, weights, confidence);
+    EXPECT_FLOAT_EQ(blendOpacity(weights, confidence, penalties, 3), 0.3f);
+    // One consistent view among the blended ones is enough.
+    const float oneGood[3] = {0.05f, 1.0f, 0.01f};
+    blendWeights(penalties, 3, 2, weights, oneGood);
+    EXPECT_FLOAT_EQ(blendOpacity(weights, oneGood, penalties, 3), 1.0f);
+    // A lone misplaced fragment is mostly the fill.
+    const float lone[1] = {0.02f};
+    blendWeights(penalties, 1, 2, weights, lone);
+    EXPECT_NEAR(blendOpacity(weights, lone, penalties, 1), 0.02f, 1e-6f);
+    // At its own camera a view's fragment is opaque whatever its confidence, and half way to
+    // the fade penalty half of its inconsistency shows.
+    const float atCamera[1] = {0.0f}, halfWay[1] = {0.5f * kOpacityFadePenalty};
+    blendWeights(atCamera, 1, 2, weights, lone);
+    EXPECT_FLOAT_EQ(blendOpacity(weights, lone, atCamera, 1), 1.0f);
+    EXPECT_NEAR(blendOpacity(weights, lone, halfWay, 1), 1.0f - 0.98f * 0.5f, 1e-6f);
+    // No blended view: nothing covers the pixel.
+    const float zero[2] = {0.0f, 0.0f};
+    EXPECT_FLOAT_EQ(blendOpacity(zero, confidence, penalties, 2), 0.0f);
+}
+
 TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float inf = std::numeric_limits<float>::infinity();
     // One view's misplaced fragment at 2, three views agree on the wall at 10-11.

@@ -226,6 +226,46 @@ TEST_F(RendererTest, ConfidenceWeightsChangeTheBlendOnly) {
     EXPECT_LT(differing, total / 2);  // a reweighting, not a different picture
 }
 
+// A pixel that only inconsistent fragments cover fades into the hole fill by its confidence
+// (RenderSettings::confidenceFill): the renders differ in a minority of the pixels. An
+// unfilled render is the filled one with its holes left: binary coverage, the same colours.
+TEST_F(RendererTest, ConfidenceFillFadesOnlyInconsistentPixels) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    size_t differing = 0, total = 0;
+    for (const auto& test : r->testCameras()) {
+        renderer::RenderSettings on, off, unfilled;
+        off.confidenceFill = false;
+        unfilled.fillHoles = false;
+        auto a = r->renderToPixels(test.camera, on);
+        auto b = r->renderToPixels(test.camera, off);
+        auto c = r->renderToPixels(test.camera, unfilled);
+        ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+        ASSERT_EQ(a->size(), b->size());
+        ASSERT_EQ(a->size(), c->size());
+        size_t holes = 0;
+        for (size_t i = 0; i < a->size(); i += 4) {
+            differing += (*a)[i] != (*b)[i] || (*a)[i + 1] != (*b)[i + 1] || (*a)[i + 2] != (*b)[i + 2];
+            const uint8_t alpha = (*c)[i + 3];
+            ASSERT_TRUE(alpha == 0 || alpha == 255) << test.name << " pixel " << i / 4;
+            if (alpha == 0) {
+                ++holes;
+                continue;
+            }
+            ASSERT_TRUE(std::equal(&(*c)[i], &(*c)[i + 4], &(*a)[i])) << test.name << " pixel " << i / 4;
+        }
+        EXPECT_NEAR(double(holes) / double(a->size() / 4), r->lastStats().holeFraction, 1e-9);
+        total += a->size() / 4;
+        const Rgba gt = readPng(capture().dir / "gt" / "images" / test.name);
+        const double faded = psnr(*a, gt.pixels), drawn = psnr(*b, gt.pixels);
+        std::printf("[ psnr ] %-12s confidence fill %.2f dB, drawn as they are %.2f dB\n", test.name.c_str(),
+                    faded, drawn);
+        EXPECT_GT(faded, drawn - 0.5) << test.name;
+    }
+    EXPECT_GT(differing, 0u) << "no pixel faded into the fill";
+    EXPECT_LT(differing, total / 4);
+}
+
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.
 TEST_F(RendererTest, FramesThroughRingAreValidationClean) {
     auto r = open();

@@ -45,6 +45,10 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Blend the views by ULR penalty alone, not also by how well each superpixel's surface "
                  "explained the other photos at bake time (its photo-consistency; every mode, --eval and "
                  "--bench included)");
+    app.add_flag("--no-confidence-fill", o.noConfidenceFill,
+                 "Draw a pixel that only photo-inconsistent fragments cover as it is, not faded into the "
+                 "hole fill by its confidence (every mode, --eval and --bench included; --no-confidence "
+                 "implies it)");
     app.add_option("--layers", o.layers,
                    "Input views drawn per frame, each into its own layer, the nearest by distance and angle "
                    "(ibr::selectViews); more layers cover more and blend more views, at a frame cost about "

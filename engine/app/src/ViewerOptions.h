@@ -44,12 +44,15 @@ struct ViewerOptions {
         return cpuWarp ? renderer::WarpSolve::Cpu : deviceWarp ? renderer::WarpSolve::Device : renderer::WarpSolve::Auto;
     }
     bool noConfidence = false;  // --no-confidence (RenderSettings::confidenceWeights off)
+    bool noConfidenceFill = false;  // --no-confidence-fill (RenderSettings::confidenceFill off)
     // The blend and solve settings every render of this run shares (--blend-views,
-    // --no-confidence, --cpu-warp / --device-warp); mode, tint and fill are each caller's.
+    // --no-confidence, --no-confidence-fill, --cpu-warp / --device-warp); mode, tint and fill
+    // are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
         s.blendViews = blendViews;
         s.confidenceWeights = !noConfidence;
+        s.confidenceFill = !noConfidenceFill;
         s.warpSolve = warpSolve();
         return s;
     }

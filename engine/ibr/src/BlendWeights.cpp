@@ -76,6 +76,16 @@ float blendConfidence(float rmsError) {
     return std::exp(-rmsError * rmsError / kConfidenceMse);
 }
 
+float blendOpacity(const float* weights, const float* confidence, const float* penalties, int count) {
+    float opacity = 0.0f;
+    for (int i = 0; i < count; ++i) {
+        if (!(weights[i] > 0.0f)) continue;
+        const float fade = std::min(1.0f, std::max(0.0f, penalties[i]) / kOpacityFadePenalty);
+        opacity = std::max(opacity, 1.0f - (1.0f - confidence[i]) * fade);
+    }
+    return opacity;
+}
+
 int blendConfidenceCode(float rmsError) {
     const float c = blendConfidence(rmsError);
     return std::clamp(int(std::lround(c * float(kFullConfidenceCode))), 1, kFullConfidenceCode);

@@ -8,6 +8,7 @@
 #include "SelectiveRenderer.h"
 #include "WarpDispatch.h"
 #include "WarpSolve.h"
+#include "tessera/ibr/BlendWeights.h"
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/OffscreenTarget.h"
@@ -39,6 +40,9 @@ void computeBarrier(VkCommandBuffer cmd) {
                        VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT});
 }
 
+// RenderSettings::confidenceFill, where it applies.
+bool confidenceFill(const RenderSettings& s) { return s.confidenceWeights && s.confidenceFill; }
+
 }  // namespace
 
 Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
@@ -65,7 +69,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     u.blend = {kDepthTolerance, kResolutionWeight,
                float(std::clamp(settings.blendViews, 1, gpu::kMaxLayers)),
                settings.labelTint ? 1.0f : 0.0f};
-    u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f};
+    u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, confidenceFill(settings) ? 1.0f : 0.0f,
+                    ibr::kOpacityFadePenalty, 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {
@@ -244,7 +249,9 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
 
     // Pull-push: pull level 0 from the output (counting the holes and flagging their tiles,
     // also when they are not filled) and up the levels, push down to level 0, then fill the
-    // output's holes.
+    // output's holes and its translucent pixels (the confidence fill). Unfilled renders still
+    // take the fill's share of their translucent pixels, so that their covered pixels are the
+    // filled render's.
     m_timer->begin(cmd, kTimerFill);
     auto bind = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
@@ -259,7 +266,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     };
     const size_t levels = t.levels.size();
     dispatch(p.fillPullOutput, t.outputFillSet, t.levels[0].desc.extent);
-    if (settings.fillHoles) {
+    if (settings.fillHoles || confidenceFill(settings)) {
         for (size_t i = 0; i + 1 < levels; ++i)
             dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)
@@ -273,6 +280,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                           {VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                            VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_SHADER_READ_BIT});
         bind(p.fillOutput, t.outputFillSet);
+        const gpu::FillPush push{settings.fillHoles ? 1u : 0u, 0u, 0u, 0u};
+        vkCmdPushConstants(cmd, p.fillLayout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatchIndirect(cmd, t.holeTiles.get(), 0);
         computeBarrier(cmd);
     }

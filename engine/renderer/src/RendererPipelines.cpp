@@ -138,7 +138,8 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     const std::array blendSets{p.blendSet.get()};
     TESSERA_TRY(p.blendLayout, vk::createPipelineLayout(device, blendSets, {}, "blend layout"));
     const std::array fillSets{p.fillSet.get()};
-    TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, {}, "fill layout"));
+    const std::array fillPush{VkPushConstantRange{compute, 0, sizeof(gpu::FillPush)}};
+    TESSERA_TRY(p.fillLayout, vk::createPipelineLayout(device, fillSets, fillPush, "fill layout"));
     const std::array warpSets{p.warpSolveSet.get()};
     const std::array warpPush{VkPushConstantRange{compute, 0, sizeof(gpu::WarpSolvePush)}};
     TESSERA_TRY(p.warpSolveLayout,

@@ -46,6 +46,16 @@ int blendWeights(const float* penalties, int count, int k, float* weights,
 inline constexpr float kConfidenceMse = 0.01f;
 float blendConfidence(float rmsError);
 
+// How opaque a pixel is over the hole fill, from the views blendWeights blended there (count
+// values each: weights, confidences, penalties): of the views with a non-zero weight, the
+// highest 1 - (1 - confidence) * min(1, penalty / kOpacityFadePenalty); 0 when none has a
+// weight. A pixel that some consistent view draws is opaque; one that only a misplaced
+// fragment covers is mostly the fill around it (where nothing can say what is there, a smooth
+// guess scores better than a wrong picture). Near its own camera a view's fragments are
+// opaque whatever their confidence: there any depth gives its photo back.
+inline constexpr float kOpacityFadePenalty = 0.05f;  // about 3 degrees
+float blendOpacity(const float* weights, const float* confidence, const float* penalties, int count);
+
 // blendConfidence quantised as the layers carry it (shaders/SharedTypes.h
 // kFullConfidence): 1..kFullConfidenceCode.
 inline constexpr int kFullConfidenceCode = 63;

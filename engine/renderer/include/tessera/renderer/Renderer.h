@@ -59,6 +59,15 @@ struct RenderSettings {
     // 1.2 carry none: every fragment weighs 1, the blend is the ULR one. tessera-view
     // --no-confidence turns it off.
     bool confidenceWeights = true;
+    // Also let the hole fill show through a pixel in proportion to how inconsistent its
+    // fragments are: the pixel's opacity comes from the confidences of the views blended
+    // there (ibr::blendOpacity: the best of them, faded in with the view's penalty), and the
+    // pull-push fill takes the rest. A misplaced fragment that no consistent one backs is
+    // faded into its surroundings instead of drawn as it is. Only with confidenceWeights. An
+    // unfilled render (fillHoles false) is the filled one with its holes left: coverage stays
+    // binary and covered pixels have the same colours. tessera-view --no-confidence-fill
+    // turns it off.
+    bool confidenceFill = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
