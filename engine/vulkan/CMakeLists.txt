@@ -12,6 +12,7 @@ add_library(tessera_vulkan
   src/FrameRing.cpp
   src/FragmentCounter.cpp
   src/GpuTimer.cpp
+  src/SlotQueries.cpp
   src/Memory.cpp
   src/OffscreenTarget.cpp
   src/PhysicalDevice.cpp

@@ -1,8 +1,9 @@
 #pragma once
 // Fragment shader invocations per pass, from pipeline statistics queries: how many fragments
 // a pass shaded, so that overdraw (fragments per output pixel) can be measured rather than
-// guessed. Like GpuTimer, each frame slot owns one query per counter, and counts are read
-// when the slot comes round again (its fence has signalled), so reading never stalls.
+// guessed. Like GpuTimer, each frame slot owns one query per counter (SlotQueries), and
+// counts are read when the slot comes round again (its fence has signalled), so reading
+// never stalls.
 // Devices without the pipelineStatisticsQuery feature report supported() == false.
 //
 // Queries of one type cannot be active at once in a command buffer, so the counted ranges
@@ -15,7 +16,7 @@
 #include <vector>
 
 #include "tessera/core/Result.h"
-#include "tessera/vulkan/Owned.h"
+#include "tessera/vulkan/SlotQueries.h"
 
 namespace tessera::vk {
 
@@ -25,7 +26,7 @@ class FragmentCounter {
 public:
     static Result<FragmentCounter> create(Device& device, uint32_t counters);
 
-    bool supported() const { return m_supported; }
+    bool supported() const { return m_queries.has_value(); }
     uint32_t counters() const { return m_counters; }
 
     // The fragments each counter saw the last time `slot` was used (empty optional for
@@ -39,16 +40,9 @@ public:
     void end(VkCommandBuffer cmd, uint32_t counter);
 
 private:
-    uint32_t query(uint32_t slot, uint32_t counter) const { return slot * m_counters + counter; }
-
-    Device* m_device = nullptr;
-    Owned<VkQueryPool> m_pool;
-    bool m_supported = false;
+    std::optional<SlotQueries> m_queries;  // none without pipeline statistics
     uint32_t m_counters = 0;
-    uint32_t m_frames = 0;
     uint32_t m_slot = 0;
-    // Per slot and counter: recorded since the slot's last reset.
-    std::vector<std::vector<bool>> m_written;
 };
 
 }  // namespace tessera::vk

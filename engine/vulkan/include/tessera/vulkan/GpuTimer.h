@@ -1,7 +1,7 @@
 #pragma once
-// GPU time per pass from timestamp queries: each frame slot owns 2 queries per pass. Times
-// are read when the slot comes round again (its fence has signalled), so reading never
-// stalls. Devices whose queue has no timestamp bits report supported() == false.
+// GPU time per pass from timestamp queries: each frame slot owns 2 queries per pass
+// (SlotQueries). Times are read when the slot comes round again (its fence has signalled), so
+// reading never stalls. Devices whose queue has no timestamp bits report supported() == false.
 
 #include <vulkan/vulkan.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tessera/core/Result.h"
-#include "tessera/vulkan/Owned.h"
+#include "tessera/vulkan/SlotQueries.h"
 
 namespace tessera::vk {
 
@@ -19,7 +19,7 @@ class GpuTimer {
 public:
     static Result<GpuTimer> create(Device& device, uint32_t maxPasses);
 
-    bool supported() const { return m_supported; }
+    bool supported() const { return m_queries.has_value(); }
     uint32_t maxPasses() const { return m_maxPasses; }
 
     // The milliseconds of each pass recorded the last time `slot` was used (empty
@@ -36,18 +36,11 @@ public:
     double ticksToMs(uint64_t start, uint64_t stop) const;
 
 private:
-    uint32_t query(uint32_t slot, uint32_t pass, bool stop) const;
-
-    Device* m_device = nullptr;
-    Owned<VkQueryPool> m_pool;
-    bool m_supported = false;
+    std::optional<SlotQueries> m_queries;  // none where timestamps are not supported
     uint32_t m_maxPasses = 0;
-    uint32_t m_frames = 0;
     uint32_t m_slot = 0;
     uint64_t m_mask = ~0ull;
     double m_periodNs = 1.0;
-    // Per slot and pass: recorded since the slot's last reset.
-    std::vector<std::vector<bool>> m_written;
 };
 
 }  // namespace tessera::vk
