@@ -172,8 +172,11 @@ struct Evaluator {
         const int stride = strideOf(end - begin);
         double sum = 0;
         int used = 0;
-        std::vector<double> inside;
-        inside.reserve(static_cast<size_t>((end - begin) / stride + 1));
+        // Per-thread scratch: evaluate runs once per superpixel, target and label, and the
+        // bake's worker threads each run one call at a time.
+        thread_local std::vector<double> inside, errors;
+        inside.clear();
+        errors.clear();
         for (int k = begin, e = 0; k < end; k += stride, ++e) {
             if (!visible[static_cast<size_t>(e)]) continue;  // occluded in the target view
             const Eigen::Vector2i& p = lists.pixels[static_cast<size_t>(k)];
@@ -199,7 +202,6 @@ struct Evaluator {
         evidence.logPhoto = logPhotometric(used ? sum / used : options.outsidePenalty, label,
                                            options.likelihood);
         const auto& samples = vj.geometry->samples[static_cast<size_t>(s)];
-        std::vector<double> errors;
         for (int k = 0; k < samples.realCount; ++k) {
             auto truth = vi.view->camera.project(samples.world[static_cast<size_t>(k)]);
             if (!truth) continue;

@@ -37,40 +37,36 @@ TEST(PackageFixture, Version1_0StillReads) {
     }
 }
 
-TEST(PackageFixture, Version1_1StillReads) {
-    auto reader = PackageReader::open(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_1.tpk");
+namespace {
+
+// A fixture of minor version 1 or later (the depth meshes exist from 1.1 on) holds the
+// content `expected` gives per view.
+void expectFixtureReads(const char* path, uint16_t minor, ViewContent (*expected)(uint32_t)) {
+    auto reader = PackageReader::open(path);
     ASSERT_TRUE(reader.ok()) << reader.error().message;
     EXPECT_EQ(reader->header().major, 1);
-    EXPECT_EQ(reader->header().minor, 1);
+    EXPECT_EQ(reader->header().minor, minor);
     ASSERT_EQ(reader->viewCount(), kSampleViews);
     EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
     for (uint32_t v = 0; v < kSampleViews; ++v) {
-        const ViewContent expected = sampleView11(v);
-        EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
-        EXPECT_EQ(*reader->labels(v), *expected.labels);
-        EXPECT_EQ(*reader->likelihoodTerms(v), *expected.likelihoodTerms);
+        const ViewContent view = expected(v);
+        EXPECT_EQ(*reader->superpixels(v), *view.superpixels) << path << " view " << v;
+        EXPECT_EQ(*reader->labels(v), *view.labels) << path << " view " << v;
+        EXPECT_EQ(*reader->likelihoodTerms(v), *view.likelihoodTerms) << path << " view " << v;
         auto depth = reader->depthMeshes(v);
         ASSERT_TRUE(depth.ok()) << depth.error().message;
-        ASSERT_TRUE(depth->has_value());
-        EXPECT_EQ(**depth, *expected.depthMeshes);
+        ASSERT_TRUE(depth->has_value()) << path << " view " << v;
+        EXPECT_EQ(**depth, *view.depthMeshes) << path << " view " << v;
     }
 }
 
+}  // namespace
+
+// 1.1 has no photo-consistency: its SUPERPIXELS word reads as "not evaluated".
+TEST(PackageFixture, Version1_1StillReads) {
+    expectFixtureReads(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_1.tpk", 1, sampleView11);
+}
+
 TEST(PackageFixture, Version1_2StillReads) {
-    auto reader = PackageReader::open(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_2.tpk");
-    ASSERT_TRUE(reader.ok()) << reader.error().message;
-    EXPECT_EQ(reader->header().major, 1);
-    EXPECT_EQ(reader->header().minor, 2);
-    ASSERT_EQ(reader->viewCount(), kSampleViews);
-    EXPECT_EQ(*reader->labelStatistics(), sampleStatistics());
-    for (uint32_t v = 0; v < kSampleViews; ++v) {
-        const ViewContent expected = sampleView(v);
-        EXPECT_EQ(*reader->superpixels(v), *expected.superpixels);
-        EXPECT_EQ(*reader->labels(v), *expected.labels);
-        EXPECT_EQ(*reader->likelihoodTerms(v), *expected.likelihoodTerms);
-        auto depth = reader->depthMeshes(v);
-        ASSERT_TRUE(depth.ok()) << depth.error().message;
-        ASSERT_TRUE(depth->has_value());
-        EXPECT_EQ(**depth, *expected.depthMeshes);
-    }
+    expectFixtureReads(TESSERA_SOURCE_DIR "/tests/format/fixtures/v1_2.tpk", 2, sampleView);
 }
