@@ -7,7 +7,8 @@
 // into the output: a soft depth test keeps the fragments within a relative tolerance behind
 // the surface (the nearest fragment another layer agrees with), ULR weights
 // (ibr/BlendWeights.h: the same surface, ranks and weights) mix the best k of them. Alpha 0
-// at holes, else the pixel's opacity (1, or from its blended confidences: ibr::blendOpacity);
+// at holes, else the pixel's opacity (1, or from its blended confidences and how much the
+// blended views agree: ibr::blendOpacity, ibr::blendAgreement);
 // fill_pull_output.comp counts the holes, flags the tiles holding a hole or a translucent
 // pixel and pulls the first pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
 // full-screen draw costs about half a compute dispatch over the same pixels
@@ -184,6 +185,16 @@ vec4 blendPixel(ivec2 p) {
         vec4 oB = vec4(greaterThan(wB, vec4(0.0))) * (1.0 - (1.0 - confB) * fadeB);
         vec4 o = max(oA, oB);
         opacity = clamp(max(max(o.x, o.y), max(o.z, o.w)), 1.0 / 255.0, 1.0);
+    }
+    // ibr::blendAgreement: where the blended views disagree on the colour, the fill (a local
+    // average) takes the pixel in proportion, as ULR's wider blend would smooth it.
+    if (frame.confidence.w > 0.0 && frame.blend.w < 0.5) {
+        float spread = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            vec3 a = colour[i].rgb - rgb, b = colour[i + 4].rgb - rgb;
+            spread += wA[i] * dot(a, a) + wB[i] * dot(b, b);
+        }
+        opacity = clamp(opacity * exp(-spread / (3.0 * frame.confidence.w)), 1.0 / 255.0, 1.0);
     }
     if (frame.blend.w > 0.5) {
         // The label of the best candidate (rank 0).

@@ -43,7 +43,8 @@ struct FrameUniforms {
     vec4 blend;  // relative depth tolerance, resolution weight, k, label tint (0/1)
     // x: 1 weighs the blend by the fragments' confidence, 0 ignores it; y: 1 makes a pixel's
     // opacity from its blended fragments' confidences (ibr::blendOpacity; the fill takes the
-    // rest), 0 makes it 1; z: ibr::kOpacityFadePenalty
+    // rest), 0 makes it 1; z: ibr::kOpacityFadePenalty; w: ibr::kAgreementMse, 0 for no
+    // agreement factor in the opacity
     vec4 confidence;
     LayerCamera layers[kMaxLayers];
 };

@@ -114,6 +114,26 @@ TEST(BlendWeights, OpacityIsTheBestBlendedConfidence) {
     EXPECT_FLOAT_EQ(blendOpacity(zero, confidence, penalties, 2), 0.0f);
 }
 
+TEST(BlendWeights, AgreementOfTheBlendedColours) {
+    const Vec3f grey{0.5f, 0.5f, 0.5f}, lighter{0.6f, 0.6f, 0.6f}, red{0.9f, 0.1f, 0.1f};
+    const float halves[2] = {0.5f, 0.5f};
+    const Vec3f same[2] = {grey, grey};
+    EXPECT_FLOAT_EQ(blendAgreement(halves, same, 2), 1.0f);
+    // 0.1 apart per channel, equal weights: each is 0.05 from the mean, spread 3 * 0.0025.
+    const Vec3f near[2] = {grey, lighter};
+    EXPECT_NEAR(blendAgreement(halves, near, 2), std::exp(-0.0025f / kAgreementMse), 1e-6f);
+    // A view that sees something else entirely: the pixel is mostly the fill.
+    const Vec3f apart[2] = {grey, red};
+    EXPECT_LT(blendAgreement(halves, apart, 2), 0.001f);
+    // A view with no weight does not count, nor does a single view.
+    const float one[2] = {1.0f, 0.0f};
+    EXPECT_FLOAT_EQ(blendAgreement(one, apart, 2), 1.0f);
+    EXPECT_FLOAT_EQ(blendAgreement(one, apart, 1), 1.0f);
+    // More weight on one side spreads less.
+    const float skewed[2] = {0.9f, 0.1f};
+    EXPECT_GT(blendAgreement(skewed, near, 2), blendAgreement(halves, near, 2));
+}
+
 TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float inf = std::numeric_limits<float>::infinity();
     // One view's misplaced fragment at 2, three views agree on the wall at 10-11.

@@ -226,44 +226,67 @@ TEST_F(RendererTest, ConfidenceWeightsChangeTheBlendOnly) {
     EXPECT_LT(differing, total / 2);  // a reweighting, not a different picture
 }
 
-// A pixel that only inconsistent fragments cover fades into the hole fill by its confidence
-// (RenderSettings::confidenceFill): the renders differ in a minority of the pixels. An
-// unfilled render is the filled one with its holes left: binary coverage, the same colours.
-TEST_F(RendererTest, ConfidenceFillFadesOnlyInconsistentPixels) {
-    auto r = open();
-    ASSERT_TRUE(r);
+// Renders every test camera with `faded` and `drawn` (the same but for one translucency
+// rule) and with `faded` unfilled: the two differ in a minority of the pixels, the fade costs
+// at most 0.5 dB against the ground truth, and the unfilled render is the filled one with its
+// holes left (binary coverage, the same colours). Returns the pixels that differ.
+size_t expectFadesIntoTheFill(renderer::Renderer& r, const fs::path& captureDir,
+                              renderer::RenderSettings faded, renderer::RenderSettings drawn, const char* what) {
     size_t differing = 0, total = 0;
-    for (const auto& test : r->testCameras()) {
-        renderer::RenderSettings on, off, unfilled;
-        off.confidenceFill = false;
-        unfilled.fillHoles = false;
-        auto a = r->renderToPixels(test.camera, on);
-        auto b = r->renderToPixels(test.camera, off);
-        auto c = r->renderToPixels(test.camera, unfilled);
-        ASSERT_TRUE(a.ok() && b.ok() && c.ok());
-        ASSERT_EQ(a->size(), b->size());
-        ASSERT_EQ(a->size(), c->size());
+    renderer::RenderSettings unfilled = faded;
+    unfilled.fillHoles = false;
+    for (const auto& test : r.testCameras()) {
+        auto a = r.renderToPixels(test.camera, faded);
+        auto b = r.renderToPixels(test.camera, drawn);
+        auto c = r.renderToPixels(test.camera, unfilled);
+        EXPECT_TRUE(a.ok() && b.ok() && c.ok());
+        if (!(a.ok() && b.ok() && c.ok())) return 0;
+        EXPECT_EQ(a->size(), b->size());
+        EXPECT_EQ(a->size(), c->size());
         size_t holes = 0;
-        for (size_t i = 0; i < a->size(); i += 4) {
+        for (size_t i = 0; i < a->size() && i < b->size() && i < c->size(); i += 4) {
             differing += (*a)[i] != (*b)[i] || (*a)[i + 1] != (*b)[i + 1] || (*a)[i + 2] != (*b)[i + 2];
             const uint8_t alpha = (*c)[i + 3];
-            ASSERT_TRUE(alpha == 0 || alpha == 255) << test.name << " pixel " << i / 4;
+            EXPECT_TRUE(alpha == 0 || alpha == 255) << what << " " << test.name << " pixel " << i / 4;
             if (alpha == 0) {
                 ++holes;
                 continue;
             }
-            ASSERT_TRUE(std::equal(&(*c)[i], &(*c)[i + 4], &(*a)[i])) << test.name << " pixel " << i / 4;
+            EXPECT_TRUE(std::equal(&(*c)[i], &(*c)[i + 4], &(*a)[i])) << what << " " << test.name << " pixel " << i / 4;
         }
-        EXPECT_NEAR(double(holes) / double(a->size() / 4), r->lastStats().holeFraction, 1e-9);
+        EXPECT_NEAR(double(holes) / double(a->size() / 4), r.lastStats().holeFraction, 1e-9);
         total += a->size() / 4;
-        const Rgba gt = readPng(capture().dir / "gt" / "images" / test.name);
-        const double faded = psnr(*a, gt.pixels), drawn = psnr(*b, gt.pixels);
-        std::printf("[ psnr ] %-12s confidence fill %.2f dB, drawn as they are %.2f dB\n", test.name.c_str(),
-                    faded, drawn);
-        EXPECT_GT(faded, drawn - 0.5) << test.name;
+        const Rgba gt = readPng(captureDir / "gt" / "images" / test.name);
+        const double fadedPsnr = psnr(*a, gt.pixels), drawnPsnr = psnr(*b, gt.pixels);
+        std::printf("[ psnr ] %-12s %s %.2f dB, drawn as they are %.2f dB\n", test.name.c_str(), what, fadedPsnr,
+                    drawnPsnr);
+        EXPECT_GT(fadedPsnr, drawnPsnr - 0.5) << what << " " << test.name;
     }
-    EXPECT_GT(differing, 0u) << "no pixel faded into the fill";
-    EXPECT_LT(differing, total / 4);
+    EXPECT_LT(differing, total / 4) << what;
+    return differing;
+}
+
+// A pixel that only inconsistent fragments cover fades into the hole fill by its confidence
+// (RenderSettings::confidenceFill).
+TEST_F(RendererTest, ConfidenceFillFadesOnlyInconsistentPixels) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    renderer::RenderSettings on, off;
+    off.confidenceFill = false;
+    EXPECT_GT(expectFadesIntoTheFill(*r, capture().dir, on, off, "confidence fill"), 0u)
+        << "no pixel faded into the fill";
+}
+
+// A pixel whose blended views disagree fades into the fill (RenderSettings::agreementFill),
+// also without the bake's confidences.
+TEST_F(RendererTest, AgreementFillFadesOnlyWhereViewsDisagree) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    renderer::RenderSettings on, off;
+    on.confidenceWeights = off.confidenceWeights = false;
+    off.agreementFill = false;
+    EXPECT_GT(expectFadesIntoTheFill(*r, capture().dir, on, off, "agreement fill"), 0u)
+        << "no pixel faded into the fill";
 }
 
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.

@@ -49,6 +49,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Draw a pixel that only photo-inconsistent fragments cover as it is, not faded into the "
                  "hole fill by its confidence (every mode, --eval and --bench included; --no-confidence "
                  "implies it)");
+    app.add_flag("--no-agreement-fill", o.noAgreementFill,
+                 "Draw a pixel whose blended views disagree on its colour as their mix, not faded into the "
+                 "hole fill (every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
                    "Input views drawn per frame, each into its own layer, the nearest by distance and angle "
                    "(ibr::selectViews); more layers cover more and blend more views, at a frame cost about "

@@ -86,6 +86,21 @@ float blendOpacity(const float* weights, const float* confidence, const float* p
     return opacity;
 }
 
+float blendAgreement(const float* weights, const Vec3f* colours, int count) {
+    Vec3f mean;
+    for (int i = 0; i < count; ++i) {
+        mean.x += weights[i] * colours[i].x;
+        mean.y += weights[i] * colours[i].y;
+        mean.z += weights[i] * colours[i].z;
+    }
+    float spread = 0.0f;
+    for (int i = 0; i < count; ++i) {
+        const float dx = colours[i].x - mean.x, dy = colours[i].y - mean.y, dz = colours[i].z - mean.z;
+        spread += weights[i] * (dx * dx + dy * dy + dz * dz);
+    }
+    return std::exp(-spread / (3.0f * kAgreementMse));
+}
+
 int blendConfidenceCode(float rmsError) {
     const float c = blendConfidence(rmsError);
     return std::clamp(int(std::lround(c * float(kFullConfidenceCode))), 1, kFullConfidenceCode);

@@ -43,6 +43,9 @@ void computeBarrier(VkCommandBuffer cmd) {
 // RenderSettings::confidenceFill, where it applies.
 bool confidenceFill(const RenderSettings& s) { return s.confidenceWeights && s.confidenceFill; }
 
+// Whether any pixel can be translucent over the fill: unfilled renders then still run it.
+bool translucentPixels(const RenderSettings& s) { return confidenceFill(s) || s.agreementFill; }
+
 }  // namespace
 
 Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
@@ -70,7 +73,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                float(std::clamp(settings.blendViews, 1, gpu::kMaxLayers)),
                settings.labelTint ? 1.0f : 0.0f};
     u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, confidenceFill(settings) ? 1.0f : 0.0f,
-                    ibr::kOpacityFadePenalty, 0.0f};
+                    ibr::kOpacityFadePenalty, settings.agreementFill ? ibr::kAgreementMse : 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {
@@ -249,7 +252,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
 
     // Pull-push: pull level 0 from the output (counting the holes and flagging their tiles,
     // also when they are not filled) and up the levels, push down to level 0, then fill the
-    // output's holes and its translucent pixels (the confidence fill). Unfilled renders still
+    // output's holes and its translucent pixels (confidence and agreement). Unfilled renders still
     // take the fill's share of their translucent pixels, so that their covered pixels are the
     // filled render's.
     m_timer->begin(cmd, kTimerFill);
@@ -266,7 +269,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
     };
     const size_t levels = t.levels.size();
     dispatch(p.fillPullOutput, t.outputFillSet, t.levels[0].desc.extent);
-    if (settings.fillHoles || confidenceFill(settings)) {
+    if (settings.fillHoles || translucentPixels(settings)) {
         for (size_t i = 0; i + 1 < levels; ++i)
             dispatch(p.fillPull, t.fillSets[i], t.levels[i + 1].desc.extent);
         for (size_t i = levels - 1; i-- > 0;)

@@ -56,6 +56,16 @@ float blendConfidence(float rmsError);
 inline constexpr float kOpacityFadePenalty = 0.05f;  // about 3 degrees
 float blendOpacity(const float* weights, const float* confidence, const float* penalties, int count);
 
+// How much the blended views agree on a pixel's colour, as a factor of its opacity over the
+// hole fill: exp(-spread / (3 kAgreementMse)), spread = sum_i w_i |c_i - c|^2 over the views'
+// colours c_i (RGB in [0, 1]) with the blend weights w_i (normalised) and the blended colour
+// c. 1 where they agree; e^-1 at an RMS spread of 0.055 per channel (14 levels of 255). Where
+// two views disagree one of them is wrong (misregistered, or seeing something else), and a
+// local average of the neighbourhood (the fill) is the better guess than their mix; ULR's
+// wider blend smooths such pixels the same way.
+inline constexpr float kAgreementMse = 0.003f;
+float blendAgreement(const float* weights, const Vec3f* colours, int count);
+
 // blendConfidence quantised as the layers carry it (shaders/SharedTypes.h
 // kFullConfidence): 1..kFullConfidenceCode.
 inline constexpr int kFullConfidenceCode = 63;

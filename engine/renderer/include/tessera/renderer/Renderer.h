@@ -68,6 +68,11 @@ struct RenderSettings {
     // binary and covered pixels have the same colours. tessera-view --no-confidence-fill
     // turns it off.
     bool confidenceFill = true;
+    // Also fade a pixel into the fill where the views blended there disagree on its colour
+    // (ibr::blendAgreement): the fill's local average is the better guess than the mix of a
+    // right and a wrong view. Any package; unfilled renders as above. tessera-view
+    // --no-agreement-fill turns it off.
+    bool agreementFill = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
