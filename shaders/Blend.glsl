@@ -8,9 +8,9 @@
 // the surface (the nearest fragment another layer agrees with), ULR weights
 // (ibr/BlendWeights.h: the same surface, ranks and weights) mix the best k of them. Alpha 0
 // at holes, else the pixel's opacity (1, or from its blended confidences and how much the
-// blended views agree: ibr::blendOpacity, ibr::blendAgreement);
-// fill_pull_output.comp counts the holes, flags the tiles holding a hole or a translucent
-// pixel and pulls the first pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
+// blended views agree: ibr::blendOpacity, ibr::blendAgreement); fill_pull_output.comp counts
+// the holes, flags the tiles holding a hole or a translucent pixel and pulls the first
+// pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
 // full-screen draw costs about half a compute dispatch over the same pixels
 // (bench_device_floor). The layers are storage images: an imageLoad costs about a sixth of a
 // texelFetch through a sampler there.
@@ -46,8 +46,8 @@ vec4 before(float pj, int j, vec4 pen, ivec4 index) {
 
 float sum4(vec4 v) { return v.x + v.y + v.z + v.w; }
 
-// The blended colour of pixel p, alpha its opacity; alpha 0 where no layer covers it. Layers 0-3 are
-// the "a" half of each vector, 4-7 the "b" half.
+// The blended colour of pixel p, alpha its opacity; alpha 0 where no layer covers it. Layers
+// 0-3 are the "a" half of each vector, 4-7 the "b" half.
 vec4 blendPixel(ivec2 p) {
     int count = int(frame.viewport.w);
     vec4 colour[kMaxLayers];
