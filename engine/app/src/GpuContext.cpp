@@ -49,6 +49,7 @@ Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFact
     rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
     rendererOptions.hostBudgetBytes = o.hostBudgetMb << 20;
     rendererOptions.viewsPerFrame = o.layers;
+    rendererOptions.coverageWeight = o.coverageWeight;
     rendererOptions.warpSolve = o.warpSolve();
     TESSERA_TRY(gpu.renderer, factory(*gpu.device, o.package, rendererOptions));
     return gpu;

@@ -41,6 +41,12 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                    "by ULR penalty (every mode, --eval and --bench included)")
         ->check(CLI::Range(1, 8))
         ->capture_default_str();
+    app.add_option("--coverage-weight", o.coverageWeight,
+                   "How much what a view adds to the image's coverage counts against its distance when the "
+                   "frame's views are chosen out of the 3 x --layers nearest: covering the whole image once "
+                   "is worth this many median camera spacings (or radians of turn); 0: the nearest views only")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
     app.add_flag("--no-confidence", o.noConfidence,
                  "Blend the views by ULR penalty alone, not also by how well each superpixel's surface "
                  "explained the other photos at bake time (its photo-consistency; every mode, --eval and "
@@ -53,9 +59,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Draw a pixel whose blended views disagree on its colour as their mix, not faded into the "
                  "hole fill (every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
-                   "Input views drawn per frame, each into its own layer, the nearest by distance and angle "
-                   "(ibr::selectViews); more layers cover more and blend more views, at a frame cost about "
-                   "proportional")
+                   "Input views drawn per frame, each into its own layer: near ones by distance and angle "
+                   "(ibr::selectViews) that together cover the image (--coverage-weight); more layers cover "
+                   "more and blend more views, at a frame cost about proportional")
         ->check(CLI::Range(1, 8))
         ->capture_default_str();
 

@@ -214,6 +214,7 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
         rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
         rendererOptions.hostBudgetBytes = o.hostBudgetMb << 20;
         rendererOptions.viewsPerFrame = o.layers;
+        rendererOptions.coverageWeight = o.coverageWeight;
         rendererOptions.warpSolve = o.warpSolve();
         TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions));
         TESSERA_TRY(d.window, WindowFrames::create(run));

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <numeric>
 
+#include "tessera/ibr/ViewCoverage.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
@@ -79,6 +80,9 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_spacing = r->m_index.medianSpacing();
     r->m_gpuViews.resize(r->m_views.size());
     r->m_relabelled.resize(r->m_views.size(), false);
+    r->m_coveragePoints.resize(r->m_views.size());
+    r->m_cellsStamp.resize(r->m_views.size(), 0);
+    r->m_coverageCells.resize(r->m_views.size());
     int threads = options.loaderThreads;
     if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
     r->m_deviceWarp = options.warpSolve == WarpSolve::Device ||
@@ -125,19 +129,97 @@ ibr::ViewSelectionOptions SelectiveRenderer::selectionOptions(int count) const {
     return options;
 }
 
-std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
-                                         const std::vector<int>& candidates, int count) const {
-    std::vector<ibr::ViewPose> poses;
-    for (int v : candidates) poses.push_back(m_index.pose(v));
+// How many of the nearest views the coverage choice picks from, per view drawn.
+constexpr int kCoverageCandidatesPerView = 3;
+// The most sample points kept per view for the coverage (every n-th superpixel beyond it).
+constexpr size_t kCoveragePointsPerView = 1024;
+
+const std::vector<Eigen::Vector3f>& SelectiveRenderer::coveragePoints(int view) const {
+    auto& cached = m_coveragePoints[size_t(view)];
+    if (cached) return *cached;
+    cached.emplace();
+    // A view whose records do not decode is reported by the loader; here it draws nothing.
+    auto records = m_reader->superpixels(uint32_t(view));
+    if (!records) return *cached;
+    const size_t step = std::max<size_t>(1, (records->size() + kCoveragePointsPerView - 1) /
+                                                kCoveragePointsPerView);
+    for (size_t i = 0; i < records->size(); i += step) {
+        const auto& sp = (*records)[i];
+        if (sp.flags & format::kSuperpixelNoDepth) continue;
+        Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+        for (const auto& corner : sp.fplanQuad) centre += Eigen::Vector3f(corner[0], corner[1], corner[2]);
+        centre *= 0.25f;
+        if (centre.allFinite()) cached->push_back(centre);
+    }
+    return *cached;
+}
+
+namespace {
+
+bool sameCamera(const ibr::Camera& a, const ibr::Camera& b) {
+    const auto &ka = a.intrinsics(), &kb = b.intrinsics();
+    return ka.fx == kb.fx && ka.fy == kb.fy && ka.cx == kb.cx && ka.cy == kb.cy &&
+           ka.width == kb.width && ka.height == kb.height && a.rotation() == b.rotation() &&
+           a.translation() == b.translation();
+}
+
+}  // namespace
+
+const std::vector<char>& SelectiveRenderer::coverageCells(const ibr::Camera& camera,
+                                                          int view) const {
+    if (m_coverageStamp == 0 || !sameCamera(camera, m_coverageCamera)) {
+        m_coverageCamera = camera;
+        ++m_coverageStamp;
+    }
+    auto& cells = m_coverageCells[size_t(view)];
+    if (m_cellsStamp[size_t(view)] != m_coverageStamp) {
+        ibr::coveredCells(camera, coveragePoints(view), ibr::CoverageOptions{}, cells);
+        m_cellsStamp[size_t(view)] = m_coverageStamp;
+    }
+    return cells;
+}
+
+std::vector<int> SelectiveRenderer::pickCovering(const ibr::Camera& camera,
+                                                 const std::vector<int>& candidates,
+                                                 int count) const {
+    if (!(m_options.coverageWeight > 0) || int(candidates.size()) <= count) {
+        std::vector<int> out(candidates.begin(),
+                             candidates.begin() + std::min<ptrdiff_t>(ptrdiff_t(candidates.size()), count));
+        return out;
+    }
+    ibr::CoverageOptions coverage;
+    coverage.weight = m_options.coverageWeight;
+    const ibr::ViewPose novel = ibr::ViewPose::of(camera);
+    const ibr::ViewSelectionOptions options = selectionOptions(count);
+    std::vector<double> scores;
+    std::vector<std::span<const char>> cells;
+    for (int v : candidates) {
+        scores.push_back(ibr::viewScore(novel, m_index.pose(v), options));
+        cells.push_back(coverageCells(camera, v));
+    }
     std::vector<int> out;
-    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses, selectionOptions(count)))
+    for (int i : ibr::selectCovering(scores, cells, count, coverage))
         out.push_back(candidates[size_t(i)]);
     return out;
 }
 
+std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
+                                         const std::vector<int>& candidates, int count) const {
+    std::vector<ibr::ViewPose> poses;
+    for (int v : candidates) poses.push_back(m_index.pose(v));
+    std::vector<int> nearest;
+    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses,
+                                  selectionOptions(count * kCoverageCandidatesPerView)))
+        nearest.push_back(candidates[size_t(i)]);
+    return pickCovering(camera, nearest, count);
+}
+
 std::vector<int> SelectiveRenderer::rankAll(const ibr::Camera& camera, int count,
                                             const std::function<bool(int)>& usable) const {
-    return m_index.select(ibr::ViewPose::of(camera), selectionOptions(count), usable);
+    return pickCovering(camera,
+                        m_index.select(ibr::ViewPose::of(camera),
+                                       selectionOptions(count * kCoverageCandidatesPerView), usable),
+                        count);
 }
 
 void SelectiveRenderer::prefetch(const ibr::Camera& camera) {

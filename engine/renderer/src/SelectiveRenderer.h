@@ -58,6 +58,15 @@ public:
 private:
     explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
     ibr::ViewSelectionOptions selectionOptions(int count) const;
+    // Of `candidates` (best first by viewScore), the `count` the frame draws: the nearest
+    // weighed against what each adds to the image's coverage (ibr/ViewCoverage.h).
+    std::vector<int> pickCovering(const ibr::Camera& camera, const std::vector<int>& candidates,
+                                  int count) const;
+    // Sample world points of what `view` draws (its superpixels' centres), read from the
+    // package once and kept: a few thousand floats per view.
+    const std::vector<Eigen::Vector3f>& coveragePoints(int view) const;
+    // `view`'s ibr::coveredCells for `camera`, computed once per camera.
+    const std::vector<char>& coverageCells(const ibr::Camera& camera, int view) const;
     // The views selection ranks for `camera` among `candidates` (a scan: for the few
     // resident views).
     std::vector<int> rank(const ibr::Camera& camera, const std::vector<int>& candidates,
@@ -84,6 +93,14 @@ private:
     bool m_deviceWarp = false;  // views carry the device solve's data (RendererOptions::warpSolve)
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
+    mutable std::vector<std::optional<std::vector<Eigen::Vector3f>>> m_coveragePoints;
+    // Each view's coverage cells for m_coverageCamera, valid where m_cellsStamp equals
+    // m_coverageStamp: a frame chooses views several times (prefetch, upload, draw) for
+    // one camera, and projects each view's points once.
+    mutable ibr::Camera m_coverageCamera;
+    mutable uint64_t m_coverageStamp = 0;
+    mutable std::vector<uint64_t> m_cellsStamp;
+    mutable std::vector<std::vector<char>> m_coverageCells;
     std::unique_ptr<ViewLoader> m_loader;
     std::vector<ViewInfo> m_views;
     ibr::ViewIndex m_index;  // every view's pose, for selection

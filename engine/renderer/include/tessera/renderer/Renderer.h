@@ -3,8 +3,8 @@
 // to the GPU and renders novel views of it. Contract shared by the viewer application, the
 // editor and the evaluation; the implementation lives in engine/renderer/src.
 //
-// A frame: choose the input views nearest the camera (ibr::selectViews; 4 by default, up to
-// kMaxViewsPerFrame); draw each chosen view's superpixels into its own layer (colour +
+// A frame: choose input views near the camera (4 by default, up to kMaxViewsPerFrame: of the
+// nearest by ibr::selectViews, those that together cover the image, ibr/ViewCoverage.h); draw each chosen view's superpixels into its own layer (colour +
 // depth) in one batch per label — FPLAN and PLAN as quads with projective texturing from the
 // input image, masked by the superpixel's pixels in the label map; SWARP as meshes warped for
 // the current camera (ibr::WarpSystem, factored at load time; only the right-hand side
@@ -91,6 +91,10 @@ struct RendererOptions {
     // resident on the GPU; a long walk holds a bounded set, whatever the view count.
     uint64_t hostBudgetBytes = 2048ull << 20;
     int viewsPerFrame = 4;
+    // --coverage-weight: how much what a view adds to the image's coverage counts in the
+    // frame's view choice (ibr/ViewCoverage.h), in viewScore units for the whole image; 0:
+    // the nearest views only (the paper's choice).
+    double coverageWeight = 1.0;
     int loaderThreads = 0;  // 0: hardware concurrency - 1 (at least 1)
     // Where frames may solve SWARP. The device solve's data (explicit operators: a resident
     // street view takes 15 MB on the GPU with it, 5.5 without) is decoded and uploaded only
