@@ -290,6 +290,46 @@ TEST_F(RendererTest, AgreementFillFadesOnlyWhereViewsDisagree) {
 }
 
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.
+// The frame's views weighed by what they add to the image's coverage (ibr/ViewCoverage.h):
+// wide-angle cameras at the input views, two layers a frame, where the nearest views (the
+// input view and its neighbour of the same pair) see only the middle of the image. Where the
+// choice differs from the nearest views' it must leave fewer holes, and it must differ
+// somewhere.
+TEST_F(RendererTest, CoverageChoiceLeavesFewerHoles) {
+    renderer::RendererOptions nearest, covering;
+    nearest.viewsPerFrame = covering.viewsPerFrame = 2;
+    nearest.coverageWeight = 0;
+    // This rig's views come in pairs far apart (the median spacing is within a pair): by
+    // default the neighbour in the pair always wins; a heavy weight lets coverage decide.
+    covering.coverageWeight = 8;
+    auto rn = open(nearest), rc = open(covering);
+    ASSERT_TRUE(rn && rc);
+    int differing = 0;
+    for (const auto& view : rn->views())
+        for (double zoom : {0.7, 0.5}) {
+            const ibr::Camera& c = view.camera;
+            ibr::Intrinsics k = c.intrinsics();
+            k.fx *= zoom;
+            k.fy *= zoom;
+            const ibr::Camera camera(k, c.rotation(), c.translation());
+            auto pn = rn->renderToPixels(camera, {RenderMode::Selective});
+            auto pc = rc->renderToPixels(camera, {RenderMode::Selective});
+            ASSERT_TRUE(pn.ok() && pc.ok());
+            auto sn = rn->lastStats(), sc = rc->lastStats();
+            auto setOf = [](std::array<int, renderer::kMaxViewsPerFrame> v) {
+                std::sort(v.begin(), v.end());
+                return v;
+            };
+            if (setOf(sn.viewsUsed) == setOf(sc.viewsUsed)) continue;  // the order may differ
+            ++differing;
+            std::printf("[ coverage ] %s, focal x %.1f: views %d,%d -> %d,%d, holes %.1f%% -> %.1f%%\n",
+                        view.name.c_str(), zoom, sn.viewsUsed[0], sn.viewsUsed[1], sc.viewsUsed[0],
+                        sc.viewsUsed[1], 100 * sn.holeFraction, 100 * sc.holeFraction);
+            EXPECT_LT(sc.holeFraction, sn.holeFraction) << view.name << " focal x " << zoom;
+        }
+    EXPECT_GT(differing, 0);
+}
+
 TEST_F(RendererTest, FramesThroughRingAreValidationClean) {
     auto r = open();
     ASSERT_TRUE(r);

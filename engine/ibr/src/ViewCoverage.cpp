@@ -6,14 +6,39 @@
 
 namespace tessera::ibr {
 
-std::vector<char> coveredCells(const Camera& novel, std::span<const Eigen::Vector3f> points,
-                               const CoverageOptions& options) {
-    std::vector<char> cells;
-    coveredCells(novel, points, options, cells);
-    return cells;
+std::vector<FootprintQuad> viewFootprint(const Camera& view,
+                                         std::span<const Eigen::Vector2f> centres,
+                                         std::span<const float> depths) {
+    std::vector<FootprintQuad> quads;
+    const int width = view.width(), height = view.height();
+    if (width <= 0 || height <= 0) return quads;
+    const double cw = double(width) / kFootprintCellsX, ch = double(height) / kFootprintCellsY;
+    std::vector<std::vector<float>> cellDepths(size_t(kFootprintCellsX) * kFootprintCellsY);
+    for (size_t i = 0; i < centres.size() && i < depths.size(); ++i) {
+        const Eigen::Vector2f& p = centres[i];
+        if (!(depths[i] > 0) || !std::isfinite(depths[i]) || !(p.x() >= 0 && p.y() >= 0 &&
+                                                               p.x() < width && p.y() < height))
+            continue;
+        const int cx = std::min(kFootprintCellsX - 1, int(p.x() / cw));
+        const int cy = std::min(kFootprintCellsY - 1, int(p.y() / ch));
+        cellDepths[size_t(cy) * kFootprintCellsX + size_t(cx)].push_back(depths[i]);
+    }
+    for (int cy = 0; cy < kFootprintCellsY; ++cy)
+        for (int cx = 0; cx < kFootprintCellsX; ++cx) {
+            auto& d = cellDepths[size_t(cy) * kFootprintCellsX + size_t(cx)];
+            if (d.empty()) continue;
+            std::nth_element(d.begin(), d.begin() + ptrdiff_t(d.size() / 2), d.end());
+            const double z = d[d.size() / 2];
+            auto corner = [&](int x, int y) {
+                return view.unproject(Eigen::Vector2d(x * cw, y * ch), z).cast<float>().eval();
+            };
+            quads.push_back({corner(cx, cy), corner(cx + 1, cy), corner(cx + 1, cy + 1),
+                             corner(cx, cy + 1)});
+        }
+    return quads;
 }
 
-void coveredCells(const Camera& novel, std::span<const Eigen::Vector3f> points,
+void coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
                   const CoverageOptions& options, std::vector<char>& cells) {
     const int gw = std::max(1, options.gridWidth), gh = std::max(1, options.gridHeight);
     cells.assign(size_t(gw) * size_t(gh), 0);
@@ -23,15 +48,46 @@ void coveredCells(const Camera& novel, std::span<const Eigen::Vector3f> points,
     const Eigen::Vector3f t = novel.translation().cast<float>();
     const auto& k = novel.intrinsics();
     const float sx = float(gw) / float(width), sy = float(gh) / float(height);
-    for (const Eigen::Vector3f& x : points) {
-        const Eigen::Vector3f c = r * x + t;
-        if (!(c.z() > 1e-6f)) continue;  // behind the camera (or NaN)
-        const float u = float(k.fx) * c.x() / c.z() + float(k.cx);
-        const float v = float(k.fy) * c.y() / c.z() + float(k.cy);
-        if (!(u >= 0 && v >= 0 && u < float(width) && v < float(height))) continue;
-        const int cx = std::min(gw - 1, int(u * sx)), cy = std::min(gh - 1, int(v * sy));
-        cells[size_t(cy) * size_t(gw) + size_t(cx)] = 1;
+    for (const FootprintQuad& quad : footprint) {
+        float u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+        bool inFront = true;
+        for (const Eigen::Vector3f& x : quad) {
+            const Eigen::Vector3f c = r * x + t;
+            if (!(c.z() > 1e-6f)) {  // behind the camera (or NaN): no bounded projection
+                inFront = false;
+                break;
+            }
+            const float u = float(k.fx) * c.x() / c.z() + float(k.cx);
+            const float v = float(k.fy) * c.y() / c.z() + float(k.cy);
+            if (!std::isfinite(u) || !std::isfinite(v)) {  // a hostile package's corners
+                inFront = false;
+                break;
+            }
+            u0 = std::min(u0, u);
+            u1 = std::max(u1, u);
+            v0 = std::min(v0, v);
+            v1 = std::max(v1, v);
+        }
+        if (!inFront || !(u1 > 0 && v1 > 0 && u0 < float(width) && v0 < float(height))) continue;
+        // The cells the box [u0, u1) x [v0, v1) overlaps (a box ending on a cell's edge does
+        // not reach into it).
+        constexpr float kEdge = 1e-3f;
+        // Clamped in float first: no out-of-range conversion to int.
+        const int c0 = int(std::floor(std::max(u0 * sx, 0.0f)));
+        const int c1 = std::min(gw - 1, int(std::ceil(std::min(u1 * sx, float(gw)) - kEdge)) - 1);
+        const int r0 = int(std::floor(std::max(v0 * sy, 0.0f)));
+        const int r1 = std::min(gh - 1, int(std::ceil(std::min(v1 * sy, float(gh)) - kEdge)) - 1);
+        for (int y = r0; y <= r1; ++y)
+            std::fill(cells.begin() + ptrdiff_t(y) * gw + c0, cells.begin() + ptrdiff_t(y) * gw + c1 + 1,
+                      char(1));
     }
+}
+
+std::vector<char> coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
+                               const CoverageOptions& options) {
+    std::vector<char> cells;
+    coveredCells(novel, footprint, options, cells);
+    return cells;
 }
 
 std::vector<int> selectCovering(std::span<const double> scores,

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <numeric>
 
-#include "tessera/ibr/ViewCoverage.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
@@ -80,7 +79,7 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_spacing = r->m_index.medianSpacing();
     r->m_gpuViews.resize(r->m_views.size());
     r->m_relabelled.resize(r->m_views.size(), false);
-    r->m_coveragePoints.resize(r->m_views.size());
+    r->m_footprints.resize(r->m_views.size());
     r->m_cellsStamp.resize(r->m_views.size(), 0);
     r->m_coverageCells.resize(r->m_views.size());
     int threads = options.loaderThreads;
@@ -131,26 +130,21 @@ ibr::ViewSelectionOptions SelectiveRenderer::selectionOptions(int count) const {
 
 // How many of the nearest views the coverage choice picks from, per view drawn.
 constexpr int kCoverageCandidatesPerView = 3;
-// The most sample points kept per view for the coverage (every n-th superpixel beyond it).
-constexpr size_t kCoveragePointsPerView = 1024;
-
-const std::vector<Eigen::Vector3f>& SelectiveRenderer::coveragePoints(int view) const {
-    auto& cached = m_coveragePoints[size_t(view)];
+const std::vector<ibr::FootprintQuad>& SelectiveRenderer::footprint(int view) const {
+    auto& cached = m_footprints[size_t(view)];
     if (cached) return *cached;
     cached.emplace();
-    // A view whose records do not decode is reported by the loader; here it draws nothing.
+    // A view whose records do not decode is reported by the loader; here it covers nothing.
     auto records = m_reader->superpixels(uint32_t(view));
     if (!records) return *cached;
-    const size_t step = std::max<size_t>(1, (records->size() + kCoveragePointsPerView - 1) /
-                                                kCoveragePointsPerView);
-    for (size_t i = 0; i < records->size(); i += step) {
-        const auto& sp = (*records)[i];
+    std::vector<Eigen::Vector2f> centres;
+    std::vector<float> depths;
+    for (const auto& sp : *records) {
         if (sp.flags & format::kSuperpixelNoDepth) continue;
-        Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-        for (const auto& corner : sp.fplanQuad) centre += Eigen::Vector3f(corner[0], corner[1], corner[2]);
-        centre *= 0.25f;
-        if (centre.allFinite()) cached->push_back(centre);
+        centres.emplace_back(0.5f * float(sp.x0 + sp.x1), 0.5f * float(sp.y0 + sp.y1));
+        depths.push_back(sp.fplanDepth);
     }
+    *cached = ibr::viewFootprint(m_views[size_t(view)].camera, centres, depths);
     return *cached;
 }
 
@@ -173,7 +167,7 @@ const std::vector<char>& SelectiveRenderer::coverageCells(const ibr::Camera& cam
     }
     auto& cells = m_coverageCells[size_t(view)];
     if (m_cellsStamp[size_t(view)] != m_coverageStamp) {
-        ibr::coveredCells(camera, coveragePoints(view), ibr::CoverageOptions{}, cells);
+        ibr::coveredCells(camera, footprint(view), ibr::CoverageOptions{}, cells);
         m_cellsStamp[size_t(view)] = m_coverageStamp;
     }
     return cells;

@@ -12,6 +12,7 @@
 #include "RendererPipelines.h"
 #include "ViewLoader.h"
 #include "WarpVertex.h"
+#include "tessera/ibr/ViewCoverage.h"
 #include "tessera/ibr/ViewIndex.h"
 #include "tessera/renderer/Renderer.h"
 #include "tessera/vulkan/FragmentCounter.h"
@@ -62,9 +63,9 @@ private:
     // weighed against what each adds to the image's coverage (ibr/ViewCoverage.h).
     std::vector<int> pickCovering(const ibr::Camera& camera, const std::vector<int>& candidates,
                                   int count) const;
-    // Sample world points of what `view` draws (its superpixels' centres), read from the
-    // package once and kept: a few thousand floats per view.
-    const std::vector<Eigen::Vector3f>& coveragePoints(int view) const;
+    // ibr::viewFootprint of `view`, read from the package once and kept (at most 192 quads,
+    // 9 KB, per view).
+    const std::vector<ibr::FootprintQuad>& footprint(int view) const;
     // `view`'s ibr::coveredCells for `camera`, computed once per camera.
     const std::vector<char>& coverageCells(const ibr::Camera& camera, int view) const;
     // The views selection ranks for `camera` among `candidates` (a scan: for the few
@@ -93,7 +94,7 @@ private:
     bool m_deviceWarp = false;  // views carry the device solve's data (RendererOptions::warpSolve)
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
-    mutable std::vector<std::optional<std::vector<Eigen::Vector3f>>> m_coveragePoints;
+    mutable std::vector<std::optional<std::vector<ibr::FootprintQuad>>> m_footprints;
     // Each view's coverage cells for m_coverageCamera, valid where m_cellsStamp equals
     // m_coverageStamp: a frame chooses views several times (prefetch, upload, draw) for
     // one camera, and projects each view's points once.

@@ -3,14 +3,15 @@
 // end of a capture, or turned towards its edge, all see the same part of the scene and leave
 // the rest of the image to the hole fill, while a slightly farther view would draw it. So the
 // frame's views are picked greedily from the nearest candidates: each next one the candidate
-// with the best score less what it adds to the image's coverage, measured on a coarse grid of
-// the novel image from sample points of what each view draws (its superpixels' centres).
+// with the best score less what it adds to the image's coverage, counted on a coarse grid of
+// the novel image from each view's footprint (what it draws, coarsely: its image in cells,
+// each cell at the median depth of the superpixels centred in it).
 
 #include "tessera/ibr/Camera.h"
 
 #include <Eigen/Core>
 
-#include <functional>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -26,13 +27,27 @@ struct CoverageOptions {
     double weight = 1.0;
 };
 
-// The grid cells of `novel` that `points` (world) land in, in front of it: one flag per cell,
-// row-major, gridWidth x gridHeight.
-std::vector<char> coveredCells(const Camera& novel, std::span<const Eigen::Vector3f> points,
-                               const CoverageOptions& options = {});
-// The same into `cells` (resized), which keeps its capacity from frame to frame.
-void coveredCells(const Camera& novel, std::span<const Eigen::Vector3f> points,
+// A view's footprint: world quads (corners in order around), one per cell of its image that
+// holds a superpixel with depth.
+using FootprintQuad = std::array<Eigen::Vector3f, 4>;
+
+// Cells of a view's image its footprint is made of, along each side.
+inline constexpr int kFootprintCellsX = 16, kFootprintCellsY = 12;
+
+// The footprint of `view` from its superpixels' centre pixels and depths (camera z; those
+// without depth are left out): per cell of a kFootprintCellsX x kFootprintCellsY grid over its
+// image, the cell's corners at the median depth of the superpixels centred in it.
+std::vector<FootprintQuad> viewFootprint(const Camera& view,
+                                         std::span<const Eigen::Vector2f> centres,
+                                         std::span<const float> depths);
+
+// The grid cells of `novel` that the footprint's quads overlap (each quad's bounding box in
+// the novel image; quads with a corner behind the camera are left out), one flag per cell,
+// row-major, gridWidth x gridHeight, into `cells` (resized; it keeps its capacity).
+void coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
                   const CoverageOptions& options, std::vector<char>& cells);
+std::vector<char> coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
+                               const CoverageOptions& options = {});
 
 // Indices into the candidates (given best first, with their viewScore in `scores`; `cells[i]`
 // candidate i's coveredCells) of up to `count` views, picked one at a time: each time the
