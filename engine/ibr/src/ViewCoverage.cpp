@@ -6,87 +6,86 @@
 
 namespace tessera::ibr {
 
-std::vector<FootprintQuad> viewFootprint(const Camera& view,
-                                         std::span<const Eigen::Vector2f> centres,
-                                         std::span<const float> depths) {
-    std::vector<FootprintQuad> quads;
+ViewFootprint viewFootprint(const Camera& view, std::span<const Eigen::Vector2f> centres,
+                            std::span<const float> depths) {
+    ViewFootprint footprint;
+    footprint.fill(std::numeric_limits<float>::quiet_NaN());
     const int width = view.width(), height = view.height();
-    if (width <= 0 || height <= 0) return quads;
-    const double cw = double(width) / kFootprintCellsX, ch = double(height) / kFootprintCellsY;
-    std::vector<std::vector<float>> cellDepths(size_t(kFootprintCellsX) * kFootprintCellsY);
+    if (width <= 0 || height <= 0) return footprint;
+    const float cw = float(width) / kFootprintCellsX, ch = float(height) / kFootprintCellsY;
+    std::vector<std::vector<float>> cellDepths(footprint.size());
     for (size_t i = 0; i < centres.size() && i < depths.size(); ++i) {
         const Eigen::Vector2f& p = centres[i];
-        if (!(depths[i] > 0) || !std::isfinite(depths[i]) || !(p.x() >= 0 && p.y() >= 0 &&
-                                                               p.x() < width && p.y() < height))
+        if (!(depths[i] > 0) || !std::isfinite(depths[i]) ||
+            !(p.x() >= 0 && p.y() >= 0 && p.x() < float(width) && p.y() < float(height)))
             continue;
         const int cx = std::min(kFootprintCellsX - 1, int(p.x() / cw));
         const int cy = std::min(kFootprintCellsY - 1, int(p.y() / ch));
         cellDepths[size_t(cy) * kFootprintCellsX + size_t(cx)].push_back(depths[i]);
     }
-    for (int cy = 0; cy < kFootprintCellsY; ++cy)
-        for (int cx = 0; cx < kFootprintCellsX; ++cx) {
-            auto& d = cellDepths[size_t(cy) * kFootprintCellsX + size_t(cx)];
-            if (d.empty()) continue;
-            std::nth_element(d.begin(), d.begin() + ptrdiff_t(d.size() / 2), d.end());
-            const double z = d[d.size() / 2];
-            auto corner = [&](int x, int y) {
-                return view.unproject(Eigen::Vector2d(x * cw, y * ch), z).cast<float>().eval();
-            };
-            quads.push_back({corner(cx, cy), corner(cx + 1, cy), corner(cx + 1, cy + 1),
-                             corner(cx, cy + 1)});
-        }
-    return quads;
+    for (size_t c = 0; c < footprint.size(); ++c) {
+        auto& d = cellDepths[c];
+        if (d.empty()) continue;
+        std::nth_element(d.begin(), d.begin() + ptrdiff_t(d.size() / 2), d.end());
+        footprint[c] = d[d.size() / 2];
+    }
+    return footprint;
 }
 
-void coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
+void coveredCells(const Camera& novel, const Camera& view, const ViewFootprint& footprint,
                   const CoverageOptions& options, std::vector<char>& cells) {
     const int gw = std::max(1, options.gridWidth), gh = std::max(1, options.gridHeight);
     cells.assign(size_t(gw) * size_t(gh), 0);
     const int width = novel.width(), height = novel.height();
-    if (width <= 0 || height <= 0) return;
-    const Eigen::Matrix3f r = novel.rotation().cast<float>();
-    const Eigen::Vector3f t = novel.translation().cast<float>();
+    if (width <= 0 || height <= 0 || view.width() <= 0 || view.height() <= 0) return;
+    // A view pixel p at depth z lies at z * a(p) + b in the novel camera's frame:
+    // a(p) = R_novel R_view^T K_view^-1 (u, v, 1), b = R_novel C_view + t_novel.
+    const Eigen::Matrix3d a = novel.rotation() * view.rotation().transpose() * view.Kinv();
+    const Eigen::Vector3d b = novel.rotation() * view.centre() + novel.translation();
+    constexpr int kCornersX = kFootprintCellsX + 1, kCornersY = kFootprintCellsY + 1;
+    std::array<Eigen::Vector3d, kCornersX * kCornersY> rays;
+    const double cw = double(view.width()) / kFootprintCellsX;
+    const double ch = double(view.height()) / kFootprintCellsY;
+    for (int y = 0; y < kCornersY; ++y)
+        for (int x = 0; x < kCornersX; ++x)
+            rays[size_t(y * kCornersX + x)] = a * Eigen::Vector3d(x * cw, y * ch, 1.0);
     const auto& k = novel.intrinsics();
-    const float sx = float(gw) / float(width), sy = float(gh) / float(height);
-    for (const FootprintQuad& quad : footprint) {
-        float u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
-        bool inFront = true;
-        for (const Eigen::Vector3f& x : quad) {
-            const Eigen::Vector3f c = r * x + t;
-            if (!(c.z() > 1e-6f)) {  // behind the camera (or NaN): no bounded projection
-                inFront = false;
-                break;
+    const double sx = double(gw) / width, sy = double(gh) / height;
+    for (int cy = 0; cy < kFootprintCellsY; ++cy)
+        for (int cx = 0; cx < kFootprintCellsX; ++cx) {
+            const double z = footprint[size_t(cy * kFootprintCellsX + cx)];
+            if (!(z > 0) || !std::isfinite(z)) continue;
+            double u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+            bool inFront = true;
+            for (int corner = 0; corner < 4 && inFront; ++corner) {
+                const int x = cx + (corner == 1 || corner == 2), y = cy + (corner >= 2);
+                const Eigen::Vector3d c = z * rays[size_t(y * kCornersX + x)] + b;
+                const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
+                // Behind the camera, or a hostile package's corners: no bounded projection.
+                inFront = c.z() > 1e-9 && std::isfinite(u) && std::isfinite(v);
+                u0 = std::min(u0, u);
+                u1 = std::max(u1, u);
+                v0 = std::min(v0, v);
+                v1 = std::max(v1, v);
             }
-            const float u = float(k.fx) * c.x() / c.z() + float(k.cx);
-            const float v = float(k.fy) * c.y() / c.z() + float(k.cy);
-            if (!std::isfinite(u) || !std::isfinite(v)) {  // a hostile package's corners
-                inFront = false;
-                break;
-            }
-            u0 = std::min(u0, u);
-            u1 = std::max(u1, u);
-            v0 = std::min(v0, v);
-            v1 = std::max(v1, v);
+            if (!inFront || !(u1 > 0 && v1 > 0 && u0 < width && v0 < height)) continue;
+            // The cells the box [u0, u1) x [v0, v1) overlaps (a box ending on a cell's edge
+            // does not reach into it), clamped before the conversion to int.
+            constexpr double kEdge = 1e-6;
+            const int c0 = int(std::floor(std::max(u0 * sx, 0.0)));
+            const int c1 = std::min(gw - 1, int(std::ceil(std::min(u1 * sx, double(gw)) - kEdge)) - 1);
+            const int r0 = int(std::floor(std::max(v0 * sy, 0.0)));
+            const int r1 = std::min(gh - 1, int(std::ceil(std::min(v1 * sy, double(gh)) - kEdge)) - 1);
+            for (int row = r0; row <= r1; ++row)
+                std::fill(cells.begin() + ptrdiff_t(row) * gw + c0,
+                          cells.begin() + ptrdiff_t(row) * gw + c1 + 1, char(1));
         }
-        if (!inFront || !(u1 > 0 && v1 > 0 && u0 < float(width) && v0 < float(height))) continue;
-        // The cells the box [u0, u1) x [v0, v1) overlaps (a box ending on a cell's edge does
-        // not reach into it).
-        constexpr float kEdge = 1e-3f;
-        // Clamped in float first: no out-of-range conversion to int.
-        const int c0 = int(std::floor(std::max(u0 * sx, 0.0f)));
-        const int c1 = std::min(gw - 1, int(std::ceil(std::min(u1 * sx, float(gw)) - kEdge)) - 1);
-        const int r0 = int(std::floor(std::max(v0 * sy, 0.0f)));
-        const int r1 = std::min(gh - 1, int(std::ceil(std::min(v1 * sy, float(gh)) - kEdge)) - 1);
-        for (int y = r0; y <= r1; ++y)
-            std::fill(cells.begin() + ptrdiff_t(y) * gw + c0, cells.begin() + ptrdiff_t(y) * gw + c1 + 1,
-                      char(1));
-    }
 }
 
-std::vector<char> coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
-                               const CoverageOptions& options) {
+std::vector<char> coveredCells(const Camera& novel, const Camera& view,
+                               const ViewFootprint& footprint, const CoverageOptions& options) {
     std::vector<char> cells;
-    coveredCells(novel, footprint, options, cells);
+    coveredCells(novel, view, footprint, options, cells);
     return cells;
 }
 

@@ -130,10 +130,11 @@ ibr::ViewSelectionOptions SelectiveRenderer::selectionOptions(int count) const {
 
 // How many of the nearest views the coverage choice picks from, per view drawn.
 constexpr int kCoverageCandidatesPerView = 3;
-const std::vector<ibr::FootprintQuad>& SelectiveRenderer::footprint(int view) const {
+
+const ibr::ViewFootprint& SelectiveRenderer::footprint(int view) const {
     auto& cached = m_footprints[size_t(view)];
     if (cached) return *cached;
-    cached.emplace();
+    cached = ibr::viewFootprint(m_views[size_t(view)].camera, {}, {});  // covers nothing
     // A view whose records do not decode is reported by the loader; here it covers nothing.
     auto records = m_reader->superpixels(uint32_t(view));
     if (!records) return *cached;
@@ -167,7 +168,8 @@ const std::vector<char>& SelectiveRenderer::coverageCells(const ibr::Camera& cam
     }
     auto& cells = m_coverageCells[size_t(view)];
     if (m_cellsStamp[size_t(view)] != m_coverageStamp) {
-        ibr::coveredCells(camera, footprint(view), ibr::CoverageOptions{}, cells);
+        ibr::coveredCells(camera, m_views[size_t(view)].camera, footprint(view),
+                          ibr::CoverageOptions{}, cells);
         m_cellsStamp[size_t(view)] = m_coverageStamp;
     }
     return cells;

@@ -63,9 +63,9 @@ private:
     // weighed against what each adds to the image's coverage (ibr/ViewCoverage.h).
     std::vector<int> pickCovering(const ibr::Camera& camera, const std::vector<int>& candidates,
                                   int count) const;
-    // ibr::viewFootprint of `view`, read from the package once and kept (at most 192 quads,
-    // 9 KB, per view).
-    const std::vector<ibr::FootprintQuad>& footprint(int view) const;
+    // ibr::viewFootprint of `view`, read from the package once and kept (768 bytes a view;
+    // with its cells below, 1.5 KB: 15 MB for a walk through 10,000 views).
+    const ibr::ViewFootprint& footprint(int view) const;
     // `view`'s ibr::coveredCells for `camera`, computed once per camera.
     const std::vector<char>& coverageCells(const ibr::Camera& camera, int view) const;
     // The views selection ranks for `camera` among `candidates` (a scan: for the few
@@ -94,7 +94,7 @@ private:
     bool m_deviceWarp = false;  // views carry the device solve's data (RendererOptions::warpSolve)
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
-    mutable std::vector<std::optional<std::vector<ibr::FootprintQuad>>> m_footprints;
+    mutable std::vector<std::optional<ibr::ViewFootprint>> m_footprints;
     // Each view's coverage cells for m_coverageCamera, valid where m_cellsStamp equals
     // m_coverageStamp: a frame chooses views several times (prefetch, upload, draw) for
     // one camera, and projects each view's points once.

@@ -27,27 +27,27 @@ struct CoverageOptions {
     double weight = 1.0;
 };
 
-// A view's footprint: world quads (corners in order around), one per cell of its image that
-// holds a superpixel with depth.
-using FootprintQuad = std::array<Eigen::Vector3f, 4>;
-
 // Cells of a view's image its footprint is made of, along each side.
 inline constexpr int kFootprintCellsX = 16, kFootprintCellsY = 12;
 
-// The footprint of `view` from its superpixels' centre pixels and depths (camera z; those
-// without depth are left out): per cell of a kFootprintCellsX x kFootprintCellsY grid over its
-// image, the cell's corners at the median depth of the superpixels centred in it.
-std::vector<FootprintQuad> viewFootprint(const Camera& view,
-                                         std::span<const Eigen::Vector2f> centres,
-                                         std::span<const float> depths);
+// A view's footprint: per cell of a kFootprintCellsX x kFootprintCellsY grid over its image
+// (row-major), the median depth (camera z) of the superpixels centred in it, NaN where none
+// with depth is. 768 bytes a view, so a walk through any number of views keeps them all.
+using ViewFootprint = std::array<float, kFootprintCellsX * kFootprintCellsY>;
 
-// The grid cells of `novel` that the footprint's quads overlap (each quad's bounding box in
-// the novel image; quads with a corner behind the camera are left out), one flag per cell,
-// row-major, gridWidth x gridHeight, into `cells` (resized; it keeps its capacity).
-void coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
+// The footprint of `view` from its superpixels' centre pixels and depths (those without a
+// positive, finite depth are left out).
+ViewFootprint viewFootprint(const Camera& view, std::span<const Eigen::Vector2f> centres,
+                            std::span<const float> depths);
+
+// The grid cells of `novel` that `view`'s footprint overlaps (each footprint cell, its
+// corners at its depth, as its bounding box in the novel image; cells with a corner behind
+// the novel camera are left out), one flag per cell, row-major, gridWidth x gridHeight, into
+// `cells` (resized; it keeps its capacity).
+void coveredCells(const Camera& novel, const Camera& view, const ViewFootprint& footprint,
                   const CoverageOptions& options, std::vector<char>& cells);
-std::vector<char> coveredCells(const Camera& novel, std::span<const FootprintQuad> footprint,
-                               const CoverageOptions& options = {});
+std::vector<char> coveredCells(const Camera& novel, const Camera& view,
+                               const ViewFootprint& footprint, const CoverageOptions& options = {});
 
 // Indices into the candidates (given best first, with their viewScore in `scores`; `cells[i]`
 // candidate i's coveredCells) of up to `count` views, picked one at a time: each time the
