@@ -19,6 +19,9 @@
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
 layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
+// Each layer's view in its own camera, coarse (renderer ViewDepthImage.h): per block the
+// nearest depth it draws there, -1 where it draws nothing with depth.
+layout(set = 0, binding = 3, r32f) uniform readonly image2D viewDepth[kMaxLayers];
 layout(location = 0) out vec4 outColour;
 
 const vec3 kTint[4] = vec3[4](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95),
@@ -97,6 +100,64 @@ vec4 blendPixel(ivec2 p) {
     vec3 pix = vec3(vec2(p) + 0.5, 1.0);
     vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
                     dot(frame.novelRay2.xyz, pix));
+    // ibr::blendVisibleSurfaceDepth, the visibility test: where the layers disagree (a
+    // fragment in front of the surface or beyond its tolerance), a fragment that
+    // kRefutingViews of the frame's other views see past (ibr::seesPast: all they draw at its
+    // pixel lies farther, viewDepth) is empty space, unless its superpixel's confidence is at
+    // least ibr::kRefutableConfidence (ibr::refutedFragment). The surface is then the nearest
+    // agreed fragment not refuted, else the nearest not refuted. Only there: elsewhere it is
+    // what the rule above gives, and the test's projections are not run.
+    if (frame.visibility.x > 0.5) {
+        float lim = surface * (1.0 + tol);
+        bool conflict = false;
+        for (int i = 0; i < BLEND_LAYERS; ++i)
+            conflict = conflict || depth[i] < surface || (depth[i] > lim && depth[i] < 1e30);
+        if (conflict) {
+            float agreed = 1e30, lone = 1e30;
+            for (int i = 0; i < BLEND_LAYERS; ++i) {
+                float d = depth[i];
+                if (!(d < 1e30)) continue;
+                vec4 X4 = vec4(frame.novelCentre.xyz + d * ray, 1.0);
+                int past = 0;
+                // Constant descriptor indices (see the loads above).
+#define SEES_PAST(J)                                                                               \
+    if ((J) != i && (J) < count) {                                                                 \
+        float z = dot(frame.layers[J].proj2, X4);                                                  \
+        vec2 uv = vec2(dot(frame.layers[J].proj0, X4), dot(frame.layers[J].proj1, X4)) / z;        \
+        if (z > 0.0 && all(greaterThanEqual(uv, vec2(0.0))) &&                                     \
+            all(lessThan(uv, frame.layers[J].size.xy))) {                                          \
+            ivec2 sz = imageSize(viewDepth[J]);                                                    \
+            float seen = imageLoad(viewDepth[J],                                                   \
+                                   min(ivec2(uv * vec2(sz) * frame.layers[J].size.zw), sz - 1)).x; \
+            if (seen >= 0.0 && seen > z * (1.0 + tol)) ++past;                                     \
+        }                                                                                          \
+    }
+                SEES_PAST(0)
+                SEES_PAST(1)
+                SEES_PAST(2)
+                SEES_PAST(3)
+#if BLEND_LAYERS > 4
+                SEES_PAST(4)
+                SEES_PAST(5)
+                SEES_PAST(6)
+                SEES_PAST(7)
+#endif
+#undef SEES_PAST
+                float confidence = floor(colour[i].a * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
+                if (past >= kRefutingViews && confidence < frame.visibility.y) continue;
+                vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
+                vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
+                if (sum4(agreeA) + sum4(agreeB) >= 2.0)
+                    agreed = min(agreed, d);
+                else
+                    lone = min(lone, d);
+            }
+            if (agreed < 1e30)
+                surface = agreed;
+            else if (lone < 1e30)
+                surface = lone;
+        }
+    }
     vec3 point = frame.novelCentre.xyz + surface * ray;
     float limit = surface * (1.0 + tol);
     // Candidates pass the soft depth test; the others get an infinite penalty. Written as

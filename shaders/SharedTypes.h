@@ -21,6 +21,9 @@ TESSERA_CONST kMaxLayers = 8;
 // layer's alpha carries the confidence to the blend (LayerShade.glsl).
 TESSERA_CONST kSuperpixelIdBits = 26;
 TESSERA_CONST kFullConfidence = 63;
+// The blend's visibility test: a fragment this many other views see past is empty space
+// (ibr::kRefutingViews, ibr::refutedFragment).
+TESSERA_CONST kRefutingViews = 2;
 // fill_pull_output.comp flags the 16x16 tiles of the output that hold a hole,
 // fill_list_tiles.comp lists them, the output fill runs on those only. Hole tile buffer:
 // uvec4 (indirect dispatch x, y, z; the output's hole count), then one flag word per tile,
@@ -46,6 +49,9 @@ struct FrameUniforms {
     // rest), 0 makes it 1; z: ibr::kOpacityFadePenalty; w: ibr::kAgreementMse, 0 for no
     // agreement factor in the opacity
     vec4 confidence;
+    // x: 1 applies the blend's visibility test (ibr::blendVisibleSurfaceDepth), 0 not; y:
+    // ibr::kRefutableConfidence
+    vec4 visibility;
     LayerCamera layers[kMaxLayers];
 };
 

@@ -4,6 +4,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(tessera_renderer STATIC
   src/RenderMode.cpp
   src/ViewData.cpp
+  src/ViewDepthImage.cpp
   src/ViewLoader.cpp
   src/WarpSolve.cpp
   src/WarpGpuData.cpp

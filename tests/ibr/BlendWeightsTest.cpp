@@ -156,3 +156,49 @@ TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float beyond[3] = {13.1f, 10.0f, 1.0f};
     EXPECT_FLOAT_EQ(blendSurfaceDepth(beyond, 3, 0.3f), 1.0f);
 }
+
+TEST(BlendWeights, AViewSeesPastAPointOnlyWhereAllItDrawsIsBeyondIt) {
+    // The view's nearest depth at the point's pixel against the point's depth in that view.
+    EXPECT_TRUE(seesPast(14.0f, 10.0f, 0.3f));
+    EXPECT_FALSE(seesPast(13.0f, 10.0f, 0.3f));  // within the tolerance: it may see the point
+    EXPECT_FALSE(seesPast(5.0f, 10.0f, 0.3f));   // something in front: the point is hidden there
+    EXPECT_FALSE(seesPast(-1.0f, 10.0f, 0.3f));  // no depth there: no evidence
+    // Two views refute a fragment, one does not, nor do two a well-explained one.
+    EXPECT_TRUE(refutedFragment(2, 0.1f));
+    EXPECT_TRUE(refutedFragment(3, kRefutableConfidence - 0.01f));
+    EXPECT_FALSE(refutedFragment(1, 0.1f));
+    EXPECT_FALSE(refutedFragment(2, kRefutableConfidence));
+}
+
+TEST(BlendWeights, VisibleSurfaceLeavesOutRefutedFragments) {
+    const float inf = std::numeric_limits<float>::infinity();
+    const bool none[5] = {false, false, false, false, false};
+    // Nothing refuted: blendSurfaceDepth's surface, whatever the depths.
+    const float floater[5] = {10.5f, 2.0f, 10.0f, 11.0f, inf};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(floater, 5, 0.3f, none), 10.0f);
+    const float apart[3] = {5.0f, 2.0f, 9.0f};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(apart, 3, 0.3f, none), 2.0f);
+    // Two layers agree on a surface in front that the other views see past: the wall behind.
+    const float pair[4] = {2.0f, 10.0f, 2.2f, 10.5f};
+    const bool pairRefuted[4] = {true, false, true, false};
+    EXPECT_FLOAT_EQ(blendSurfaceDepth(pair, 4, 0.3f), 2.0f);
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(pair, 4, 0.3f, pairRefuted), 10.0f);
+    // No two agree and the nearest is refuted: the nearest one that is not.
+    const bool nearestRefuted[3] = {false, true, false};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(apart, 3, 0.3f, nearestRefuted), 5.0f);
+    // An agreed surface that is not refuted wins over a nearer lone one.
+    const float mixed[4] = {3.0f, 6.0f, 6.5f, 20.0f};
+    const bool wallRefuted[4] = {false, false, false, true};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(mixed, 4, 0.3f, wallRefuted), 6.0f);
+    // Everything refuted: the rule without the test.
+    const bool all[3] = {true, true, true};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(apart, 3, 0.3f, all), 2.0f);
+    // The layers agree (one surface, within the tolerance): a refuted flag changes nothing,
+    // as in the shader, which tests only where the layers disagree.
+    const float wall[3] = {10.0f, 11.0f, 12.0f};
+    const bool wallAll[3] = {true, false, false};
+    EXPECT_FLOAT_EQ(blendVisibleSurfaceDepth(wall, 3, 0.3f, wallAll), 10.0f);
+    // Uncovered pixels stay uncovered.
+    const float hole[2] = {1e30f, inf};
+    EXPECT_GE(blendVisibleSurfaceDepth(hole, 2, 0.3f, none), 1e30f);
+}

@@ -289,6 +289,37 @@ TEST_F(RendererTest, AgreementFillFadesOnlyWhereViewsDisagree) {
         << "no pixel faded into the fill";
 }
 
+// The blend's visibility test (RenderSettings::visibilityTest) leaves out fragments that two
+// other views see past, where the layers disagree on the surface: it changes some pixels, a
+// minority, never which pixels are holes (some layer still covers them), and it costs at
+// most 0.5 dB against the ground truth.
+TEST_F(RendererTest, VisibilityTestLeavesOutWhatOtherViewsSeePast) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    renderer::RenderSettings on, off;
+    off.visibilityTest = false;
+    size_t differing = 0, total = 0;
+    for (const auto& test : r->testCameras()) {
+        auto a = r->renderToPixels(test.camera, on);
+        auto b = r->renderToPixels(test.camera, off);
+        ASSERT_TRUE(a.ok() && b.ok());
+        ASSERT_EQ(a->size(), b->size());
+        for (size_t i = 0; i < a->size(); i += 4) {
+            differing += (*a)[i] != (*b)[i] || (*a)[i + 1] != (*b)[i + 1] || (*a)[i + 2] != (*b)[i + 2];
+            EXPECT_EQ((*a)[i + 3] == 0, (*b)[i + 3] == 0) << test.name << " pixel " << i / 4;
+        }
+        total += a->size() / 4;
+        const Rgba gt = readPng(capture().dir / "gt" / "images" / test.name);
+        const double with = psnr(*a, gt.pixels), without = psnr(*b, gt.pixels);
+        std::printf("[ psnr ] %-12s visibility test %.2f dB, without %.2f dB\n", test.name.c_str(), with,
+                    without);
+        EXPECT_GT(with, without - 0.5) << test.name;
+    }
+    std::printf("[ visibility ] %zu of %zu pixels changed\n", differing, total);
+    EXPECT_GT(differing, 0u) << "the visibility test changed no pixel";
+    EXPECT_LT(differing, total / 4);
+}
+
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.
 // The frame's views weighed by what they add to the image's coverage (ibr/ViewCoverage.h):
 // wide-angle cameras at the input views, two layers a frame, where the nearest views (the

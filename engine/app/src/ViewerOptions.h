@@ -47,15 +47,17 @@ struct ViewerOptions {
     bool noConfidence = false;  // --no-confidence (RenderSettings::confidenceWeights off)
     bool noConfidenceFill = false;  // --no-confidence-fill (RenderSettings::confidenceFill off)
     bool noAgreementFill = false;   // --no-agreement-fill (RenderSettings::agreementFill off)
+    bool noVisibilityTest = false;  // --no-visibility-test (RenderSettings::visibilityTest off)
     // The blend and solve settings every render of this run shares (--blend-views,
-    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --cpu-warp / --device-warp);
-    // mode, tint and fill are each caller's.
+    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-visibility-test,
+    // --cpu-warp / --device-warp); mode, tint and fill are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
         s.blendViews = blendViews;
         s.confidenceWeights = !noConfidence;
         s.confidenceFill = !noConfidenceFill;
         s.agreementFill = !noAgreementFill;
+        s.visibilityTest = !noVisibilityTest;
         s.warpSolve = warpSolve();
         return s;
     }

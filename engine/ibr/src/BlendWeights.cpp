@@ -122,4 +122,36 @@ float blendSurfaceDepth(const float* depths, int count, float tolerance) {
     return surface < kUncovered ? surface : nearest;
 }
 
+bool seesPast(float viewNearest, float pointDepth, float tolerance) {
+    return viewNearest >= 0.0f && viewNearest > pointDepth * (1.0f + tolerance);
+}
+
+bool refutedFragment(int viewsSeeingPast, float confidence) {
+    return viewsSeeingPast >= kRefutingViews && confidence < kRefutableConfidence;
+}
+
+float blendVisibleSurfaceDepth(const float* depths, int count, float tolerance,
+                               const bool* refuted) {
+    count = std::clamp(count, 0, kMaxBlendViews);
+    constexpr float kUncovered = 1e30f;
+    float surface = blendSurfaceDepth(depths, count, tolerance);
+    if (!(surface < kUncovered)) return surface;
+    const float limit = surface * (1.0f + tolerance);
+    bool conflict = false;
+    for (int i = 0; i < count; ++i)
+        conflict = conflict || depths[i] < surface || (depths[i] > limit && depths[i] < kUncovered);
+    if (!conflict) return surface;
+    float agreed = kUncovered, lone = kUncovered;
+    for (int i = 0; i < count; ++i) {
+        const float d = depths[i];
+        if (!(d < kUncovered) || refuted[i]) continue;
+        int support = 0;  // as blendSurfaceDepth: every layer counts, refuted or not
+        for (int j = 0; j < count; ++j)
+            if (std::abs(depths[j] - d) <= tolerance * std::min(depths[j], d)) ++support;
+        float& best = support >= 2 ? agreed : lone;
+        best = std::min(best, d);
+    }
+    return agreed < kUncovered ? agreed : lone < kUncovered ? lone : surface;
+}
+
 }  // namespace tessera::ibr

@@ -12,6 +12,7 @@
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/OffscreenTarget.h"
+#include "tessera/vulkan/Pipelines.h"
 
 namespace tessera::renderer {
 namespace {
@@ -28,6 +29,7 @@ gpu::vec4 vec(const Eigen::Vector3d& v) {
 // the approximate per-superpixel geometry needs the slack.
 constexpr float kDepthTolerance = 0.3f;
 constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
+static_assert(gpu::kRefutingViews == ibr::kRefutingViews, "the blend's visibility test mirrors ibr");
 
 // The compute shaders' workgroups are kFillTile x kFillTile.
 uint32_t groups(uint32_t n) { return (n + gpu::kFillTile - 1) / gpu::kFillTile; }
@@ -74,6 +76,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                settings.labelTint ? 1.0f : 0.0f};
     u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, confidenceFill(settings) ? 1.0f : 0.0f,
                     ibr::kOpacityFadePenalty, settings.agreementFill ? ibr::kAgreementMse : 0.0f};
+    u.visibility = {settings.visibilityTest ? 1.0f : 0.0f, ibr::kRefutableConfidence, 0.0f, 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {
@@ -88,6 +91,18 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         m_stats.superpixelsDrawn[3] += data.back()->modes[mode].meshSuperpixels;
     }
     std::memcpy(m_uniforms[slot].mapped(), &u, sizeof(u));
+    // The blend's view depth images: this slot's set, free as its uniform buffer is.
+    {
+        std::array<VkDescriptorImageInfo, gpu::kMaxLayers> images{};
+        for (size_t i = 0; i < images.size(); ++i)
+            images[i] = {VK_NULL_HANDLE,
+                         i < chosen.size() ? m_gpuViews[size_t(chosen[i])]->depthImage.view.get()
+                                           : t.noViewDepth.view.get(),
+                         VK_IMAGE_LAYOUT_GENERAL};
+        const auto write = vk::imageWrite(t.blendSets[slot], 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                          images.data(), gpu::kMaxLayers);
+        vkUpdateDescriptorSets(m_device.handle(), 1, &write, 0, nullptr);
+    }
     TESSERA_CHECK(vk::flushMapped(m_device, m_uniforms[slot].allocation));
 
     // SWARP: on the device (recorded below; each layer draws its view's whole triangle list,
@@ -140,6 +155,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
             vk::transitionImage(cmd, level.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                                 VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
         vk::transitionImage(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT,
+                            VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
+        vk::transitionImage(cmd, t.noViewDepth.get(), VK_IMAGE_ASPECT_COLOR_BIT,
                             VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL);
         t.initialised = true;
     } else {

@@ -48,6 +48,10 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
                                                VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                                           "renderer output"));
+    TESSERA_TRY(t.noViewDepth, vk::createImage(device,
+                                               {{1, 1}, VK_FORMAT_R32_SFLOAT,
+                                                VK_IMAGE_USAGE_STORAGE_BIT},
+                                               "no view depth"));
     const std::array outputViews{t.output.view.get()};
     TESSERA_TRY(t.outputFramebuffer, vk::createFramebuffer(device, pipelines.outputPass.get(),
                                                            outputViews, extent, "output framebuffer"));
@@ -69,13 +73,14 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, levels + 1},
         VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                             slots * 2 * gpu::kMaxLayers + 3 * (levels + 1)}};
+                             slots * 3 * gpu::kMaxLayers + 3 * (levels + 1)}};
     TESSERA_TRY(t.pool,
                 vk::createDescriptorPool(device, slots + levels + 1, sizes, "frame targets"));
     // The blend's arrays have kMaxLayers slots; those past the layers in use alias layer 0
     // (valid descriptors, never read: the blend reads only the frame's layer count).
-    std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{};
+    std::array<VkDescriptorImageInfo, gpu::kMaxLayers> colours{}, depths{}, viewDepths{};
     for (size_t i = 0; i < colours.size(); ++i) {
+        viewDepths[i] = {VK_NULL_HANDLE, t.noViewDepth.view.get(), VK_IMAGE_LAYOUT_GENERAL};
         const Layer& l = t.layers[i < t.layers.size() ? i : 0];
         colours[i] = {VK_NULL_HANDLE, l.colour.view.get(), VK_IMAGE_LAYOUT_GENERAL};
         depths[i] = {VK_NULL_HANDLE, l.depthOut.view.get(), VK_IMAGE_LAYOUT_GENERAL};
@@ -88,7 +93,8 @@ Result<FrameTargets> FrameTargets::create(vk::Device& device, VkExtent2D extent,
         const std::array writes{
             vk::bufferWrite(set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &ubo),
             vk::imageWrite(set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, colours.data(), gpu::kMaxLayers),
-            vk::imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers)};
+            vk::imageWrite(set, 2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depths.data(), gpu::kMaxLayers),
+            vk::imageWrite(set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, viewDepths.data(), gpu::kMaxLayers)};
         vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
         t.blendSets.push_back(set);
     }

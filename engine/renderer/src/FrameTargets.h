@@ -24,6 +24,7 @@ struct FrameTargets {
     std::vector<Layer> layers;
     std::vector<vk::Image> levels;  // pull-push levels: 0 at half size, each next one half
     vk::Image output;
+    vk::Image noViewDepth;  // 1x1, the blend's view depth images past the frame's views
     vk::Owned<VkFramebuffer> outputFramebuffer;  // the blend draws into the output
     vk::Buffer holeTiles;  // the output's tiles with a hole (SharedTypes.h kFillTile)
     uint32_t tileCount = 0;

@@ -22,7 +22,7 @@ uint64_t gpuBytesOf(const ViewData& view) {
                           view.warpDraws.size() * sizeof(gpu::uvec4) +
                           uint64_t(g.outputVertices) * sizeof(WarpVertex);
     return uint64_t(view.width) * view.height * 8 + view.quads.size() * sizeof(gpu::QuadRecord) +
-           warp;
+           view.depthImage.nearest.size() * sizeof(float) + warp;
 }
 
 namespace {
@@ -116,7 +116,8 @@ Status createQuadsAndSet(vk::Device& device, vk::StagingRing& staging, VkCommand
         vk::imageWrite(gpu.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &images[1]),
         vk::bufferWrite(gpu.set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &buffer)};
     vkUpdateDescriptorSets(device.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
-    gpu.bytes = gpu.image.allocation.size + gpu.labels.allocation.size + gpu.quads.allocation.size;
+    gpu.bytes = gpu.image.allocation.size + gpu.labels.allocation.size + gpu.quads.allocation.size +
+                gpu.depthImage.allocation.size;
     for (const vk::Buffer* b : warpBuffers) gpu.bytes += b->allocation.size;
     return {};
 }
@@ -156,6 +157,14 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
                                       VK_IMAGE_LAYOUT_UNDEFINED,
                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     TESSERA_CHECK(staging.uploadImage(cmd, gpu.labels, std::as_bytes(std::span(view.labelIds)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL));
+    const ViewDepthImage& d = view.depthImage;
+    TESSERA_TRY(gpu.depthImage, vk::createImage(device,
+                                                {{d.width, d.height}, VK_FORMAT_R32_SFLOAT,
+                                                 VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                                 VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                                name + " depth image"));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.depthImage, std::as_bytes(std::span(d.nearest)),
                                       VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL));
     TESSERA_CHECK(createWarpBuffers(device, staging, cmd, view, gpu));
     TESSERA_CHECK(createQuadsAndSet(device, staging, cmd, view, pipelines, gpu));

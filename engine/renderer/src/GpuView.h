@@ -13,6 +13,7 @@ namespace tessera::renderer {
 
 struct GpuView {
     vk::Image image, labels;
+    vk::Image depthImage;  // ViewData::depthImage (R32F, GENERAL): the blend reads it
     vk::Buffer quads;
     vk::Owned<VkDescriptorPool> pool;
     VkDescriptorSet set = VK_NULL_HANDLE;

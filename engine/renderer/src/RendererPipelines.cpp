@@ -118,7 +118,8 @@ Result<RendererPipelines> RendererPipelines::create(vk::Device& device) {
     const std::array blendBindings{
         binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment),
         binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment),
-        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment)};
+        binding(2, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment),
+        binding(3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, gpu::kMaxLayers, fragment)};
     TESSERA_TRY(p.blendSet, vk::createDescriptorSetLayout(device, blendBindings, "blend set"));
     const std::array fillBindings{binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),
                                   binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute),

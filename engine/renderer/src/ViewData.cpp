@@ -71,7 +71,7 @@ uint64_t hostBytesOf(const ViewData& view) {
     uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + view.labelIds.capacity() * sizeof(uint32_t) +
                      (view.quads.capacity() + view.meshCells.capacity()) * sizeof(gpu::QuadRecord) +
                      view.draws.capacity() * sizeof(SuperpixelDraw) +
-                     view.labels.capacity();
+                     view.labels.capacity() + view.depthImage.nearest.capacity() * sizeof(float);
     for (const ModeBatches& m : view.modes) bytes += m.warps.capacity() * sizeof(uint32_t);
     const WarpGpuData& g = view.warpGpu;
     bytes += g.headers.capacity() * sizeof(gpu::WarpHeader) +
@@ -211,6 +211,8 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
             d.meshCount = uint32_t(data->meshCells.size()) - d.meshFirst;
         }
     }
+    data->depthImage = viewDepthImage(data->camera, data->width, data->height, data->labelIds,
+                                      data->draws);
     rebuildBatches(*data, labels);
     return data;
 }

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "SharedTypes.h"
+#include "ViewDepthImage.h"
 #include "tessera/core/Result.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/ibr/Camera.h"
@@ -87,6 +88,7 @@ struct ViewData {
     std::vector<gpu::uvec4> warpDraws;  // every mode's: (warp, first output vertex)
     std::vector<SuperpixelDraw> draws;  // per superpixel
     std::vector<uint8_t> labels;        // per superpixel: the labels the batches follow
+    ViewDepthImage depthImage;          // its own depth, for the blend's visibility test
 };
 
 // Host memory a decoded view holds (its vectors and warp factors), for the loader's budget.

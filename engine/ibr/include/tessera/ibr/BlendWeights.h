@@ -79,4 +79,30 @@ int blendConfidenceCode(float rmsError);
 // [surface, surface * (1 + tolerance)]. Returns >= 1e30 where no layer covers the pixel.
 float blendSurfaceDepth(const float* depths, int count, float tolerance);
 
+// The visibility test. A view sees past a world point where all it draws at the point's
+// pixel lies farther: its nearest depth there, in its own camera (renderer ViewDepthImage),
+// more than `tolerance` (relative) behind the point's depth in that camera. A negative
+// `viewNearest` (nothing with depth there) says nothing.
+bool seesPast(float viewNearest, float pointDepth, float tolerance);
+
+// A fragment that kRefutingViews of the frame's other views see past is empty space (a
+// misplaced fragment, in front of the surface or agreed on by two layers alike), unless its
+// own superpixel explained the other photos at bake time: blend confidence (blendConfidence)
+// at least kRefutableConfidence. The views' depth is their superpixels' planes, which miss
+// thin and poorly reconstructed objects (a tree trunk, a tractor), and a well-explained
+// fragment there is the better witness. One view alone does not refute: its geometry may be
+// the wrong one. Measured, README "The blend's visibility test": one view cost the synthetic
+// street 0.66 dB; two, without the confidence, cost the renderer tests' capture 0.4-0.9 dB.
+inline constexpr int kRefutingViews = 2;
+inline constexpr float kRefutableConfidence = 0.5f;
+bool refutedFragment(int viewsSeeingPast, float confidence);
+
+// blendSurfaceDepth with the visibility test; `refuted` (count flags) marks the layers whose
+// fragment is refuted (refutedFragment). Where the layers disagree (a fragment in
+// front of blendSurfaceDepth's surface, or farther than its tolerance behind it), the surface
+// is the nearest fragment that another layer agrees with and that is not refuted, else the
+// nearest not refuted; where all are refuted, or the layers agree, blendSurfaceDepth's.
+float blendVisibleSurfaceDepth(const float* depths, int count, float tolerance,
+                               const bool* refuted);
+
 }  // namespace tessera::ibr

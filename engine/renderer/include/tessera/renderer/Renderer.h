@@ -73,6 +73,11 @@ struct RenderSettings {
     // right and a wrong view. Any package; unfilled renders as above. tessera-view
     // --no-agreement-fill turns it off.
     bool agreementFill = true;
+    // The blend's visibility test (ibr::blendVisibleSurfaceDepth): where the layers disagree
+    // on a pixel's surface, a fragment that two of the frame's other views see past (all they
+    // draw at its pixel in their own camera is farther) is empty space, however many layers
+    // agree on it. Any package. tessera-view --no-visibility-test turns it off.
+    bool visibilityTest = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
