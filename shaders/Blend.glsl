@@ -103,8 +103,9 @@ vec4 blendPixel(ivec2 p) {
     // ibr::blendVisibleSurfaceDepth, the visibility test: where the layers disagree (a
     // fragment in front of the surface or beyond its tolerance), a fragment that
     // kRefutingViews of the frame's other views see past (ibr::seesPast: all they draw at its
-    // pixel lies farther, viewDepth) is empty space, unless its superpixel's confidence is at
-    // least ibr::kRefutableConfidence (ibr::refutedFragment). The surface is then the nearest
+    // pixel lies farther, viewDepth; in frames of more layers, half the other views:
+    // ibr::refutingViews) is empty space, unless its superpixel's confidence is at least
+    // ibr::kRefutableConfidence (ibr::refutedFragment). The surface is then the nearest
     // agreed fragment not refuted, else the nearest not refuted. Only there: elsewhere it is
     // what the rule above gives, and the test's projections are not run.
     if (frame.visibility.x > 0.5) {
@@ -113,6 +114,7 @@ vec4 blendPixel(ivec2 p) {
         for (int i = 0; i < BLEND_LAYERS; ++i)
             conflict = conflict || depth[i] < surface || (depth[i] > lim && depth[i] < 1e30);
         if (conflict) {
+            int refuting = max(kRefutingViews, (count - 1) / 2);  // ibr::refutingViews
             float agreed = 1e30, lone = 1e30;
             for (int i = 0; i < BLEND_LAYERS; ++i) {
                 float d = depth[i];
@@ -144,7 +146,7 @@ vec4 blendPixel(ivec2 p) {
 #endif
 #undef SEES_PAST
                 float confidence = floor(colour[i].a * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
-                if (past >= kRefutingViews && confidence < frame.visibility.y) continue;
+                if (past >= refuting && confidence < frame.visibility.y) continue;
                 vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
                 vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
                 if (sum4(agreeA) + sum4(agreeB) >= 2.0)

@@ -21,8 +21,9 @@ TESSERA_CONST kMaxLayers = 8;
 // layer's alpha carries the confidence to the blend (LayerShade.glsl).
 TESSERA_CONST kSuperpixelIdBits = 26;
 TESSERA_CONST kFullConfidence = 63;
-// The blend's visibility test: a fragment this many other views see past is empty space
-// (ibr::kRefutingViews, ibr::refutedFragment).
+// The blend's visibility test: a fragment this many other views see past (at least; in
+// frames of more layers half of the others) is empty space (ibr::kRefutingViews,
+// ibr::refutingViews, ibr::refutedFragment).
 TESSERA_CONST kRefutingViews = 2;
 // fill_pull_output.comp flags the 16x16 tiles of the output that hold a hole,
 // fill_list_tiles.comp lists them, the output fill runs on those only. Hole tile buffer:

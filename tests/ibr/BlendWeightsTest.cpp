@@ -163,11 +163,17 @@ TEST(BlendWeights, AViewSeesPastAPointOnlyWhereAllItDrawsIsBeyondIt) {
     EXPECT_FALSE(seesPast(13.0f, 10.0f, 0.3f));  // within the tolerance: it may see the point
     EXPECT_FALSE(seesPast(5.0f, 10.0f, 0.3f));   // something in front: the point is hidden there
     EXPECT_FALSE(seesPast(-1.0f, 10.0f, 0.3f));  // no depth there: no evidence
-    // Two views refute a fragment, one does not, nor do two a well-explained one.
-    EXPECT_TRUE(refutedFragment(2, 0.1f));
-    EXPECT_TRUE(refutedFragment(3, kRefutableConfidence - 0.01f));
-    EXPECT_FALSE(refutedFragment(1, 0.1f));
-    EXPECT_FALSE(refutedFragment(2, kRefutableConfidence));
+    // In a frame of 4 layers two views refute a fragment, one does not, nor do two a
+    // well-explained one; of 8 layers it takes 3.
+    EXPECT_TRUE(refutedFragment(2, 4, 0.1f));
+    EXPECT_TRUE(refutedFragment(3, 4, kRefutableConfidence - 0.01f));
+    EXPECT_FALSE(refutedFragment(1, 4, 0.1f));
+    EXPECT_FALSE(refutedFragment(2, 4, kRefutableConfidence));
+    EXPECT_EQ(refutingViews(1), 2);
+    EXPECT_EQ(refutingViews(6), 2);
+    EXPECT_EQ(refutingViews(8), 3);
+    EXPECT_FALSE(refutedFragment(2, 8, 0.1f));
+    EXPECT_TRUE(refutedFragment(3, 8, 0.1f));
 }
 
 TEST(BlendWeights, VisibleSurfaceLeavesOutRefutedFragments) {

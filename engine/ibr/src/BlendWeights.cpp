@@ -126,8 +126,10 @@ bool seesPast(float viewNearest, float pointDepth, float tolerance) {
     return viewNearest >= 0.0f && viewNearest > pointDepth * (1.0f + tolerance);
 }
 
-bool refutedFragment(int viewsSeeingPast, float confidence) {
-    return viewsSeeingPast >= kRefutingViews && confidence < kRefutableConfidence;
+int refutingViews(int layers) { return std::max(kRefutingViews, (layers - 1) / 2); }
+
+bool refutedFragment(int viewsSeeingPast, int layers, float confidence) {
+    return viewsSeeingPast >= refutingViews(layers) && confidence < kRefutableConfidence;
 }
 
 float blendVisibleSurfaceDepth(const float* depths, int count, float tolerance,

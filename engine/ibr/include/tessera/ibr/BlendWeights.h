@@ -85,7 +85,7 @@ float blendSurfaceDepth(const float* depths, int count, float tolerance);
 // `viewNearest` (nothing with depth there) says nothing.
 bool seesPast(float viewNearest, float pointDepth, float tolerance);
 
-// A fragment that kRefutingViews of the frame's other views see past is empty space (a
+// A fragment that refutingViews(layers) of the frame's other views see past is empty space (a
 // misplaced fragment, in front of the surface or agreed on by two layers alike), unless its
 // own superpixel explained the other photos at bake time: blend confidence (blendConfidence)
 // at least kRefutableConfidence. The views' depth is their superpixels' planes, which miss
@@ -93,9 +93,12 @@ bool seesPast(float viewNearest, float pointDepth, float tolerance);
 // fragment there is the better witness. One view alone does not refute: its geometry may be
 // the wrong one. Measured, README "The blend's visibility test": one view cost the synthetic
 // street 0.66 dB; two, without the confidence, cost the renderer tests' capture 0.4-0.9 dB.
+// In frames of more layers, at least half of the other views (rounded down): 2 of 7 cost the
+// street's 8-layer frames 0.14-0.16 dB, 3 of 7 0.08-0.10.
 inline constexpr int kRefutingViews = 2;
 inline constexpr float kRefutableConfidence = 0.5f;
-bool refutedFragment(int viewsSeeingPast, float confidence);
+int refutingViews(int layers);  // max(kRefutingViews, (layers - 1) / 2)
+bool refutedFragment(int viewsSeeingPast, int layers, float confidence);
 
 // blendSurfaceDepth with the visibility test; `refuted` (count flags) marks the layers whose
 // fragment is refuted (refutedFragment). Where the layers disagree (a fragment in
