@@ -90,11 +90,13 @@ vec4 blendPixel(ivec2 p) {
     // surface the others draw; where no two layers agree, the nearest.
     float tol = frame.blend.x;
     float surface = 1e30;
+    bool agreed[kMaxLayers];  // another layer agrees with this one (the visibility test reuses it)
     for (int i = 0; i < BLEND_LAYERS; ++i) {
         float d = depth[i];
         vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
         vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
-        if (d < 1e30 && sum4(agreeA) + sum4(agreeB) >= 2.0) surface = min(surface, d);
+        agreed[i] = d < 1e30 && sum4(agreeA) + sum4(agreeB) >= 2.0;
+        if (agreed[i]) surface = min(surface, d);
     }
     if (surface >= 1e30) surface = nearest;
     vec3 pix = vec3(vec2(p) + 0.5, 1.0);
@@ -115,7 +117,7 @@ vec4 blendPixel(ivec2 p) {
             conflict = conflict || depth[i] < surface || (depth[i] > lim && depth[i] < 1e30);
         if (conflict) {
             int refuting = max(kRefutingViews, (count - 1) / 2);  // ibr::refutingViews
-            float agreed = 1e30, lone = 1e30;
+            float agreedFront = 1e30, lone = 1e30;
             for (int i = 0; i < BLEND_LAYERS; ++i) {
                 float d = depth[i];
                 if (!(d < 1e30)) continue;
@@ -147,15 +149,13 @@ vec4 blendPixel(ivec2 p) {
 #undef SEES_PAST
                 float confidence = floor(colour[i].a * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
                 if (past >= refuting && confidence < frame.visibility.y) continue;
-                vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
-                vec4 agreeB = vec4(lessThanEqual(abs(depthB - d), tol * min(depthB, vec4(d))));
-                if (sum4(agreeA) + sum4(agreeB) >= 2.0)
-                    agreed = min(agreed, d);
+                if (agreed[i])
+                    agreedFront = min(agreedFront, d);
                 else
                     lone = min(lone, d);
             }
-            if (agreed < 1e30)
-                surface = agreed;
+            if (agreedFront < 1e30)
+                surface = agreedFront;
             else if (lone < 1e30)
                 surface = lone;
         }

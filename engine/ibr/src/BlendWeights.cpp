@@ -106,18 +106,29 @@ int blendConfidenceCode(float rmsError) {
     return std::clamp(int(std::lround(c * float(kFullConfidenceCode))), 1, kFullConfidenceCode);
 }
 
+namespace {
+
+constexpr float kUncovered = 1e30f;
+
+// Whether another of the count layers agrees with layer i's depth (within the tolerance).
+bool agreedOn(const float* depths, int count, int i, float tolerance) {
+    const float d = depths[i];
+    int support = 0;  // the layers that agree with d, itself included
+    for (int j = 0; j < count; ++j)
+        if (std::abs(depths[j] - d) <= tolerance * std::min(depths[j], d)) ++support;
+    return support >= 2;
+}
+
+}  // namespace
+
 float blendSurfaceDepth(const float* depths, int count, float tolerance) {
     count = std::clamp(count, 0, kMaxBlendViews);
-    constexpr float kUncovered = 1e30f;
     float nearest = kUncovered, surface = kUncovered;
     for (int i = 0; i < count; ++i) {
         const float d = depths[i];
         if (!(d < kUncovered)) continue;
         nearest = std::min(nearest, d);
-        int support = 0;  // the layers that agree with d, itself included
-        for (int j = 0; j < count; ++j)
-            if (std::abs(depths[j] - d) <= tolerance * std::min(depths[j], d)) ++support;
-        if (support >= 2) surface = std::min(surface, d);
+        if (agreedOn(depths, count, i, tolerance)) surface = std::min(surface, d);
     }
     return surface < kUncovered ? surface : nearest;
 }
@@ -135,7 +146,6 @@ bool refutedFragment(int viewsSeeingPast, int layers, float confidence) {
 float blendVisibleSurfaceDepth(const float* depths, int count, float tolerance,
                                const bool* refuted) {
     count = std::clamp(count, 0, kMaxBlendViews);
-    constexpr float kUncovered = 1e30f;
     float surface = blendSurfaceDepth(depths, count, tolerance);
     if (!(surface < kUncovered)) return surface;
     const float limit = surface * (1.0f + tolerance);
@@ -147,10 +157,8 @@ float blendVisibleSurfaceDepth(const float* depths, int count, float tolerance,
     for (int i = 0; i < count; ++i) {
         const float d = depths[i];
         if (!(d < kUncovered) || refuted[i]) continue;
-        int support = 0;  // as blendSurfaceDepth: every layer counts, refuted or not
-        for (int j = 0; j < count; ++j)
-            if (std::abs(depths[j] - d) <= tolerance * std::min(depths[j], d)) ++support;
-        float& best = support >= 2 ? agreed : lone;
+        // As blendSurfaceDepth: every layer counts towards agreement, refuted or not.
+        float& best = agreedOn(depths, count, i, tolerance) ? agreed : lone;
         best = std::min(best, d);
     }
     return agreed < kUncovered ? agreed : lone < kUncovered ? lone : surface;

@@ -44,6 +44,20 @@ Result<vk::Buffer> recordBuffer(vk::Device& device, vk::StagingRing& staging, Vk
     return buffer;
 }
 
+// A storage image holding `texels`, left in GENERAL for the shaders that load it.
+Result<vk::Image> storageImage(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
+                               VkExtent2D extent, VkFormat format, std::span<const std::byte> texels,
+                               const std::string& name) {
+    TESSERA_TRY(auto image, vk::createImage(device,
+                                            {extent, format,
+                                             VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                             VK_IMAGE_ASPECT_COLOR_BIT, 1},
+                                            name));
+    TESSERA_CHECK(staging.uploadImage(cmd, image, texels, VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_GENERAL));
+    return image;
+}
+
 // The device solve's fixed buffers: records, scratch and the output triangle list.
 Status createWarpBuffers(vk::Device& device, vk::StagingRing& staging, VkCommandBuffer cmd,
                          const ViewData& view, GpuView& gpu) {
@@ -144,28 +158,20 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
                                            {{view.width, view.height}, VK_FORMAT_R8G8B8A8_UNORM,
                                             usage, VK_IMAGE_ASPECT_COLOR_BIT, 1},
                                            name + " image"));
+    TESSERA_CHECK(staging.uploadImage(cmd, gpu.image, std::as_bytes(std::span(view.rgba)),
+                                      VK_IMAGE_LAYOUT_UNDEFINED,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     // The label map is a storage image: the mask test reads it for every layer fragment, and
     // on lavapipe an imageLoad costs a fraction of a texelFetch through a sampler (the planar
     // and warp passes took 12-15 % less at 1280x720). The colour keeps its linear sampler:
     // four imageLoads and a hand-written bilinear were no faster.
-    TESSERA_TRY(gpu.labels, vk::createImage(device,
-                                            {{view.width, view.height}, VK_FORMAT_R32_UINT,
-                                             VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                             VK_IMAGE_ASPECT_COLOR_BIT, 1},
-                                            name + " labels"));
-    TESSERA_CHECK(staging.uploadImage(cmd, gpu.image, std::as_bytes(std::span(view.rgba)),
-                                      VK_IMAGE_LAYOUT_UNDEFINED,
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
-    TESSERA_CHECK(staging.uploadImage(cmd, gpu.labels, std::as_bytes(std::span(view.labelIds)),
-                                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL));
+    TESSERA_TRY(gpu.labels, storageImage(device, staging, cmd, {view.width, view.height},
+                                         VK_FORMAT_R32_UINT, std::as_bytes(std::span(view.labelIds)),
+                                         name + " labels"));
     const ViewDepthImage& d = view.depthImage;
-    TESSERA_TRY(gpu.depthImage, vk::createImage(device,
-                                                {{d.width, d.height}, VK_FORMAT_R32_SFLOAT,
-                                                 VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                                 VK_IMAGE_ASPECT_COLOR_BIT, 1},
-                                                name + " depth image"));
-    TESSERA_CHECK(staging.uploadImage(cmd, gpu.depthImage, std::as_bytes(std::span(d.nearest)),
-                                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL));
+    TESSERA_TRY(gpu.depthImage, storageImage(device, staging, cmd, {d.width, d.height},
+                                             VK_FORMAT_R32_SFLOAT, std::as_bytes(std::span(d.nearest)),
+                                             name + " depth image"));
     TESSERA_CHECK(createWarpBuffers(device, staging, cmd, view, gpu));
     TESSERA_CHECK(createQuadsAndSet(device, staging, cmd, view, pipelines, gpu));
     return gpu;

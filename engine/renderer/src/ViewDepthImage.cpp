@@ -14,7 +14,7 @@ namespace {
 // A plane seen from its camera has an inverse depth affine in the pixel: 1/z = a u + b v + c.
 // From three of the quad's corners; the mean inverse depth of all four where they do not
 // span a plane (a degenerate or edge-on quad).
-Eigen::Vector3d inverseDepthPlane(const ibr::Camera& camera,
+Eigen::Vector3d inverseDepthPlane(const ibr::Camera& camera, const Eigen::Matrix3d& K,
                                   const std::array<std::array<float, 3>, 4>& quad) {
     Eigen::Matrix3d a;
     Eigen::Vector3d b;
@@ -26,7 +26,7 @@ Eigen::Vector3d inverseDepthPlane(const ibr::Camera& camera,
         mean += 1.0 / c.z();
         ++valid;
         if (k < 3) {
-            const Eigen::Vector3d p = camera.K() * c / c.z();
+            const Eigen::Vector3d p = K * c / c.z();
             a.row(k) << p.x(), p.y(), 1.0;
             b(k) = 1.0 / c.z();
         }
@@ -54,10 +54,11 @@ ViewDepthImage viewDepthImage(const ibr::Camera& camera, uint32_t width, uint32_
     constexpr float kInf = std::numeric_limits<float>::infinity();
     image.nearest.assign(size_t(image.width) * image.height, kInf);
     std::vector<Eigen::Vector3d> planes(draws.size(), Eigen::Vector3d::Zero());
+    const Eigen::Matrix3d K = camera.K();
     for (size_t i = 0; i < draws.size(); ++i)
         if (draws[i].hasDepth)
-            planes[i] = inverseDepthPlane(camera, draws[i].hasPlane ? draws[i].planQuad
-                                                                    : draws[i].fplanQuad);
+            planes[i] = inverseDepthPlane(camera, K, draws[i].hasPlane ? draws[i].planQuad
+                                                                       : draws[i].fplanQuad);
     if (labelIds.size() == size_t(width) * height) {
         for (uint32_t y = 0; y < height; ++y)
             for (uint32_t x = 0; x < width; ++x) {
