@@ -119,7 +119,7 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--slic", o->slic, "SLIC variant: slic, slico, mslic")->capture_default_str()->group(seg);
     auto* depth = "Depth";
     app->add_option("--synth-fraction", b.synthesis.targetFraction,
-                    "Superpixels with fewer real samples than this fraction of their pixels get synthetic depth")
+                    "Superpixels with fewer real samples than this fraction of their pixels get synthetic depth (0: only those with none; the literature's 0.005 lets synthetic depth outvote a superpixel's few real samples)")
         ->capture_default_str()->group(depth);
     app->add_option("--synth-max-ratio", b.synthesis.maxInverseDepthRatio,
                     "Sources whose inverse depths differ more than this ratio are inconsistent")

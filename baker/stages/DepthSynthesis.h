@@ -30,8 +30,12 @@ namespace tessera::baker {
 
 struct DepthSynthesisOptions {
     // A superpixel is a target when it has fewer real samples than
-    // max(targetFraction * pixelCount, minRealSamples).
-    double targetFraction = 0.005;
+    // max(targetFraction * pixelCount, minRealSamples). The literature's 0.5 % of the pixels
+    // (for sparse SfM points) lets the synthetic samples outvote a superpixel's own few real
+    // ones; 0, only superpixels without any real sample, measured better on every capture,
+    // sparse and densified (docs/quality-decomposition.md, "Depth synthesis only where no
+    // real sample is"; the synthetic street +0.51 dB, herzjesu25 +0.14, sceaux +0.33).
+    double targetFraction = 0.0;
     int minRealSamples = 1;
     int candidateCount = 40;
     int sourceCount = 3;

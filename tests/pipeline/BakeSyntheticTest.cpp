@@ -110,17 +110,24 @@ TEST(BakeSynthetic, SlantedPlanesArePlanFoliageAndGlossyAreNot) {
         EXPECT_GT(onSurface, 0.5) << cls;
         EXPECT_GT(onSurface, c.fraction(i, Label::SWarp)) << cls;
     }
-    // Poorly reconstructed foliage and the glossy car: hardly ever PLAN; mostly SWARP or
-    // FPLAN with synthetic depth.
+    // Poorly reconstructed foliage and the glossy car: hardly ever PLAN. The car, whose
+    // reflections give no real points, is mostly SWARP or FPLAN with synthetic depth;
+    // foliage has a few real points per superpixel, which are its depth (synthesis only
+    // fills superpixels without any), so it is mostly FPLAN at them.
     for (const char* cls : {"foliage", "glossy"}) {
         const int i = classIndex(cls);
         uint64_t total = 0;
         for (auto n : c.counts[static_cast<size_t>(i)]) total += n;
         ASSERT_GT(total, 20u) << cls;
         EXPECT_LT(c.fraction(i, Label::Plan), 0.1) << cls;
+    }
+    {
+        const int i = classIndex("glossy");
+        uint64_t total = 0;
+        for (auto n : c.counts[static_cast<size_t>(i)]) total += n;
         const double swarpOrSynthetic =
             c.fraction(i, Label::SWarp) + static_cast<double>(c.fplanSynthetic[static_cast<size_t>(i)]) / total;
-        EXPECT_GT(swarpOrSynthetic, 0.5) << cls;
+        EXPECT_GT(swarpOrSynthetic, 0.5);
     }
     // Overall, the methods without a per-frame solve carry most superpixels (the paper's
     // planar ones: 70-90 %; MESH is drawn the same way).

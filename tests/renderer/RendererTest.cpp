@@ -331,8 +331,10 @@ TEST_F(RendererTest, CoverageChoiceLeavesFewerHoles) {
     nearest.viewsPerFrame = covering.viewsPerFrame = 2;
     nearest.coverageWeight = 0;
     // This rig's views come in pairs far apart (the median spacing is within a pair): by
-    // default the neighbour in the pair always wins; a heavy weight lets coverage decide.
-    covering.coverageWeight = 8;
+    // default the neighbour in the pair always wins; a heavy weight lets coverage decide (at
+    // 8 it changed one choice of the 12, and none once the bake stopped synthesising depth
+    // for superpixels with a few real samples; at 16 it changes 4).
+    covering.coverageWeight = 16;
     auto rn = open(nearest), rc = open(covering);
     ASSERT_TRUE(rn && rc);
     int differing = 0;
