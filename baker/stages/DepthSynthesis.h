@@ -1,6 +1,7 @@
 #pragma once
-// Stage 4 of the bake: depth synthesis for superpixels with too few real samples
-// (Chaurasia et al. 2013; ALGORITHMS.md, "Depth synthesis").
+// Stage 4 of the bake: depth synthesis for superpixels with too few real samples (by
+// default those without any; targetFraction below) (Chaurasia et al. 2013; ALGORITHMS.md,
+// "Depth synthesis").
 //
 // For each target superpixel: the candidateCount sample-bearing superpixels nearest in
 // Lab-histogram chi2; Dijkstra over the adjacency graph (edge weight = chi2 of the two
