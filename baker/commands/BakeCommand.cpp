@@ -118,6 +118,12 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--compactness", b.superpixels.ruler, "SLIC compactness (ruler)")->capture_default_str()->group(seg);
     app->add_option("--slic", o->slic, "SLIC variant: slic, slico, mslic")->capture_default_str()->group(seg);
     auto* depth = "Depth";
+    app->add_option("--min-sample-views", b.depthSamples.minViews,
+                    "Dense points seen by fewer views are weak samples: dropped from superpixels with better-seen samples, and from those without unless --min-weak-samples (0: keep every sample; 3 drops two-view points)")
+        ->capture_default_str()->group(depth);
+    app->add_option("--min-weak-samples", b.depthSamples.minWeakSamples,
+                    "A superpixel whose samples are all weak keeps them where it has this many (default: never; it gets synthesised depth)")
+        ->group(depth);
     app->add_option("--synth-fraction", b.synthesis.targetFraction,
                     "Superpixels with fewer real samples than this fraction of their pixels get synthetic depth (0: only those with none; the literature's 0.005 lets synthetic depth outvote a superpixel's few real samples)")
         ->capture_default_str()->group(depth);

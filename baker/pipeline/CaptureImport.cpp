@@ -334,7 +334,8 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
                 const InputView& view = capture.views[v->second];
                 auto projected = view.camera.project(point.position);
                 if (!projected || !view.camera.inImage(*projected)) continue;
-                pending[v->second].push_back(PointObservation{firstId + p, point.position, *projected});
+                pending[v->second].push_back(PointObservation{firstId + p, point.position, *projected,
+                                                             static_cast<uint32_t>(point.visibleIn.size())});
                 used = true;
                 if (++pendingCount >= kPendingObservations) TESSERA_CHECK(flushAll());
             }

@@ -13,7 +13,7 @@ namespace tessera::baker {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr size_t kObservationBytes = 8 + 5 * 8;  // id, world xyz, pixel xy
+constexpr size_t kObservationBytes = 8 + 5 * 8 + 4;  // id, world xyz, pixel xy, views
 constexpr size_t kPointBytes = 8 + 3 * 8;        // id, position xyz
 
 std::string tempFolder() {
@@ -101,6 +101,7 @@ Status ObservationStore::append(size_t record, std::span<const PointObservation>
         put(out, o.pointId);
         for (int i = 0; i < 3; ++i) put(out, o.world[i]);
         for (int i = 0; i < 2; ++i) put(out, o.pixel[i]);
+        put(out, o.views);
     }
     TESSERA_CHECK(writeAll(m_fd, bytes.data(), bytes.size(), m_end, "the point observations"));
     m_records[record].push_back({m_end, observations.size()});
@@ -127,6 +128,7 @@ Result<std::vector<PointObservation>> ObservationStore::read(size_t record) cons
             o.pointId = get<uint64_t>(in);
             for (int i = 0; i < 3; ++i) o.world[i] = get<double>(in);
             for (int i = 0; i < 2; ++i) o.pixel[i] = get<double>(in);
+            o.views = get<uint32_t>(in);
         }
     }
     return out;

@@ -103,6 +103,7 @@ Result<uint64_t> captureFingerprint(const Capture& capture) {
             put(bytes, o.pointId);
             for (int i = 0; i < 3; ++i) put(bytes, o.world[i]);
             for (int i = 0; i < 2; ++i) put(bytes, o.pixel[i]);
+            put(bytes, o.views);
         }
         put(hashes, hash64(std::string_view(bytes)));
     }

@@ -40,6 +40,10 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
     DepthSampleResult out;
     const int n = superpixels.count();
     out.samples.resize(n);
+    // Per superpixel, whether each sample is weak (fewer than minViews views), and how many
+    // of its samples are not.
+    std::vector<std::vector<bool>> weak(n);
+    std::vector<int> wellSeen(n, 0);
     const double maxError2 = options.maxReprojectionErrorPx * options.maxReprojectionErrorPx;
     for (const PointObservation& obs : observations) {
         if (!obs.world.allFinite() || !obs.pixel.allFinite()) {
@@ -68,7 +72,21 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
             return makeError("depth samples: label map has id {} at ({}, {}), outside 0..{}", id, x,
                              y, n - 1);
         out.samples[id].push_back(DepthSample{*projected, depth, obs.pointId, false});
+        const bool isWeak = obs.views != 0 && obs.views < options.minViews;
+        weak[id].push_back(isWeak);
+        wellSeen[id] += !isWeak;
         ++out.kept;
+    }
+    for (int id = 0; id < n; ++id) {
+        if (wellSeen[id] == out.count(id)) continue;
+        if (wellSeen[id] == 0 && out.count(id) >= options.minWeakSamples) continue;
+        std::vector<DepthSample>& samples = out.samples[id];
+        size_t k = 0;
+        for (size_t i = 0; i < samples.size(); ++i)
+            if (!weak[id][i]) samples[k++] = samples[i];
+        out.droppedWeak += static_cast<int>(samples.size() - k);
+        out.kept -= static_cast<int>(samples.size() - k);
+        samples.resize(k);
     }
     out.medianDepth.resize(n);
     for (int id = 0; id < n; ++id) out.medianDepth[id] = medianDepth(out.samples[id]);

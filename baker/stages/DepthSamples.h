@@ -24,6 +24,9 @@ struct PointObservation {
     std::uint64_t pointId = 0;
     Eigen::Vector3d world{0, 0, 0};
     Eigen::Vector2d pixel{0, 0};  // observed position (pixel-centre convention of ibr::Camera)
+    // Views that see the point: for a dense point, the views whose depth maps agreed on it
+    // (its .vis entry); 0 where unknown (an SfM track, verified by structure from motion).
+    std::uint32_t views = 0;
 };
 
 inline constexpr std::uint64_t kSyntheticPointId = std::numeric_limits<std::uint64_t>::max();
@@ -41,6 +44,16 @@ struct DepthSampleOptions {
     double maxReprojectionErrorPx = 2.0;
     // Points closer than this camera z are treated as behind the camera.
     double minDepth = 1e-9;
+    // A point seen by fewer views than this is a weak sample (0: none is): a dense point only
+    // two views agreed on. Two views that got a depth wrong the same way (repeated texture, a
+    // reflection) make torn fragments, as at herzjesu25's right wall, but a wide-baseline
+    // capture (lundstreet) has little else. Weak samples are dropped where a superpixel also
+    // has well-seen ones (SfM points, dense points three or more views agreed on).
+    // Off by default: measured per capture in docs/quality-decomposition.md.
+    std::uint32_t minViews = 0;
+    // A superpixel whose samples are all weak keeps them where it has at least this many
+    // (default: never, the superpixel gets synthesised depth instead; 1: always).
+    int minWeakSamples = std::numeric_limits<int>::max();
 };
 
 struct DepthSampleResult {
@@ -53,6 +66,7 @@ struct DepthSampleResult {
     int droppedBehind = 0;        // behind the camera, or non-finite
     int droppedOutside = 0;       // projection outside the image
     int droppedReprojection = 0;  // projection too far from the observation
+    int droppedWeak = 0;          // weak samples left out (see minViews)
     double seconds = 0;
 
     int count(int superpixel) const { return static_cast<int>(samples[superpixel].size()); }

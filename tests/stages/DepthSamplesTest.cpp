@@ -102,6 +102,64 @@ TEST(DepthSamples, DropsPointsBehindTheCameraAndOutsideTheImage) {
     EXPECT_EQ(r->kept, 1);
 }
 
+TEST(DepthSamples, TwoViewPointsGiveWayToBetterSeenOnesInTheirSuperpixel) {
+    const ibr::Camera cam = testCamera();
+    const SuperpixelResult sp = testSuperpixels();
+    auto seenBy = [](PointObservation o, std::uint32_t views) {
+        o.views = views;
+        return o;
+    };
+    // Superpixel A: two well-seen dense points and a two-view one at another depth.
+    // Superpixel B: only two-view points. Superpixel C: an SfM point (views unknown) and a
+    // two-view one. Each superpixel's points lie around its centroid.
+    const int a = sp.labels.at<int>(120, 250), b = sp.labels.at<int>(220, 20), c = sp.labels.at<int>(200, 120);
+    ASSERT_TRUE(a != b && b != c && a != c);
+    auto near = [&](int id, double dx) {
+        const Eigen::Vector2d p = sp.superpixels[id].centroid + Eigen::Vector2d(dx, dx);
+        EXPECT_EQ(sp.labels.at<int>(static_cast<int>(p.y()), static_cast<int>(p.x())), id);
+        return p;
+    };
+    const std::vector<PointObservation> obs = {
+        seenBy(pointAt(cam, 1, near(a, 0), 4.0), 3), seenBy(pointAt(cam, 2, near(a, 1), 4.1), 5),
+        seenBy(pointAt(cam, 3, near(a, -1), 9.0), 2), seenBy(pointAt(cam, 4, near(b, 0), 6.0), 2),
+        seenBy(pointAt(cam, 5, near(b, 1), 6.2), 2),  pointAt(cam, 6, near(c, 0), 3.0),
+        seenBy(pointAt(cam, 7, near(c, 1), 8.0), 2)};
+
+    DepthSampleOptions fallback;
+    fallback.minViews = 3;
+    fallback.minWeakSamples = 2;
+    auto r = computeDepthSamples(sp, cam, obs, fallback);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->droppedWeak, 2);
+    EXPECT_EQ(r->kept, 5);
+    ASSERT_EQ(r->count(a), 2);
+    EXPECT_EQ(r->samples[a][0].pointId, 1u);
+    EXPECT_EQ(r->samples[a][1].pointId, 2u);
+    EXPECT_NEAR(r->medianDepth[a], 4.05, 1e-9);
+    EXPECT_EQ(r->count(b), 2);  // all it has, and enough: kept
+    ASSERT_EQ(r->count(c), 1);
+    EXPECT_EQ(r->samples[c][0].pointId, 6u);
+
+    DepthSampleOptions strict;
+    strict.minViews = 3;  // and no fallback: B's two-view points are not its depth
+    auto s = computeDepthSamples(sp, cam, obs, strict);
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s->droppedWeak, 4);
+    EXPECT_EQ(s->count(a), 2);
+    EXPECT_EQ(s->count(b), 0);
+    EXPECT_TRUE(std::isnan(s->medianDepth[b]));
+    fallback.minWeakSamples = 3;  // B has 2
+    auto few = computeDepthSamples(sp, cam, obs, fallback);
+    ASSERT_TRUE(few.ok());
+    EXPECT_EQ(few->count(b), 0);
+
+    auto every = computeDepthSamples(sp, cam, obs);  // the default keeps every sample
+    ASSERT_TRUE(every.ok());
+    EXPECT_EQ(every->droppedWeak, 0);
+    EXPECT_EQ(every->kept, 7);
+    EXPECT_EQ(every->count(a), 3);
+}
+
 TEST(DepthSamples, RejectsLabelMapOfTheWrongSize) {
     ibr::Intrinsics k;
     k.width = 100;
