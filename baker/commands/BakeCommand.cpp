@@ -119,7 +119,10 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_option("--slic", o->slic, "SLIC variant: slic, slico, mslic")->capture_default_str()->group(seg);
     auto* depth = "Depth";
     app->add_option("--min-sample-views", b.depthSamples.minViews,
-                    "Dense points seen by fewer views are weak samples: dropped from superpixels with better-seen samples, and from those without unless --min-weak-samples (0: keep every sample; 3 drops two-view points)")
+                    "Dense points seen by fewer views are weak samples: dropped from superpixels with better-seen samples, and from those with no other unless --min-weak-samples (default: two-view points; 0: keep every sample)")
+        ->capture_default_str()->group(depth);
+    app->add_option("--min-well-seen-share", b.depthSamples.minWellSeenShare,
+                    "Weak samples are dropped only in views where at least this share of the dense samples is well seen (0: in every view)")
         ->capture_default_str()->group(depth);
     app->add_option("--min-weak-samples", b.depthSamples.minWeakSamples,
                     "A superpixel whose samples are all weak keeps them where it has this many (default: never; it gets synthesised depth)")

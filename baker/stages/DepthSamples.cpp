@@ -37,6 +37,8 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
         return makeError("depth samples: max reprojection error {} is negative",
                          options.maxReprojectionErrorPx);
 
+    if (!(options.minWellSeenShare >= 0 && options.minWellSeenShare <= 1))
+        return makeError("depth samples: min well-seen share {} is not in [0, 1]", options.minWellSeenShare);
     DepthSampleResult out;
     const int n = superpixels.count();
     out.samples.resize(n);
@@ -44,6 +46,7 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
     // of its samples are not.
     std::vector<std::vector<bool>> weak(n);
     std::vector<int> wellSeen(n, 0);
+    int64_t counted = 0, weakCount = 0;  // dense samples, and the weak ones among them
     const double maxError2 = options.maxReprojectionErrorPx * options.maxReprojectionErrorPx;
     for (const PointObservation& obs : observations) {
         if (!obs.world.allFinite() || !obs.pixel.allFinite()) {
@@ -73,11 +76,15 @@ Result<DepthSampleResult> computeDepthSamples(const SuperpixelResult& superpixel
                              y, n - 1);
         out.samples[id].push_back(DepthSample{*projected, depth, obs.pointId, false});
         const bool isWeak = obs.views != 0 && obs.views < options.minViews;
+        counted += obs.views != 0;
+        weakCount += isWeak;
         weak[id].push_back(isWeak);
         wellSeen[id] += !isWeak;
         ++out.kept;
     }
-    for (int id = 0; id < n; ++id) {
+    if (counted > 0) out.wellSeenShare = static_cast<double>(counted - weakCount) / counted;
+    const bool dropWeak = counted > 0 && out.wellSeenShare >= options.minWellSeenShare;
+    for (int id = 0; dropWeak && id < n; ++id) {
         if (wellSeen[id] == out.count(id)) continue;
         if (wellSeen[id] == 0 && out.count(id) >= options.minWeakSamples) continue;
         std::vector<DepthSample>& samples = out.samples[id];

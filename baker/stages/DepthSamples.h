@@ -44,16 +44,25 @@ struct DepthSampleOptions {
     double maxReprojectionErrorPx = 2.0;
     // Points closer than this camera z are treated as behind the camera.
     double minDepth = 1e-9;
-    // A point seen by fewer views than this is a weak sample (0: none is): a dense point only
-    // two views agreed on. Two views that got a depth wrong the same way (repeated texture, a
-    // reflection) make torn fragments, as at herzjesu25's right wall, but a wide-baseline
-    // capture (lundstreet) has little else. Weak samples are dropped where a superpixel also
-    // has well-seen ones (SfM points, dense points three or more views agreed on).
-    // Off by default: measured per capture in docs/quality-decomposition.md.
-    std::uint32_t minViews = 0;
+    // A point seen by fewer views than this is a weak sample (0: none is): by default a
+    // dense point only two views agreed on. Two views that got a depth wrong the same way
+    // (repeated texture, a reflection, a depth edge) make the torn fragments of herzjesu25's
+    // right wall. Weak samples are dropped where a superpixel also has well-seen ones (SfM
+    // points, dense points three or more views agreed on), and by default also where they
+    // are all it has: the superpixel is then a target of depth synthesis. Only in views
+    // where that is the exception: minWellSeenShare. Measured on every capture in
+    // docs/quality-decomposition.md ("Two-view dense points").
+    std::uint32_t minViews = 3;
     // A superpixel whose samples are all weak keeps them where it has at least this many
-    // (default: never, the superpixel gets synthesised depth instead; 1: always).
+    // (default: never; 1: always).
     int minWeakSamples = std::numeric_limits<int>::max();
+    // Weak samples are dropped only in a view whose dense samples are mostly well seen (at
+    // least this share of them): there a two-view depth is the exception, and suspect. Where
+    // few points are seen by three views (a wide baseline: lundstreet, 19 % of its dense
+    // samples; a view at the end of a capture), two-view depth is much of the geometry, and
+    // is kept. Dropping them in every view (0) gains more on herzjesu25 and castle30 and
+    // loses on sceaux, lundstreet and the densified synthetic street; 0.75 loses on none.
+    double minWellSeenShare = 0.75;
 };
 
 struct DepthSampleResult {
@@ -67,6 +76,9 @@ struct DepthSampleResult {
     int droppedOutside = 0;       // projection outside the image
     int droppedReprojection = 0;  // projection too far from the observation
     int droppedWeak = 0;          // weak samples left out (see minViews)
+    // Of the dense samples (those with a view count), the share that is well seen; NaN
+    // without any.
+    double wellSeenShare = std::numeric_limits<double>::quiet_NaN();
     double seconds = 0;
 
     int count(int superpixel) const { return static_cast<int>(samples[superpixel].size()); }

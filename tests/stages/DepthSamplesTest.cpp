@@ -128,6 +128,7 @@ TEST(DepthSamples, TwoViewPointsGiveWayToBetterSeenOnesInTheirSuperpixel) {
     DepthSampleOptions fallback;
     fallback.minViews = 3;
     fallback.minWeakSamples = 2;
+    fallback.minWellSeenShare = 0;  // this view's dense samples are mostly weak: see below
     auto r = computeDepthSamples(sp, cam, obs, fallback);
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->droppedWeak, 2);
@@ -140,8 +141,10 @@ TEST(DepthSamples, TwoViewPointsGiveWayToBetterSeenOnesInTheirSuperpixel) {
     ASSERT_EQ(r->count(c), 1);
     EXPECT_EQ(r->samples[c][0].pointId, 6u);
 
+    // Two-view points are weak, and by default not a superpixel's depth even where they are
+    // all it has (B).
     DepthSampleOptions strict;
-    strict.minViews = 3;  // and no fallback: B's two-view points are not its depth
+    strict.minWellSeenShare = 0;
     auto s = computeDepthSamples(sp, cam, obs, strict);
     ASSERT_TRUE(s.ok());
     EXPECT_EQ(s->droppedWeak, 4);
@@ -153,7 +156,29 @@ TEST(DepthSamples, TwoViewPointsGiveWayToBetterSeenOnesInTheirSuperpixel) {
     ASSERT_TRUE(few.ok());
     EXPECT_EQ(few->count(b), 0);
 
-    auto every = computeDepthSamples(sp, cam, obs);  // the default keeps every sample
+    // By default weak samples are dropped only in a view whose dense samples are mostly well
+    // seen: here 2 of 6 are (the SfM point does not count), so all stay.
+    auto mostlyWeak = computeDepthSamples(sp, cam, obs);
+    ASSERT_TRUE(mostlyWeak.ok());
+    EXPECT_NEAR(mostlyWeak->wellSeenShare, 2.0 / 6.0, 1e-12);
+    EXPECT_EQ(mostlyWeak->droppedWeak, 0);
+    EXPECT_EQ(mostlyWeak->kept, 7);
+    std::vector<PointObservation> moreSeen = obs;  // 16 more three-view points in A: 18 of 22
+    for (int k = 0; k < 16; ++k) moreSeen.push_back(seenBy(pointAt(cam, 20u + k, near(a, 0.04 * k), 4.0), 3));
+    auto mostlySeen = computeDepthSamples(sp, cam, moreSeen);
+    ASSERT_TRUE(mostlySeen.ok());
+    EXPECT_NEAR(mostlySeen->wellSeenShare, 18.0 / 22.0, 1e-12);
+    EXPECT_EQ(mostlySeen->droppedWeak, 4);
+    EXPECT_EQ(mostlySeen->count(a), 18);
+    EXPECT_EQ(mostlySeen->count(b), 0);
+
+    DepthSampleOptions bad;
+    bad.minWellSeenShare = 1.5;
+    EXPECT_FALSE(computeDepthSamples(sp, cam, obs, bad).ok());
+
+    DepthSampleOptions all;
+    all.minViews = 0;
+    auto every = computeDepthSamples(sp, cam, obs, all);
     ASSERT_TRUE(every.ok());
     EXPECT_EQ(every->droppedWeak, 0);
     EXPECT_EQ(every->kept, 7);
