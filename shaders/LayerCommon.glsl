@@ -3,7 +3,9 @@
 
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 layout(set = 1, binding = 0) uniform sampler2D viewImage;
-layout(set = 1, binding = 1, r32ui) uniform readonly uimage2D viewLabels;
+// Per source pixel: x its superpixel, y the superpixel whose seam fill fringe holds it
+// (engine/renderer SeamFill.h; 0xffffffff for none).
+layout(set = 1, binding = 1, rg32ui) uniform readonly uimage2D viewLabels;
 layout(push_constant) uniform Push { LayerPush push; };
 
 // Clip position of a point at novel pixel (u, v) * z and camera depth z (reversed depth:

@@ -51,7 +51,9 @@ struct FrameUniforms {
     // agreement factor in the opacity
     vec4 confidence;
     // x: 1 applies the blend's visibility test (ibr::blendVisibleSurfaceDepth), 0 not; y:
-    // ibr::kRefutableConfidence
+    // ibr::kRefutableConfidence; z: 1 draws the seam fill's fringes (RenderSettings::seamFill,
+    // LayerShade.glsl), 0 not; w: the factor on a fringe fragment's confidence
+    // (kSeamFillConfidence, engine/renderer SeamFill.h)
     vec4 visibility;
     LayerCamera layers[kMaxLayers];
 };
@@ -65,7 +67,7 @@ struct QuadRecord {
 
 // Per-draw constants of the layer passes.
 struct LayerPush {
-    uvec4 params;  // x: layer, y: first QuadRecord, z: label code (1 FPLAN, 2 PLAN, 3 SWARP)
+    uvec4 params;  // x: layer, y: first QuadRecord, z: label code (1 FPLAN, 2 PLAN, 3 SWARP, 4 MESH)
 };
 
 // The SWARP solve on the device (warp_solve.comp, engine/renderer/src/WarpGpuData.h): per

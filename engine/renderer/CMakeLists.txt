@@ -5,6 +5,7 @@ add_library(tessera_renderer STATIC
   src/RenderMode.cpp
   src/ViewData.cpp
   src/ViewDepthImage.cpp
+  src/SeamFill.cpp
   src/ViewLoader.cpp
   src/WarpSolve.cpp
   src/WarpGpuData.cpp

@@ -320,6 +320,47 @@ TEST_F(RendererTest, VisibilityTestLeavesOutWhatOtherViewsSeePast) {
     EXPECT_LT(differing, total / 4);
 }
 
+// The seam fill (RenderSettings::seamFill) draws each superpixel's fringe behind its layer's
+// own surfaces: it only adds fragments, so no pixel becomes a hole, and it must close some
+// (the cracks between a view's superpixels, and pixels of superpixels without depth next to
+// drawn ones); where both renders cover a pixel most stay as they were, and the quality
+// against the ground truth does not fall by more than 0.3 dB.
+TEST_F(RendererTest, SeamFillClosesCracksAndOpensNoHole) {
+    auto r = open();
+    ASSERT_TRUE(r);
+    renderer::RenderSettings on, off;
+    on.fillHoles = off.fillHoles = false;
+    off.seamFill = false;
+    ASSERT_TRUE(on.seamFill) << "the seam fill is on by default";
+    size_t closed = 0, changed = 0, both = 0;
+    for (const auto& test : r->testCameras()) {
+        auto a = r->renderToPixels(test.camera, on);
+        auto b = r->renderToPixels(test.camera, off);
+        ASSERT_TRUE(a.ok() && b.ok());
+        ASSERT_EQ(a->size(), b->size());
+        for (size_t i = 0; i < a->size(); i += 4) {
+            const bool holeOn = (*a)[i + 3] == 0, holeOff = (*b)[i + 3] == 0;
+            EXPECT_FALSE(holeOn && !holeOff) << test.name << " pixel " << i / 4 << " opened";
+            closed += holeOff && !holeOn;
+            if (holeOn || holeOff) continue;
+            ++both;
+            changed += (*a)[i] != (*b)[i] || (*a)[i + 1] != (*b)[i + 1] || (*a)[i + 2] != (*b)[i + 2];
+        }
+        renderer::RenderSettings filledOn, filledOff;
+        filledOff.seamFill = false;
+        auto fa = r->renderToPixels(test.camera, filledOn);
+        auto fb = r->renderToPixels(test.camera, filledOff);
+        ASSERT_TRUE(fa.ok() && fb.ok());
+        const Rgba gt = readPng(capture().dir / "gt" / "images" / test.name);
+        const double with = psnr(*fa, gt.pixels), without = psnr(*fb, gt.pixels);
+        std::printf("[ psnr ] %-12s seam fill %.2f dB, without %.2f dB\n", test.name.c_str(), with, without);
+        EXPECT_GT(with, without - 0.3) << test.name;
+    }
+    std::printf("[ seam fill ] %zu holes closed, %zu of %zu covered pixels changed\n", closed, changed, both);
+    EXPECT_GT(closed, 0u) << "the seam fill closed no hole";
+    EXPECT_LT(changed, both / 4);
+}
+
 // Non-blocking frames through a frame ring, as the viewer records them: validation clean.
 // The frame's views weighed by what they add to the image's coverage (ibr/ViewCoverage.h):
 // wide-angle cameras at the input views, two layers a frame, where the nearest views (the

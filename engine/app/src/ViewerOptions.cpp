@@ -62,6 +62,10 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Where the views disagree on a pixel's surface, do not leave out the fragments that two "
                  "other views see past (empty space by their depth; every mode, --eval and --bench "
                  "included)");
+    app.add_flag("--no-seam-fill", o.noSeamFill,
+                 "Leave the cracks that open between a view's neighbouring superpixels in the novel view: "
+                 "do not let each superpixel also draw its neighbours' pixels next to its outline (up to "
+                 "2 pixels) at its own surface (every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
                    "Input views drawn per frame, each into its own layer: near ones by distance and angle "
                    "(ibr::selectViews) that together cover the image (--coverage-weight); more layers cover "

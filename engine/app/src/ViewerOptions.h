@@ -48,8 +48,9 @@ struct ViewerOptions {
     bool noConfidenceFill = false;  // --no-confidence-fill (RenderSettings::confidenceFill off)
     bool noAgreementFill = false;   // --no-agreement-fill (RenderSettings::agreementFill off)
     bool noVisibilityTest = false;  // --no-visibility-test (RenderSettings::visibilityTest off)
+    bool noSeamFill = false;  // --no-seam-fill (RenderSettings::seamFill off)
     // The blend and solve settings every render of this run shares (--blend-views,
-    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-visibility-test,
+    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-visibility-test, --no-seam-fill,
     // --cpu-warp / --device-warp); mode, tint and fill are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
@@ -58,6 +59,7 @@ struct ViewerOptions {
         s.confidenceFill = !noConfidenceFill;
         s.agreementFill = !noAgreementFill;
         s.visibilityTest = !noVisibilityTest;
+        s.seamFill = !noSeamFill;
         s.warpSolve = warpSolve();
         return s;
     }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "SeamFill.h"
 #include "SelectiveRenderer.h"
 #include "WarpDispatch.h"
 #include "WarpSolve.h"
@@ -76,7 +77,8 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                settings.labelTint ? 1.0f : 0.0f};
     u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, confidenceFill(settings) ? 1.0f : 0.0f,
                     ibr::kOpacityFadePenalty, settings.agreementFill ? ibr::kAgreementMse : 0.0f};
-    u.visibility = {settings.visibilityTest ? 1.0f : 0.0f, ibr::kRefutableConfidence, 0.0f, 0.0f};
+    u.visibility = {settings.visibilityTest ? 1.0f : 0.0f, ibr::kRefutableConfidence,
+                    settings.seamFill ? 1.0f : 0.0f, float(kSeamFillConfidence)};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {

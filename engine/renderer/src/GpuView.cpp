@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "SeamFill.h"
 #include "WarpVertex.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
@@ -165,8 +166,15 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
     // on lavapipe an imageLoad costs a fraction of a texelFetch through a sampler (the planar
     // and warp passes took 12-15 % less at 1280x720). The colour keeps its linear sampler:
     // four imageLoads and a hand-written bilinear were no faster.
+    // Per pixel its superpixel and the one whose seam fill fringe holds it (SeamFill.h),
+    // interleaved: the layer fragment's mask test is one load.
+    std::vector<uint32_t> labels(view.labelIds.size() * 2, kNoSeamOwner);
+    for (size_t i = 0; i < view.labelIds.size(); ++i) {
+        labels[2 * i] = view.labelIds[i];
+        if (i < view.seamOwners.size()) labels[2 * i + 1] = view.seamOwners[i];
+    }
     TESSERA_TRY(gpu.labels, storageImage(device, staging, cmd, {view.width, view.height},
-                                         VK_FORMAT_R32_UINT, std::as_bytes(std::span(view.labelIds)),
+                                         VK_FORMAT_R32G32_UINT, std::as_bytes(std::span(labels)),
                                          name + " labels"));
     const ViewDepthImage& d = view.depthImage;
     TESSERA_TRY(gpu.depthImage, storageImage(device, staging, cmd, {d.width, d.height},

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "SeamFill.h"
 #include "tessera/ibr/BlendWeights.h"
 #include "tessera/renderer/Renderer.h"
 
@@ -68,7 +69,7 @@ Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint3
 }  // namespace
 
 uint64_t hostBytesOf(const ViewData& view) {
-    uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + view.labelIds.capacity() * sizeof(uint32_t) +
+    uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + (view.labelIds.capacity() + view.seamOwners.capacity()) * sizeof(uint32_t) +
                      (view.quads.capacity() + view.meshCells.capacity()) * sizeof(gpu::QuadRecord) +
                      view.draws.capacity() * sizeof(SuperpixelDraw) +
                      view.labels.capacity() + view.depthImage.nearest.capacity() * sizeof(float);
@@ -213,6 +214,15 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
     }
     data->depthImage = viewDepthImage(data->camera, data->width, data->height, data->labelIds,
                                       data->draws);
+    {
+        std::vector<float> depth(n, 0.0f);
+        for (size_t i = 0; i < n; ++i)
+            if (data->draws[i].hasDepth) {
+                const auto& c = data->draws[i].fplanQuad[0];
+                depth[i] = float(data->camera.depthOf(Eigen::Vector3d(c[0], c[1], c[2])));
+            }
+        data->seamOwners = seamFillOwners(data->labelIds, data->width, data->height, depth);
+    }
     rebuildBatches(*data, labels);
     return data;
 }

@@ -79,6 +79,7 @@ struct ViewData {
     uint32_t width = 0, height = 0;
     std::vector<uint8_t> rgba;        // width * height * 4
     std::vector<uint32_t> labelIds;   // width * height
+    std::vector<uint32_t> seamOwners;  // width * height: seamFillOwners (SeamFill.h)
     std::vector<gpu::QuadRecord> quads;
     std::array<ModeBatches, 5> modes;  // by RenderMode
     std::vector<gpu::QuadRecord> meshCells;  // every MESH grid's cells, 3D corners

@@ -196,6 +196,7 @@ uint32_t formatTexelSize(VkFormat format) {
         case VK_FORMAT_R16_UINT:
             return 2;
         case VK_FORMAT_R16G16B16A16_SFLOAT:
+        case VK_FORMAT_R32G32_UINT:
             return 8;
         case VK_FORMAT_R32G32B32A32_SFLOAT:
             return 16;

@@ -78,6 +78,13 @@ struct RenderSettings {
     // draw at its pixel in their own camera is farther) is empty space, however many layers
     // agree on it. Any package. tessera-view --no-visibility-test turns it off.
     bool visibilityTest = true;
+    // The seam fill: each superpixel also draws a fringe, the pixels of its neighbours next to
+    // its outline (up to 2 source pixels; engine/renderer SeamFill.h), at its own surface, so
+    // that the cracks that open between a view's neighbouring superpixels in the novel view
+    // are drawn from that view. A fringe goes to a neighbour no nearer than the pixel's owner,
+    // never fattening a foreground superpixel over its background, and weighs half in the
+    // blend. tessera-view --no-seam-fill turns it off.
+    bool seamFill = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
