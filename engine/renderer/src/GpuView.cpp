@@ -165,9 +165,9 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
     // The label map is a storage image: the mask test reads it for every layer fragment, and
     // on lavapipe an imageLoad costs a fraction of a texelFetch through a sampler (the planar
     // and warp passes took 12-15 % less at 1280x720). The colour keeps its linear sampler:
-    // four imageLoads and a hand-written bilinear were no faster.
-    // Per pixel its superpixel and the one whose seam fill fringe holds it (SeamFill.h),
-    // interleaved: the layer fragment's mask test is one load.
+    // four imageLoads and a hand-written bilinear were no faster. Per pixel it holds the
+    // superpixel and the one whose seam fill fringe holds the pixel (SeamFill.h), interleaved,
+    // so that the layer fragment's mask test stays one load.
     std::vector<uint32_t> labels(view.labelIds.size() * 2, kNoSeamOwner);
     for (size_t i = 0; i < view.labelIds.size(); ++i) {
         labels[2 * i] = view.labelIds[i];

@@ -69,7 +69,8 @@ Result<std::vector<uint8_t>> decodeImage(const format::ColourImage& image, uint3
 }  // namespace
 
 uint64_t hostBytesOf(const ViewData& view) {
-    uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() + (view.labelIds.capacity() + view.seamOwners.capacity()) * sizeof(uint32_t) +
+    uint64_t bytes = sizeof(ViewData) + view.rgba.capacity() +
+                     (view.labelIds.capacity() + view.seamOwners.capacity()) * sizeof(uint32_t) +
                      (view.quads.capacity() + view.meshCells.capacity()) * sizeof(gpu::QuadRecord) +
                      view.draws.capacity() * sizeof(SuperpixelDraw) +
                      view.labels.capacity() + view.depthImage.nearest.capacity() * sizeof(float);
@@ -215,6 +216,8 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
     data->depthImage = viewDepthImage(data->camera, data->width, data->height, data->labelIds,
                                       data->draws);
     {
+        // Each superpixel's depth in the view's camera: its FPLAN quad's, fronto-parallel, so
+        // any corner gives it.
         std::vector<float> depth(n, 0.0f);
         for (size_t i = 0; i < n; ++i)
             if (data->draws[i].hasDepth) {
