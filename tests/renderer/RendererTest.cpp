@@ -320,10 +320,10 @@ TEST_F(RendererTest, VisibilityTestLeavesOutWhatOtherViewsSeePast) {
     EXPECT_LT(differing, total / 4);
 }
 
-// The seam fill (RenderSettings::seamFill) draws each superpixel's fringe behind its layer's
-// own surfaces: it only adds fragments, so no pixel becomes a hole, and it must close some
-// (the cracks between a view's superpixels, and pixels of superpixels without depth next to
-// drawn ones); where both renders cover a pixel most stay as they were, and the quality
+// The seam fill (RenderSettings::seamFill) lets each superpixel also draw a fringe of its
+// neighbours' pixels at its own surface: it only adds fragments, so no pixel becomes a hole,
+// and it must close some (the cracks between a view's superpixels, and pixels of
+// superpixels without depth next to drawn ones); where both renders cover a pixel most stay as they were, and the quality
 // against the ground truth does not fall by more than 0.3 dB.
 TEST_F(RendererTest, SeamFillClosesCracksAndOpensNoHole) {
     auto r = open();
