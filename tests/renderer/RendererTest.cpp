@@ -323,8 +323,8 @@ TEST_F(RendererTest, VisibilityTestLeavesOutWhatOtherViewsSeePast) {
 // The seam fill (RenderSettings::seamFill) lets each superpixel also draw a fringe of its
 // neighbours' pixels at its own surface: it only adds fragments, so no pixel becomes a hole,
 // and it must close some (the cracks between a view's superpixels, and pixels of
-// superpixels without depth next to drawn ones); where both renders cover a pixel most stay as they were, and the quality
-// against the ground truth does not fall by more than 0.3 dB.
+// superpixels without depth next to drawn ones); where both renders cover a pixel most stay
+// as they were, and the quality against the ground truth does not fall by more than 0.3 dB.
 TEST_F(RendererTest, SeamFillClosesCracksAndOpensNoHole) {
     auto r = open();
     ASSERT_TRUE(r);
