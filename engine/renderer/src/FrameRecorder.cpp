@@ -25,10 +25,14 @@ gpu::vec4 vec(const Eigen::Vector3d& v) {
     return {float(v.x()), float(v.y()), float(v.z()), 0.0f};
 }
 
-// Relative: fragments within 30 % of the nearest one blend. Measured on the synthetic
+// Relative: fragments within 50 % of the surface's depth blend, two layers within it agree
+// on the surface, and a view sees past a fragment by more than it. Measured on the synthetic
 // capture (tests/renderer): 0.02 / 0.1 / 0.3 gave 20.5 / 21.3 / 22.0 dB (FPLAN, test views);
-// the approximate per-superpixel geometry needs the slack.
-constexpr float kDepthTolerance = 0.3f;
+// the approximate per-superpixel geometry needs the slack. On the shared captures and the
+// street 0.5 against 0.3 (docs/quality-decomposition.md, "The blend's depth tolerance"): no
+// capture loses, the street gains 0.13 dB sparse; 0.15 loses everywhere, 0.8 and more cost
+// castle30 what the street still gains.
+constexpr float kDepthTolerance = 0.5f;
 constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
 static_assert(gpu::kRefutingViews == ibr::kRefutingViews, "the blend's visibility test mirrors ibr");
 
