@@ -196,6 +196,7 @@ Command registerBakeCommand(CLI::App& root) {
             logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
                     report.points, o->out, report.packageBytes / 1e6);
         logInfo("stage times:\n{}", formatStageTimes(report));
+        logInfo("{}", formatSynthesisCounts(report));
         logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
         if (report.confusion)
             logInfo("labels by ground-truth class (synthetic capture):\n{}", report.confusion->format());

@@ -276,6 +276,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     if (groundTruth) report.confusion.emplace();
     report.labelCounts.resize(own.size());
     report.viewNames.resize(own.size());
+    report.synthesis.resize(own.size());
     // Views computed together (in parallel) before the steps that need them are decided.
     const size_t batchViews = std::max<size_t>(2, 2 * static_cast<size_t>(tbb::this_task_arena::max_concurrency()));
     double selectionSeconds = 0, packSeconds = 0;
@@ -329,6 +330,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
             if (!e.ok()) return e.error().withContext(fmt::format("{} (pack)", capture.views[v].name));
             report.labelCounts[slotOf[v]] = e->labelCounts;
             report.viewNames[slotOf[v]] = capture.views[v].name;
+            report.synthesis[slotOf[v]] = resident.state(v).synthesis;
             if (groundTruth) {
                 const ViewState& s = resident.state(v);
                 std::vector<bool> syntheticOnly;
@@ -376,6 +378,19 @@ std::string formatLabelTable(const std::vector<std::array<uint32_t, kLabelCount>
     std::vector<std::array<uint64_t, kLabelCount>> wide;
     for (const auto& c : counts) wide.push_back({c[0], c[1], c[2], c[3]});
     return formatLabelTable(computeLabelTable(wide));
+}
+
+std::string formatSynthesisCounts(const BakeReport& report) {
+    SynthesisCounts all;
+    for (const SynthesisCounts& c : report.synthesis) all += c;
+    const auto percent = [](uint64_t part, uint64_t whole) { return 100.0 * double(part) / double(std::max<uint64_t>(whole, 1)); };
+    return fmt::format(
+        "depth synthesis: {} of {} superpixels ({:.1f} %) have no real depth sample; {} got depth from "
+        "similar superpixels, {} the sky's, and {} none ({} with no similar superpixel within reach, {} "
+        "whose similar superpixels disagree): {:.1f} % of all are not drawn",
+        all.targets, all.superpixels, percent(all.targets, all.superpixels), all.synthesised, all.sky,
+        all.noSources + all.inconsistent, all.noSources, all.inconsistent,
+        percent(all.noSources + all.inconsistent, all.superpixels));
 }
 
 std::string formatStageTimes(const BakeReport& report) {

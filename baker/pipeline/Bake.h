@@ -61,6 +61,8 @@ struct BakeReport {
     // Per view: superpixels per label (FPLAN, PLAN, SWARP).
     std::vector<std::array<uint32_t, kLabelCount>> labelCounts;  // per view, per label
     std::vector<std::string> viewNames;
+    // Per view: what depth synthesis did with its superpixels.
+    std::vector<SynthesisCounts> synthesis;
     // Synthetic captures: labels against the ground-truth classes.
     std::optional<LabelConfusion> confusion;
 };
@@ -89,5 +91,8 @@ Result<BakeReport> bakeCapture(const std::filesystem::path& capturePath,
 // "FPLAN 36.6 ± 5.8 %"-style table of a report (the paper's Table 1) and stage times.
 std::string formatLabelTable(const std::vector<std::array<uint32_t, kLabelCount>>& counts);
 std::string formatStageTimes(const BakeReport& report);
+// One line over the baked views: how many superpixels had no real depth sample, and what
+// depth synthesis did with them (those left without depth are not drawn).
+std::string formatSynthesisCounts(const BakeReport& report);
 
 }  // namespace tessera::baker

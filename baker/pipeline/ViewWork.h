@@ -37,6 +37,7 @@ struct ViewState {
     ViewGeometry geometry;
     cv::Mat depthMap;   // surfaceDepthMap(): read when the view is a selection target
     std::vector<uint64_t> pointIds;  // the points it observes, sorted (SelectionInput::pointIds)
+    SynthesisCounts synthesis;       // what depth synthesis did with its superpixels (the report)
     uint64_t bytes = 0; // approximate memory held (approxBytes)
 };
 

@@ -183,4 +183,20 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
     return result;
 }
 
+SynthesisCounts& SynthesisCounts::operator+=(const SynthesisCounts& other) {
+    superpixels += other.superpixels;
+    targets += other.targets;
+    synthesised += other.synthesised;
+    sky += other.sky;
+    noSources += other.noSources;
+    inconsistent += other.inconsistent;
+    return *this;
+}
+
+SynthesisCounts synthesisCounts(const DepthSynthesisResult& result) {
+    const auto count = [](int n) { return static_cast<uint64_t>(std::max(n, 0)); };
+    return {result.status.size(), count(result.targets),   count(result.synthesised),
+            count(result.sky),    count(result.noSources), count(result.inconsistent)};
+}
+
 }  // namespace tessera::baker

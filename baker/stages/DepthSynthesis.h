@@ -25,6 +25,7 @@
 #include <tessera/core/Result.h>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace tessera::baker {
@@ -72,6 +73,15 @@ struct DepthSynthesisResult {
     int targets = 0, synthesised = 0, noSources = 0, inconsistent = 0, sky = 0;
     double seconds = 0;
 };
+
+// What synthesis did with a view's superpixels (or, summed, a bake's), for the bake's report:
+// the targets by outcome, which add up to `targets`.
+struct SynthesisCounts {
+    uint64_t superpixels = 0, targets = 0, synthesised = 0, sky = 0, noSources = 0, inconsistent = 0;
+    SynthesisCounts& operator+=(const SynthesisCounts& other);
+    bool operator==(const SynthesisCounts&) const = default;
+};
+SynthesisCounts synthesisCounts(const DepthSynthesisResult& result);
 
 // Errors: sample lists that do not match the superpixels; options out of range.
 Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& superpixels,

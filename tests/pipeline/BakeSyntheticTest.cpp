@@ -1,8 +1,10 @@
 // The bake on the synthetic street, judged against its ground truth (not its labels).
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <iostream>
 #include <vector>
 
 #include "PipelineTestUtil.h"
@@ -168,4 +170,27 @@ TEST(BakeSynthetic, ReportHasEveryStage) {
     const std::string table = formatLabelTable(b.report.labelCounts);
     EXPECT_NE(table.find("FPLAN"), std::string::npos);
     EXPECT_NE(table.find("±"), std::string::npos);
+}
+
+// The report says, per baked view, what depth synthesis did: every superpixel of the view
+// counted (those the labels count), the targets' outcomes adding up to the targets; on the
+// sparse synthetic capture some superpixels have no SfM point and get depth.
+TEST(BakeSynthetic, ReportCountsWhatDepthSynthesisDid) {
+    const Baked& b = bakedSynthetic();
+    ASSERT_EQ(b.report.synthesis.size(), b.report.labelCounts.size());
+    SynthesisCounts all;
+    for (size_t v = 0; v < b.report.synthesis.size(); ++v) {
+        const SynthesisCounts& c = b.report.synthesis[v];
+        uint64_t labelled = 0;
+        for (uint32_t n : b.report.labelCounts[v]) labelled += n;
+        EXPECT_EQ(c.superpixels, labelled) << b.report.viewNames[v];
+        EXPECT_LE(c.targets, c.superpixels) << b.report.viewNames[v];
+        EXPECT_EQ(c.synthesised + c.sky + c.noSources + c.inconsistent, c.targets) << b.report.viewNames[v];
+        all += c;
+    }
+    EXPECT_GT(all.targets, 0u);
+    EXPECT_GT(all.synthesised, 0u);
+    const std::string line = formatSynthesisCounts(b.report);
+    std::cout << line << "\n";
+    EXPECT_NE(line.find(fmt::format("{} of {} superpixels", all.targets, all.superpixels)), std::string::npos);
 }
