@@ -71,7 +71,7 @@ Result<ViewState> computeViewState(const InputView& view, const ViewWorkOptions&
     t0 = std::chrono::steady_clock::now();
     TESSERA_TRY(auto synthetic, synthesiseDepth(state.superpixels, samples, options.synthesis));
     times.synthesis += secondsSince(t0);
-    state.synthesis = synthesisCounts(synthetic);
+    state.synthesis = synthetic.counts;
     t0 = std::chrono::steady_clock::now();
     TESSERA_TRY(state.geometry,
                 buildGeometry(view.camera, state.superpixels, samples, synthetic, options.geometry));

@@ -156,7 +156,9 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
     result.synthetic.resize(n);
     result.status.assign(n, SynthesisStatus::NotTarget);
     result.sources.assign(n, {-1, -1, -1});
-    result.targets = static_cast<int>(targets.size());
+    SynthesisCounts& counts = result.counts;
+    counts.superpixels = static_cast<uint64_t>(n);
+    counts.targets = targets.size();
     for (size_t t = 0; t < targets.size(); ++t) {
         const int id = targets[t];
         result.status[id] = outcomes[t].status;
@@ -164,16 +166,16 @@ Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& sp,
         result.synthetic[id] = std::move(outcomes[t].synthetic);
         switch (outcomes[t].status) {
             case SynthesisStatus::Synthesised:
-                ++result.synthesised;
+                ++counts.synthesised;
                 break;
             case SynthesisStatus::NoSources:
-                ++result.noSources;
+                ++counts.noSources;
                 break;
             case SynthesisStatus::Inconsistent:
-                ++result.inconsistent;
+                ++counts.inconsistent;
                 break;
             case SynthesisStatus::Sky:
-                ++result.sky;
+                ++counts.sky;
                 break;
             case SynthesisStatus::NotTarget:
                 break;
@@ -191,12 +193,6 @@ SynthesisCounts& SynthesisCounts::operator+=(const SynthesisCounts& other) {
     noSources += other.noSources;
     inconsistent += other.inconsistent;
     return *this;
-}
-
-SynthesisCounts synthesisCounts(const DepthSynthesisResult& result) {
-    const auto count = [](int n) { return static_cast<uint64_t>(std::max(n, 0)); };
-    return {result.status.size(), count(result.targets),   count(result.synthesised),
-            count(result.sky),    count(result.noSources), count(result.inconsistent)};
 }
 
 }  // namespace tessera::baker

@@ -64,16 +64,6 @@ enum class SynthesisStatus : std::uint8_t {
     Sky,           // far depth given by the sky rule
 };
 
-struct DepthSynthesisResult {
-    // Per superpixel: the synthetic samples (flagged synthetic, pointId kSyntheticPointId).
-    std::vector<std::vector<DepthSample>> synthetic;
-    std::vector<SynthesisStatus> status;
-    // Per superpixel: the chosen sources (-1 where unused), in increasing path cost.
-    std::vector<std::array<int, 3>> sources;
-    int targets = 0, synthesised = 0, noSources = 0, inconsistent = 0, sky = 0;
-    double seconds = 0;
-};
-
 // What synthesis did with a view's superpixels (or, summed, a bake's), for the bake's report:
 // the targets by outcome, which add up to `targets`.
 struct SynthesisCounts {
@@ -81,7 +71,16 @@ struct SynthesisCounts {
     SynthesisCounts& operator+=(const SynthesisCounts& other);
     bool operator==(const SynthesisCounts&) const = default;
 };
-SynthesisCounts synthesisCounts(const DepthSynthesisResult& result);
+
+struct DepthSynthesisResult {
+    // Per superpixel: the synthetic samples (flagged synthetic, pointId kSyntheticPointId).
+    std::vector<std::vector<DepthSample>> synthetic;
+    std::vector<SynthesisStatus> status;
+    // Per superpixel: the chosen sources (-1 where unused), in increasing path cost.
+    std::vector<std::array<int, 3>> sources;
+    SynthesisCounts counts;  // `status` tallied
+    double seconds = 0;
+};
 
 // Errors: sample lists that do not match the superpixels; options out of range.
 Result<DepthSynthesisResult> synthesiseDepth(const SuperpixelResult& superpixels,

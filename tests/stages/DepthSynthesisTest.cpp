@@ -59,7 +59,7 @@ TEST(DepthSynthesis, CopiesDepthFromTheRegionOfTheSameAppearance) {
         sp, {red, blue}, [&](int id) { return sp.superpixels[id].centroid.x() < 160 ? 2.0 : 8.0; });
     auto r = synthesiseDepth(sp, samples);
     ASSERT_TRUE(r.ok()) << r.error().message;
-    EXPECT_EQ(r->targets, 2);
+    EXPECT_EQ(r->counts.targets, 2u);
     for (auto [id, depth] : {std::pair{red, 2.0}, std::pair{blue, 8.0}}) {
         ASSERT_EQ(r->status[id], SynthesisStatus::Synthesised);
         const auto& syn = r->synthetic[id];
@@ -100,7 +100,7 @@ TEST(DepthSynthesis, LeavesATargetWithDisagreeingSourcesWithoutDepth) {
     EXPECT_EQ(second->sources[target], first->sources[target]);
     EXPECT_EQ(second->status[target], SynthesisStatus::Inconsistent);
     EXPECT_TRUE(second->synthetic[target].empty());
-    EXPECT_EQ(second->inconsistent, 1);
+    EXPECT_EQ(second->counts.inconsistent, 1u);
 
     DepthSynthesisOptions tolerant;
     tolerant.maxInverseDepthRatio = 6.0;  // 1/4 vs 1/20: ratio 5
@@ -122,7 +122,7 @@ TEST(DepthSynthesis, SameOutputWithOneThreadOrMany) {
     tbb::task_arena single(1);
     auto one = single.execute([&] { return synthesiseDepth(sp, samples); });
     ASSERT_TRUE(one.ok());
-    EXPECT_GT(many->targets, sp.count() / 2);
+    EXPECT_GT(many->counts.targets, static_cast<uint64_t>(sp.count() / 2));
     EXPECT_EQ(many->status, one->status);
     EXPECT_EQ(many->sources, one->sources);
     for (int id = 0; id < sp.count(); ++id) {
@@ -167,8 +167,8 @@ TEST(DepthSynthesis, AViewWithoutPointsGetsNoDepth) {
     for (auto& m : empty.medianDepth) m = medianDepth({});
     auto r = synthesiseDepth(sp, empty);
     ASSERT_TRUE(r.ok());
-    EXPECT_EQ(r->targets, sp.count());
-    EXPECT_EQ(r->noSources, sp.count());
+    EXPECT_EQ(r->counts.targets, static_cast<uint64_t>(sp.count()));
+    EXPECT_EQ(r->counts.noSources, static_cast<uint64_t>(sp.count()));
     for (const auto& list : r->synthetic) EXPECT_TRUE(list.empty());
 }
 

@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cinttypes>
 #include <cstdio>
 #include <ctime>
 #include <random>
@@ -52,9 +53,10 @@ int main(int argc, char** argv) {
                 sp->count(), samples->kept);
     std::printf(
         "superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s "
-        "(%d targets: %d synthesised, %d no sources, %d inconsistent, %d sky)\n",
-        sp->seconds, samples->seconds, syn->seconds, syn->targets, syn->synthesised, syn->noSources,
-        syn->inconsistent, syn->sky);
+        "(%" PRIu64 " targets: %" PRIu64 " synthesised, %" PRIu64 " no sources, %" PRIu64
+        " inconsistent, %" PRIu64 " sky)\n",
+        sp->seconds, samples->seconds, syn->seconds, syn->counts.targets, syn->counts.synthesised,
+        syn->counts.noSources, syn->counts.inconsistent, syn->counts.sky);
     auto cpu = [](std::clock_t a, std::clock_t b) { return double(b - a) / CLOCKS_PER_SEC; };
     std::printf(
         "CPU time: superpixels %.3f s, depth samples %.4f s, depth synthesis %.3f s, "
