@@ -224,8 +224,13 @@ vec4 blendPixel(ivec2 p) {
         confA = floor(alphaA * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
         confB = floor(alphaB * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
     }
-    vec4 wA = thresh > 0.0 ? chosenA * confA * max(vec4(0.0), 1.0 - penValidA / thresh) : vec4(0.0);
-    vec4 wB = thresh > 0.0 ? chosenB * confB * max(vec4(0.0), 1.0 - penValidB / thresh) : vec4(0.0);
+    // ibr::epipoleFactor: near its own camera a view's weight grows as 1 / P, so that at an
+    // input camera the blend is that view's photo.
+    float eps = frame.epipole.x;
+    vec4 nearA = 1.0 + eps / max(penValidA, vec4(1e-6));
+    vec4 nearB = 1.0 + eps / max(penValidB, vec4(1e-6));
+    vec4 wA = thresh > 0.0 ? chosenA * confA * max(vec4(0.0), 1.0 - penValidA / thresh) * nearA : vec4(0.0);
+    vec4 wB = thresh > 0.0 ? chosenB * confB * max(vec4(0.0), 1.0 - penValidB / thresh) * nearB : vec4(0.0);
     float sum = sum4(wA) + sum4(wB);
     if (!(sum > 0.0)) {
         wA = chosenA * vec4(equal(penA, vec4(best)));

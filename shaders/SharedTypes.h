@@ -55,6 +55,8 @@ struct FrameUniforms {
     // LayerShade.glsl), 0 not; w: the factor on a fringe fragment's confidence
     // (kSeamFillConfidence, engine/renderer SeamFill.h)
     vec4 visibility;
+    // x: ibr::kEpipolePenalty (the blend weights' near-camera factor, ibr::epipoleFactor)
+    vec4 epipole;
     LayerCamera layers[kMaxLayers];
 };
 

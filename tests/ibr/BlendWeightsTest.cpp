@@ -55,6 +55,37 @@ TEST(BlendWeights, TiesAndDegenerateCounts) {
     EXPECT_EQ(blendWeights(zero, 0, 4, weights), 0);
 }
 
+// Buehler et al.'s epipole consistency: at an input camera (penalty 0) the blend is that
+// view alone, near it the view dominates, and a few times kEpipolePenalty away the weights
+// are the plain 1 - P / P_thresh ones.
+TEST(BlendWeights, AtItsOwnCameraAViewIsTheBlend) {
+    float weights[3];
+    const float atCamera[3] = {0.0f, 0.02f, 0.2f};
+    blendWeights(atCamera, 3, 2, weights);
+    EXPECT_GT(weights[0], 0.999f);
+    EXPECT_NEAR(weights[0] + weights[1], 1.0f, 1e-6f);
+    // Even a view whose superpixel explained the other photos badly: any depth gives a
+    // view's own photo back at its camera.
+    const float confidence[3] = {0.05f, 1.0f, 1.0f};
+    blendWeights(atCamera, 3, 2, weights, confidence);
+    EXPECT_GT(weights[0], 0.99f);
+
+    // Near the camera (P = kEpipolePenalty) the factor is 2, so the view outweighs a
+    // farther one it would only match without it.
+    const float nearCamera[3] = {kEpipolePenalty, 0.02f, 0.2f};
+    blendWeights(nearCamera, 3, 2, weights);
+    const float plain0 = 1.0f - kEpipolePenalty / 0.2f, plain1 = 1.0f - 0.02f / 0.2f;
+    const float e0 = plain0 * 2.0f, e1 = plain1 * (1.0f + kEpipolePenalty / 0.02f);
+    EXPECT_NEAR(weights[0], e0 / (e0 + e1), 1e-6f);
+
+    // Far from every camera the factor moves the weights by little (under 3 % here).
+    const float far[3] = {0.2f, 0.3f, 0.6f};
+    blendWeights(far, 3, 2, weights);
+    const float f0 = 1.0f - 0.2f / 0.6f, f1 = 1.0f - 0.3f / 0.6f;
+    EXPECT_NEAR(weights[0], f0 / (f0 + f1), 0.03f * f0 / (f0 + f1));
+    EXPECT_FLOAT_EQ(epipoleFactor(0.0f), 1.0f + kEpipolePenalty / 1e-6f);  // finite
+}
+
 TEST(BlendWeights, ConfidenceFromPhotoError) {
     EXPECT_FLOAT_EQ(blendConfidence(0.0f), 1.0f);
     EXPECT_FLOAT_EQ(blendConfidence(-1.0f), 1.0f);  // not evaluated: nothing says it is wrong
@@ -78,8 +109,11 @@ TEST(BlendWeights, ConfidenceShiftsWeightWithinTheChosenViews) {
     EXPECT_LT(weighted[0], weighted[1]);
     EXPECT_NEAR(weighted[0] + weighted[1], 1.0f, 1e-6f);
     EXPECT_EQ(weighted[2], 0.0f);  // the choice is by penalty alone
-    // w = (1 - p / p3) * c, normalised: 0.75 * 0.05 against 0.5.
-    EXPECT_NEAR(weighted[0], 0.0375f / 0.5375f, 1e-6f);
+    // w = (1 - p / p3) * c * epipoleFactor(p), normalised: 0.75 * 0.05 * 1.05 against
+    // 0.5 * 1.025.
+    const float w0 = 0.75f * 0.05f * (1.0f + kEpipolePenalty / 0.1f);
+    const float w1 = 0.5f * (1.0f + kEpipolePenalty / 0.2f);
+    EXPECT_NEAR(weighted[0], w0 / (w0 + w1), 1e-6f);
     // Equal confidence is the plain blend.
     const float same[3] = {0.4f, 0.4f, 0.4f};
     blendWeights(penalties, 3, 2, weighted, same);

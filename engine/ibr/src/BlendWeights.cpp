@@ -30,6 +30,11 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
     return angle + resolutionWeight * resolution;
 }
 
+float epipoleFactor(float penalty) {
+    // The floor keeps the factor finite at a view's own camera (P = 0): 5001 there.
+    return 1.0f + kEpipolePenalty / std::max(penalty, 1e-6f);
+}
+
 int blendWeights(const float* penalties, int count, int k, float* weights, const float* confidence) {
     count = std::clamp(count, 0, kMaxBlendViews);
     if (count == 0) return 0;
@@ -49,7 +54,9 @@ int blendWeights(const float* penalties, int count, int k, float* weights, const
     for (int i = 0; i < count; ++i) weights[i] = 0.0f;
     for (int r = 0; r < k; ++r) {
         const int i = order[std::size_t(r)];
-        float w = thresh > 0.0f ? std::max(0.0f, 1.0f - penalties[i] / thresh) : 0.0f;
+        float w = thresh > 0.0f ? std::max(0.0f, 1.0f - penalties[i] / thresh) *
+                                      epipoleFactor(penalties[i])
+                                : 0.0f;
         if (confidence) w *= confidence[i];
         weights[i] = w;
         sum += w;

@@ -25,10 +25,17 @@ struct Vec3f {
 float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& novelCentre,
                    float resolutionWeight = 0.1f);
 
+// Near its own camera a view's weight grows as Buehler et al.'s 1 / P does, so that at an
+// input camera the blend gives that view's photo back (their "epipole consistency"):
+// blendWeights multiplies by 1 + kEpipolePenalty / P. Beyond a few times this penalty (about
+// 0.3 degrees) the factor is within a few per cent of 1, and the blend is the plain one.
+inline constexpr float kEpipolePenalty = 0.005f;
+float epipoleFactor(float penalty);
+
 // k-nearest weights from penalties (count <= kMaxBlendViews): the k best views (ties to the
-// lower index) get w = 1 - P / P_thresh, with P_thresh the (k+1)-th smallest penalty, or the
-// largest plus 1e-3 when there are at most k views; the others get 0; weights are
-// normalised to sum to 1. When all chosen weights vanish (equal penalties) the views tied
+// lower index) get w = (1 - P / P_thresh) (1 + kEpipolePenalty / max(P, 1e-6)), with P_thresh
+// the (k+1)-th smallest penalty, or the largest plus 1e-3 when there are at most k views;
+// the others get 0; weights are normalised to sum to 1. When all chosen weights vanish (equal penalties) the views tied
 // with the best share equally. count == 0 writes nothing. Returns the number of non-zero
 // weights. `confidence`, when given (count values in (0, 1]), scales each chosen view's
 // weight before the normalisation (blendConfidence): of the k chosen, the views whose
