@@ -56,8 +56,8 @@ TEST(BlendWeights, TiesAndDegenerateCounts) {
 }
 
 // Buehler et al.'s epipole consistency: at an input camera (penalty 0) the blend is that
-// view alone, near it the view dominates, and a few times kEpipolePenalty away the weights
-// are the plain 1 - P / P_thresh ones.
+// view alone, near it the view dominates, and far beyond kEpipolePenalty the weights are
+// the plain 1 - P / P_thresh ones.
 TEST(BlendWeights, AtItsOwnCameraAViewIsTheBlend) {
     float weights[3];
     const float atCamera[3] = {0.0f, 0.02f, 0.2f};
@@ -78,10 +78,11 @@ TEST(BlendWeights, AtItsOwnCameraAViewIsTheBlend) {
     const float e0 = plain0 * 2.0f, e1 = plain1 * (1.0f + kEpipolePenalty / 0.02f);
     EXPECT_NEAR(weights[0], e0 / (e0 + e1), 1e-6f);
 
-    // Far from every camera the factor moves the weights by little (under 3 % here).
-    const float far[3] = {0.2f, 0.3f, 0.6f};
+    // Far from every camera (20 kEpipolePenalty and more) the factor moves the weights by
+    // little (under 3 % here).
+    const float far[3] = {20 * kEpipolePenalty, 30 * kEpipolePenalty, 60 * kEpipolePenalty};
     blendWeights(far, 3, 2, weights);
-    const float f0 = 1.0f - 0.2f / 0.6f, f1 = 1.0f - 0.3f / 0.6f;
+    const float f0 = 1.0f - 20.0f / 60.0f, f1 = 1.0f - 30.0f / 60.0f;
     EXPECT_NEAR(weights[0], f0 / (f0 + f1), 0.03f * f0 / (f0 + f1));
     EXPECT_FLOAT_EQ(epipoleFactor(0.0f), 1.0f + kEpipolePenalty / 1e-6f);  // finite
 }

@@ -110,10 +110,10 @@ TEST_F(RendererTest, ModesAgainstGroundTruth) {
         std::printf("[ psnr ] %-9s at input %.2f dB, test mean %.2f dB\n",
                     renderer::modeName(mode), atInput, meanTest[size_t(mode)]);
         // The blend weights' epipole factor (ibr::epipoleFactor) makes the view at its own
-        // camera the blend wherever its surface is the one drawn: measured 29.7 (fplan) to
-        // 30.8 dB (selective), against 23.2-23.7 dB without it (the one-view bound is 36 dB,
+        // camera the blend wherever its surface is the one drawn: measured 30.5 (fplan) to
+        // 31.7 dB (selective), against 23.2-23.7 dB without it (the one-view bound is 36 dB,
         // SingleViewReproducesInput); the threshold is 1.5 dB under.
-        EXPECT_GT(atInput, 28.2) << renderer::modeName(mode);
+        EXPECT_GT(atInput, 29.0) << renderer::modeName(mode);
     }
     const double best = *std::max_element(meanTest.begin() + 1, meanTest.end());
     std::printf("[ psnr ] selective %.2f dB, best single mode %.2f dB (criterion: >= best - 0.3)\n",

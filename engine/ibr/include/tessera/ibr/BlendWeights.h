@@ -27,9 +27,13 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 
 // Near its own camera a view's weight grows as Buehler et al.'s 1 / P does, so that at an
 // input camera the blend gives that view's photo back (their "epipole consistency"):
-// blendWeights multiplies by 1 + kEpipolePenalty / P. Beyond a few times this penalty (about
-// 0.3 degrees) the factor is within a few per cent of 1, and the blend is the plain one.
-inline constexpr float kEpipolePenalty = 0.005f;
+// blendWeights multiplies by 1 + kEpipolePenalty / P. The factor is 2 at this penalty (about
+// 3 degrees) and tends to 1 beyond it, where the blend is the plain 1 - P / P_thresh one.
+// Measured (README "At an input camera, its photo"): 0.005 to 0.15 leave the real captures'
+// held-out views within 0.02 dB; the synthetic street, whose held-out cameras lie near its
+// input path, gains 0.07 dB at 0.005, 0.20 at 0.05 and 0.24 at 0.15, where herzjesu25
+// starts to lose (-0.02).
+inline constexpr float kEpipolePenalty = 0.05f;
 float epipoleFactor(float penalty);
 
 // k-nearest weights from penalties (count <= kMaxBlendViews): the k best views (ties to the
