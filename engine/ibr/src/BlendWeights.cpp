@@ -31,7 +31,7 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 }
 
 float epipoleFactor(float penalty) {
-    // The floor keeps the factor finite at a view's own camera (P = 0): 5001 there.
+    // The floor keeps the factor finite at a view's own camera (P = 0): 50001 there.
     return 1.0f + kEpipolePenalty / std::max(penalty, 1e-6f);
 }
 

@@ -34,15 +34,15 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 // input path, gains 0.07 dB at 0.005, 0.20 at 0.05 and 0.24 at 0.15, where herzjesu25
 // starts to lose (-0.02).
 inline constexpr float kEpipolePenalty = 0.05f;
-float epipoleFactor(float penalty);
+float epipoleFactor(float penalty);  // 1 + kEpipolePenalty / max(P, 1e-6)
 
 // k-nearest weights from penalties (count <= kMaxBlendViews): the k best views (ties to the
-// lower index) get w = (1 - P / P_thresh) (1 + kEpipolePenalty / max(P, 1e-6)), with P_thresh
-// the (k+1)-th smallest penalty, or the largest plus 1e-3 when there are at most k views;
-// the others get 0; weights are normalised to sum to 1. When all chosen weights vanish (equal penalties) the views tied
-// with the best share equally. count == 0 writes nothing. Returns the number of non-zero
-// weights. `confidence`, when given (count values in (0, 1]), scales each chosen view's
-// weight before the normalisation (blendConfidence): of the k chosen, the views whose
+// lower index) get w = (1 - P / P_thresh) epipoleFactor(P), with P_thresh the (k+1)-th
+// smallest penalty, or the largest plus 1e-3 when there are at most k views; the others get
+// 0; weights are normalised to sum to 1. When all chosen weights vanish (equal penalties)
+// the views tied with the best share equally. count == 0 writes nothing. Returns the number
+// of non-zero weights. `confidence`, when given (count values in (0, 1]), scales each chosen
+// view's weight before the normalisation (blendConfidence): of the k chosen, the views whose
 // superpixel explains the other photos better weigh more; the choice itself is by penalty.
 int blendWeights(const float* penalties, int count, int k, float* weights,
                  const float* confidence = nullptr);
