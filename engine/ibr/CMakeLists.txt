@@ -11,6 +11,7 @@ add_library(tessera_ibr
   src/DepthMesh.cpp
   src/ViewSelection.cpp
   src/ViewIndex.cpp
+  src/LayerCount.cpp
   src/ViewCoverage.cpp
   src/BlendWeights.cpp
   src/CameraPath.cpp

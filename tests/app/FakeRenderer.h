@@ -17,6 +17,7 @@ public:
 
     const std::vector<renderer::ViewInfo>& views() const override { return m_views; }
     const std::vector<renderer::TestCamera>& testCameras() const override { return m_tests; }
+    int viewsPerFrame() const override { return 4; }
     std::vector<std::string> failedViews() const override { return {"view_x: fake decode failure"}; }
     void prefetch(const ibr::Camera&) override {}
     Status waitForViews(const ibr::Camera&) override { return {}; }

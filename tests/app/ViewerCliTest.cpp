@@ -107,7 +107,7 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
     const RunResult bothWarps = run({fixturePackage().string(), "--cpu-warp", "--device-warp"});
     EXPECT_EQ(bothWarps.exitCode, 1) << bothWarps.output;
     EXPECT_NE(bothWarps.output.find("either --cpu-warp or --device-warp"), std::string::npos) << bothWarps.output;
-    const RunResult moreThanDrawn = run({fixturePackage().string(), "--blend-views", "5"});
+    const RunResult moreThanDrawn = run({fixturePackage().string(), "--blend-views", "5", "--layers", "4"});
     EXPECT_EQ(moreThanDrawn.exitCode, 1) << moreThanDrawn.output;
     EXPECT_NE(moreThanDrawn.output.find("more than the 4 layers drawn"), std::string::npos) << moreThanDrawn.output;
     const RunResult mode = run({fixturePackage().string(), "--mode", "photo"});

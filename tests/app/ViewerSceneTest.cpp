@@ -171,10 +171,47 @@ TEST_F(ViewerScene, BenchRunsEveryModeCleanly) {
     for (const char* key : {"median_ms", "p90_ms", "speedup_vs_swarp", "device", "size", "frames"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["frames"], 4);
+    EXPECT_EQ(j["layers"], 4);  // the street's cameras look the same way: --layers auto gives 4
     EXPECT_EQ(j["size"], nlohmann::json({160, 112}));
     for (const char* mode : kModes) EXPECT_TRUE(j["median_ms"][mode].is_number()) << mode;
     EXPECT_TRUE(j["speedup_vs_swarp"].is_number());
     EXPECT_GT(readPng(m_dir / "bench.png").width, 0);
+}
+
+// --layers auto: 4 layers where the capture's cameras look the same way (the street), 8 where
+// they turn (the same street, each camera turned at random by up to 30 degrees: synth points
+// every camera of a path the same way, so a turning capture is made with its jitter).
+TEST_F(ViewerScene, LayersAutoFollowsHowTheCamerasTurn) {
+    const RunResult street = view({"--headless", "--out", (m_dir / "street").string(), "--camera-of", scene().heldOut});
+    expectClean(street);
+    EXPECT_NE(street.output.find("4 layers a frame"), std::string::npos) << street.output;
+    const RunResult chosen = view({"--headless", "--out", (m_dir / "chosen").string(), "--camera-of",
+                                   scene().heldOut, "--layers", "3"});
+    expectClean(chosen);
+    EXPECT_EQ(chosen.output.find("layers a frame"), std::string::npos) << chosen.output;
+
+    std::ifstream in(fs::path(TESSERA_SOURCE_DIR) / "assets/scenes/street.json");
+    nlohmann::json recipe = nlohmann::json::parse(in);
+    recipe["camera"]["jitterRotationDegrees"] = 15.0;  // clamped at 2 sigma
+    const fs::path recipePath = m_dir / "turned.json";
+    std::ofstream(recipePath) << recipe.dump();
+    synth::SynthOptions options;
+    options.out = m_dir / "turned";
+    options.scene = recipePath.string();
+    options.views = 6;
+    options.testViews = 1;
+    options.width = 96;
+    options.height = 64;
+    options.samples = 1;
+    ASSERT_TRUE(synth::runSynth(options));
+    const fs::path package = m_dir / "turned.tpk";
+    ASSERT_TRUE(baker::bakeCapture(options.out, package, {}));
+    const RunResult turned = runCommand(commandLine(fs::path(TESSERA_BIN_DIR) / "tessera-view",
+                                                 {package.string(), "--bench", "--frames", "3", "--size", "64x48",
+                                                  "--json", (m_dir / "turned-bench.json").string()}));
+    ASSERT_EQ(turned.exitCode, 0) << turned.output;
+    EXPECT_NE(turned.output.find("8 layers a frame"), std::string::npos) << turned.output;
+    EXPECT_EQ(readJson(m_dir / "turned-bench.json")["layers"], 8);
 }
 
 // --eval on the synthetic capture's held-out camera: the JSON's keys and sane values, the

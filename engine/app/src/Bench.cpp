@@ -146,6 +146,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     results.width = size.first;
     results.height = size.second;
     results.frames = count;
+    results.layers = renderer->viewsPerFrame();
     logInfo("{}: {} frames per mode at {}x{} on {}, modes interleaved", o.package, count,
             size.first, size.second, results.device);
 

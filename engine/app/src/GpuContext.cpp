@@ -2,6 +2,9 @@
 
 #include "ViewerOptions.h"
 #include "tessera/core/Log.h"
+#include "tessera/ibr/LayerCount.h"
+
+#include <numbers>
 
 namespace tessera::app {
 
@@ -38,6 +41,20 @@ Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
     return device;
 }
 
+void reportLayerCount(const ViewerOptions& o, const renderer::Renderer& renderer) {
+    if (o.layers > 0) return;
+    if (o.blendViews > renderer.viewsPerFrame())
+        logInfo("--blend-views {}: this capture's frames draw {} layers, so all of them are blended", o.blendViews,
+                renderer.viewsPerFrame());
+    std::vector<ibr::ViewPose> poses;
+    for (const renderer::ViewInfo& v : renderer.views()) poses.push_back(ibr::ViewPose::of(v.camera));
+    const double turn = ibr::ViewIndex(poses).medianNeighbourTurn(4) * 180.0 / std::numbers::pi;
+    logInfo("{} layers a frame: neighbouring cameras turn {:.1f} degrees ({} than {:g}: --layers auto; "
+            "--layers N to choose)",
+            renderer.viewsPerFrame(), turn, turn > ibr::kTurningCaptureDegrees ? "more" : "less",
+            ibr::kTurningCaptureDegrees);
+}
+
 Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFactory& factory) {
     GpuContextOptions options;
     options.deviceIndex = o.device;
@@ -52,6 +69,7 @@ Result<HeadlessGpu> HeadlessGpu::open(const ViewerOptions& o, const RendererFact
     rendererOptions.coverageWeight = o.coverageWeight;
     rendererOptions.warpSolve = o.warpSolve();
     TESSERA_TRY(gpu.renderer, factory(*gpu.device, o.package, rendererOptions));
+    reportLayerCount(o, *gpu.renderer);
     return gpu;
 }
 

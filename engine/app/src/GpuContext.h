@@ -37,6 +37,10 @@ Result<std::unique_ptr<vk::Device>> createDevice(const vk::Instance& instance,
 
 struct ViewerOptions;
 
+// Says how many layers each frame draws when --layers was left at auto, and why (the turn
+// between the capture's neighbouring cameras): a frame costs about that many passes.
+void reportLayerCount(const ViewerOptions& o, const renderer::Renderer& renderer);
+
 // The instance, device and renderer of a run without a window (frames, eval, bench), opened
 // from the viewer's options and closed in order.
 struct HeadlessGpu {

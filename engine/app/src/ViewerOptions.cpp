@@ -67,11 +67,14 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "do not let each superpixel also draw its neighbours' pixels next to its outline (up to "
                  "2 pixels) at its own surface (every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
-                   "Input views drawn per frame, each into its own layer: near ones by distance and angle "
-                   "(ibr::selectViews) that together cover the image (--coverage-weight); more layers cover "
-                   "more and blend more views, at a frame cost about proportional")
-        ->check(CLI::Range(1, 8))
-        ->capture_default_str();
+                   "Input views drawn per frame (1 to 8), each into its own layer: near ones by distance and "
+                   "angle (ibr::selectViews) that together cover the image (--coverage-weight); more layers "
+                   "cover more and blend more views, at a frame cost about proportional. auto: 4 where the "
+                   "capture's cameras look the same way (a street), 8 where they turn around the scene (over "
+                   "6 degrees between neighbouring views)")
+        ->transform(CLI::Transformer(std::map<std::string, std::string>{{"auto", "0"}}))
+        ->check(CLI::Range(0, 8))
+        ->default_str("auto");
 
     const char* headless = "Headless";
     app.add_flag("--headless", o.headless, "Render without a window: numbered PNG frames into --out")->group(headless);
@@ -152,7 +155,7 @@ Status validateOptions(const ViewerOptions& o) {
     if (!o.plot.empty() && !o.bench) return makeError("--plot FILE goes with --bench");
     if (o.renderScale != 1.0 && !o.eval) return makeError("--render-scale goes with --eval");
     if (o.cpuWarp && o.deviceWarp) return makeError("use either --cpu-warp or --device-warp, not both");
-    if (o.blendViews > o.layers)
+    if (o.layers > 0 && o.blendViews > o.layers)
         return makeError("--blend-views {} is more than the {} layers drawn: raise --layers or lower --blend-views",
                          o.blendViews, o.layers);
     if (o.eval) {

@@ -34,7 +34,7 @@ struct ViewerOptions {
     std::string cameraOf;
     bool labelTint = false;
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
-    int layers = 4;       // --layers: input views drawn per frame (RendererOptions::viewsPerFrame)
+    int layers = 0;       // --layers: input views drawn per frame, 0 = auto (RendererOptions::viewsPerFrame)
     double coverageWeight = 1.0;  // --coverage-weight (RendererOptions::coverageWeight)
     int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
     // --cpu-warp / --device-warp: where the SWARP solve runs (RenderSettings::warpSolve);

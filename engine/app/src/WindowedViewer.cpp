@@ -217,6 +217,7 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
         rendererOptions.coverageWeight = o.coverageWeight;
         rendererOptions.warpSolve = o.warpSolve();
         TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions));
+        reportLayerCount(o, *d.renderer);
         TESSERA_TRY(d.window, WindowFrames::create(run));
         status = loop(o, run, d);
         (void)device.waitIdle();

@@ -73,6 +73,7 @@ nlohmann::ordered_json benchJson(const BenchResults& r) {
     json["pass_ms"] = passes;
     json["device"] = r.device;
     json["size"] = {r.width, r.height};
+    json["layers"] = r.layers;
     json["frames"] = r.frames;
     if (!fragments.empty()) json["fragments_per_pixel"] = fragments;
     return json;

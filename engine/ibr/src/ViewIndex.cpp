@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace tessera::ibr {
 
@@ -116,6 +117,38 @@ double ViewIndex::medianSpacing() const {
     const auto mid = nearestOther.begin() + std::ptrdiff_t(nearestOther.size() / 2);
     std::nth_element(nearestOther.begin(), mid, nearestOther.end());
     return *mid > 0 ? *mid : 1.0;
+}
+
+double ViewIndex::medianNeighbourTurn(int neighbours) const {
+    if (neighbours <= 0) return 0.0;
+    std::vector<double> turns;
+    std::vector<uint32_t> indices;
+    std::vector<double> squared;
+    for (uint32_t v : m_finite) {
+        // A zero or non-finite forward says nothing of how the cameras turn.
+        auto direction = [](const Eigen::Vector3d& f) -> std::optional<Eigen::Vector3d> {
+            const double length = f.norm();
+            if (!std::isfinite(length) || length <= 0) return std::nullopt;
+            return f / length;
+        };
+        const auto forward = direction(m_poses[v].forward);
+        if (!forward) continue;
+        nearest(m_poses[v].centre, size_t(neighbours) + 1, indices, squared);
+        double sum = 0;
+        int count = 0;
+        for (uint32_t n : indices) {
+            if (n == v || count == neighbours) continue;
+            const auto other = direction(m_poses[n].forward);
+            if (!other) continue;
+            sum += std::acos(std::clamp(forward->dot(*other), -1.0, 1.0));
+            ++count;
+        }
+        if (count > 0) turns.push_back(sum / count);
+    }
+    if (turns.empty()) return 0.0;
+    const auto mid = turns.begin() + std::ptrdiff_t(turns.size() / 2);
+    std::nth_element(turns.begin(), mid, turns.end());
+    return *mid;
 }
 
 }  // namespace tessera::ibr

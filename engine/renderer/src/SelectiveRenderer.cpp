@@ -5,6 +5,7 @@
 #include <cstring>
 #include <numeric>
 
+#include "tessera/ibr/LayerCount.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
@@ -62,7 +63,6 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     std::unique_ptr<SelectiveRenderer> r(new SelectiveRenderer(device));
     r->m_options = options;
     r->m_cpuDevice = device.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    r->m_options.viewsPerFrame = std::clamp(options.viewsPerFrame, 1, gpu::kMaxLayers);
     TESSERA_TRY(auto reader, format::PackageReader::open(package));
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
     std::vector<ibr::ViewPose> poses;
@@ -75,6 +75,8 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
         poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
     }
     r->m_index = ibr::ViewIndex(poses);
+    r->m_options.viewsPerFrame = options.viewsPerFrame > 0 ? std::min(options.viewsPerFrame, gpu::kMaxLayers)
+                                                           : ibr::defaultLayerCount(r->m_index);
     TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));
     r->m_spacing = r->m_index.medianSpacing();
     r->m_gpuViews.resize(r->m_views.size());

@@ -41,6 +41,7 @@ public:
 
     const std::vector<ViewInfo>& views() const override { return m_views; }
     const std::vector<TestCamera>& testCameras() const override { return m_testCameras; }
+    int viewsPerFrame() const override { return m_options.viewsPerFrame; }
     std::vector<std::string> failedViews() const override { return m_loader->failures(); }
     void prefetch(const ibr::Camera& camera) override;
     Status waitForViews(const ibr::Camera& camera) override;

@@ -37,6 +37,7 @@ struct BenchResults {
     std::string device;
     int width = 0, height = 0;
     int frames = 0;
+    int layers = 0;  // input views each frame drew (tessera-view --layers, or auto's choice)
 
     // `numerator` median / selective median; NaN when either mode is missing.
     double speedupOver(const std::string& numerator) const;

@@ -36,6 +36,13 @@ public:
     // medianCameraSpacing(views), in O(n log n).
     double medianSpacing() const;
 
+    // How much a capture's cameras turn between neighbours: per view, the mean angle in
+    // radians between its forward and those of its `neighbours` nearest other views (by
+    // centre), and the median of that over the views; 0 with fewer than two views. Near 0
+    // for a walk or a drive (the axes parallel), tens of degrees for photos taken around an
+    // object or from inside a courtyard. O(n log n).
+    double medianNeighbourTurn(int neighbours = 4) const;
+
 private:
     struct Tree;
     // Indices of the `count` views nearest `point` (fewer when the tree holds fewer), nearest

@@ -102,7 +102,10 @@ struct RendererOptions {
     // --host-budget: decoded views beyond it are dropped (LRU), except those drawn or
     // resident on the GPU; a long walk holds a bounded set, whatever the view count.
     uint64_t hostBudgetBytes = 2048ull << 20;
-    int viewsPerFrame = 4;
+    // --layers: input views drawn per frame, each into its own layer, 1 to kMaxViewsPerFrame;
+    // 0 (the default): ibr::defaultLayerCount, from how the capture's cameras turn (4 where
+    // their axes are near parallel, 8 where they turn around the scene).
+    int viewsPerFrame = 0;
     // --coverage-weight: how much what a view adds to the image's coverage counts in the
     // frame's view choice (ibr/ViewCoverage.h), in viewScore units for the whole image; 0:
     // the nearest views only (the paper's choice).
@@ -168,6 +171,9 @@ public:
 
     virtual const std::vector<ViewInfo>& views() const = 0;
     virtual const std::vector<TestCamera>& testCameras() const = 0;
+    // Input views each frame draws (RendererOptions::viewsPerFrame, or the count chosen for
+    // the capture when that was 0).
+    virtual int viewsPerFrame() const = 0;
     // Views that failed to decode, with the reason. Once one has, every frame and
     // waitForViews() fail with that reason: a corrupt package is an error, never skipped.
     virtual std::vector<std::string> failedViews() const = 0;
