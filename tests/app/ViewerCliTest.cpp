@@ -110,6 +110,13 @@ TEST_P(ViewerCli, OptionsThatNeedEachOther) {
     const RunResult moreThanDrawn = run({fixturePackage().string(), "--blend-views", "5", "--layers", "4"});
     EXPECT_EQ(moreThanDrawn.exitCode, 1) << moreThanDrawn.output;
     EXPECT_NE(moreThanDrawn.output.find("more than the 4 layers drawn"), std::string::npos) << moreThanDrawn.output;
+    for (const char* layers : {"0", "9", "3x", "many"}) {
+        const RunResult r = run({fixturePackage().string(), "--layers", layers});
+        EXPECT_NE(r.exitCode, 0) << r.output;
+        EXPECT_NE(r.output.find(fmt::format("--layers: '{}' is neither a layer count from 1 to 8 nor auto", layers)),
+                  std::string::npos)
+            << r.output;
+    }
     const RunResult mode = run({fixturePackage().string(), "--mode", "photo"});
     EXPECT_NE(mode.exitCode, 0) << mode.output;
     EXPECT_NE(mode.output.find("--mode"), std::string::npos) << mode.output;
@@ -119,7 +126,7 @@ TEST_P(ViewerCli, HelpListsModesAndDefaults) {
     const RunResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0) << r.output;
     for (const char* needle : {"--headless", "--path", "--camera-of", "--screenshot", "--video", "--gpu-budget",
-                               "--eval", "--report", "--json", "--bench", "--frames", "--no-fill", "--blend-views",
+                               "--eval", "--report", "--json", "--bench", "--frames", "--no-fill", "--blend-views", "--layers N|auto",
                                "selective", "1024", "WASD", "F1"})
         EXPECT_NE(r.output.find(needle), std::string::npos) << needle << "\n" << r.output;
 }

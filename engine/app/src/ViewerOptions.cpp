@@ -69,12 +69,23 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_option("--layers", o.layers,
                    "Input views drawn per frame (1 to 8), each into its own layer: near ones by distance and "
                    "angle (ibr::selectViews) that together cover the image (--coverage-weight); more layers "
-                   "cover more and blend more views, at a frame cost about proportional. auto: 4 where the "
-                   "capture's cameras look the same way (a street), 8 where they turn around the scene (over "
-                   "6 degrees between neighbouring views)")
-        ->transform(CLI::Transformer(std::map<std::string, std::string>{{"auto", "0"}}))
-        ->check(CLI::Range(0, 8))
-        ->default_str("auto");
+                   "cover more and blend more views, at a frame cost about proportional. auto (the default): 4 where "
+                   "the capture's cameras look the same way (a street), 8 where they turn around the scene "
+                   "(over 6 degrees between neighbouring views)")
+        ->transform(CLI::Validator(
+            [](std::string& value) -> std::string {
+                if (value == "auto") {
+                    value = "0";
+                    return {};
+                }
+                int n = 0;
+                const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), n);
+                if (error != std::errc() || end != value.data() + value.size() || n < 1 || n > 8)
+                    return "'" + value + "' is neither a layer count from 1 to 8 nor auto";
+                return {};
+            },
+            "N|auto"))
+        ->option_text("N|auto");
 
     const char* headless = "Headless";
     app.add_flag("--headless", o.headless, "Render without a window: numbered PNG frames into --out")->group(headless);
