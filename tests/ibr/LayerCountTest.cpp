@@ -57,6 +57,7 @@ TEST(LayerCount, CamerasAroundAnObjectTurn) {
     // 24 views around a ring: neighbours 15 degrees apart, the 4 nearest at 15, 15, 30, 30.
     const ViewIndex index(ring(24));
     EXPECT_NEAR(index.medianNeighbourTurn(4) / kDegree, 22.5, 1e-6);
+    EXPECT_NEAR(neighbourTurnDegrees(index), 22.5, 1e-6);
     EXPECT_EQ(defaultLayerCount(index), kLayersWhereCamerasTurn);
 }
 

@@ -4,8 +4,6 @@
 #include "tessera/core/Log.h"
 #include "tessera/ibr/LayerCount.h"
 
-#include <numbers>
-
 namespace tessera::app {
 
 Result<vk::Instance> createInstance(const GpuContextOptions& options) {
@@ -48,7 +46,7 @@ void reportLayerCount(const ViewerOptions& o, const renderer::Renderer& renderer
                 renderer.viewsPerFrame());
     std::vector<ibr::ViewPose> poses;
     for (const renderer::ViewInfo& v : renderer.views()) poses.push_back(ibr::ViewPose::of(v.camera));
-    const double turn = ibr::ViewIndex(poses).medianNeighbourTurn(4) * 180.0 / std::numbers::pi;
+    const double turn = ibr::neighbourTurnDegrees(ibr::ViewIndex(poses));
     logInfo("{} layers a frame: neighbouring cameras turn {:.1f} degrees ({} than {:g}: --layers auto; "
             "--layers N to choose)",
             renderer.viewsPerFrame(), turn, turn > ibr::kTurningCaptureDegrees ? "more" : "less",

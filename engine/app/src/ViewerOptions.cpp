@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "tessera/core/FileIO.h"
+#include "tessera/ibr/LayerCount.h"
 
 namespace tessera::app {
 
@@ -67,11 +68,14 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "do not let each superpixel also draw its neighbours' pixels next to its outline (up to "
                  "2 pixels) at its own surface (every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
-                   "Input views drawn per frame (1 to 8), each into its own layer: near ones by distance and "
-                   "angle (ibr::selectViews) that together cover the image (--coverage-weight); more layers "
-                   "cover more and blend more views, at a frame cost about proportional. auto (the default): 4 where "
-                   "the capture's cameras look the same way (a street), 8 where they turn around the scene "
-                   "(over 6 degrees between neighbouring views)")
+                   fmt::format("Input views drawn per frame (1 to 8), each into its own layer: near ones by "
+                               "distance and angle (ibr::selectViews) that together cover the image "
+                               "(--coverage-weight); more layers cover more and blend more views, at a frame "
+                               "cost about proportional. auto (the default): {} where the capture's cameras "
+                               "look the same way (a street), {} where they turn around the scene (over {:g} "
+                               "degrees between neighbouring views)",
+                               ibr::kLayersWhereAxesAreParallel, ibr::kLayersWhereCamerasTurn,
+                               ibr::kTurningCaptureDegrees))
         ->transform(CLI::Validator(
             [](std::string& value) -> std::string {
                 if (value == "auto") {

@@ -4,9 +4,13 @@
 
 namespace tessera::ibr {
 
+double neighbourTurnDegrees(const ViewIndex& views) {
+    return views.medianNeighbourTurn(4) * 180.0 / std::numbers::pi;
+}
+
 int defaultLayerCount(const ViewIndex& views) {
-    const double turnDegrees = views.medianNeighbourTurn(4) * 180.0 / std::numbers::pi;
-    return turnDegrees > kTurningCaptureDegrees ? kLayersWhereCamerasTurn : kLayersWhereAxesAreParallel;
+    return neighbourTurnDegrees(views) > kTurningCaptureDegrees ? kLayersWhereCamerasTurn
+                                                                 : kLayersWhereAxesAreParallel;
 }
 
 }  // namespace tessera::ibr

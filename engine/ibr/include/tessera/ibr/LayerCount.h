@@ -3,13 +3,13 @@
 // auto): chosen from how the capture's cameras turn between neighbours.
 //
 // Where the cameras' axes are near parallel (a walk along a street, a drive), the 4 views
-// nearest a novel camera see what it sees, and farther views add only worse-placed fragments
-// of the same surfaces: more layers lose there (README Quality, "More layers"). Where the
-// cameras turn around an object or inside a courtyard, each view sees a different part of
-// the novel view's field, and 8 layers cover and blend what 4 leave to the hole fill. The
-// threshold sits between the two kinds measured (docs/quality-decomposition.md, "The layer
-// count from the cameras"): the streets 1.7-3.1 degrees, the captures around buildings
-// 8.9-20.6 (their packages, held-out views left out).
+// nearest a novel camera see what it sees, and farther views add only worse-placed
+// fragments of the same surfaces: more layers lose there. Where the cameras turn around an
+// object or inside a courtyard, each view sees a different part of the novel view's field,
+// and 8 layers cover and blend what 4 leave to the hole fill. The threshold sits between the
+// two kinds measured (README and docs/quality-decomposition.md, "The layer count from the
+// cameras"): the streets 1.7-3.1 degrees, the captures around buildings 8.9-20.6 (their
+// packages, held-out views left out).
 
 #include "tessera/ibr/ViewIndex.h"
 
@@ -21,8 +21,11 @@ inline constexpr int kLayersWhereCamerasTurn = 8;
 // counts as turning.
 inline constexpr double kTurningCaptureDegrees = 6.0;
 
-// kLayersWhereCamerasTurn when the capture's median neighbour turn exceeds
-// kTurningCaptureDegrees, else kLayersWhereAxesAreParallel.
+// ViewIndex::medianNeighbourTurn over the 4 nearest views, in degrees.
+double neighbourTurnDegrees(const ViewIndex& views);
+
+// kLayersWhereCamerasTurn when neighbourTurnDegrees exceeds kTurningCaptureDegrees, else
+// kLayersWhereAxesAreParallel.
 int defaultLayerCount(const ViewIndex& views);
 
 }  // namespace tessera::ibr
