@@ -121,16 +121,16 @@ double ViewIndex::medianSpacing() const {
 
 double ViewIndex::medianNeighbourTurn(int neighbours) const {
     if (neighbours <= 0) return 0.0;
+    // A zero or non-finite forward says nothing of how the cameras turn.
+    auto direction = [](const Eigen::Vector3d& f) -> std::optional<Eigen::Vector3d> {
+        const double length = f.norm();
+        if (!std::isfinite(length) || length <= 0) return std::nullopt;
+        return f / length;
+    };
     std::vector<double> turns;
     std::vector<uint32_t> indices;
     std::vector<double> squared;
     for (uint32_t v : m_finite) {
-        // A zero or non-finite forward says nothing of how the cameras turn.
-        auto direction = [](const Eigen::Vector3d& f) -> std::optional<Eigen::Vector3d> {
-            const double length = f.norm();
-            if (!std::isfinite(length) || length <= 0) return std::nullopt;
-            return f / length;
-        };
         const auto forward = direction(m_poses[v].forward);
         if (!forward) continue;
         nearest(m_poses[v].centre, size_t(neighbours) + 1, indices, squared);
