@@ -57,6 +57,9 @@ struct FrameUniforms {
     vec4 visibility;
     // x: ibr::kEpipolePenalty (the blend weights' near-camera factor, ibr::epipoleFactor)
     vec4 epipole;
+    // x: 1 samples the photos through the bicubic (RenderSettings::bicubic, LayerShade.glsl),
+    // 0 bilinear
+    vec4 sampling;
     LayerCamera layers[kMaxLayers];
 };
 

@@ -154,6 +154,75 @@ TEST_F(RendererTest, SingleViewReproducesInput) {
     }
 }
 
+// How a layer samples its photo (RenderSettings::bicubic). Rendered at an input camera whose
+// principal point moves by half a pixel, one view, FPLAN: every novel pixel centre falls
+// halfway between two texel centres of the photo, whatever the depth. The bilinear gives
+// their mean; the Catmull-Rom bicubic weighs the four texels around by (-1, 9, 9, -1) / 16,
+// and so keeps the detail the mean averages away. At the camera itself both give the photo
+// (the kernel interpolates), which is the reference the shifted renders are checked against.
+TEST_F(RendererTest, BicubicSamplingKeepsTheDetailBilinearAverages) {
+    renderer::RendererOptions options;
+    options.viewsPerFrame = 1;
+    auto r = open(options);
+    ASSERT_TRUE(r);
+    const ibr::Camera& camera = r->views()[2].camera;
+    ibr::Intrinsics shifted = camera.intrinsics();
+    shifted.cx += 0.5;
+    const ibr::Camera moved(shifted, camera.rotation(), camera.translation());
+    // One layer drawn as it is: no confidence weights or fades, no seam fringes, no fill.
+    renderer::RenderSettings settings{RenderMode::FPlan};
+    settings.fillHoles = false;
+    settings.confidenceWeights = false;
+    settings.confidenceFill = false;
+    settings.agreementFill = false;
+    settings.seamFill = false;
+    auto photo = r->renderToPixels(camera, settings);
+    auto cubic = r->renderToPixels(moved, settings);
+    settings.bicubic = false;
+    auto linear = r->renderToPixels(moved, settings);
+    ASSERT_TRUE(photo.ok() && cubic.ok() && linear.ok());
+    const int w = camera.width(), h = camera.height();
+    ASSERT_EQ(photo->size(), size_t(w) * size_t(h) * 4);
+    // Novel pixel x samples between photo texels x - 1 and x.
+    auto at = [&](int x, int y, int c) { return double((*photo)[(size_t(y) * w + x) * 4 + c]); };
+    auto covered = [&](const std::vector<uint8_t>& img, int x, int y) {
+        return img[(size_t(y) * w + x) * 4 + 3] == 255;
+    };
+    int checked = 0, linearOff = 0, cubicOff = 0, textured = 0;
+    double cubicSharper = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 2; x + 1 < w; ++x) {
+            bool inside = covered(*linear, x, y) && covered(*cubic, x, y);
+            for (int k = -2; k <= 1; ++k) inside = inside && covered(*photo, x + k, y);
+            if (!inside) continue;
+            for (int c = 0; c < 3; ++c) {
+                const double mean = 0.5 * (at(x - 1, y, c) + at(x, y, c));
+                const double kernel = std::clamp(
+                    (9.0 * (at(x - 1, y, c) + at(x, y, c)) - at(x - 2, y, c) - at(x + 1, y, c)) /
+                        16.0,
+                    0.0, 255.0);
+                const double l = (*linear)[(size_t(y) * w + x) * 4 + c];
+                const double b = (*cubic)[(size_t(y) * w + x) * 4 + c];
+                ++checked;
+                if (std::abs(l - mean) > 1.5) ++linearOff;
+                if (std::abs(b - kernel) > 1.5) ++cubicOff;
+                if (std::abs(kernel - mean) >= 4.0) {
+                    ++textured;
+                    if (std::abs(b - kernel) < std::abs(b - mean)) ++cubicSharper;
+                }
+            }
+        }
+    std::printf("[ sampling ] %d channels checked: off the 2-tap mean %d (bilinear), off the "
+                "(-1, 9, 9, -1) / 16 kernel %d (bicubic); where they differ by 4/255 or more "
+                "(%d) the bicubic is nearer its kernel in %.1f %%\n",
+                checked, linearOff, cubicOff, textured, 100.0 * cubicSharper / std::max(textured, 1));
+    ASSERT_GT(checked, w * h);  // most of the view is covered
+    EXPECT_LT(linearOff, checked / 100);
+    EXPECT_LT(cubicOff, checked / 100);
+    ASSERT_GT(textured, checked / 50);  // the photo has detail for the kernels to differ on
+    EXPECT_GT(cubicSharper, 0.99 * textured);
+}
+
 TEST_F(RendererTest, GoldenImages) {
     auto r = open();
     ASSERT_TRUE(r);

@@ -67,6 +67,10 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
                  "Leave the cracks that open between a view's neighbouring superpixels in the novel view: "
                  "do not let each superpixel also draw its neighbours' pixels next to its outline (up to "
                  "2 pixels) at its own surface (every mode, --eval and --bench included)");
+    app.add_flag("--bilinear", o.bilinear,
+                 "Sample the input photos bilinearly, one texture tap per layer fragment, instead of "
+                 "through the bicubic (9 taps; sharper layers: bilinear interpolation averages the texels "
+                 "it falls between; every mode, --eval and --bench included)");
     app.add_option("--layers", o.layers,
                    fmt::format("Input views drawn per frame (1 to 8), each into its own layer: near ones by "
                                "distance and angle (ibr::selectViews) that together cover the image "

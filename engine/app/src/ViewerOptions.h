@@ -49,9 +49,10 @@ struct ViewerOptions {
     bool noAgreementFill = false;   // --no-agreement-fill (RenderSettings::agreementFill off)
     bool noVisibilityTest = false;  // --no-visibility-test (RenderSettings::visibilityTest off)
     bool noSeamFill = false;  // --no-seam-fill (RenderSettings::seamFill off)
+    bool bilinear = false;    // --bilinear (RenderSettings::bicubic off)
     // The blend and solve settings every render of this run shares (--blend-views,
     // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-visibility-test, --no-seam-fill,
-    // --cpu-warp / --device-warp); mode, tint and fill are each caller's.
+    // --bilinear, --cpu-warp / --device-warp); mode, tint and fill are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
         s.blendViews = blendViews;
@@ -60,6 +61,7 @@ struct ViewerOptions {
         s.agreementFill = !noAgreementFill;
         s.visibilityTest = !noVisibilityTest;
         s.seamFill = !noSeamFill;
+        s.bicubic = !bilinear;
         s.warpSolve = warpSolve();
         return s;
     }

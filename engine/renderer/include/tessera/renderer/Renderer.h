@@ -85,6 +85,13 @@ struct RenderSettings {
     // never fattening a foreground superpixel over its background, and weighs half in the
     // blend. tessera-view --no-seam-fill turns it off.
     bool seamFill = true;
+    // How a layer samples its photo: the Catmull-Rom bicubic (shaders/LayerShade.glsl) or the
+    // texture unit's bilinear. Bilinear interpolation between texels is a low-pass filter (at
+    // half a texel it averages the two), so every layer came out softer than its photo; the
+    // bicubic keeps more of the detail, and gives the photo back at its own camera as the
+    // bilinear does (README "Sharper layers"). 9 bilinear taps instead of one. tessera-view
+    // --bilinear turns it off.
+    bool bicubic = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
