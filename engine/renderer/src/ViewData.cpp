@@ -2,6 +2,7 @@
 
 #include <stb_image.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "SeamFill.h"
@@ -189,9 +190,22 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
                                       format::RenderLabel::Swarp, format::RenderLabel::Mesh})
             d.words[size_t(l)] = superpixelWord(uint32_t(i), confidenceCode(sp, l));
     }
+    {
+        // Each superpixel's depth in the view's camera: its FPLAN quad's, fronto-parallel, so
+        // any corner gives it.
+        std::vector<float> depth(n, 0.0f);
+        for (size_t i = 0; i < n; ++i)
+            if (data->draws[i].hasDepth) {
+                const auto& c = data->draws[i].fplanQuad[0];
+                depth[i] = float(data->camera.depthOf(Eigen::Vector3d(c[0], c[1], c[2])));
+            }
+        data->seamOwners = seamFillOwners(data->labelIds, data->width, data->height, depth);
+    }
     // MESH: each grid's vertices pushed out to their depths once, here; a cell is a quad
     // record whose two triangles (0, 1, 2) and (0, 2, 3) are the format's (00, 10, 11) and
-    // (00, 11, 01).
+    // (00, 11, 01). Only the cells that hold a pixel the superpixel draws (its own, or its
+    // seam fill fringe) are kept: the grid spans the superpixel's box, and the others would
+    // be rasterised only for the label mask to discard every fragment.
     if (depthMeshes) {
         const double cell = depthMeshes->cellSize;
         for (const format::DepthMeshRecord& m : depthMeshes->meshes) {
@@ -204,28 +218,35 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
                     data->camera.unproject(pixel, depthMeshes->depths[m.firstDepth + r * stride + c]);
                 return std::array<float, 3>{float(w.x()), float(w.y()), float(w.z())};
             };
+            // The cell's source pixels, and one more on each side: a fragment on the cell's
+            // edge may take its texel from the neighbour's side.
+            auto drawsIn = [&](uint32_t c, uint32_t r) {
+                const int64_t w = data->width, h = data->height;
+                const int64_t x0 = std::max<int64_t>(int64_t(std::floor(m.x0 + cell * c)) - 1, 0);
+                const int64_t y0 = std::max<int64_t>(int64_t(std::floor(m.y0 + cell * r)) - 1, 0);
+                const int64_t x1 = std::min<int64_t>(int64_t(std::ceil(m.x0 + cell * (c + 1))) + 1, w);
+                const int64_t y1 = std::min<int64_t>(int64_t(std::ceil(m.y0 + cell * (r + 1))) + 1, h);
+                for (int64_t y = y0; y < y1; ++y)
+                    for (int64_t x = x0; x < x1; ++x) {
+                        const size_t p = size_t(y) * data->width + size_t(x);
+                        if (data->labelIds[p] == m.superpixel ||
+                            (p < data->seamOwners.size() && data->seamOwners[p] == m.superpixel))
+                            return true;
+                    }
+                return false;
+            };
             d.meshFirst = uint32_t(data->meshCells.size());
             for (uint32_t r = 0; r < m.rows; ++r)
                 for (uint32_t c = 0; c < m.cols; ++c)
-                    data->meshCells.push_back(quadRecord(
-                        {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)},
-                        wordFor(d, Method::Mesh)));
+                    if (drawsIn(c, r))
+                        data->meshCells.push_back(quadRecord(
+                            {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)},
+                            wordFor(d, Method::Mesh)));
             d.meshCount = uint32_t(data->meshCells.size()) - d.meshFirst;
         }
     }
     data->depthImage = viewDepthImage(data->camera, data->width, data->height, data->labelIds,
                                       data->draws);
-    {
-        // Each superpixel's depth in the view's camera: its FPLAN quad's, fronto-parallel, so
-        // any corner gives it.
-        std::vector<float> depth(n, 0.0f);
-        for (size_t i = 0; i < n; ++i)
-            if (data->draws[i].hasDepth) {
-                const auto& c = data->draws[i].fplanQuad[0];
-                depth[i] = float(data->camera.depthOf(Eigen::Vector3d(c[0], c[1], c[2])));
-            }
-        data->seamOwners = seamFillOwners(data->labelIds, data->width, data->height, depth);
-    }
     rebuildBatches(*data, labels);
     return data;
 }
