@@ -264,6 +264,12 @@ vec4 blendPixel(ivec2 p) {
         }
         opacity = clamp(opacity * exp(-spread / (3.0 * frame.confidence.w)), 1.0 / 255.0, 1.0);
     }
+    // ibr::loneViewOpacity: a surface only one view draws here, unconfirmed, shows the fill
+    // through in proportion (not at that view's own camera).
+    if (n == 1 && frame.lone.x < 1.0 && frame.blend.w < 0.5) {
+        float fade = min(1.0, best / frame.confidence.z);
+        opacity = clamp(opacity * (1.0 - (1.0 - frame.lone.x) * fade), 1.0 / 255.0, 1.0);
+    }
     if (frame.blend.w > 0.5) {
         // The label of the best candidate (rank 0).
         vec4 isBestA = vec4(equal(rankA, ivec4(0))), isBestB = vec4(equal(rankB, ivec4(0)));

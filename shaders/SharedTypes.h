@@ -60,6 +60,8 @@ struct FrameUniforms {
     // x: 1 samples the photos through the bicubic (RenderSettings::bicubic, LayerShade.glsl),
     // 0 bilinear
     vec4 sampling;
+    // x: ibr::kLoneViewOpacity, or 1 without the lone view fill (RenderSettings::loneViewFill)
+    vec4 lone;
     LayerCamera layers[kMaxLayers];
 };
 

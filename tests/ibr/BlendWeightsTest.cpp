@@ -121,6 +121,19 @@ TEST(BlendWeights, ConfidenceShiftsWeightWithinTheChosenViews) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(weighted[i], plain[i], 1e-6f);
 }
 
+TEST(BlendWeights, ALoneViewShowsTheFillExceptAtItsOwnCamera) {
+    // Far from the view the fill takes 1 - kLoneViewOpacity; at its camera none; in between
+    // it fades in linearly up to kOpacityFadePenalty.
+    EXPECT_FLOAT_EQ(loneViewOpacity(0.3f), kLoneViewOpacity);
+    EXPECT_FLOAT_EQ(loneViewOpacity(kOpacityFadePenalty), kLoneViewOpacity);
+    EXPECT_FLOAT_EQ(loneViewOpacity(0.0f), 1.0f);
+    EXPECT_NEAR(loneViewOpacity(0.5f * kOpacityFadePenalty), 1.0f - 0.5f * (1.0f - kLoneViewOpacity),
+                1e-6f);
+    EXPECT_FLOAT_EQ(loneViewOpacity(-1.0f), 1.0f);  // a penalty is never negative; clamped
+    EXPECT_GT(kLoneViewOpacity, 0.0f);               // never a hole
+    EXPECT_LT(kLoneViewOpacity, 1.0f);
+}
+
 TEST(BlendWeights, OpacityIsTheBestBlendedConfidence) {
     // Far from every view (penalties beyond kOpacityFadePenalty) the opacity is the best
     // confidence among the blended views.

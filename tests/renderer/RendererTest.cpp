@@ -172,6 +172,7 @@ TEST_F(RendererTest, BicubicSamplingKeepsTheDetailBilinearAverages) {
     // One layer drawn as it is: no confidence weights or fades, no seam fringes, no fill.
     renderer::RenderSettings settings{RenderMode::FPlan};
     settings.fillHoles = false;
+    settings.loneViewFill = false;
     settings.confidenceWeights = false;
     settings.confidenceFill = false;
     settings.agreementFill = false;
@@ -343,8 +344,63 @@ TEST_F(RendererTest, ConfidenceFillFadesOnlyInconsistentPixels) {
     auto r = open();
     ASSERT_TRUE(r);
     renderer::RenderSettings on, off;
+    on.loneViewFill = off.loneViewFill = false;  // the one rule alone
     off.confidenceFill = false;
     EXPECT_GT(expectFadesIntoTheFill(*r, capture().dir, on, off, "confidence fill"), 0u)
+        << "no pixel faded into the fill";
+}
+
+// With one layer every covered pixel is a surface one view alone draws: away from that view
+// the lone view fill lets the fill (a local average of the same view's pixels) through, so
+// the render is smoother than without it; at the view's own camera it is the same render
+// (to a level).
+TEST_F(RendererTest, LoneViewFillSmoothsOnlyAwayFromTheViewsCamera) {
+    renderer::RendererOptions options;
+    options.viewsPerFrame = 1;
+    auto r = open(options);
+    ASSERT_TRUE(r);
+    renderer::RenderSettings on, off;
+    off.loneViewFill = false;
+    auto gradientEnergy = [](const std::vector<uint8_t>& img, int w, int h) {
+        double e = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x + 1 < w; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    const double d = double(img[(size_t(y) * w + x + 1) * 4 + c]) -
+                                     double(img[(size_t(y) * w + x) * 4 + c]);
+                    e += d * d;
+                }
+        return e;
+    };
+    const ibr::Camera& own = r->views()[2].camera;
+    auto a = r->renderToPixels(own, on), b = r->renderToPixels(own, off);
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a->size(), b->size());
+    int largest = 0;
+    for (size_t i = 0; i < a->size(); ++i) largest = std::max(largest, std::abs(int((*a)[i]) - int((*b)[i])));
+    // The penalty at a view's own camera is zero up to float rounding: a level at most.
+    EXPECT_LE(largest, 1) << "the lone view fill changed a view at its own camera";
+    const ibr::Camera& test = r->testCameras()[0].camera;
+    auto c = r->renderToPixels(test, on);
+    const double holesOn = r->lastStats().holeFraction;
+    auto d = r->renderToPixels(test, off);
+    const double holesOff = r->lastStats().holeFraction;
+    ASSERT_TRUE(c.ok() && d.ok());
+    const double smooth = gradientEnergy(*c, test.width(), test.height());
+    const double sharp = gradientEnergy(*d, test.width(), test.height());
+    std::printf("[ lone ] one layer at %s: gradient energy %.3g with the lone view fill, %.3g "
+                "without\n",
+                r->testCameras()[0].name.c_str(), smooth, sharp);
+    EXPECT_LT(smooth, 0.9 * sharp);
+    EXPECT_GT(holesOff, 0.0);
+    EXPECT_EQ(holesOn, holesOff);  // a fade, never a hole
+    // With the frame's usual layers: a fade of a minority of the pixels, at little cost
+    // against the ground truth, and the unfilled render its filled one with the holes left.
+    auto all = open();
+    ASSERT_TRUE(all);
+    renderer::RenderSettings faded, drawn;
+    drawn.loneViewFill = false;
+    EXPECT_GT(expectFadesIntoTheFill(*all, capture().dir, faded, drawn, "lone view fill"), 0u)
         << "no pixel faded into the fill";
 }
 

@@ -59,6 +59,9 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_flag("--no-agreement-fill", o.noAgreementFill,
                  "Draw a pixel whose blended views disagree on its colour as their mix, not faded into the "
                  "hole fill (every mode, --eval and --bench included)");
+    app.add_flag("--no-lone-view-fill", o.noLoneViewFill,
+                 "Draw a pixel whose surface only one of the frame's views draws as that view has it, not "
+                 "faded into the hole fill (every mode, --eval and --bench included)");
     app.add_flag("--no-visibility-test", o.noVisibilityTest,
                  "Where the views disagree on a pixel's surface, do not leave out the fragments that two "
                  "other views see past (empty space by their depth; every mode, --eval and --bench "

@@ -47,18 +47,21 @@ struct ViewerOptions {
     bool noConfidence = false;  // --no-confidence (RenderSettings::confidenceWeights off)
     bool noConfidenceFill = false;  // --no-confidence-fill (RenderSettings::confidenceFill off)
     bool noAgreementFill = false;   // --no-agreement-fill (RenderSettings::agreementFill off)
+    bool noLoneViewFill = false;    // --no-lone-view-fill (RenderSettings::loneViewFill off)
     bool noVisibilityTest = false;  // --no-visibility-test (RenderSettings::visibilityTest off)
     bool noSeamFill = false;  // --no-seam-fill (RenderSettings::seamFill off)
     bool bilinear = false;    // --bilinear (RenderSettings::bicubic off)
     // The blend and solve settings every render of this run shares (--blend-views,
-    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-visibility-test, --no-seam-fill,
-    // --bilinear, --cpu-warp / --device-warp); mode, tint and fill are each caller's.
+    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-lone-view-fill,
+    // --no-visibility-test, --no-seam-fill, --bilinear, --cpu-warp / --device-warp); mode,
+    // tint and fill are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
         s.blendViews = blendViews;
         s.confidenceWeights = !noConfidence;
         s.confidenceFill = !noConfidenceFill;
         s.agreementFill = !noAgreementFill;
+        s.loneViewFill = !noLoneViewFill;
         s.visibilityTest = !noVisibilityTest;
         s.seamFill = !noSeamFill;
         s.bicubic = !bilinear;

@@ -108,6 +108,11 @@ float blendAgreement(const float* weights, const Vec3f* colours, int count) {
     return std::exp(-spread / (3.0f * kAgreementMse));
 }
 
+float loneViewOpacity(float penalty) {
+    const float fade = std::min(1.0f, std::max(0.0f, penalty) / kOpacityFadePenalty);
+    return 1.0f - (1.0f - kLoneViewOpacity) * fade;
+}
+
 int blendConfidenceCode(float rmsError) {
     const float c = blendConfidence(rmsError);
     return std::clamp(int(std::lround(c * float(kFullConfidenceCode))), 1, kFullConfidenceCode);

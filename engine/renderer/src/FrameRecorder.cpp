@@ -85,6 +85,7 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                     settings.seamFill ? 1.0f : 0.0f, float(kSeamFillConfidence)};
     u.epipole = {ibr::kEpipolePenalty, 0.0f, 0.0f, 0.0f};
     u.sampling = {settings.bicubic ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f};
+    u.lone = {settings.loneViewFill ? ibr::kLoneViewOpacity : 1.0f, 0.0f, 0.0f, 0.0f};
     m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
     for (size_t i = 0; i < chosen.size(); ++i) {

@@ -67,6 +67,16 @@ float blendConfidence(float rmsError);
 inline constexpr float kOpacityFadePenalty = 0.05f;  // about 3 degrees
 float blendOpacity(const float* weights, const float* confidence, const float* penalties, int count);
 
+// The opacity factor of a pixel whose surface only one of the frame's views draws (the one
+// candidate that passes the blend's depth test), with that view's penalty: no other view
+// confirms what it shows there, so the hole fill (a local average, mostly of that same
+// view's pixels) takes 1 - kLoneViewOpacity of it, faded in with the penalty as blendOpacity
+// is, so that at its own camera the view stays its photo. Measured on the shared captures
+// (README "One view alone"): the stray fragments a single view leaves near the camera cost
+// more than the detail a lone view draws right.
+inline constexpr float kLoneViewOpacity = 0.25f;
+float loneViewOpacity(float penalty);
+
 // How much the blended views agree on a pixel's colour, as a factor of its opacity over the
 // hole fill: exp(-spread / (3 kAgreementMse)), spread = sum_i w_i |c_i - c|^2 over the views'
 // colours c_i (RGB in [0, 1]) with the blend weights w_i (normalised) and the blended colour

@@ -73,6 +73,12 @@ struct RenderSettings {
     // right and a wrong view. Any package; unfilled renders as above. tessera-view
     // --no-agreement-fill turns it off.
     bool agreementFill = true;
+    // Also fade a pixel into the fill where only one of the frame's views draws its surface
+    // (ibr::loneViewOpacity): nothing confirms that view's fragment there, and the local
+    // average scores better than the stray fragments a single view leaves near the camera.
+    // Faded in with the view's penalty: at an input camera its photo stays. Any package;
+    // unfilled renders as above. tessera-view --no-lone-view-fill turns it off.
+    bool loneViewFill = true;
     // The blend's visibility test (ibr::blendVisibleSurfaceDepth): where the layers disagree
     // on a pixel's surface, a fragment that two of the frame's other views see past (all they
     // draw at its pixel in their own camera is farther) is empty space, however many layers
