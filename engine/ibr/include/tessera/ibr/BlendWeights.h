@@ -72,8 +72,8 @@ float blendOpacity(const float* weights, const float* confidence, const float* p
 // confirms what it shows there, so the hole fill (a local average, mostly of that same
 // view's pixels) takes 1 - kLoneViewOpacity of it, faded in with the penalty as blendOpacity
 // is, so that at its own camera the view stays its photo. Measured on the shared captures
-// (README "One view alone"): the stray fragments a single view leaves near the camera cost
-// more than the detail a lone view draws right.
+// (README "One view alone"): what lone views draw wrong costs more than the detail they
+// draw right.
 inline constexpr float kLoneViewOpacity = 0.25f;
 float loneViewOpacity(float penalty);
 

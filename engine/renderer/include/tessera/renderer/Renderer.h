@@ -74,8 +74,8 @@ struct RenderSettings {
     // --no-agreement-fill turns it off.
     bool agreementFill = true;
     // Also fade a pixel into the fill where only one of the frame's views draws its surface
-    // (ibr::loneViewOpacity): nothing confirms that view's fragment there, and the local
-    // average scores better than the stray fragments a single view leaves near the camera.
+    // (ibr::loneViewOpacity): nothing confirms that view's fragment there, and on the shared
+    // captures the local average scores better than what such fragments draw.
     // Faded in with the view's penalty: at an input camera its photo stays. Any package;
     // unfilled renders as above. tessera-view --no-lone-view-fill turns it off.
     bool loneViewFill = true;
