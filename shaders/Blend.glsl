@@ -255,11 +255,18 @@ vec4 blendPixel(ivec2 p) {
         opacity = clamp(max(max(o.x, o.y), max(o.z, o.w)), 1.0 / 255.0, 1.0);
     }
     // ibr::blendAgreement: where the blended views disagree on the colour, the fill (a local
-    // average) takes the pixel in proportion, as ULR's wider blend would smooth it.
+    // average) takes the pixel in proportion, as ULR's wider blend would smooth it. The
+    // colours are compared with each view's exposure divided out (1 where that is off; the
+    // layers past the frame's hold 0 and weigh 0).
     if (frame.confidence.w > 0.0 && frame.blend.w < 0.5) {
+        vec3 even[kMaxLayers];
+        vec3 mean = vec3(0.0);
+        for (int i = 0; i < kMaxLayers; ++i)
+            even[i] = colour[i].rgb / max(frame.layers[i].exposure.rgb, vec3(1e-3));
+        for (int i = 0; i < 4; ++i) mean += wA[i] * even[i] + wB[i] * even[i + 4];
         float spread = 0.0;
         for (int i = 0; i < 4; ++i) {
-            vec3 a = colour[i].rgb - rgb, b = colour[i + 4].rgb - rgb;
+            vec3 a = even[i] - mean, b = even[i + 4] - mean;
             spread += wA[i] * dot(a, a) + wB[i] * dot(b, b);
         }
         opacity = clamp(opacity * exp(-spread / (3.0 * frame.confidence.w)), 1.0 / 255.0, 1.0);

@@ -37,6 +37,7 @@ struct LayerCamera {
     vec4 proj0, proj1, proj2;
     vec4 centre;  // xyz: camera centre (world)
     vec4 size;    // width, height, 1/width, 1/height
+    vec4 exposure;  // rgb: the view's exposure (ViewInfo::exposure), 1 with it off
 };
 
 struct FrameUniforms {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -54,6 +55,14 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
 
     out["views"] = nlohmann::json::array();
     std::vector<std::array<uint64_t, format::kLabelCount>> labelCounts;
+    // The views' exposures (metadata "exposure"), where the bake estimated them. The renderer
+    // checks their values; info shows what is there (a metadata chunk it cannot read is the
+    // full check's to report).
+    nlohmann::json exposure;
+    if (const auto meta = reader.metadata(); meta.ok() && meta->contains("exposure") &&
+                                             (*meta)["exposure"].is_array() &&
+                                             (*meta)["exposure"].size() == reader.viewCount())
+        exposure = (*meta)["exposure"];
     for (uint32_t v = 0; v < reader.viewCount(); ++v) {
         TESSERA_TRY(const auto camera, reader.camera(v));
         nlohmann::json view = {{"index", v},
@@ -73,6 +82,11 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
                     labels.empty() ? 0.0 : 100.0 * double(counts[l]) / double(labels.size());
             view["label_percent"] = shares;
             labelCounts.push_back(counts);
+        }
+        if (!exposure.is_null()) {
+            const auto& e = exposure[v];
+            if (e.is_array() && e.size() == 3 && std::all_of(e.begin(), e.end(), [](const auto& x) { return x.is_number(); }))
+                view["exposure"] = e;
         }
         out["views"].push_back(view);
     }
@@ -103,6 +117,9 @@ void printText(const nlohmann::json& info) {
             for (const char* label : kLabelNames)
                 line +=
                     fmt::format("  {} {:.1f}%", label, view["label_percent"][label].get<double>());
+        if (view.contains("exposure"))
+            line += fmt::format("  exposure {:.3f} {:.3f} {:.3f}", view["exposure"][0].get<double>(),
+                                view["exposure"][1].get<double>(), view["exposure"][2].get<double>());
         fmt::print("{}\n", line);
     }
     if (info.contains("label_table")) {

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "pipeline/BakeSchedule.h"
+#include "pipeline/Exposure.h"
 #include "pipeline/PackStream.h"
 #include "pipeline/SpatialOrder.h"
 #include "pipeline/ViewWork.h"
@@ -67,21 +68,6 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Every photo the run reads, decoded once before any long work and dropped (a truncated
-// JPEG is found by decoding it), in parallel; errors name the photo, the first in view order.
-Status checkPhotos(const Capture& capture, const std::vector<size_t>& views) {
-    std::vector<std::optional<Error>> errors(views.size());
-    Progress progress("check photos", views.size(), "views");
-    tbb::parallel_for(size_t{0}, views.size(), [&](size_t k) {
-        auto image = loadImage(capture.views[views[k]]);
-        if (!image) errors[k] = image.error();
-        progress.advance();
-    });
-    for (auto& e : errors)
-        if (e) return *e;
-    return {};
 }
 
 // The views' data in memory while the bake walks its schedule: computed when a step needs
@@ -252,7 +238,10 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     TESSERA_TRY(LabelSelector selector, LabelSelector::create(cameras, options.selection));
     const BakeSchedule schedule(order, selector.neighbours(), n);
     const std::vector<size_t> needed = schedule.neededViews();
-    TESSERA_CHECK(checkPhotos(capture, needed));
+    // Every photo, also those a shard does not bake: the exposures are the whole capture's,
+    // the same in every shard (merged packages are the unsharded bake's bytes). It decodes
+    // each photo before any long work, so that a truncated one is found first.
+    TESSERA_TRY(capture.exposure, estimateExposure(capture));
     const double importSeconds = secondsSince(t0);
     std::vector<size_t> slotOf(n, 0);  // a view's index in the package
     for (size_t k = 0; k < own.size(); ++k) slotOf[own[k]] = k;

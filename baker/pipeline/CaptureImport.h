@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -58,6 +59,9 @@ struct Capture {
     uint64_t pointCount = 0;           // 3D points with at least one baked observation
     uint64_t modelPoints = 0;          // 3D points in the sparse model
     bool hasGroundTruth = false;       // a synthetic capture's gt/ folder
+    // Per view, its exposure relative to the capture's (R, G, B; pipeline/Exposure.h), set by
+    // the bake; empty: not estimated, and the package says nothing of it.
+    std::vector<std::array<float, 3>> exposure;
 };
 
 struct ImportOptions {

@@ -221,6 +221,8 @@ nlohmann::json packageMetadata(const Capture& capture, const nlohmann::json& opt
                           {h.camera.translation().x(), h.camera.translation().y(), h.camera.translation().z()}}});
     }
     meta["test_cameras"] = tests;
+    // The runtime's blend divides it out (README "Exposure"); in view order.
+    if (!capture.exposure.empty()) meta["exposure"] = capture.exposure;
     return meta;
 }
 

@@ -292,18 +292,18 @@ TEST_F(ViewerScene, ReportHasFullSizeRendersFilledAndUnfilled) {
 }
 
 // --blend-views changes how many of the frame's layers blend per pixel: one view alone
-// gives a different picture of the same camera than the default two, just as clean.
+// gives a different picture of the same camera than the default three, just as clean.
 TEST_F(ViewerScene, BlendViewsChangesTheBlend) {
-    for (const char* k : {"1", "2", "4"})
+    for (const char* k : {"1", "3", "4"})
         expectClean(view({"--headless", "--out", (m_dir / k).string(), "--camera-of", scene().heldOut,
                           "--blend-views", k}));
-    const Png one = readPng(m_dir / "1" / "frame_0000.png"), two = readPng(m_dir / "2" / "frame_0000.png"),
+    const Png one = readPng(m_dir / "1" / "frame_0000.png"), three = readPng(m_dir / "3" / "frame_0000.png"),
               four = readPng(m_dir / "4" / "frame_0000.png");
-    ASSERT_EQ(one.rgba.size(), two.rgba.size());
-    EXPECT_NE(one.rgba, two.rgba) << "--blend-views 1 changed nothing";
-    EXPECT_NE(two.rgba, four.rgba) << "--blend-views 4 changed nothing";
+    ASSERT_EQ(one.rgba.size(), three.rgba.size());
+    EXPECT_NE(one.rgba, three.rgba) << "--blend-views 1 changed nothing";
+    EXPECT_NE(three.rgba, four.rgba) << "--blend-views 4 changed nothing";
     expectClean(view({"--headless", "--out", (m_dir / "default").string(), "--camera-of", scene().heldOut}));
-    EXPECT_EQ(readPng(m_dir / "default" / "frame_0000.png").rgba, two.rgba) << "the default is 2";
+    EXPECT_EQ(readPng(m_dir / "default" / "frame_0000.png").rgba, three.rgba) << "the default is 3";
 }
 
 // Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of

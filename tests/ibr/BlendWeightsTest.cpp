@@ -182,6 +182,25 @@ TEST(BlendWeights, AgreementOfTheBlendedColours) {
     EXPECT_GT(blendAgreement(skewed, near, 2), blendAgreement(halves, near, 2));
 }
 
+// Two photos of one surface, one taken 20 % brighter: with their exposures divided out they
+// agree; as the photos have them they disagree as any two colours 0.1 apart do. A colour
+// difference that the exposures do not explain still counts.
+TEST(BlendWeights, AgreementDividesOutEachViewsExposure) {
+    const float halves[2] = {0.5f, 0.5f};
+    const Vec3f grey{0.5f, 0.5f, 0.5f}, brighter{0.6f, 0.6f, 0.6f}, red{0.6f, 0.1f, 0.1f};
+    const Vec3f exposures[2] = {{1.0f, 1.0f, 1.0f}, {1.2f, 1.2f, 1.2f}};
+    const Vec3f lit[2] = {grey, brighter};
+    EXPECT_NEAR(blendAgreement(halves, lit, 2, exposures), 1.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(blendAgreement(halves, lit, 2, nullptr), blendAgreement(halves, lit, 2));
+    EXPECT_LT(blendAgreement(halves, lit, 2), 0.5f);
+    const Vec3f other[2] = {grey, red};
+    EXPECT_LT(blendAgreement(halves, other, 2, exposures), 0.001f);
+    // Per channel: a warmer white balance is an exposure too.
+    const Vec3f warm[2] = {{1.0f, 1.0f, 1.0f}, {1.2f, 1.0f, 0.8f}};
+    const Vec3f warmed[2] = {grey, {0.6f, 0.5f, 0.4f}};
+    EXPECT_NEAR(blendAgreement(halves, warmed, 2, warm), 1.0f, 1e-6f);
+}
+
 TEST(BlendWeights, SurfaceDepthSkipsALoneFragmentInFront) {
     const float inf = std::numeric_limits<float>::infinity();
     // One view's misplaced fragment at 2, three views agree on the wall at 10-11.

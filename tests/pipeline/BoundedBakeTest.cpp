@@ -16,6 +16,7 @@
 
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
+#include "pipeline/Exposure.h"
 #include "pipeline/Pack.h"
 #include "support/SanitizerRun.h"
 #include "tessera/core/FileIO.h"
@@ -32,6 +33,9 @@ void referenceBake(const fs::path& capturePath, const fs::path& out, const BakeO
     import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
     auto capture = importCapture(capturePath, import);
     ASSERT_TRUE(capture.ok()) << capture.error().message;
+    auto exposure = estimateExposure(*capture);
+    ASSERT_TRUE(exposure.ok()) << exposure.error().message;
+    capture->exposure = *exposure;
     const size_t n = capture->views.size();
     std::vector<SuperpixelResult> superpixels(n);
     std::vector<DepthSampleResult> samples(n);

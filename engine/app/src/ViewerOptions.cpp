@@ -38,10 +38,11 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_flag("--device-warp", o.deviceWarp,
                  "Solve the SWARP warps in one compute dispatch per layer even on a CPU device (lavapipe)");
     app.add_option("--blend-views", o.blendViews,
-                   "Views blended per pixel: of the frame's layers that show the pixel's surface, the best "
-                   "by ULR penalty (every mode, --eval and --bench included)")
-        ->check(CLI::Range(1, 8))
-        ->capture_default_str();
+                   fmt::format("Views blended per pixel: of the frame's layers that show the pixel's surface, "
+                               "the best by ULR penalty (every mode, --eval and --bench included) [{}, at most "
+                               "the layers drawn]",
+                               renderer::RenderSettings{}.blendViews))
+        ->check(CLI::Range(1, 8));
     app.add_option("--coverage-weight", o.coverageWeight,
                    "How much what a view adds to the image's coverage counts against its distance when the "
                    "frame's views are chosen out of the 3 x --layers nearest: covering the whole image once "
@@ -59,6 +60,10 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_flag("--no-agreement-fill", o.noAgreementFill,
                  "Draw a pixel whose blended views disagree on its colour as their mix, not faded into the "
                  "hole fill (every mode, --eval and --bench included)");
+    app.add_flag("--no-exposure", o.noExposure,
+                 "Compare the blended views' colours as the photos have them, not with each photo's "
+                 "exposure (estimated at bake time from the tracks) divided out, when deciding whether "
+                 "they agree (every mode, --eval and --bench included)");
     app.add_flag("--no-lone-view-fill", o.noLoneViewFill,
                  "Draw a pixel whose surface only one of the frame's views draws as that view has it, not "
                  "faded into the hole fill (every mode, --eval and --bench included)");

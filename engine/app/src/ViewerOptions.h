@@ -36,7 +36,7 @@ struct ViewerOptions {
     bool noFill = false;  // --no-fill: holes stay alpha 0 (headless frames, window)
     int layers = 0;       // --layers: input views drawn per frame, 0 = auto (RendererOptions::viewsPerFrame)
     double coverageWeight = 1.0;  // --coverage-weight (RendererOptions::coverageWeight)
-    int blendViews = 2;   // --blend-views: views blended per pixel (RenderSettings::blendViews)
+    int blendViews = 0;   // --blend-views: views blended per pixel (0: RenderSettings::blendViews)
     // --cpu-warp / --device-warp: where the SWARP solve runs (RenderSettings::warpSolve);
     // neither: on the device when it is a GPU, on the CPU under lavapipe.
     bool cpuWarp = false;
@@ -48,20 +48,22 @@ struct ViewerOptions {
     bool noConfidenceFill = false;  // --no-confidence-fill (RenderSettings::confidenceFill off)
     bool noAgreementFill = false;   // --no-agreement-fill (RenderSettings::agreementFill off)
     bool noLoneViewFill = false;    // --no-lone-view-fill (RenderSettings::loneViewFill off)
+    bool noExposure = false;        // --no-exposure (RenderSettings::exposureAgreement off)
     bool noVisibilityTest = false;  // --no-visibility-test (RenderSettings::visibilityTest off)
     bool noSeamFill = false;  // --no-seam-fill (RenderSettings::seamFill off)
     bool bilinear = false;    // --bilinear (RenderSettings::bicubic off)
     // The blend and solve settings every render of this run shares (--blend-views,
-    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-lone-view-fill,
+    // --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-exposure, --no-lone-view-fill,
     // --no-visibility-test, --no-seam-fill, --bilinear, --cpu-warp / --device-warp); mode,
     // tint and fill are each caller's.
     renderer::RenderSettings renderSettings() const {
         renderer::RenderSettings s;
-        s.blendViews = blendViews;
+        if (blendViews > 0) s.blendViews = blendViews;
         s.confidenceWeights = !noConfidence;
         s.confidenceFill = !noConfidenceFill;
         s.agreementFill = !noAgreementFill;
         s.loneViewFill = !noLoneViewFill;
+        s.exposureAgreement = !noExposure;
         s.visibilityTest = !noVisibilityTest;
         s.seamFill = !noSeamFill;
         s.bicubic = !bilinear;

@@ -93,16 +93,21 @@ float blendOpacity(const float* weights, const float* confidence, const float* p
     return opacity;
 }
 
-float blendAgreement(const float* weights, const Vec3f* colours, int count) {
+float blendAgreement(const float* weights, const Vec3f* colours, int count, const Vec3f* exposures) {
+    constexpr float kLeast = 1e-3f;  // as the shader: an exposure of 0 divides by this
+    std::array<Vec3f, kMaxBlendViews> even{};
     Vec3f mean;
-    for (int i = 0; i < count; ++i) {
-        mean.x += weights[i] * colours[i].x;
-        mean.y += weights[i] * colours[i].y;
-        mean.z += weights[i] * colours[i].z;
+    for (int i = 0; i < count && i < kMaxBlendViews; ++i) {
+        const Vec3f e = exposures ? exposures[i] : Vec3f{1.0f, 1.0f, 1.0f};
+        even[i] = {colours[i].x / std::max(e.x, kLeast), colours[i].y / std::max(e.y, kLeast),
+                   colours[i].z / std::max(e.z, kLeast)};
+        mean.x += weights[i] * even[i].x;
+        mean.y += weights[i] * even[i].y;
+        mean.z += weights[i] * even[i].z;
     }
     float spread = 0.0f;
-    for (int i = 0; i < count; ++i) {
-        const float dx = colours[i].x - mean.x, dy = colours[i].y - mean.y, dz = colours[i].z - mean.z;
+    for (int i = 0; i < count && i < kMaxBlendViews; ++i) {
+        const float dx = even[i].x - mean.x, dy = even[i].y - mean.y, dz = even[i].z - mean.z;
         spread += weights[i] * (dx * dx + dy * dy + dz * dz);
     }
     return std::exp(-spread / (3.0f * kAgreementMse));

@@ -94,7 +94,12 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         const auto pm = c.projectionMatrix();
         u.layers[i] = {row(pm, 0), row(pm, 1), row(pm, 2), vec(c.centre()),
                        {float(c.width()), float(c.height()), 1.0f / float(c.width()),
-                        1.0f / float(c.height())}};
+                        1.0f / float(c.height())},
+                       {1.0f, 1.0f, 1.0f, 1.0f}};
+        if (settings.exposureAgreement) {
+            const auto& e = m_views[size_t(chosen[i])].exposure;
+            u.layers[i].exposure = {e[0], e[1], e[2], 1.0f};
+        }
         m_stats.superpixelsDrawn[0] += data.back()->modes[mode].fplanCount;
         m_stats.superpixelsDrawn[1] += data.back()->modes[mode].planCount;
         m_stats.superpixelsDrawn[3] += data.back()->modes[mode].meshSuperpixels;

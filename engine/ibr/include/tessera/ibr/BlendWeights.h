@@ -83,9 +83,11 @@ float loneViewOpacity(float penalty);
 // c. 1 where they agree; e^-1 at an RMS spread of 0.055 per channel (14 levels of 255). Where
 // two views disagree one of them is wrong (misregistered, or seeing something else), and a
 // local average of the neighbourhood (the fill) is the better guess than their mix; ULR's
-// wider blend smooths such pixels the same way.
+// wider blend smooths such pixels the same way. `exposures` (count, or null: all 1): each
+// view's exposure (renderer ViewInfo::exposure), divided out of its colour first, so that
+// two photos of one surface at different exposures agree (README "Exposure").
 inline constexpr float kAgreementMse = 0.003f;
-float blendAgreement(const float* weights, const Vec3f* colours, int count);
+float blendAgreement(const float* weights, const Vec3f* colours, int count, const Vec3f* exposures = nullptr);
 
 // blendConfidence quantised as the layers carry it (shaders/SharedTypes.h
 // kFullConfidence): 1..kFullConfidenceCode.

@@ -51,8 +51,10 @@ struct RenderSettings {
     bool fillHoles = true;
     // Per pixel, the views (of the frame's layers that pass the soft depth test) that blend:
     // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
-    // Chaurasia et al. blend the two best.
-    int blendViews = 2;
+    // Chaurasia et al. blend the two best. Three, with the exposures divided out of the
+    // agreement, gain 0.1-0.15 dB on herzjesu25 and sceaux and cost castle30 0.06 and the
+    // synthetic street 0.05-0.15 (README "Photos at different exposures").
+    int blendViews = 3;
     // Of the blended views, weigh each also by its superpixel's photo-consistency at bake
     // time (ibr::blendConfidence: how well its surface explained the other photos), so that a
     // misplaced superpixel yields to the views that agree with the photos. Packages before
@@ -73,6 +75,10 @@ struct RenderSettings {
     // right and a wrong view. Any package; unfilled renders as above. tessera-view
     // --no-agreement-fill turns it off.
     bool agreementFill = true;
+    // The agreement compares the views' colours with their exposure divided out
+    // (ViewInfo::exposure): two photos of one surface taken at different exposures agree.
+    // The blended colour is the same either way. tessera-view --no-exposure turns it off.
+    bool exposureAgreement = true;
     // Also fade a pixel into the fill where only one of the frame's views draws its surface
     // (ibr::loneViewOpacity): nothing confirms that view's fragment there, and on the shared
     // captures the local average scores better than what such fragments draw.
@@ -164,6 +170,9 @@ struct FrameStats {
 struct ViewInfo {
     std::string name;
     ibr::Camera camera;
+    // Its photo's exposure relative to the capture's (R, G, B), as the bake estimated it from
+    // the tracks (package metadata "exposure"); 1 for packages without it.
+    std::array<float, 3> exposure{1.0f, 1.0f, 1.0f};
 };
 
 // A held-out camera recorded in the package metadata, with its reference photo.

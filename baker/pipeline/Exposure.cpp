@@ -1,0 +1,139 @@
+#include "pipeline/Exposure.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "tessera/core/Progress.h"
+
+namespace tessera::baker {
+namespace {
+
+// A colour channel mean below or above these says nothing of the gain: clipped.
+constexpr float kDarkest = 6.0f;
+constexpr float kBrightest = 249.0f;
+constexpr int kHalfBox = 2;  // the 5x5 mean
+
+float median(std::vector<float>& v) {
+    const size_t mid = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + mid, v.end());
+    const float upper = v[mid];
+    if (v.size() % 2) return upper;
+    return 0.5f * (upper + *std::max_element(v.begin(), v.begin() + mid));
+}
+
+struct Entry {
+    std::uint64_t pointId;
+    uint32_t view;
+    std::array<float, 3> logRgb;
+};
+
+}  // namespace
+
+std::vector<TrackColour> sampleTrackColours(const cv::Mat& bgr, const std::vector<PointObservation>& observations) {
+    std::vector<TrackColour> out;
+    if (bgr.empty() || bgr.type() != CV_8UC3) return out;
+    for (const PointObservation& o : observations) {
+        if (o.views != 0) continue;  // a dense point: the tracks say enough
+        if (!std::isfinite(o.pixel.x()) || !std::isfinite(o.pixel.y())) continue;
+        // Pixel centres at integer + 0.5 (ibr::Camera).
+        const int x = static_cast<int>(std::floor(o.pixel.x())), y = static_cast<int>(std::floor(o.pixel.y()));
+        if (x < kHalfBox || y < kHalfBox || x + kHalfBox >= bgr.cols || y + kHalfBox >= bgr.rows) continue;
+        std::array<float, 3> sum{};
+        for (int dy = -kHalfBox; dy <= kHalfBox; ++dy) {
+            const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(y + dy);
+            for (int dx = -kHalfBox; dx <= kHalfBox; ++dx)
+                for (int c = 0; c < 3; ++c) sum[c] += row[x + dx][2 - c];  // BGR -> RGB
+        }
+        TrackColour t{o.pointId, {}};
+        bool usable = true;
+        for (int c = 0; c < 3; ++c) {
+            t.rgb[c] = sum[c] / float((2 * kHalfBox + 1) * (2 * kHalfBox + 1));
+            usable = usable && t.rgb[c] >= kDarkest && t.rgb[c] <= kBrightest;
+        }
+        if (usable) out.push_back(t);
+    }
+    return out;
+}
+
+std::vector<Exposure> solveExposure(const std::vector<std::vector<TrackColour>>& colours,
+                                    const ExposureOptions& options) {
+    const size_t views = colours.size();
+    std::vector<Entry> entries;
+    for (uint32_t v = 0; v < views; ++v)
+        for (const TrackColour& t : colours[v])
+            entries.push_back({t.pointId, v, {std::log(t.rgb[0]), std::log(t.rgb[1]), std::log(t.rgb[2])}});
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+        return a.pointId != b.pointId ? a.pointId < b.pointId : a.view < b.view;
+    });
+    // Tracks as [begin, end) ranges of entries, those seen by three views or more.
+    std::vector<std::pair<size_t, size_t>> tracks;
+    for (size_t i = 0; i < entries.size();) {
+        size_t j = i + 1;
+        while (j < entries.size() && entries[j].pointId == entries[i].pointId) ++j;
+        if (j - i >= 3) tracks.emplace_back(i, j);
+        i = j;
+    }
+    const float limit = std::log(std::max(1.0f, options.maxRatio));
+    std::vector<std::array<float, 3>> logGain(views, std::array<float, 3>{});
+    std::vector<std::array<std::vector<float>, 3>> residuals(views);
+    std::vector<float> others;
+    for (int round = 0; round < options.rounds; ++round) {
+        for (auto& r : residuals)
+            for (auto& c : r) c.clear();
+        for (const auto& [begin, end] : tracks)
+            for (size_t i = begin; i < end; ++i) {
+                const Entry& e = entries[i];
+                for (int c = 0; c < 3; ++c) {
+                    others.clear();
+                    for (size_t j = begin; j < end; ++j)
+                        if (j != i) others.push_back(entries[j].logRgb[c] - logGain[entries[j].view][c]);
+                    residuals[e.view][c].push_back(e.logRgb[c] - median(others));
+                }
+            }
+        std::vector<std::array<float, 3>> next(views, std::array<float, 3>{});
+        std::vector<char> estimated(views, 0);
+        for (size_t v = 0; v < views; ++v) {
+            if (residuals[v][0].size() < size_t(std::max(1, options.minTracks))) continue;
+            estimated[v] = 1;
+            for (int c = 0; c < 3; ++c) next[v][c] = median(residuals[v][c]);
+        }
+        // The gauge: the median estimated view has exposure 1.
+        for (int c = 0; c < 3; ++c) {
+            std::vector<float> all;
+            for (size_t v = 0; v < views; ++v)
+                if (estimated[v]) all.push_back(next[v][c]);
+            const float centre = all.empty() ? 0.0f : median(all);
+            for (size_t v = 0; v < views; ++v)
+                next[v][c] = estimated[v] ? std::clamp(next[v][c] - centre, -limit, limit) : 0.0f;
+        }
+        logGain = std::move(next);
+    }
+    std::vector<Exposure> out(views);
+    for (size_t v = 0; v < views; ++v)
+        for (int c = 0; c < 3; ++c) out[v][c] = std::exp(logGain[v][c]);
+    return out;
+}
+
+Result<std::vector<Exposure>> estimateExposure(const Capture& capture, const ExposureOptions& options) {
+    const size_t n = capture.views.size();
+    std::vector<std::vector<TrackColour>> colours(n);
+    std::vector<std::optional<Error>> errors(n);
+    Progress progress("exposure", n, "views");
+    tbb::parallel_for(size_t{0}, n, [&](size_t v) {
+        const InputView& view = capture.views[v];
+        auto image = view.image.empty() ? loadImage(view) : Result<cv::Mat>(view.image);
+        auto observations = loadObservations(view);
+        if (!image) errors[v] = image.error();
+        else if (!observations) errors[v] = observations.error().withContext(view.name);
+        else colours[v] = sampleTrackColours(*image, *observations);
+        progress.advance();
+    });
+    for (auto& e : errors)
+        if (e) return *e;
+    return solveExposure(colours, options);
+}
+
+}  // namespace tessera::baker
