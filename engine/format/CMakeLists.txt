@@ -8,6 +8,7 @@ add_library(tessera_format
   src/PackageStream.cpp
   src/PackageVerify.cpp
   src/PackageWriter.cpp
+  src/ViewExposure.cpp
 )
 add_library(tessera::format ALIAS tessera_format)
 target_include_directories(tessera_format PUBLIC include)

@@ -6,6 +6,7 @@
 #include "tessera/core/ByteReader.h"
 #include "tessera/core/Hash.h"
 #include "tessera/format/PackageReader.h"
+#include "tessera/format/ViewExposure.h"
 
 using namespace tessera;
 using namespace tessera::format;
@@ -15,7 +16,7 @@ namespace {
 void decodeEverything(std::vector<std::byte> bytes) {
     auto reader = PackageReader::fromBytes(std::move(bytes), "fuzz.tpk");
     if (!reader) return;
-    (void)reader->metadata();
+    if (auto meta = reader->metadata()) (void)viewExposures(*meta, reader->viewCount(), "fuzz.tpk");
     (void)reader->labelStatistics();
     for (uint32_t v = 0; v < reader->viewCount(); ++v) {
         (void)reader->camera(v);

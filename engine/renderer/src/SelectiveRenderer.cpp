@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstring>
 #include <numeric>
 
+#include "tessera/format/ViewExposure.h"
 #include "tessera/ibr/LayerCount.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
@@ -18,7 +18,6 @@ namespace {
 
 constexpr VkDeviceSize kStagingBytesPerFrame = 8ull << 20;
 constexpr int kUploadsPerFrame = 2;  // a frame never stalls on more than this much copying
-constexpr double kMinExposure = 1.0 / 16.0;
 
 Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reader) {
     TESSERA_TRY(auto meta, reader.metadata());
@@ -49,32 +48,6 @@ Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reade
     return out;
 }
 
-// The views' exposures (metadata "exposure": per view in view order, R, G, B), checked as
-// untrusted input; none (a package from before the bake estimated them): every view 1.
-Status readExposures(const format::PackageReader& reader, std::vector<ViewInfo>& views) {
-    TESSERA_TRY(auto meta, reader.metadata());
-    if (!meta.contains("exposure")) return {};
-    const auto& list = meta.at("exposure");
-    if (!list.is_array() || list.size() != views.size())
-        return makeError("{}: bad exposure metadata: {} entries for {} views", reader.name(),
-                         list.is_array() ? list.size() : 0, views.size());
-    for (size_t v = 0; v < views.size(); ++v) {
-        const auto& e = list[v];
-        bool usable = e.is_array() && e.size() == 3;
-        for (size_t c = 0; usable && c < 3; ++c) {
-            usable = e[c].is_number();
-            const double x = usable ? e[c].get<double>() : 0.0;
-            // The bake keeps them within a factor 4; far outside that, it is not an exposure.
-            usable = usable && std::isfinite(x) && x >= kMinExposure && x <= 1.0 / kMinExposure;
-            if (usable) views[v].exposure[c] = float(x);
-        }
-        if (!usable)
-            return makeError("{}: bad exposure metadata for view {} ({}): {}", reader.name(), v,
-                             views[v].name, e.dump());
-    }
-    return {};
-}
-
 }  // namespace
 
 Result<std::unique_ptr<Renderer>> Renderer::open(vk::Device& device,
@@ -102,7 +75,11 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
         r->m_views.push_back({cam.name, ibr::cameraFromRecord(cam)});
         poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
     }
-    TESSERA_CHECK(readExposures(*r->m_reader, r->m_views));
+    {
+        TESSERA_TRY(auto meta, r->m_reader->metadata());
+        TESSERA_TRY(auto exposures, format::viewExposures(meta, r->m_views.size(), r->m_reader->name()));
+        for (size_t v = 0; v < exposures.size(); ++v) r->m_views[v].exposure = exposures[v];
+    }
     r->m_index = ibr::ViewIndex(poses);
     r->m_options.viewsPerFrame = options.viewsPerFrame > 0 ? std::min(options.viewsPerFrame, gpu::kMaxLayers)
                                                            : ibr::defaultLayerCount(r->m_index);
