@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 
 #include "tessera/core/Progress.h"
@@ -79,20 +80,39 @@ std::vector<Exposure> solveExposure(const std::vector<std::vector<TrackColour>>&
     const float limit = std::log(std::max(1.0f, options.maxRatio));
     std::vector<std::array<float, 3>> logGain(views, std::array<float, 3>{});
     std::vector<std::array<std::vector<float>, 3>> residuals(views);
-    std::vector<float> others;
+    std::vector<float> corrected, sorted;
+    std::vector<size_t> order, rank;
     for (int round = 0; round < options.rounds; ++round) {
         for (auto& r : residuals)
             for (auto& c : r) c.clear();
-        for (const auto& [begin, end] : tracks)
-            for (size_t i = begin; i < end; ++i) {
-                const Entry& e = entries[i];
-                for (int c = 0; c < 3; ++c) {
-                    others.clear();
-                    for (size_t j = begin; j < end; ++j)
-                        if (j != i) others.push_back(entries[j].logRgb[c] - logGain[entries[j].view][c]);
-                    residuals[e.view][c].push_back(e.logRgb[c] - median(others));
+        for (const auto& [begin, end] : tracks) {
+            const size_t k = end - begin;
+            for (int c = 0; c < 3; ++c) {
+                // The median of the others' corrected colours for each entry, from one sort
+                // of the track: leaving out the entry at sorted position r shifts the ranks
+                // above it by one. O(k log k) per track, not O(k^2): a track a hundred
+                // photos see costs little more than a short one.
+                corrected.resize(k);
+                for (size_t j = 0; j < k; ++j)
+                    corrected[j] = entries[begin + j].logRgb[c] - logGain[entries[begin + j].view][c];
+                order.resize(k);
+                std::iota(order.begin(), order.end(), size_t{0});
+                std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+                    return corrected[a] != corrected[b] ? corrected[a] < corrected[b] : a < b;
+                });
+                sorted.resize(k);
+                rank.resize(k);
+                for (size_t p = 0; p < k; ++p) sorted[p] = corrected[order[p]], rank[order[p]] = p;
+                const size_t n = k - 1;  // the others
+                for (size_t j = 0; j < k; ++j) {
+                    const size_t r = rank[j];
+                    auto at = [&](size_t m) { return sorted[m < r ? m : m + 1]; };
+                    const float others = n % 2 ? at(n / 2) : 0.5f * (at(n / 2) + at(n / 2 - 1));
+                    const Entry& e = entries[begin + j];
+                    residuals[e.view][c].push_back(e.logRgb[c] - others);
                 }
             }
+        }
         std::vector<std::array<float, 3>> next(views, std::array<float, 3>{});
         std::vector<char> estimated(views, 0);
         for (size_t v = 0; v < views; ++v) {
