@@ -75,6 +75,27 @@ void modeAndTint(PanelState& state) {
     ImGui::Checkbox("Fill holes", &state.settings.fillHoles);
 }
 
+// The blend's rules, live: each is what a tessera-view flag turns off for a whole run
+// (--blend-views, --no-confidence, --no-confidence-fill, --no-agreement-fill, --no-exposure,
+// --no-lone-view-fill, --no-visibility-test, --no-seam-fill, --bilinear), here to see what
+// each does to the picture. All are frame uniforms: a toggle costs no upload.
+void blendRules(PanelState& state) {
+    renderer::RenderSettings& s = state.settings;
+    ImGui::SliderInt("views blended", &s.blendViews, 1, renderer::kMaxViewsPerFrame);
+    ImGui::Checkbox("consistency weights", &s.confidenceWeights);
+    ImGui::SameLine();
+    ImGui::Checkbox("confidence fill", &s.confidenceFill);
+    ImGui::Checkbox("agreement fill", &s.agreementFill);
+    ImGui::SameLine();
+    ImGui::Checkbox("exposure divided out", &s.exposureAgreement);
+    ImGui::Checkbox("lone view fill", &s.loneViewFill);
+    ImGui::SameLine();
+    ImGui::Checkbox("visibility test", &s.visibilityTest);
+    ImGui::Checkbox("seam fill", &s.seamFill);
+    ImGui::SameLine();
+    ImGui::Checkbox("bicubic", &s.bicubic);
+}
+
 void pathControls(const PanelInput& in, PanelState& state, PanelActions& actions) {
     std::array<char, 512> buffer{};
     state.pathFile.copy(buffer.data(), buffer.size() - 1);
@@ -126,6 +147,7 @@ PanelActions drawDebugPanel(const PanelInput& input, PanelState& state) {
     if (ImGui::CollapsingHeader("Views and streaming", ImGuiTreeNodeFlags_DefaultOpen))
         viewsAndStreaming(input);
     if (ImGui::CollapsingHeader("Mode", ImGuiTreeNodeFlags_DefaultOpen)) modeAndTint(state);
+    if (ImGui::CollapsingHeader("Blend")) blendRules(state);  // closed: most sessions never open it
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         const Eigen::Vector3d& p = input.cameraPosition;
         ImGui::Text("position %.3f %.3f %.3f", p.x(), p.y(), p.z());
