@@ -6,10 +6,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "commands/CommandRegistry.h"
 #include "pipeline/LabelTable.h"
@@ -18,6 +19,7 @@
 #include "tessera/format/LabelColours.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/format/PackageVerify.h"
+#include "tessera/format/ViewExposure.h"
 
 namespace tessera::baker {
 namespace {
@@ -55,14 +57,13 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
 
     out["views"] = nlohmann::json::array();
     std::vector<std::array<uint64_t, format::kLabelCount>> labelCounts;
-    // The views' exposures (metadata "exposure"), where the bake estimated them. The renderer
-    // checks their values; info shows what is there (a metadata chunk it cannot read is the
-    // full check's to report).
-    nlohmann::json exposure;
-    if (const auto meta = reader.metadata(); meta.ok() && meta->contains("exposure") &&
-                                             (*meta)["exposure"].is_array() &&
-                                             (*meta)["exposure"].size() == reader.viewCount())
-        exposure = (*meta)["exposure"];
+    // The views' exposures, where the bake estimated them, checked as the renderer checks
+    // them (format::viewExposures). A metadata chunk it cannot read, or exposures it refuses,
+    // are the full check's and the renderer's to report: info shows none.
+    std::optional<std::vector<format::ViewExposure>> exposure;
+    if (const auto meta = reader.metadata(); meta.ok() && meta->contains("exposure"))
+        if (auto parsed = format::viewExposures(*meta, reader.viewCount(), reader.name()); parsed.ok())
+            exposure = std::move(parsed).value();
     for (uint32_t v = 0; v < reader.viewCount(); ++v) {
         TESSERA_TRY(const auto camera, reader.camera(v));
         nlohmann::json view = {{"index", v},
@@ -83,11 +84,7 @@ Result<nlohmann::json> describePackage(const format::PackageReader& reader) {
             view["label_percent"] = shares;
             labelCounts.push_back(counts);
         }
-        if (!exposure.is_null()) {
-            const auto& e = exposure[v];
-            if (e.is_array() && e.size() == 3 && std::all_of(e.begin(), e.end(), [](const auto& x) { return x.is_number(); }))
-                view["exposure"] = e;
-        }
+        if (exposure) view["exposure"] = (*exposure)[v];
         out["views"].push_back(view);
     }
     if (!labelCounts.empty()) {
