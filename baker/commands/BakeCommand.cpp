@@ -72,6 +72,7 @@ Command registerBakeCommand(CLI::App& root) {
         std::string slic = "slic";
         int threads = 0;
         bool noDense = false;
+        bool noDenseVisibility = false;
         std::string shard;
         std::string memoryBudget;
         BakeOptions bake;
@@ -109,6 +110,10 @@ Command registerBakeCommand(CLI::App& root) {
                     "Dense points PLY with a .vis beside it (default: dense/points.ply or dense/fused.ply if present)")
         ->group(input);
     app->add_flag("--no-dense", o->noDense, "Ignore dense points even if present")->group(input);
+    app->add_flag("--no-dense-visibility", o->noDenseVisibility,
+                  "Use each dense point only in the views its .vis lists, not also in the baked views where it is "
+                  "the front surface and has the photo's colour (where their own stereo found no depth)")
+        ->group(input);
     app->add_option("--max-image-pixels", b.import.maxImagePixels,
                     "Refuse cameras and photos with more pixels than this (checked before decoding)")
         ->capture_default_str()->group(input);
@@ -167,6 +172,7 @@ Command registerBakeCommand(CLI::App& root) {
         TESSERA_CHECK(checkOutputFile(o->out, "--out"));
         BakeOptions options = o->bake;
         options.import.useDense = !o->noDense;
+        options.import.denseVisibility.enabled = !o->noDenseVisibility;
         TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o->prior));
         options.geometry.meshEnabled = !o->noMesh;
         if (o->slic == "slic") options.superpixels.algorithm = SlicAlgorithm::Slic;

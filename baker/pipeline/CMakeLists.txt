@@ -5,6 +5,7 @@ target_sources(tessera_baker_lib PRIVATE
   BakeSchedule.cpp
   CaptureImport.cpp
   DensePoints.cpp
+  DenseVisibility.cpp
   Exposure.cpp
   Geometry.cpp
   GroundTruthReport.cpp

@@ -13,6 +13,7 @@
 #include "colmap/ColmapModel.h"
 #include "colmap/ModelScan.h"
 #include "pipeline/DensePoints.h"
+#include "pipeline/DenseVisibility.h"
 #include "pipeline/Undistort.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
@@ -321,6 +322,8 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
             return {};
         };
         DensePoint point;
+        std::vector<bool> observed;  // per dense point: a baked view observes it
+        observed.reserve(densePoints.size());
         for (uint64_t p = 0;; ++p) {
             TESSERA_TRY(const bool more, densePoints.next(point));
             if (!more) break;
@@ -340,9 +343,17 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
                 if (++pendingCount >= kPendingObservations) TESSERA_CHECK(flushAll());
             }
             pointCount += used;
+            observed.push_back(used);
         }
         TESSERA_CHECK(flushAll());
         logInfo("import: {} dense points from {}", densePoints.size(), dense.string());
+        TESSERA_TRY(const DenseVisibilityReport extended,
+                    extendDenseVisibility(dense, capture, *store, firstId, observed, options.denseVisibility));
+        pointCount += extended.newPoints;
+        if (extended.added > 0)
+            logInfo("import: {} dense observations added where a view sees a point its stereo did not list "
+                    "({} points no view had listed)",
+                    extended.added, extended.newPoints);
     }
     if (options.loadObservations) {
         for (InputView& view : capture.views) {

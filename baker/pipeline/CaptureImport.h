@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "colmap/ColmapModel.h"
+#include "pipeline/DenseVisibility.h"
 #include "pipeline/ImageFile.h"
 #include "pipeline/ObservationStore.h"
 #include "stages/DepthSamples.h"
@@ -77,6 +78,9 @@ struct ImportOptions {
     // (`points.ply.vis`). Empty: look for dense/points.ply, then dense/fused.ply.
     std::filesystem::path densePoints;
     bool useDense = true;
+    // Dense points also observed by the baked views where they are the front surface and
+    // have the photo's colour, beyond the views their .vis lists (pipeline/DenseVisibility.h).
+    DenseVisibilityOptions denseVisibility;
     // Observations farther than this from the point's projection are dropped (pixels at the
     // original image size).
     double maxReprojectionError = 4.0;

@@ -122,6 +122,21 @@ Status DensePointReader::parseHeader() {
         stride += static_cast<size_t>(props[i].size);
     }
     if (found[0] < 0 || found[1] < 0 || found[2] < 0) return makeError("{}: vertices lack x, y or z", where);
+    // Colour: uchar red, green and blue, or none (any other type is ignored, as are the
+    // other properties).
+    static constexpr std::array<std::string_view, 3> kColourNames = {"red", "green", "blue"};
+    int colourFound = 0;
+    size_t offset = 0;
+    for (size_t i = 0; i < props.size(); ++i) {
+        for (size_t c = 0; c < 3; ++c)
+            if (props[i].name == kColourNames[c] && (props[i].type == "uchar" || props[i].type == "uint8")) {
+                m_rgbOffset[c] = offset;
+                m_rgbIndex[c] = i;
+                ++colourFound;
+            }
+        offset += static_cast<size_t>(props[i].size);
+    }
+    m_hasColour = colourFound == 3;
     for (int c = 0; c < 3; ++c) {
         const std::string& t = m_xyz[static_cast<size_t>(c)].type;
         if (t != "float" && t != "float32" && t != "double" && t != "float64")
@@ -167,12 +182,15 @@ Result<double> DensePointReader::nextAsciiValue() {
     return value;
 }
 
-Result<Eigen::Vector3d> DensePointReader::nextPosition() {
+Result<Eigen::Vector3d> DensePointReader::nextVertex(std::array<uint8_t, 3>& rgb) {
     Eigen::Vector3d p;
+    rgb = {0, 0, 0};
     if (!m_ascii) {
         const std::byte* row = m_ply.data() + m_plyAt;
         for (int c = 0; c < 3; ++c)
             p[c] = readScalar(row + m_xyz[static_cast<size_t>(c)].offset, m_xyz[static_cast<size_t>(c)].type);
+        if (m_hasColour)
+            for (size_t c = 0; c < 3; ++c) rgb[c] = static_cast<uint8_t>(row[m_rgbOffset[c]]);
         m_plyAt += m_stride;
         return p;
     }
@@ -181,13 +199,20 @@ Result<Eigen::Vector3d> DensePointReader::nextPosition() {
         if (!value) return makeError("{}: vertex {}: malformed or missing values", m_plyName, m_read);
         for (int c = 0; c < 3; ++c)
             if (m_xyzIndex[static_cast<size_t>(c)] == i) p[c] = *value;
+        if (m_hasColour)
+            for (size_t c = 0; c < 3; ++c)
+                if (m_rgbIndex[c] == i) {
+                    if (!(*value >= 0 && *value <= 255))
+                        return makeError("{}: vertex {}: colour {} is not a uchar", m_plyName, m_read, *value);
+                    rgb[c] = static_cast<uint8_t>(*value);
+                }
     }
     return p;
 }
 
 Result<bool> DensePointReader::next(DensePoint& point) {
     if (m_read == m_count) return false;
-    TESSERA_TRY(point.position, nextPosition());
+    TESSERA_TRY(point.position, nextVertex(point.rgb));
     if (!point.position.allFinite()) return makeError("{}: vertex {}: non-finite coordinate", m_plyName, m_read);
     if (m_vis.size() - m_visAt < 4)
         return makeError("{}: truncated at byte {} (point {} of {})", m_visName, m_visAt, m_read, m_count);

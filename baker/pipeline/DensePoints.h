@@ -2,7 +2,8 @@
 // Dense points with visibility: a PLY point cloud (x, y, z; other properties ignored) and
 // a COLMAP-style visibility file beside it (`<ply>.vis`: uint64 point count, then per point
 // a uint32 count followed by that many uint32 image indices). Indices refer to the model's
-// images sorted by image id (COLMAP's dense workspace order).
+// images sorted by image id (COLMAP's dense workspace order). The colour comes from uchar
+// red, green and blue properties where the PLY has them (COLMAP's and our densify's do).
 
 #include <Eigen/Core>
 
@@ -23,6 +24,7 @@ namespace tessera::baker {
 struct DensePoint {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     std::vector<uint32_t> visibleIn;  // image indices (see above)
+    std::array<uint8_t, 3> rgb{};     // 0 where the PLY has no colour (hasColour())
 };
 
 // Reads the points one at a time from the mapped files, so that the import of a cloud of
@@ -39,6 +41,8 @@ public:
                                               std::string_view plyName);
 
     uint64_t size() const { return m_count; }
+    // Whether the vertices have uchar red, green and blue properties.
+    bool hasColour() const { return m_hasColour; }
     // The next point into `point`; false after the last.
     Result<bool> next(DensePoint& point);
     // Takes the pages read so far out of the resident set (mapped files only).
@@ -52,7 +56,7 @@ private:
     DensePointReader() = default;
     Status parseHeader();
     Status openVisibility();
-    Result<Eigen::Vector3d> nextPosition();
+    Result<Eigen::Vector3d> nextVertex(std::array<uint8_t, 3>& rgb);
     Result<double> nextAsciiValue();
 
     std::optional<MappedFile> m_plyFile, m_visFile;
@@ -63,6 +67,9 @@ private:
     size_t m_stride = 0, m_properties = 0;
     std::array<Property, 3> m_xyz;   // binary: the coordinates' types and offsets in a row
     std::array<size_t, 3> m_xyzIndex{};  // ascii: which values of a line they are
+    bool m_hasColour = false;
+    std::array<size_t, 3> m_rgbOffset{};  // binary: red, green, blue offsets in a row
+    std::array<size_t, 3> m_rgbIndex{};   // ascii: which values of a line they are
     size_t m_plyAt = 0, m_visAt = 0;
 };
 

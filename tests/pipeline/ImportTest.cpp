@@ -198,3 +198,97 @@ TEST_F(Import, DensePointsWithVisibilityBecomeObservations) {
                                                   "property float x\nend_header\n1\n";
     expectError(importCapture(dir, {}), "points.ply");
 }
+
+namespace {
+
+struct ColouredPoint {
+    Eigen::Vector3d position;
+    std::array<int, 3> rgb;
+};
+
+// An ascii PLY with colours, and the .vis listing every point in view 0 only.
+void writeColouredCloud(const fs::path& ply, const std::vector<ColouredPoint>& points) {
+    std::ofstream out(ply);
+    out << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\n"
+           "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+    for (const auto& p : points)
+        out << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' ' << p.rgb[0] << ' '
+            << p.rgb[1] << ' ' << p.rgb[2] << '\n';
+    writeVis(fs::path(ply.string() + ".vis"), std::vector<std::vector<uint32_t>>(points.size(), {0}));
+}
+
+std::vector<ColouredPoint> grid(double x0, double x1, double y0, double y1, double z, double step,
+                                std::array<int, 3> rgb) {
+    std::vector<ColouredPoint> out;
+    for (double x = x0; x <= x1 + 1e-9; x += step)
+        for (double y = y0; y <= y1 + 1e-9; y += step) out.push_back({Eigen::Vector3d(x, y, z), rgb});
+    return out;
+}
+
+}  // namespace
+
+// The tiny capture's three views look down +z from x = 0, 0.1, 0.2 (60 px focal length, 64x48),
+// every photo a uniform grey, and every dense point is listed in view 0 alone. Views 1 and 2
+// gain the points of the grey surface in front; not those of a surface behind it, of a
+// surface of another colour, or a lone point.
+TEST_F(Import, DensePointsJoinTheViewsWhereTheyAreTheFrontSurfaceOfThePhotosColour) {
+    fs::path dir = pipeline_test::makeTinyCapture("dense-visibility");
+    for (int v = 0; v < 3; ++v)
+        cv::imwrite((dir / "images" / ("img" + std::to_string(v) + ".png")).string(),
+                    cv::Mat(48, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
+    const std::array<int, 3> grey{128, 128, 128};
+    std::vector<ColouredPoint> points = grid(-0.25, -0.05, -0.15, 0.15, 2, 0.02, grey);  // the front surface
+    const size_t front = points.size();
+    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, grey)) points.push_back(p);  // behind it
+    for (const auto& p : grid(0.05, 0.25, -0.15, 0.15, 2, 0.02, {250, 20, 20})) points.push_back(p);  // red
+    points.push_back({Eigen::Vector3d(0.5, 0, 2), grey});  // alone
+    fs::create_directories(dir / "dense");
+    writeColouredCloud(dir / "dense" / "points.ply", points);
+
+    auto capture = importCapture(dir, {});
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    EXPECT_EQ(capture->views[0].observations.size(), points.size());  // the listed ones, all in view 0
+    for (size_t v : {1, 2}) {
+        const auto& observations = capture->views[v].observations;
+        ASSERT_EQ(observations.size(), front) << "view " << v;
+        const uint64_t firstId = observations.front().pointId;
+        for (size_t k = 0; k < front; ++k) {
+            const PointObservation& o = observations[k];
+            EXPECT_EQ(o.pointId, firstId + k);
+            EXPECT_EQ(o.views, 1u);  // as its .vis lists it
+            EXPECT_NEAR((*capture->views[v].camera.project(o.world) - o.pixel).norm(), 0, 1e-9);
+            EXPECT_NEAR(o.world.z(), 2, 1e-6);
+        }
+    }
+
+    // Each rule is what keeps its points out: without it, view 1 gains them too.
+    const size_t behind = 45, red = 176;
+    auto gainedWith = [&](auto change) {
+        ImportOptions o;
+        change(o.denseVisibility);
+        return importCapture(dir, o)->views[1].observations.size() - front;
+    };
+    EXPECT_EQ(gainedWith([](DenseVisibilityOptions& o) { o.depthTolerance = 2; }), behind);
+    EXPECT_EQ(gainedWith([](DenseVisibilityOptions& o) { o.colourTolerance = 1; }), red);
+    EXPECT_EQ(gainedWith([](DenseVisibilityOptions& o) { o.minSupport = 1; }), 1u);
+
+    // The same from any number of batches, and nothing when it is off or the PLY has no colour.
+    ImportOptions oneViewAtATime;
+    oneViewAtATime.denseVisibility.memoryBudget = 1;
+    auto batched = importCapture(dir, oneViewAtATime);
+    ASSERT_TRUE(batched.ok()) << batched.error().message;
+    for (size_t v = 0; v < 3; ++v) {
+        ASSERT_EQ(batched->views[v].observations.size(), capture->views[v].observations.size());
+        for (size_t k = 0; k < batched->views[v].observations.size(); ++k)
+            EXPECT_EQ(batched->views[v].observations[k].pointId, capture->views[v].observations[k].pointId);
+    }
+    ImportOptions off;
+    off.denseVisibility.enabled = false;
+    EXPECT_TRUE(importCapture(dir, off)->views[1].observations.empty());
+    std::ofstream(dir / "dense" / "points.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+           "property float z\nend_header\n-0.1 0 2\n-0.12 0 2\n";
+    writeVis(dir / "dense" / "points.ply.vis", {{0}, {0}});
+    EXPECT_TRUE(importCapture(dir, {})->views[1].observations.empty());
+}
