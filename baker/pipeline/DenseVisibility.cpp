@@ -21,6 +21,7 @@ namespace {
 // Points are read a chunk at a time and each chunk is projected into every view of the
 // batch in parallel (one task per view: a view's grid has one writer).
 constexpr size_t kChunkPoints = size_t{1} << 16;
+constexpr size_t kBytesPerCell = 4 + 4 + 2 + 3;  // ViewGrid's four grids
 
 struct Chunk {
     uint64_t first = 0;  // index of its first point in the cloud
@@ -37,11 +38,13 @@ struct Chunk {
     uint32_t listed(size_t k) const { return listOffsets[k + 1] - listOffsets[k]; }
 };
 
-// One view's cells: the nearest point's depth (then that over the 3x3 cells around), the
-// front points (then their sum over the 3x3 cells), and the photo's mean colour.
+// One view's cells: the nearest point's depth and the nearest listed point's (then those
+// over the 3x3 cells around), the front points (then their sum over the 3x3 cells), and the
+// photo's mean colour.
 struct ViewGrid {
     int width = 0, height = 0;
     std::vector<float> nearest;
+    std::vector<float> nearestListed;  // of the points the view lists
     std::vector<uint16_t> front;
     cv::Mat colour;  // CV_8UC3 BGR, width x height
 
@@ -140,8 +143,8 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
     for (size_t begin = 0; begin < capture.views.size();) {
         size_t end = begin, bytes = 0;
         while (end < capture.views.size() &&
-               (end == begin || bytes + 9 * cellsOf(capture.views[end], cellSize) <= options.memoryBudget))
-            bytes += 9 * cellsOf(capture.views[end++], cellSize);
+               (end == begin || bytes + kBytesPerCell * cellsOf(capture.views[end], cellSize) <= options.memoryBudget))
+            bytes += kBytesPerCell * cellsOf(capture.views[end++], cellSize);
         batches.push_back({begin, end});
         begin = end;
     }
@@ -158,6 +161,7 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
             g.height = (view.camera.height() + cellSize - 1) / cellSize;
             const size_t cells = static_cast<size_t>(g.width) * static_cast<size_t>(g.height);
             g.nearest.assign(cells, std::numeric_limits<float>::infinity());
+            g.nearestListed.assign(cells, std::numeric_limits<float>::infinity());
             g.front.assign(cells, 0);
             cv::Mat image = view.image;
             if (image.empty()) {
@@ -187,16 +191,22 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
         };
         auto isFront = [&](size_t b, float depth, size_t cell) { return depth <= tolerance * grids[b].nearest[cell]; };
 
-        // Pass 1: the nearest point of every cell.
-        TESSERA_CHECK(forEachChunk(ply, false, [&](const Chunk& chunk) -> Status {
-            project(chunk, [&](size_t b, size_t, float depth, const Eigen::Vector2d&, size_t cell) {
+        // Pass 1: the nearest point of every cell, and the nearest the view lists.
+        TESSERA_CHECK(forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
+            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d&, size_t cell) {
                 float& n = grids[b].nearest[cell];
                 n = std::min(n, depth);
+                if (chunk.listsView(k, capture.views[begin + b].modelIndex)) {
+                    float& l = grids[b].nearestListed[cell];
+                    l = std::min(l, depth);
+                }
             });
             return {};
         }));
-        for (ViewGrid& g : grids)
+        for (ViewGrid& g : grids) {
             g.nearest = over3x3(g.nearest, g.width, g.height, [](float x, float y) { return std::min(x, y); });
+            g.nearestListed = over3x3(g.nearestListed, g.width, g.height, [](float x, float y) { return std::min(x, y); });
+        }
         progress.advance();
 
         // Pass 2: the front points of every cell.
@@ -222,6 +232,8 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
                 if (!isFront(b, depth, cell) || g.front[cell] < options.minSupport ||
                     chunk.listsView(k, capture.views[begin + b].modelIndex))
                     return;
+                // What the view's stereo saw there already, the point only repeats.
+                if (depth * tolerance >= g.nearestListed[cell]) return;
                 const auto width = static_cast<size_t>(g.width);
                 const cv::Vec3b& c = g.colour.at<cv::Vec3b>(static_cast<int>(cell / width), static_cast<int>(cell % width));
                 const auto& rgb = chunk.rgb[k];

@@ -2,7 +2,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <set>
 
 #include "PipelineTestUtil.h"
 #include "pipeline/Bake.h"
@@ -206,8 +208,10 @@ struct ColouredPoint {
     std::array<int, 3> rgb;
 };
 
-// An ascii PLY with colours, and the .vis listing every point in view 0 only.
-void writeColouredCloud(const fs::path& ply, const std::vector<ColouredPoint>& points) {
+// An ascii PLY with colours, and its .vis (default: every point in view 0 only).
+void writeColouredCloud(const fs::path& ply, const std::vector<ColouredPoint>& points,
+                        std::vector<std::vector<uint32_t>> lists = {}) {
+    if (lists.empty()) lists.assign(points.size(), {0});
     std::ofstream out(ply);
     out << "ply\nformat ascii 1.0\nelement vertex " << points.size()
         << "\nproperty float x\nproperty float y\nproperty float z\n"
@@ -215,7 +219,7 @@ void writeColouredCloud(const fs::path& ply, const std::vector<ColouredPoint>& p
     for (const auto& p : points)
         out << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' ' << p.rgb[0] << ' '
             << p.rgb[1] << ' ' << p.rgb[2] << '\n';
-    writeVis(fs::path(ply.string() + ".vis"), std::vector<std::vector<uint32_t>>(points.size(), {0}));
+    writeVis(fs::path(ply.string() + ".vis"), lists);
 }
 
 std::vector<ColouredPoint> grid(double x0, double x1, double y0, double y1, double z, double step,
@@ -291,4 +295,56 @@ TEST_F(Import, DensePointsJoinTheViewsWhereTheyAreTheFrontSurfaceOfThePhotosColo
            "property float z\nend_header\n-0.1 0 2\n-0.12 0 2\n";
     writeVis(dir / "dense" / "points.ply.vis", {{0}, {0}});
     EXPECT_TRUE(importCapture(dir, {})->views[1].observations.empty());
+}
+
+// The same scene, but view 1's stereo matched the surface behind (it lists those points) and
+// view 2's found the first two columns of the front surface. View 1 gains the whole front
+// surface, which lies in front of what it saw; view 2 gains only the front surface's points
+// two cells (8 px) or more from those it lists: near them the others would only repeat them.
+TEST_F(Import, DensePointsAddOnlyWhatAViewsStereoLacks) {
+    fs::path dir = pipeline_test::makeTinyCapture("dense-visibility-lacks");
+    for (int v = 0; v < 3; ++v)
+        cv::imwrite((dir / "images" / ("img" + std::to_string(v) + ".png")).string(),
+                    cv::Mat(48, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
+    const std::array<int, 3> grey{128, 128, 128};
+    std::vector<ColouredPoint> points = grid(-0.25, -0.05, -0.15, 0.15, 2, 0.02, grey);
+    const size_t front = points.size();
+    std::vector<std::vector<uint32_t>> lists(front, {0});
+    std::set<int> listedColumns;  // cells (4 px) of view 2 that its listed points fall in
+    for (size_t k = 0; k < front; ++k)
+        if (points[k].position.x() < -0.22) {
+            lists[k] = {0, 2};
+            listedColumns.insert(static_cast<int>(std::floor((32 + 30 * (points[k].position.x() - 0.2)) / 4)));
+        }
+    const size_t listedIn2 = 32;
+    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, grey)) {
+        points.push_back(p);
+        lists.push_back({0, 1});
+    }
+    fs::create_directories(dir / "dense");
+    writeColouredCloud(dir / "dense" / "points.ply", points, lists);
+
+    auto capture = importCapture(dir, {});
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    const auto& one = capture->views[1].observations;
+    const size_t behind = points.size() - front;
+    ASSERT_EQ(one.size(), behind + front);  // what it lists, then the front surface
+    for (size_t k = 0; k < front; ++k) EXPECT_NEAR(one[behind + k].world.z(), 2, 1e-6);
+
+    size_t expected = 0;
+    for (size_t k = 0; k < front; ++k) {
+        if (lists[k].size() > 1) continue;
+        const int column = static_cast<int>(std::floor((32 + 30 * (points[k].position.x() - 0.2)) / 4));
+        bool near = false;
+        for (int c : listedColumns) near |= std::abs(column - c) <= 1;
+        expected += !near;
+    }
+    const auto& two = capture->views[2].observations;
+    EXPECT_GT(expected, 0u);
+    EXPECT_LT(expected, front - listedIn2);
+    ASSERT_EQ(two.size(), listedIn2 + expected);
+    for (size_t k = listedIn2; k < two.size(); ++k) {
+        const int column = static_cast<int>(std::floor(two[k].pixel.x() / 4));
+        for (int c : listedColumns) EXPECT_GT(std::abs(column - c), 1) << "observation " << k;
+    }
 }
