@@ -230,6 +230,20 @@ std::vector<ColouredPoint> grid(double x0, double x1, double y0, double y1, doub
     return out;
 }
 
+constexpr std::array<int, 3> kGrey{128, 128, 128};
+
+// The tiny capture with every photo a uniform grey.
+fs::path greyTinyCapture(const std::string& name) {
+    fs::path dir = pipeline_test::makeTinyCapture(name);
+    for (int v = 0; v < 3; ++v)
+        cv::imwrite((dir / "images" / ("img" + std::to_string(v) + ".png")).string(),
+                    cv::Mat(48, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
+    return dir;
+}
+
+// A grey square at depth 2, 0.2 x 0.3 (in view 2 it spans x = 18.5 .. 24.5 px).
+std::vector<ColouredPoint> frontSurface() { return grid(-0.25, -0.05, -0.15, 0.15, 2, 0.02, kGrey); }
+
 }  // namespace
 
 // The tiny capture's three views look down +z from x = 0, 0.1, 0.2 (60 px focal length, 64x48),
@@ -237,16 +251,12 @@ std::vector<ColouredPoint> grid(double x0, double x1, double y0, double y1, doub
 // gain the points of the grey surface in front; not those of a surface behind it, of a
 // surface of another colour, or a lone point.
 TEST_F(Import, DensePointsJoinTheViewsWhereTheyAreTheFrontSurfaceOfThePhotosColour) {
-    fs::path dir = pipeline_test::makeTinyCapture("dense-visibility");
-    for (int v = 0; v < 3; ++v)
-        cv::imwrite((dir / "images" / ("img" + std::to_string(v) + ".png")).string(),
-                    cv::Mat(48, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
-    const std::array<int, 3> grey{128, 128, 128};
-    std::vector<ColouredPoint> points = grid(-0.25, -0.05, -0.15, 0.15, 2, 0.02, grey);  // the front surface
+    fs::path dir = greyTinyCapture("dense-visibility");
+    std::vector<ColouredPoint> points = frontSurface();
     const size_t front = points.size();
-    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, grey)) points.push_back(p);  // behind it
+    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, kGrey)) points.push_back(p);  // behind it
     for (const auto& p : grid(0.05, 0.25, -0.15, 0.15, 2, 0.02, {250, 20, 20})) points.push_back(p);  // red
-    points.push_back({Eigen::Vector3d(0.5, 0, 2), grey});  // alone
+    points.push_back({Eigen::Vector3d(0.5, 0, 2), kGrey});  // alone
     fs::create_directories(dir / "dense");
     writeColouredCloud(dir / "dense" / "points.ply", points);
 
@@ -302,12 +312,8 @@ TEST_F(Import, DensePointsJoinTheViewsWhereTheyAreTheFrontSurfaceOfThePhotosColo
 // surface, which lies in front of what it saw; view 2 gains only the front surface's points
 // two cells (8 px) or more from those it lists: near them the others would only repeat them.
 TEST_F(Import, DensePointsAddOnlyWhatAViewsStereoLacks) {
-    fs::path dir = pipeline_test::makeTinyCapture("dense-visibility-lacks");
-    for (int v = 0; v < 3; ++v)
-        cv::imwrite((dir / "images" / ("img" + std::to_string(v) + ".png")).string(),
-                    cv::Mat(48, 64, CV_8UC3, cv::Scalar(128, 128, 128)));
-    const std::array<int, 3> grey{128, 128, 128};
-    std::vector<ColouredPoint> points = grid(-0.25, -0.05, -0.15, 0.15, 2, 0.02, grey);
+    fs::path dir = greyTinyCapture("dense-visibility-lacks");
+    std::vector<ColouredPoint> points = frontSurface();
     const size_t front = points.size();
     std::vector<std::vector<uint32_t>> lists(front, {0});
     std::set<int> listedColumns;  // cells (4 px) of view 2 that its listed points fall in
@@ -317,7 +323,7 @@ TEST_F(Import, DensePointsAddOnlyWhatAViewsStereoLacks) {
             listedColumns.insert(static_cast<int>(std::floor((32 + 30 * (points[k].position.x() - 0.2)) / 4)));
         }
     const size_t listedIn2 = 32;
-    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, grey)) {
+    for (const auto& p : grid(-0.42, -0.38, -0.04, 0.04, 4, 0.01, kGrey)) {
         points.push_back(p);
         lists.push_back({0, 1});
     }
