@@ -112,7 +112,8 @@ Command registerBakeCommand(CLI::App& root) {
     app->add_flag("--no-dense", o->noDense, "Ignore dense points even if present")->group(input);
     app->add_flag("--no-dense-visibility", o->noDenseVisibility,
                   "Use each dense point only in the views its .vis lists, not also in the baked views where it is "
-                  "the front surface and has the photo's colour (where their own stereo found no depth)")
+                  "the front surface, has the photo's colour, and adds depth that the view's own stereo lacks "
+                  "(none there, or only behind it)")
         ->group(input);
     app->add_option("--max-image-pixels", b.import.maxImagePixels,
                     "Refuse cameras and photos with more pixels than this (checked before decoding)")
