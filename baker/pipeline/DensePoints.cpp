@@ -111,6 +111,10 @@ Status DensePointReader::parseHeader() {
         }
     }
     int found[3] = {-1, -1, -1};
+    // Colour: uchar red, green and blue, or none (any other type is ignored, as are the
+    // other properties).
+    static constexpr std::array<std::string_view, 3> kColourNames = {"red", "green", "blue"};
+    int colourFound = 0;
     size_t stride = 0;
     for (size_t i = 0; i < props.size(); ++i) {
         for (int c = 0; c < 3; ++c)
@@ -119,23 +123,15 @@ Status DensePointReader::parseHeader() {
                 m_xyz[static_cast<size_t>(c)] = {props[i].type, stride};
                 m_xyzIndex[static_cast<size_t>(c)] = i;
             }
-        stride += static_cast<size_t>(props[i].size);
-    }
-    if (found[0] < 0 || found[1] < 0 || found[2] < 0) return makeError("{}: vertices lack x, y or z", where);
-    // Colour: uchar red, green and blue, or none (any other type is ignored, as are the
-    // other properties).
-    static constexpr std::array<std::string_view, 3> kColourNames = {"red", "green", "blue"};
-    int colourFound = 0;
-    size_t offset = 0;
-    for (size_t i = 0; i < props.size(); ++i) {
         for (size_t c = 0; c < 3; ++c)
             if (props[i].name == kColourNames[c] && (props[i].type == "uchar" || props[i].type == "uint8")) {
-                m_rgbOffset[c] = offset;
+                m_rgbOffset[c] = stride;
                 m_rgbIndex[c] = i;
                 ++colourFound;
             }
-        offset += static_cast<size_t>(props[i].size);
+        stride += static_cast<size_t>(props[i].size);
     }
+    if (found[0] < 0 || found[1] < 0 || found[2] < 0) return makeError("{}: vertices lack x, y or z", where);
     m_hasColour = colourFound == 3;
     for (int c = 0; c < 3; ++c) {
         const std::string& t = m_xyz[static_cast<size_t>(c)].type;

@@ -42,41 +42,26 @@ struct Chunk {
 // over the 3x3 cells around), the front points (then their sum over the 3x3 cells), and the
 // photo's mean colour.
 struct ViewGrid {
-    int width = 0, height = 0;
-    std::vector<float> nearest;
-    std::vector<float> nearestListed;  // of the points the view lists
-    std::vector<uint16_t> front;
-    cv::Mat colour;  // CV_8UC3 BGR, width x height
+    cv::Mat nearest;        // CV_32F
+    cv::Mat nearestListed;  // CV_32F, of the points the view lists
+    cv::Mat front;          // CV_16U
+    cv::Mat colour;         // CV_8UC3 BGR
 
-    size_t cellOf(const Eigen::Vector2d& pixel, int cellSize) const {
-        const int x = std::min(static_cast<int>(pixel.x()) / cellSize, width - 1);
-        const int y = std::min(static_cast<int>(pixel.y()) / cellSize, height - 1);
-        return static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+    cv::Point cellOf(const Eigen::Vector2d& pixel, int cellSize) const {
+        return {std::min(static_cast<int>(pixel.x()) / cellSize, nearest.cols - 1),
+                std::min(static_cast<int>(pixel.y()) / cellSize, nearest.rows - 1)};
     }
 };
 
-size_t cellsOf(const InputView& view, int cellSize) {
-    const auto w = static_cast<size_t>((view.camera.width() + cellSize - 1) / cellSize);
-    const auto h = static_cast<size_t>((view.camera.height() + cellSize - 1) / cellSize);
-    return w * h;
+// Each cell takes the smallest value of itself and its 8 neighbours (the image border adds
+// nothing).
+void nearestAround(cv::Mat& depth) {
+    cv::erode(depth, depth, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
+              cv::Scalar::all(std::numeric_limits<float>::infinity()));
 }
 
-// Each cell takes the extreme of itself and its 8 neighbours.
-template <class T, class Combine>
-std::vector<T> over3x3(const std::vector<T>& in, int width, int height, Combine combine) {
-    std::vector<T> out(in.size());
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            T v = in[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int xx = x + dx, yy = y + dy;
-                    if ((dx == 0 && dy == 0) || xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
-                    v = combine(v, in[static_cast<size_t>(yy) * static_cast<size_t>(width) + static_cast<size_t>(xx)]);
-                }
-            out[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = v;
-        }
-    return out;
+cv::Size cellsOf(const InputView& view, int cellSize) {
+    return {(view.camera.width() + cellSize - 1) / cellSize, (view.camera.height() + cellSize - 1) / cellSize};
 }
 
 Status readChunk(DensePointReader& reader, Chunk& chunk, uint64_t& next, bool withLists) {
@@ -143,8 +128,8 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
     for (size_t begin = 0; begin < capture.views.size();) {
         size_t end = begin, bytes = 0;
         while (end < capture.views.size() &&
-               (end == begin || bytes + kBytesPerCell * cellsOf(capture.views[end], cellSize) <= options.memoryBudget))
-            bytes += kBytesPerCell * cellsOf(capture.views[end++], cellSize);
+               (end == begin || bytes + kBytesPerCell * cellsOf(capture.views[end], cellSize).area() <= options.memoryBudget))
+            bytes += kBytesPerCell * cellsOf(capture.views[end++], cellSize).area();
         batches.push_back({begin, end});
         begin = end;
     }
@@ -157,12 +142,11 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
         tbb::parallel_for(size_t{0}, count, [&](size_t b) {
             const InputView& view = capture.views[begin + b];
             ViewGrid& g = grids[b];
-            g.width = (view.camera.width() + cellSize - 1) / cellSize;
-            g.height = (view.camera.height() + cellSize - 1) / cellSize;
-            const size_t cells = static_cast<size_t>(g.width) * static_cast<size_t>(g.height);
-            g.nearest.assign(cells, std::numeric_limits<float>::infinity());
-            g.nearestListed.assign(cells, std::numeric_limits<float>::infinity());
-            g.front.assign(cells, 0);
+            const cv::Size size = cellsOf(view, cellSize);
+            g.nearest.create(size, CV_32F);
+            g.nearest.setTo(std::numeric_limits<float>::infinity());
+            g.nearestListed = g.nearest.clone();
+            g.front = cv::Mat::zeros(size, CV_16U);
             cv::Mat image = view.image;
             if (image.empty()) {
                 auto loaded = loadImage(view);
@@ -172,7 +156,7 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
                 }
                 image = std::move(*loaded);
             }
-            cv::resize(image, g.colour, cv::Size(g.width, g.height), 0, 0, cv::INTER_AREA);
+            cv::resize(image, g.colour, size, 0, 0, cv::INTER_AREA);
         });
         for (const Status& s : failures) TESSERA_CHECK(s);
 
@@ -189,53 +173,53 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
                 }
             });
         };
-        auto isFront = [&](size_t b, float depth, size_t cell) { return depth <= tolerance * grids[b].nearest[cell]; };
+        auto isFront = [&](size_t b, float depth, cv::Point cell) {
+            return depth <= tolerance * grids[b].nearest.at<float>(cell);
+        };
 
         // Pass 1: the nearest point of every cell, and the nearest the view lists.
         TESSERA_CHECK(forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
-            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d&, size_t cell) {
-                float& n = grids[b].nearest[cell];
+            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d&, cv::Point cell) {
+                float& n = grids[b].nearest.at<float>(cell);
                 n = std::min(n, depth);
                 if (chunk.listsView(k, capture.views[begin + b].modelIndex)) {
-                    float& l = grids[b].nearestListed[cell];
+                    float& l = grids[b].nearestListed.at<float>(cell);
                     l = std::min(l, depth);
                 }
             });
             return {};
         }));
         for (ViewGrid& g : grids) {
-            g.nearest = over3x3(g.nearest, g.width, g.height, [](float x, float y) { return std::min(x, y); });
-            g.nearestListed = over3x3(g.nearestListed, g.width, g.height, [](float x, float y) { return std::min(x, y); });
+            nearestAround(g.nearest);
+            nearestAround(g.nearestListed);
         }
         progress.advance();
 
         // Pass 2: the front points of every cell.
         TESSERA_CHECK(forEachChunk(ply, false, [&](const Chunk& chunk) -> Status {
-            project(chunk, [&](size_t b, size_t, float depth, const Eigen::Vector2d&, size_t cell) {
-                uint16_t& f = grids[b].front[cell];
+            project(chunk, [&](size_t b, size_t, float depth, const Eigen::Vector2d&, cv::Point cell) {
+                uint16_t& f = grids[b].front.at<uint16_t>(cell);
                 if (isFront(b, depth, cell) && f < std::numeric_limits<uint16_t>::max()) ++f;
             });
             return {};
         }));
+        // The sum over the 3x3 cells around, saturated at the type's maximum.
         for (ViewGrid& g : grids)
-            g.front = over3x3(g.front, g.width, g.height, [](uint16_t x, uint16_t y) {
-                return static_cast<uint16_t>(std::min<int>(x + y, std::numeric_limits<uint16_t>::max()));
-            });
+            cv::boxFilter(g.front, g.front, -1, cv::Size(3, 3), cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
         progress.advance();
 
         // Pass 3: the points each view adds, appended chunk by chunk in view order.
         std::vector<std::vector<PointObservation>> added(count);
         const Status appended = forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
             for (auto& a : added) a.clear();
-            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d& q, size_t cell) {
+            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d& q, cv::Point cell) {
                 const ViewGrid& g = grids[b];
-                if (!isFront(b, depth, cell) || g.front[cell] < options.minSupport ||
+                if (!isFront(b, depth, cell) || g.front.at<uint16_t>(cell) < options.minSupport ||
                     chunk.listsView(k, capture.views[begin + b].modelIndex))
                     return;
                 // What the view's stereo saw there already, the point only repeats.
-                if (depth * tolerance >= g.nearestListed[cell]) return;
-                const auto width = static_cast<size_t>(g.width);
-                const cv::Vec3b& c = g.colour.at<cv::Vec3b>(static_cast<int>(cell / width), static_cast<int>(cell % width));
+                if (depth * tolerance >= g.nearestListed.at<float>(cell)) return;
+                const cv::Vec3b& c = g.colour.at<cv::Vec3b>(cell);
                 const auto& rgb = chunk.rgb[k];
                 const int difference = std::abs(c[0] - rgb[2]) + std::abs(c[1] - rgb[1]) + std::abs(c[2] - rgb[0]);
                 if (difference > colourTolerance) return;
@@ -254,7 +238,6 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
         });
         TESSERA_CHECK(appended);
         progress.advance();
-        report.passes += 3;
     }
     return report;
 }

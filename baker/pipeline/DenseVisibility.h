@@ -51,7 +51,6 @@ struct DenseVisibilityOptions {
 struct DenseVisibilityReport {
     uint64_t added = 0;      // observations added
     uint64_t newPoints = 0;  // points that no baked view listed, now observed
-    size_t passes = 0;       // passes over the point files
 };
 
 // Appends the added observations of the dense cloud `ply` (with `<ply>.vis`) to the records
