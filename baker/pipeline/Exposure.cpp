@@ -7,6 +7,7 @@
 #include <numeric>
 #include <optional>
 
+#include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
 
 namespace tessera::baker {
@@ -25,11 +26,17 @@ float median(std::vector<float>& v) {
     return 0.5f * (upper + *std::max_element(v.begin(), v.begin() + mid));
 }
 
-struct Entry {
-    std::uint64_t pointId;
-    uint32_t view;
-    std::array<float, 3> logRgb;
-};
+using Entry = ExposureSamples::Entry;
+
+// A point id's bits mixed (splitmix64's finaliser): consecutive ids, as a model numbers its
+// points, fall evenly on both sides of every threshold.
+std::uint64_t mixed(std::uint64_t x) {
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+}
+
+constexpr int kMaxLevel = 63;
 
 }  // namespace
 
@@ -59,13 +66,39 @@ std::vector<TrackColour> sampleTrackColours(const cv::Mat& bgr, const std::vecto
     return out;
 }
 
+ExposureSamples::ExposureSamples(size_t maxSamples) : maxSamples_(std::max<size_t>(1, maxSamples)) {}
+
+bool ExposureSamples::kept(std::uint64_t pointId) const {
+    return level_ == 0 || (mixed(pointId) >> (64 - level_)) == 0;
+}
+
+void ExposureSamples::raiseLevel() {
+    ++level_;
+    std::erase_if(entries_, [&](const Entry& e) { return !kept(e.pointId); });
+}
+
+void ExposureSamples::add(uint32_t view, const std::vector<TrackColour>& colours) {
+    std::lock_guard lock(mutex_);
+    for (const TrackColour& t : colours) {
+        if (!kept(t.pointId)) continue;
+        // Grown to the budget at most: doubling past it would hold twice the budget's bytes.
+        if (entries_.size() == entries_.capacity() && 2 * entries_.capacity() > maxSamples_)
+            entries_.reserve(maxSamples_ + 1);
+        entries_.push_back({t.pointId, view, {std::log(t.rgb[0]), std::log(t.rgb[1]), std::log(t.rgb[2])}});
+        if (entries_.size() > maxSamples_ && level_ < kMaxLevel) raiseLevel();
+    }
+}
+
 std::vector<Exposure> solveExposure(const std::vector<std::vector<TrackColour>>& colours,
                                     const ExposureOptions& options) {
-    const size_t views = colours.size();
-    std::vector<Entry> entries;
-    for (uint32_t v = 0; v < views; ++v)
-        for (const TrackColour& t : colours[v])
-            entries.push_back({t.pointId, v, {std::log(t.rgb[0]), std::log(t.rgb[1]), std::log(t.rgb[2])}});
+    ExposureSamples samples(options.maxSamples);
+    for (uint32_t v = 0; v < colours.size(); ++v) samples.add(v, colours[v]);
+    return std::move(samples).solve(colours.size(), options);
+}
+
+std::vector<Exposure> ExposureSamples::solve(size_t views, const ExposureOptions& options) && {
+    std::vector<Entry> entries = std::move(entries_);
+    entries_.clear();
     std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
         return a.pointId != b.pointId ? a.pointId < b.pointId : a.view < b.view;
     });
@@ -139,7 +172,7 @@ std::vector<Exposure> solveExposure(const std::vector<std::vector<TrackColour>>&
 
 Result<std::vector<Exposure>> estimateExposure(const Capture& capture, const ExposureOptions& options) {
     const size_t n = capture.views.size();
-    std::vector<std::vector<TrackColour>> colours(n);
+    ExposureSamples samples(options.maxSamples);
     std::vector<std::optional<Error>> errors(n);
     Progress progress("exposure", n, "views");
     tbb::parallel_for(size_t{0}, n, [&](size_t v) {
@@ -148,12 +181,16 @@ Result<std::vector<Exposure>> estimateExposure(const Capture& capture, const Exp
         auto observations = loadObservations(view);
         if (!image) errors[v] = image.error();
         else if (!observations) errors[v] = observations.error().withContext(view.name);
-        else colours[v] = sampleTrackColours(*image, *observations);
+        else samples.add(static_cast<uint32_t>(v), sampleTrackColours(*image, *observations));
         progress.advance();
     });
+    progress.finish();
     for (auto& e : errors)
         if (e) return *e;
-    return solveExposure(colours, options);
+    if (samples.level() > 0)
+        logInfo("exposure: {} track colours from the points of hash level {} (1 in {})", samples.size(),
+                samples.level(), uint64_t{1} << samples.level());
+    return std::move(samples).solve(n, options);
 }
 
 }  // namespace tessera::baker

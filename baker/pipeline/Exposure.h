@@ -10,9 +10,14 @@
 // points add many more samples of the same surfaces and nothing else): a track's colour in a
 // view is its photo's 5x5 mean at the observation. Medians throughout, so that occlusions,
 // specular highlights and misregistered tracks do not move it.
+//
+// Bounded memory: the estimate keeps at most ExposureOptions::maxSamples track colours of the
+// whole capture, whatever its number of views (ExposureSamples). A view's gain is a median
+// over its tracks, which a few thousand of them fix as well as a hundred thousand do.
 
 #include <array>
 #include <cstdint>
+#include <mutex>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -38,6 +43,10 @@ struct ExposureOptions {
     // Exposures are kept within [1 / maxRatio, maxRatio]: photos further apart than this
     // are not a gain apart.
     float maxRatio = 4.0f;
+    // At most this many track colours of the whole capture are held (24 bytes each while
+    // sampled, 40 while solved): above it, the points kept are a hash-chosen half, quarter,
+    // ... of all (ExposureSamples), the same in every view so that tracks stay whole.
+    size_t maxSamples = size_t{1} << 22;
 };
 
 // The colours of a view's SfM track observations (PointObservation::views == 0) in its
@@ -53,8 +62,40 @@ std::vector<TrackColour> sampleTrackColours(const cv::Mat& bgr, const std::vecto
 std::vector<Exposure> solveExposure(const std::vector<std::vector<TrackColour>>& colours,
                                     const ExposureOptions& options = {});
 
+// The track colours of a capture's views, thinned to at most `maxSamples`: a point is kept
+// when the top `level()` bits of a hash of its id are zero, `level()` the smallest for which
+// the kept colours of every view added fit. That level depends only on what was added, not
+// on the order (each time the kept colours overflow, the level rises by one, which a level
+// below the final one always does), so the estimate is deterministic whatever the threads;
+// below `maxSamples` nothing is thinned and the estimate is exactly that of every track.
+// add() may be called from several threads.
+class ExposureSamples {
+public:
+    explicit ExposureSamples(size_t maxSamples);
+    void add(uint32_t view, const std::vector<TrackColour>& colours);
+    int level() const { return level_; }
+    size_t size() const { return entries_.size(); }
+    // The exposures of views [0, views), by solveExposure's rule; consumes the samples.
+    std::vector<Exposure> solve(size_t views, const ExposureOptions& options = {}) &&;
+
+    struct Entry {
+        std::uint64_t pointId;
+        uint32_t view;
+        std::array<float, 3> logRgb;
+    };
+
+private:
+    bool kept(std::uint64_t pointId) const;
+    void raiseLevel();
+
+    size_t maxSamples_;
+    int level_ = 0;
+    std::vector<Entry> entries_;
+    std::mutex mutex_;
+};
+
 // Every view's exposure: loads each photo and its observations (in parallel, with a
-// progress bar), samples them and solves. Errors name the photo.
+// progress bar), samples them into ExposureSamples and solves. Errors name the photo.
 Result<std::vector<Exposure>> estimateExposure(const Capture& capture, const ExposureOptions& options = {});
 
 }  // namespace tessera::baker

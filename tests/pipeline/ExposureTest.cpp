@@ -80,6 +80,40 @@ TEST(Exposure, AViewWithTooFewSharedTracksKeepsOne) {
     for (float g : clamped[4]) EXPECT_FLOAT_EQ(g, 2.0f);
 }
 
+// Over its budget the estimate keeps the tracks of a hash-chosen share of the points, the
+// same share whatever order the views come in, and still finds every view's gain.
+TEST(Exposure, ThinsTheTracksToItsBudgetTheSameWhateverTheOrder) {
+    const std::vector<Exposure> truth = {{1.0f, 1.0f, 1.0f},  {1.25f, 1.2f, 1.3f}, {0.8f, 0.85f, 0.9f},
+                                         {1.0f, 1.05f, 0.95f}, {0.7f, 0.7f, 0.7f},  {1.1f, 1.0f, 1.0f}};
+    const auto tracks = syntheticTracks(truth, 6000, 0.2, 11);
+    size_t all = 0;
+    for (const auto& t : tracks) all += t.size();
+    ExposureOptions options;
+    options.maxSamples = all / 5;
+    ExposureSamples forward(options.maxSamples), backward(options.maxSamples);
+    for (uint32_t v = 0; v < tracks.size(); ++v) forward.add(v, tracks[v]);
+    for (uint32_t v = uint32_t(tracks.size()); v-- > 0;) backward.add(v, tracks[v]);
+    EXPECT_EQ(forward.level(), 3);  // a fifth of the colours fit: one point in eight is kept
+    EXPECT_EQ(backward.level(), forward.level());
+    EXPECT_LE(forward.size(), options.maxSamples);
+    EXPECT_GT(forward.size(), all / 16);
+    EXPECT_EQ(backward.size(), forward.size());
+    const auto thinned = std::move(forward).solve(tracks.size(), options);
+    EXPECT_EQ(std::move(backward).solve(tracks.size(), options), thinned);
+    EXPECT_EQ(solveExposure(tracks, options), thinned);
+    for (size_t v = 0; v < truth.size(); ++v)
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(thinned[v][c] / thinned[0][c], truth[v][c], 0.03f * truth[v][c]) << "view " << v;
+    // Within its budget nothing is thinned: the estimate of every track.
+    ExposureSamples everything(all);
+    for (uint32_t v = 0; v < tracks.size(); ++v) everything.add(v, tracks[v]);
+    EXPECT_EQ(everything.level(), 0);
+    EXPECT_EQ(everything.size(), all);
+    ExposureOptions unbounded;
+    unbounded.maxSamples = all;
+    EXPECT_EQ(std::move(everything).solve(tracks.size()), solveExposure(tracks, unbounded));
+}
+
 TEST(Exposure, SamplesTrackColoursAwayFromEdgesAndClipping) {
     cv::Mat bgr(40, 60, CV_8UC3, cv::Scalar(30, 60, 90));  // B, G, R
     bgr(cv::Rect(40, 0, 20, 40)).setTo(cv::Scalar(255, 255, 255));
