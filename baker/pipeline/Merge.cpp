@@ -79,6 +79,15 @@ Status checkSameBake(const Part& first, const Part& part) {
 Result<MergeReport> mergeShards(std::span<const fs::path> paths, const fs::path& out) {
     const auto start = std::chrono::steady_clock::now();
     if (paths.empty()) return makeError("merge: no shard packages given");
+    // The output replaces its path only when it is complete, so an output that is one of the
+    // inputs (the same file by device and inode, whatever the path says) would destroy a
+    // shard that a rerun of the chain needs: refused before anything is written.
+    for (const fs::path& path : paths) {
+        std::error_code ec;
+        if (fs::equivalent(out, path, ec))
+            return makeError("{}: --out is the input shard {} (the same file); write the merged package elsewhere",
+                             out.string(), path.string());
+    }
     std::vector<Part> parts;
     {
         Progress progress("verify shards", paths.size(), "shards");

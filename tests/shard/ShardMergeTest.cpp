@@ -207,6 +207,26 @@ TEST(ShardMerge, RefusesWhatIsNotOneWholeBake) {
     expectRefused(bakeTool("merge " + text.string() + " --out " + out.string()), out, {text.string()});
 }
 
+// An --out that is one of the inputs, by its own path or another path to the same file (a
+// hard link), is refused and the shard is left as it was.
+TEST(ShardMerge, RefusesAnOutputThatIsOneOfItsInputs) {
+    const auto& parts = fixtureShards(3);
+    const fs::path dir = scratch("out-is-input");
+    const auto before = bytesOf(parts[0]);
+    for (const fs::path& out : {parts[0], dir / "link.tpk"}) {
+        if (out != parts[0]) fs::create_hard_link(parts[0], out);
+        const ToolRun run = bakeTool("merge" + joined(parts) + " --out " + out.string());
+        EXPECT_EQ(run.exitCode, 1) << run.output;
+        EXPECT_NE(run.output.find("--out is the input shard " + parts[0].string()), std::string::npos) << run.output;
+        EXPECT_EQ(bytesOf(parts[0]), before);
+    }
+    // The chain still merges from the same shards.
+    const fs::path merged = dir / "merged.tpk";
+    const ToolRun run = bakeTool("merge" + joined(parts) + " --out " + merged.string());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(bytesOf(merged), bytesOf(fixture().single));
+}
+
 TEST(ShardMerge, BadShardSpecsAreRefusedBeforeAnyWork) {
     const Fixture& f = fixture();
     const fs::path out = scratch("bad-spec") / "part.tpk";
