@@ -2,7 +2,11 @@ target_sources(tessera_baker_lib PRIVATE
   CameraModelTable.cpp
   ColmapModel.cpp
   ColmapTextReader.cpp
+  ColmapTextFormat.cpp
   ColmapTextWriter.cpp
+  ColmapTextStream.cpp
+  ObservationSort.cpp
+  SpillFile.cpp
   ColmapBinaryReader.cpp
   ColmapBinaryWriter.cpp
   CameraModels.cpp

@@ -11,6 +11,7 @@ target_sources(tessera_baker_lib PRIVATE
   SynthCameras.cpp
   SynthRender.cpp
   SynthPoints.cpp
+  SynthModelWriter.cpp
   SynthOutput.cpp
   SynthCapture.cpp
 )

@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "colmap/ColmapModel.h"
 #include "synth/RepeatedScene.h"
 #include "synth/SynthCameras.h"
+#include "synth/SynthModelWriter.h"
 #include "synth/SynthOutput.h"
 #include "synth/SynthPoints.h"
 #include "synth/SynthRender.h"
@@ -113,6 +115,88 @@ uint64_t folderBytes(const fs::path& dir) {
     return total;
 }
 
+// Renders one view and writes its images: the colour image (to `photoDir`), the depth
+// and the classes (to gt/).
+Result<ViewRender> renderAndWrite(const SynthScene& scene, const SynthView& view,
+                                  const fs::path& photoDir, const fs::path& gt, int samples) {
+    ViewRender render = renderView(scene, view.camera, samples);
+    TESSERA_CHECK(writeColourPng(photoDir / view.name, render));
+    TESSERA_CHECK(writeDepthTiff(gt / "depth" / (stem(view.name) + ".tiff"), render));
+    TESSERA_CHECK(writeClassPng(gt / "classes" / (stem(view.name) + ".png"), render));
+    return render;
+}
+
+// The input views, a batch at a time: a batch's views are rendered (each in parallel over
+// its rows), their point candidates sampled (in parallel over the batch's grid rows, each
+// view from its own render) and merged in view order, and the renders dropped. So what is
+// held does not grow with the views: one batch's renders and candidates, and the writer's
+// record per image. A batch of a few views per thread keeps the threads busy; the bytes do
+// not depend on it.
+Result<PointCloudStats> writeInputViews(const SynthScene& scene,
+                                        const std::vector<SynthView>& inputs,
+                                        const ibr::Intrinsics& k, const SynthOptions& o,
+                                        Progress& progress) {
+    const fs::path gt = o.out / "gt";
+    TESSERA_TRY(
+        SynthModelWriter writer,
+        SynthModelWriter::create(camerasModel(inputs, k), o.out / "sparse", gt / "outliers.txt"));
+    PointCloudOptions points;
+    points.gridSpacingPx = o.pointSpacing;
+    const size_t threads =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    const size_t batch = 2 * std::max<size_t>(1, threads);
+    for (size_t first = 0; first < inputs.size(); first += batch) {
+        std::vector<ViewRender> renders;
+        for (size_t i = first; i < std::min(inputs.size(), first + batch); ++i) {
+            TESSERA_TRY(ViewRender render,
+                        renderAndWrite(scene, inputs[i], o.out / "images", gt, o.samples));
+            renders.push_back(std::move(render));
+        }
+        std::vector<std::vector<PointCandidate>> candidates =
+            samplePoints(scene, inputs, renders, first, points, o.seed);
+        renders.clear();
+        for (const std::vector<PointCandidate>& view : candidates) {
+            TESSERA_CHECK(writer.add(view));
+            progress.advance();
+        }
+    }
+    TESSERA_CHECK(writer.finish());
+    return writer.stats();
+}
+
+// Everything that determines the bytes, and nothing that does not (no threads, no time).
+nlohmann::json captureJson(const SynthScene& scene, const std::string& recipeText,
+                           const SynthOptions& o, const std::vector<SynthView>& inputs,
+                           const std::vector<SynthView>& tests, const PointCloudStats& stats) {
+    nlohmann::json classes = nlohmann::json::object();
+    for (int c = 0; c < kSurfaceClassCount; ++c)
+        classes[std::to_string(c)] = surfaceClassName(static_cast<SurfaceClass>(c));
+    return {
+        {"generator", "tessera-bake synth " TESSERA_VERSION},
+        {"scene", scene.recipe().name},
+        {"recipe", nlohmann::json::parse(recipeText, nullptr, false)},
+        {"seed", o.seed},
+        {"options",
+         {{"views", o.views},
+          {"testViews", o.testViews},
+          {"width", o.width},
+          {"height", o.height},
+          {"samples", o.samples},
+          {"pointSpacing", o.pointSpacing}}},
+        {"depth",
+         {{"file", "gt/depth/<image stem>.tiff"},
+          {"type", "float32 camera z, metres"},
+          {"sky", 0}}},
+        {"classes", classes},
+        {"inputViews", viewsJson(inputs)},
+        {"testViews", viewsJson(tests)},
+        {"points",
+         {{"count", stats.points},
+          {"observations", stats.observations},
+          {"outliers", stats.outliers}}},
+    };
+}
+
 }  // namespace
 
 Result<SynthSummary> runSynth(const SynthOptions& o) {
@@ -152,69 +236,21 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
                               gt / "depth", gt / "classes"})
         TESSERA_CHECK(makeDirs(d));
 
-    std::vector<ViewRender> inputRenders;
+    PointCloudStats stats;
     {
-        Progress progress("render", inputs.size() + tests.size(), "views");
-        for (size_t i = 0; i < inputs.size() + tests.size(); ++i) {
-            const bool isInput = i < inputs.size();
-            const SynthView& view = isInput ? inputs[i] : tests[i - inputs.size()];
-            ViewRender render = renderView(scene, view.camera, o.samples);
-            TESSERA_CHECK(
-                writeColourPng((isInput ? o.out / "images" : gt / "images") / view.name, render));
-            TESSERA_CHECK(writeDepthTiff(gt / "depth" / (stem(view.name) + ".tiff"), render));
-            TESSERA_CHECK(writeClassPng(gt / "classes" / (stem(view.name) + ".png"), render));
-            if (isInput) inputRenders.push_back(std::move(render));
+        Progress progress("synth", inputs.size() + tests.size(), "views");
+        TESSERA_TRY(stats, writeInputViews(scene, inputs, k, o, progress));
+        // The test views need no points: each is rendered, written and dropped.
+        for (const SynthView& view : tests) {
+            TESSERA_CHECK(renderAndWrite(scene, view, gt / "images", gt, o.samples));
             progress.advance();
         }
         progress.finish();
     }
-
-    colmap::Model model = camerasModel(inputs, k);
-    PointCloudStats stats;
-    {
-        Progress progress("points", inputs.size(), "views");
-        PointCloudOptions points;
-        points.gridSpacingPx = o.pointSpacing;
-        stats = makePointCloud(scene, inputs, inputRenders, points, o.seed, model, &progress);
-        progress.finish();
-    }
-    TESSERA_CHECK(colmap::writeModel(model, o.out / "sparse", colmap::ModelFormat::Text));
     TESSERA_CHECK(
         colmap::writeModel(camerasModel(tests, k), gt / "sparse", colmap::ModelFormat::Text));
-
-    std::string outliers = "# ids of deliberate outlier points in ../sparse/points3D.txt\n";
-    for (uint64_t id : stats.outlierIds) outliers += fmt::format("{}\n", id);
-    TESSERA_CHECK(writeTextFileAtomic(gt / "outliers.txt", outliers));
     TESSERA_CHECK(writeTextFileAtomic(gt / "README.md", groundTruthReadme()));
-
-    // Everything that determines the bytes, and nothing that does not (no threads, no time).
-    nlohmann::json classes = nlohmann::json::object();
-    for (int c = 0; c < kSurfaceClassCount; ++c)
-        classes[std::to_string(c)] = surfaceClassName(static_cast<SurfaceClass>(c));
-    const nlohmann::json capture = {
-        {"generator", "tessera-bake synth " TESSERA_VERSION},
-        {"scene", scene.recipe().name},
-        {"recipe", nlohmann::json::parse(recipeText, nullptr, false)},
-        {"seed", o.seed},
-        {"options",
-         {{"views", o.views},
-          {"testViews", o.testViews},
-          {"width", o.width},
-          {"height", o.height},
-          {"samples", o.samples},
-          {"pointSpacing", o.pointSpacing}}},
-        {"depth",
-         {{"file", "gt/depth/<image stem>.tiff"},
-          {"type", "float32 camera z, metres"},
-          {"sky", 0}}},
-        {"classes", classes},
-        {"inputViews", viewsJson(inputs)},
-        {"testViews", viewsJson(tests)},
-        {"points",
-         {{"count", stats.points},
-          {"observations", stats.observations},
-          {"outliers", stats.outliers}}},
-    };
+    const nlohmann::json capture = captureJson(scene, recipeText, o, inputs, tests, stats);
     TESSERA_CHECK(writeTextFileAtomic(o.out / "capture.json", capture.dump(2) + "\n"));
 
     SynthSummary summary;

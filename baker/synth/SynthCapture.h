@@ -22,7 +22,7 @@ struct SynthOptions {
     // Spacing of the SfM points' sampling grid, in pixels of a 960-pixel-wide image (scaled
     // with the width, so that the points per view do not depend on the image size). The
     // default gives about 140,000 observations per view of the long street, ten times a
-    // real capture's: a larger spacing makes a many-view capture that fits in memory.
+    // real capture's: a larger spacing makes a smaller capture, quicker to make and to read.
     double pointSpacing = 8;
     int threads = 0;  // 0: all cores
 };
@@ -35,9 +35,10 @@ struct SynthSummary {
     uint64_t outputBytes = 0;
 };
 
-// Checks the options (sizes, counts) and writes the capture. Output files are written
-// atomically. An earlier synth output in `out` is replaced; any other non-empty folder is
-// refused.
+// Checks the options (sizes, counts) and writes the capture, streaming: the memory it takes
+// does not grow with the views (a batch of views is held at a time; the sparse model goes to
+// its files as it is made). Output files are written atomically. An earlier synth output in
+// `out` is replaced; any other non-empty folder is refused.
 Result<SynthSummary> runSynth(const SynthOptions& options);
 
 }  // namespace tessera::synth

@@ -4,17 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace tessera::synth {
 namespace {
-
-struct Candidate {
-    Eigen::Vector3d position;  // perturbed
-    std::array<uint8_t, 3> colour{};
-    bool outlier = false;
-    std::vector<std::pair<uint32_t, Eigen::Vector2d>> observations;  // view index, pixel
-    double error = 0;
-};
 
 double localContrast(const ViewRender& r, int cx, int cy) {
     double sum = 0, sum2 = 0;
@@ -53,108 +46,110 @@ bool sees(const SynthScene& scene, const ibr::Camera& camera, const Eigen::Vecto
     return !scene.occluded(ray, static_cast<float>(dist - std::max(1e-3, 1e-3 * dist)));
 }
 
-std::vector<Candidate> sampleView(const SynthScene& scene, const std::vector<SynthView>& views,
-                                  const std::vector<ViewRender>& renders, size_t viewIndex,
-                                  const PointCloudOptions& o, uint64_t seed) {
-    const ibr::Camera& cam = views[viewIndex].camera;
-    const ViewRender& render = renders[viewIndex];
-    const double step = std::max(1.5, o.gridSpacingPx * cam.width() / 960.0);
-    const int cols = static_cast<int>(cam.width() / step);
-    const int rows = static_cast<int>(cam.height() / step);
-    std::vector<Candidate> out;
-    for (int gy = 0; gy < rows; ++gy)
-        for (int gx = 0; gx < cols; ++gx) {
-            Rng rng(
-                hashCombine(seed, hashCombine(viewIndex, static_cast<uint64_t>(gy) * 65536 + gx)));
-            const double px = (gx + rng.uniform()) * step, py = (gy + rng.uniform()) * step;
-            const Ray ray = cameraRay(cam, px, py);
-            const SurfaceHit hit = scene.trace(ray);
-            if (hit.sky) continue;
-            const MaterialRecipe& m = scene.recipe().materials[static_cast<size_t>(hit.material)];
-            if (rng.uniform() >= m.mvsReliability) continue;
-            const int ix = std::min(cam.width() - 1, static_cast<int>(px));
-            const int iy = std::min(cam.height() - 1, static_cast<int>(py));
-            if (localContrast(render, ix, iy) < o.contrastThreshold) continue;
-            const Eigen::Vector3d truth(hit.point.x, hit.point.y, hit.point.z);
-            int seen = 0;
-            std::vector<uint32_t> seeing;
-            for (size_t j = 0; j < views.size(); ++j)
-                if (sees(scene, views[j].camera, truth, hit.normal, o.minGrazingCos)) {
-                    seeing.push_back(static_cast<uint32_t>(j));
-                    ++seen;
-                }
-            if (seen < 2) continue;
+// The sampling grid of a view: cells of `step` pixels.
+struct Grid {
+    double step = 0;
+    int cols = 0, rows = 0;
+};
 
-            Candidate c;
-            const double depth = cam.depthOf(truth);
-            const Eigen::Vector3d rayDir(ray.dir.x, ray.dir.y, ray.dir.z);
-            c.position = truth + Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) *
-                                     (o.positionNoise * depth);
-            if (rng.uniform() < o.outlierFraction) {
-                const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
-                c.position += rayDir * (sign * depth * rng.uniform(0.05, 0.25));
-                c.outlier = true;
-            }
-            const size_t pi = (static_cast<size_t>(iy) * static_cast<size_t>(cam.width()) +
-                               static_cast<size_t>(ix)) *
-                              3;
-            c.colour = {render.rgb[pi], render.rgb[pi + 1], render.rgb[pi + 2]};
-            double errorSum = 0;
-            for (uint32_t j : seeing) {
-                const auto proj = views[j].camera.project(c.position);
-                if (!proj) continue;
-                // Gaussian truncated at 3 sigma, so every observation stays within its noise.
-                const Eigen::Vector2d noise(std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise,
-                                            std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise);
-                const Eigen::Vector2d obs = *proj + noise;
-                if (!views[j].camera.inImage(obs)) continue;
-                c.observations.emplace_back(j, obs);
-                errorSum += noise.norm();
-            }
-            if (c.observations.size() < 2) continue;
-            c.error = errorSum / static_cast<double>(c.observations.size());
-            out.push_back(std::move(c));
-        }
-    return out;
+Grid gridOf(const ibr::Camera& cam, const PointCloudOptions& o) {
+    Grid g;
+    g.step = std::max(1.5, o.gridSpacingPx * cam.width() / 960.0);
+    g.cols = static_cast<int>(cam.width() / g.step);
+    g.rows = static_cast<int>(cam.height() / g.step);
+    return g;
+}
+
+// The candidate of one grid cell, if it is kept. `seed` is the view's.
+std::optional<PointCandidate> sampleCell(const SynthScene& scene,
+                                         const std::vector<SynthView>& views,
+                                         const ViewRender& render, size_t viewIndex,
+                                         const Grid& grid, int gx, int gy,
+                                         const PointCloudOptions& o, uint64_t seed) {
+    const ibr::Camera& cam = views[viewIndex].camera;
+    Rng rng(hashCombine(seed, hashCombine(viewIndex, static_cast<uint64_t>(gy) * 65536 + gx)));
+    const double px = (gx + rng.uniform()) * grid.step, py = (gy + rng.uniform()) * grid.step;
+    const Ray ray = cameraRay(cam, px, py);
+    const SurfaceHit hit = scene.trace(ray);
+    if (hit.sky) return std::nullopt;
+    const MaterialRecipe& m = scene.recipe().materials[static_cast<size_t>(hit.material)];
+    if (rng.uniform() >= m.mvsReliability) return std::nullopt;
+    const int ix = std::min(cam.width() - 1, static_cast<int>(px));
+    const int iy = std::min(cam.height() - 1, static_cast<int>(py));
+    if (localContrast(render, ix, iy) < o.contrastThreshold) return std::nullopt;
+    const Eigen::Vector3d truth(hit.point.x, hit.point.y, hit.point.z);
+    std::vector<uint32_t> seeing;
+    for (size_t j = 0; j < views.size(); ++j)
+        if (sees(scene, views[j].camera, truth, hit.normal, o.minGrazingCos))
+            seeing.push_back(static_cast<uint32_t>(j));
+    if (seeing.size() < 2) return std::nullopt;
+
+    PointCandidate c;
+    const double depth = cam.depthOf(truth);
+    const Eigen::Vector3d rayDir(ray.dir.x, ray.dir.y, ray.dir.z);
+    c.position = truth + Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) *
+                             (o.positionNoise * depth);
+    if (rng.uniform() < o.outlierFraction) {
+        const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
+        c.position += rayDir * (sign * depth * rng.uniform(0.05, 0.25));
+        c.outlier = true;
+    }
+    const size_t pi =
+        (static_cast<size_t>(iy) * static_cast<size_t>(cam.width()) + static_cast<size_t>(ix)) * 3;
+    c.colour = {render.rgb[pi], render.rgb[pi + 1], render.rgb[pi + 2]};
+    double errorSum = 0;
+    for (uint32_t j : seeing) {
+        const auto proj = views[j].camera.project(c.position);
+        if (!proj) continue;
+        // Gaussian truncated at 3 sigma, so every observation stays within its noise.
+        const Eigen::Vector2d noise(std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise,
+                                    std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise);
+        const Eigen::Vector2d obs = *proj + noise;
+        if (!views[j].camera.inImage(obs)) continue;
+        c.observations.emplace_back(j, obs);
+        errorSum += noise.norm();
+    }
+    if (c.observations.size() < 2) return std::nullopt;
+    c.error = errorSum / static_cast<double>(c.observations.size());
+    return c;
 }
 
 }  // namespace
 
-PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthView>& views,
-                               const std::vector<ViewRender>& renders,
-                               const PointCloudOptions& options, uint64_t seed,
-                               colmap::Model& model, Progress* progress) {
-    std::vector<std::vector<Candidate>> perView(views.size());
-    tbb::parallel_for(size_t{0}, views.size(), [&](size_t i) {
-        perView[i] = sampleView(scene, views, renders, i, options, hashCombine(seed, 0x3000 + i));
-        if (progress) progress->advance();
-    });
-    // Merge in view order: ids and observation indices do not depend on scheduling.
-    PointCloudStats stats;
-    uint64_t nextId = 1;
-    for (auto& candidates : perView) {
-        for (Candidate& c : candidates) {
-            colmap::Point3D p;
-            p.id = nextId++;
-            p.position = c.position;
-            p.colour = c.colour;
-            p.error = c.error;
-            for (const auto& [view, xy] : c.observations) {
-                colmap::Image& image = model.images.at(view + 1);
-                p.track.push_back({image.id, static_cast<uint32_t>(image.observations.size())});
-                image.observations.push_back({xy, p.id});
-            }
-            stats.observations += c.observations.size();
-            if (c.outlier) {
-                ++stats.outliers;
-                stats.outlierIds.push_back(p.id);
-            }
-            model.points.emplace(p.id, std::move(p));
-        }
-        std::vector<Candidate>().swap(candidates);  // merged: the model holds it now
+std::vector<std::vector<PointCandidate>> samplePoints(const SynthScene& scene,
+                                                      const std::vector<SynthView>& views,
+                                                      std::span<const ViewRender> renders,
+                                                      size_t first,
+                                                      const PointCloudOptions& options,
+                                                      uint64_t seed) {
+    // One task per grid row of every view, so that a few views keep every thread busy.
+    struct Row {
+        size_t view = 0;  // in the batch
+        int gy = 0;
+    };
+    std::vector<Grid> grids;
+    std::vector<Row> rows;
+    for (size_t v = 0; v < renders.size(); ++v) {
+        grids.push_back(gridOf(views[first + v].camera, options));
+        for (int gy = 0; gy < grids.back().rows; ++gy) rows.push_back({v, gy});
     }
-    stats.points = model.points.size();
-    return stats;
+    std::vector<std::vector<PointCandidate>> perRow(rows.size());
+    tbb::parallel_for(size_t{0}, rows.size(), [&](size_t r) {
+        const size_t v = rows[r].view, viewIndex = first + v;
+        const uint64_t viewSeed = hashCombine(seed, 0x3000 + viewIndex);
+        for (int gx = 0; gx < grids[v].cols; ++gx)
+            if (auto c = sampleCell(scene, views, renders[v], viewIndex, grids[v], gx, rows[r].gy,
+                                    options, viewSeed))
+                perRow[r].push_back(std::move(*c));
+    });
+    std::vector<std::vector<PointCandidate>> perView(renders.size());
+    for (size_t r = 0; r < rows.size(); ++r) {
+        std::vector<PointCandidate>& out = perView[rows[r].view];
+        out.insert(out.end(), std::make_move_iterator(perRow[r].begin()),
+                   std::make_move_iterator(perRow[r].end()));
+        std::vector<PointCandidate>().swap(perRow[r]);
+    }
+    return perView;
 }
 
 }  // namespace tessera::synth

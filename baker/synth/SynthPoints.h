@@ -7,13 +7,16 @@
 // consistent 3D perturbation (plus, for ~1.5 % of points, a gross outlier shift along the
 // ray), and its observations get independent pixel noise.
 
+#include <Eigen/Core>
+
+#include <array>
 #include <cstdint>
+#include <span>
+#include <utility>
 #include <vector>
 
-#include "colmap/ColmapModel.h"
 #include "synth/SynthCameras.h"
 #include "synth/SynthRender.h"
-#include "tessera/core/Progress.h"
 
 namespace tessera::synth {
 
@@ -26,18 +29,25 @@ struct PointCloudOptions {
     double minGrazingCos = 0.2;  // |cos| between the view ray and the surface normal
 };
 
-struct PointCloudStats {
-    size_t points = 0;
-    size_t observations = 0;
-    size_t outliers = 0;
-    std::vector<uint64_t> outlierIds;
+// A kept point, before it has an id.
+struct PointCandidate {
+    Eigen::Vector3d position;  // perturbed
+    std::array<uint8_t, 3> colour{};
+    bool outlier = false;
+    std::vector<std::pair<uint32_t, Eigen::Vector2d>> observations;  // view index, pixel
+    double error = 0;  // mean observation noise, pixels
 };
 
-// Fills model.points and every image's observations (images must already be in the model
-// with ids 1..views.size(), in the order of `views`). Deterministic, whatever the threads.
-PointCloudStats makePointCloud(const SynthScene& scene, const std::vector<SynthView>& views,
-                               const std::vector<ViewRender>& renders,
-                               const PointCloudOptions& options, uint64_t seed,
-                               colmap::Model& model, Progress* progress = nullptr);
+// The candidates of input views first .. first + renders.size() - 1, one list per view, each
+// in grid order (rows, then columns). A view's are sampled from its own render and every
+// view's camera; each grid cell has its own random stream, so the cells are sampled in
+// parallel (TBB) and the result does not depend on the threads or on which views are
+// sampled together.
+std::vector<std::vector<PointCandidate>> samplePoints(const SynthScene& scene,
+                                                      const std::vector<SynthView>& views,
+                                                      std::span<const ViewRender> renders,
+                                                      size_t first,
+                                                      const PointCloudOptions& options,
+                                                      uint64_t seed);
 
 }  // namespace tessera::synth
