@@ -1,57 +1,39 @@
-// COLMAP's camera model names, ids and parameter counts (src/colmap/sensor/models.h).
-#include <array>
-
+// COLMAP's camera model names, ids and parameter counts: the names and distortion
+// coefficients are ibr::Lens's (one table), the pinhole part has 3 parameters (f, cx, cy) or
+// 4 (fx, fy, cx, cy).
 #include "colmap/ColmapModel.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::colmap {
 namespace {
 
-struct ModelInfo {
-    CameraModel model;
-    std::string_view name;
-    int paramCount;
-};
+constexpr int kModelCount = 11;
 
-constexpr std::array<ModelInfo, 11> kModels{{
-    {CameraModel::SimplePinhole, "SIMPLE_PINHOLE", 3},
-    {CameraModel::Pinhole, "PINHOLE", 4},
-    {CameraModel::SimpleRadial, "SIMPLE_RADIAL", 4},
-    {CameraModel::Radial, "RADIAL", 5},
-    {CameraModel::OpenCV, "OPENCV", 8},
-    {CameraModel::OpenCVFisheye, "OPENCV_FISHEYE", 8},
-    {CameraModel::FullOpenCV, "FULL_OPENCV", 12},
-    {CameraModel::FOV, "FOV", 5},
-    {CameraModel::SimpleRadialFisheye, "SIMPLE_RADIAL_FISHEYE", 4},
-    {CameraModel::RadialFisheye, "RADIAL_FISHEYE", 5},
-    {CameraModel::ThinPrismFisheye, "THIN_PRISM_FISHEYE", 12},
-}};
+ibr::LensModel lensModel(CameraModel model) { return static_cast<ibr::LensModel>(model); }
 
-const ModelInfo& info(CameraModel model) {
-    const auto index = static_cast<size_t>(model);
-    assert(index < kModels.size());
-    return kModels[index];
+bool hasSingleFocal(CameraModel model) {
+    return model == CameraModel::SimplePinhole || model == CameraModel::SimpleRadial || model == CameraModel::Radial ||
+           model == CameraModel::SimpleRadialFisheye || model == CameraModel::RadialFisheye;
 }
 
 }  // namespace
 
 std::string_view cameraModelName(CameraModel model) {
-    return info(model).name;
+    return ibr::lensModelName(lensModel(model));
 }
 
 int cameraModelParamCount(CameraModel model) {
-    return info(model).paramCount;
+    return (hasSingleFocal(model) ? 3 : 4) + ibr::lensCoefficientCount(lensModel(model));
 }
 
 Result<CameraModel> cameraModelFromName(std::string_view name) {
-    for (const ModelInfo& entry : kModels)
-        if (entry.name == name) return entry.model;
+    if (auto model = ibr::lensModelFromName(name)) return static_cast<CameraModel>(*model);
     return makeError("unknown camera model '{}'", name);
 }
 
 Result<CameraModel> cameraModelFromId(int id) {
-    if (id < 0 || static_cast<size_t>(id) >= kModels.size())
-        return makeError("unknown camera model id {}", id);
-    return kModels[static_cast<size_t>(id)].model;
+    if (id < 0 || id >= kModelCount) return makeError("unknown camera model id {}", id);
+    return static_cast<CameraModel>(id);
 }
 
 }  // namespace tessera::colmap

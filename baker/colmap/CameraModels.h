@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "colmap/ColmapModel.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::colmap {
 
@@ -22,6 +23,9 @@ std::optional<Eigen::Vector2d> projectCameraPoint(const Camera& camera,
 // Pixel -> undistorted normalized coordinates, inverting the distortion by Newton iteration.
 // nullopt when the iteration does not converge (a pixel outside the model's valid domain).
 std::optional<Eigen::Vector2d> unprojectPixel(const Camera& camera, const Eigen::Vector2d& pixel);
+
+// The camera's distortion (its model and the parameters after the pinhole part).
+ibr::Lens lensOf(const Camera& camera);
 
 // The distortion alone, on normalized coordinates (identity for the pinhole models).
 Eigen::Vector2d distortNormalized(const Camera& camera, const Eigen::Vector2d& normalized);

@@ -16,6 +16,7 @@ add_library(tessera_ibr
   src/BlendWeights.cpp
   src/CameraPath.cpp
   src/PackageCamera.cpp
+  src/Lens.cpp
 )
 add_library(tessera::ibr ALIAS tessera_ibr)
 target_include_directories(tessera_ibr PUBLIC include)
