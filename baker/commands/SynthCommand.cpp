@@ -31,6 +31,11 @@ Command registerSynthCommand(CLI::App& root) {
         ->capture_default_str();
     app->add_option("--threads", s.threads, "Worker threads (0: all cores); output is the same")
         ->capture_default_str();
+    app->add_option("--lens", s.lens,
+                    "The lens the photos are taken through: pinhole, simple-radial, opencv (a phone's "
+                    "pincushion, a barrel), or COLMAP's MODEL:COEFFICIENTS (SIMPLE_RADIAL:0.03); with "
+                    "distortion the capture has no gt/depth or gt/classes")
+        ->capture_default_str();
     app->add_option("--point-spacing", s.pointSpacing,
                     "Spacing of the SfM points' sampling grid, pixels of a 960-wide image (larger: "
                     "fewer points; 32 gives a real capture's ~10,000 observations per view)")

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "colmap/CameraModels.h"
 #include "colmap/ColmapModel.h"
 #include "colmap/ModelScan.h"
 #include "pipeline/DensePoints.h"
@@ -80,6 +81,22 @@ ibr::Camera pinholeCamera(const colmap::Camera& camera, const colmap::Image& ima
         in = in.scaled(w, h);
     }
     return ibr::Camera::fromColmap(in, image.rotation, image.translation);
+}
+
+// A held-out photo's camera: the pinhole one the renders are made with, and its own lens.
+HeldOutView heldOutView(const std::string& name, const fs::path& photo, const colmap::Camera& camera,
+                        const colmap::Image& image, double scale) {
+    HeldOutView view{name, photo, pinholeCamera(camera, image, scale), {}, {}};
+    if (!colmap::isPinholeModel(camera.model)) {
+        view.lens = colmap::lensOf(camera);
+        const colmap::PinholeIntrinsics k = colmap::pinholeIntrinsics(camera);
+        view.photo = ibr::Intrinsics{k.fx, k.fy, k.cx, k.cy, static_cast<int>(camera.width),
+                                     static_cast<int>(camera.height)};
+        if (scale != 1.0)
+            view.photo = view.photo.scaled(std::max(1, static_cast<int>(std::lround(camera.width * scale))),
+                                           std::max(1, static_cast<int>(std::lround(camera.height * scale))));
+    }
+    return view;
 }
 
 fs::path findDenseCloud(const fs::path& dir, const ImportOptions& options) {
@@ -198,15 +215,15 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
         // What the runtime could not render is refused here, not after the bake; what is too
         // large or too small before any photo is decoded.
         Status usable = checkCameraSize(cam->second, options);
-        if (usable)
-            usable = ibr::checkCamera(undistortedIntrinsics(cam->second), image.rotation, image.translation);
+        const ibr::Intrinsics undistorted = undistortedIntrinsics(cam->second);
+        if (usable) usable = ibr::checkCamera(undistorted, image.rotation, image.translation);
         if (!usable)
             return usable.error().withContext(
                 fmt::format("image {} ({}), camera {}", image.id, image.name, image.cameraId));
         // Sparse observations, mapped into the image's pinhole pixels at the baked scale.
         const double baseScale = scaleFor(cam->second.width, cam->second.height, options.maxSize);
         const ibr::Camera pinhole = pinholeCamera(cam->second, image, baseScale);
-        const double scale = pinhole.width() / static_cast<double>(cam->second.width);
+        const double scale = pinhole.width() / static_cast<double>(undistorted.width);
         std::vector<PointObservation> kept;
         for (size_t i = 0; i < image.observations.size(); ++i) {
             const colmap::Observation& obs = image.observations[i];
@@ -217,7 +234,7 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
                                  obs.point3DId);
             const Eigen::Vector3d position = points.positionAt(*point);
             auto projected = pinhole.project(position);
-            const Eigen::Vector2d pixel = undistortPoint(obs.xy, cam->second) * scale;
+            const Eigen::Vector2d pixel = undistortPoint(obs.xy, cam->second, undistorted) * scale;
             if (!projected || (*projected - pixel).norm() > options.maxReprojectionError * scale) continue;
             kept.push_back(PointObservation{obs.point3DId, position, pixel});
         }
@@ -255,9 +272,8 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
     for (const auto& s : slots) {
         if (heldOutSet.count(s.image->name)) {
             const double scale = scaleFor(s.camera->width, s.camera->height, options.maxSize);
-            capture.heldOut.push_back(HeldOutView{s.image->name,
-                                                  fs::absolute(dir / "images" / s.image->name),
-                                                  pinholeCamera(*s.camera, *s.image, scale)});
+            capture.heldOut.push_back(heldOutView(s.image->name, fs::absolute(dir / "images" / s.image->name),
+                                                  *s.camera, *s.image, scale));
         } else {
             baked.push_back(s);
         }
@@ -381,9 +397,8 @@ Result<Capture> importCapture(const fs::path& dir, const ImportOptions& options)
                     "{}: test image {} ({}), camera {}", (gt / "sparse").string(), image.id,
                     image.name, image.cameraId));
             const double scale = scaleFor(cam->second.width, cam->second.height, options.maxSize);
-            capture.heldOut.push_back(HeldOutView{image.name,
-                                                  fs::absolute(gt / "images" / image.name),
-                                                  pinholeCamera(cam->second, image, scale)});
+            capture.heldOut.push_back(
+                heldOutView(image.name, fs::absolute(gt / "images" / image.name), cam->second, image, scale));
         }
     }
     std::sort(capture.heldOut.begin(), capture.heldOut.end(),

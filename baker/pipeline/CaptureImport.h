@@ -21,6 +21,7 @@
 #include "stages/DepthSamples.h"
 #include "tessera/core/Result.h"
 #include "tessera/ibr/Camera.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::baker {
 
@@ -51,6 +52,10 @@ struct HeldOutView {
     std::string name;
     std::filesystem::path imagePath;   // absolute path of the reference photo
     ibr::Camera camera;                // pinhole, at the baked image scale
+    // The photo's own lens and pinhole part (at the baked image scale), where its model has
+    // distortion: the evaluation resamples a render of `camera` onto the photo's pixels.
+    ibr::Lens lens;
+    ibr::Intrinsics photo;
 };
 
 struct Capture {

@@ -219,6 +219,17 @@ nlohmann::json packageMetadata(const Capture& capture, const nlohmann::json& opt
                          {"rotation", {q.w(), q.x(), q.y(), q.z()}},
                          {"translation",
                           {h.camera.translation().x(), h.camera.translation().y(), h.camera.translation().z()}}});
+        // A photo taken through a lens with distortion: the evaluation resamples the render
+        // of the pinhole camera above onto the photo's own pixels with it.
+        if (!h.lens.isPinhole())
+            tests.back()["lens"] = {{"model", std::string(ibr::lensModelName(h.lens.model))},
+                                    {"coefficients", h.lens.coefficients},
+                                    {"width", h.photo.width},
+                                    {"height", h.photo.height},
+                                    {"fx", h.photo.fx},
+                                    {"fy", h.photo.fy},
+                                    {"cx", h.photo.cx},
+                                    {"cy", h.photo.cy}};
     }
     meta["test_cameras"] = tests;
     // The runtime's blend divides it out (README "Exposure"); in view order.

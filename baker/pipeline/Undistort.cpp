@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "colmap/CameraModels.h"
@@ -28,8 +29,25 @@ Status checkSupported(const colmap::Camera& camera) {
 
 ibr::Intrinsics undistortedIntrinsics(const colmap::Camera& camera) {
     const colmap::PinholeIntrinsics k = colmap::pinholeIntrinsics(camera);
-    return ibr::Intrinsics{k.fx, k.fy, k.cx, k.cy, static_cast<int>(camera.width),
-                           static_cast<int>(camera.height)};
+    const int w = static_cast<int>(camera.width), h = static_cast<int>(camera.height);
+    const ibr::Intrinsics full{k.fx, k.fy, k.cx, k.cy, w, h};
+    if (colmap::isPinholeModel(camera.model)) return full;
+    // The pixels that see into the photo: where the lens pulls the photo's edges inwards, a
+    // frame of the photo's size would show the black of no photo, which the superpixels, the
+    // layers and the blend would all take for the scene; where it pushes them outwards, the
+    // photo's size would leave out what the photo sees beyond it. At most kMaxGrowth of the
+    // photo's size on each side, for a lens whose frame runs far out (a fisheye's).
+    constexpr double kMaxGrowth = 0.25;
+    const auto frame = ibr::undistortedFrame(colmap::lensOf(camera), full);
+    if (!frame) return full;
+    const Eigen::AlignedBox2d& inner = frame->inner;
+    const double left = std::max(-kMaxGrowth * w, std::ceil(inner.min().x() - 1e-6));
+    const double top = std::max(-kMaxGrowth * h, std::ceil(inner.min().y() - 1e-6));
+    const double right = std::min((1 + kMaxGrowth) * w, std::floor(inner.max().x() + 1e-6));
+    const double bottom = std::min((1 + kMaxGrowth) * h, std::floor(inner.max().y() + 1e-6));
+    if (right - left < 1 || bottom - top < 1) return full;
+    return ibr::Intrinsics{k.fx, k.fy, k.cx - left, k.cy - top, static_cast<int>(right - left),
+                           static_cast<int>(bottom - top)};
 }
 
 Result<cv::Mat> undistortImage(const cv::Mat& image, const colmap::Camera& camera) {
@@ -38,28 +56,32 @@ Result<cv::Mat> undistortImage(const cv::Mat& image, const colmap::Camera& camer
     // distortion, gives where to sample the input. Pixel centres are at +0.5 (COLMAP),
     // OpenCV's remap samples at integer coordinates: shift by 0.5.
     const ibr::Intrinsics k = undistortedIntrinsics(camera);
-    cv::Mat mapX(image.rows, image.cols, CV_32F), mapY(image.rows, image.cols, CV_32F);
-    for (int y = 0; y < image.rows; ++y) {
+    // The model's pixels are the photo's: a photo decoded at another size (a downscaled
+    // one) is undistorted at the model's size and scaled after.
+    const double sx = double(image.cols) / double(camera.width), sy = double(image.rows) / double(camera.height);
+    const int outW = std::max(1, int(std::lround(k.width * sx))), outH = std::max(1, int(std::lround(k.height * sy)));
+    cv::Mat mapX(outH, outW, CV_32F), mapY(outH, outW, CV_32F);
+    for (int y = 0; y < outH; ++y) {
         float* mx = mapX.ptr<float>(y);
         float* my = mapY.ptr<float>(y);
-        for (int x = 0; x < image.cols; ++x) {
-            const Eigen::Vector2d n((x + 0.5 - k.cx) / k.fx, (y + 0.5 - k.cy) / k.fy);
+        for (int x = 0; x < outW; ++x) {
+            const Eigen::Vector2d n(((x + 0.5) / sx - k.cx) / k.fx, ((y + 0.5) / sy - k.cy) / k.fy);
             const Eigen::Vector2d p = colmap::projectNormalized(camera, n);
-            mx[x] = static_cast<float>(p.x() - 0.5);
-            my[x] = static_cast<float>(p.y() - 0.5);
+            mx[x] = static_cast<float>(p.x() * sx - 0.5);
+            my[x] = static_cast<float>(p.y() * sy - 0.5);
         }
     }
     cv::Mat out;
-    cv::remap(image, out, mapX, mapY, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    cv::remap(image, out, mapX, mapY, cv::INTER_CUBIC, cv::BORDER_REPLICATE);
     return out;
 }
 
-Eigen::Vector2d undistortPoint(const Eigen::Vector2d& pixel, const colmap::Camera& camera) {
+Eigen::Vector2d undistortPoint(const Eigen::Vector2d& pixel, const colmap::Camera& camera,
+                               const ibr::Intrinsics& undistorted) {
     if (colmap::isPinholeModel(camera.model)) return pixel;
-    const ibr::Intrinsics k = undistortedIntrinsics(camera);
     auto n = colmap::unprojectPixel(camera, pixel);
     if (!n) return Eigen::Vector2d(-1e9, -1e9);  // outside the model's domain: dropped later
-    return Eigen::Vector2d(n->x() * k.fx + k.cx, n->y() * k.fy + k.cy);
+    return Eigen::Vector2d(n->x() * undistorted.fx + undistorted.cx, n->y() * undistorted.fy + undistorted.cy);
 }
 
 }  // namespace tessera::baker

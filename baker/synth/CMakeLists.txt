@@ -12,6 +12,7 @@ target_sources(tessera_baker_lib PRIVATE
   SynthRender.cpp
   SynthPoints.cpp
   SynthModelWriter.cpp
+  SynthLens.cpp
   SynthOutput.cpp
   SynthCapture.cpp
 )

@@ -83,7 +83,7 @@ std::vector<SynthView> makeInputViews(const CameraRecipe& recipe, const ibr::Int
         Rng rng(hashCombine(seed, 0x1000 + static_cast<uint64_t>(i)));
         const double t = count > 1 ? static_cast<double>(i) / (count - 1) : 0.5;
         views.push_back({viewName("view", i, count),
-                         jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true});
+                         jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true, {}});
     }
     return views;
 }
@@ -102,7 +102,7 @@ std::vector<SynthView> makeTestViews(const CameraRecipe& recipe, const ibr::Intr
             // Between input views, spread over the walk.
             const double t = (i + 0.5) / onPath;
             views.push_back({viewName("test", i, count),
-                             jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true});
+                             jittered(recipe, k, walk.at(t), walk.forward, 0.0, rng), true, {}});
             continue;
         }
         const int j = i - onPath;
@@ -113,7 +113,7 @@ std::vector<SynthView> makeTestViews(const CameraRecipe& recipe, const ibr::Intr
             walk.at(t) + flat * (forward ? recipe.offPathForward : -recipe.offPathSideways);
         const double yaw = (j % 4 < 2 ? 1.0 : -1.0) * recipe.offPathRotationDegrees * kDegrees;
         views.push_back({viewName("test", i, count),
-                         jittered(recipe, k, centre, walk.forward, yaw, rng), false});
+                         jittered(recipe, k, centre, walk.forward, yaw, rng), false, {}});
     }
     return views;
 }

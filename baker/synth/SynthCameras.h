@@ -9,13 +9,15 @@
 
 #include "synth/SceneRecipe.h"
 #include "tessera/ibr/Camera.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::synth {
 
 struct SynthView {
     std::string name;  // image file name, e.g. "view_003.png"
-    ibr::Camera camera;
+    ibr::Camera camera;  // the pinhole part
     bool onPath = true;  // test views: between input views on the walk, else free viewpoint
+    ibr::Lens lens;      // the distortion its photo is taken through (none by default)
 };
 
 ibr::Intrinsics synthIntrinsics(const CameraRecipe& recipe, int width, int height);

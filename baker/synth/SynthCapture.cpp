@@ -12,6 +12,7 @@
 #include "colmap/ColmapModel.h"
 #include "synth/RepeatedScene.h"
 #include "synth/SynthCameras.h"
+#include "synth/SynthLens.h"
 #include "synth/SynthModelWriter.h"
 #include "synth/SynthOutput.h"
 #include "synth/SynthPoints.h"
@@ -50,14 +51,9 @@ Status makeDirs(const fs::path& dir) {
     return {};
 }
 
-colmap::Model camerasModel(const std::vector<SynthView>& views, const ibr::Intrinsics& k) {
+colmap::Model camerasModel(const std::vector<SynthView>& views, const ibr::Intrinsics& k, const ibr::Lens& lens) {
     colmap::Model model;
-    colmap::Camera cam;
-    cam.id = 1;
-    cam.model = colmap::CameraModel::Pinhole;
-    cam.width = static_cast<uint64_t>(k.width);
-    cam.height = static_cast<uint64_t>(k.height);
-    cam.params = {k.fx, k.fy, k.cx, k.cy};
+    const colmap::Camera cam = lensCamera(1, k, lens);
     model.cameras.emplace(cam.id, cam);
     for (size_t i = 0; i < views.size(); ++i) {
         colmap::Image image;
@@ -116,11 +112,13 @@ uint64_t folderBytes(const fs::path& dir) {
 }
 
 // Renders one view and writes its images: the colour image (to `photoDir`), the depth
-// and the classes (to gt/).
+// and the classes (to gt/). Through a lens, only the photo: the ground-truth maps are the
+// undistorted views' pixel for pixel, which a distorted photo's are not.
 Result<ViewRender> renderAndWrite(const SynthScene& scene, const SynthView& view,
                                   const fs::path& photoDir, const fs::path& gt, int samples) {
-    ViewRender render = renderView(scene, view.camera, samples);
+    ViewRender render = renderView(scene, view.camera, samples, view.lens);
     TESSERA_CHECK(writeColourPng(photoDir / view.name, render));
+    if (!view.lens.isPinhole()) return render;
     TESSERA_CHECK(writeDepthTiff(gt / "depth" / (stem(view.name) + ".tiff"), render));
     TESSERA_CHECK(writeClassPng(gt / "classes" / (stem(view.name) + ".png"), render));
     return render;
@@ -139,7 +137,7 @@ Result<PointCloudStats> writeInputViews(const SynthScene& scene,
     const fs::path gt = o.out / "gt";
     TESSERA_TRY(
         SynthModelWriter writer,
-        SynthModelWriter::create(camerasModel(inputs, k), o.out / "sparse", gt / "outliers.txt"));
+        SynthModelWriter::create(camerasModel(inputs, k, inputs.front().lens), o.out / "sparse", gt / "outliers.txt"));
     PointCloudOptions points;
     points.gridSpacingPx = o.pointSpacing;
     const size_t threads =
@@ -171,7 +169,7 @@ nlohmann::json captureJson(const SynthScene& scene, const std::string& recipeTex
     nlohmann::json classes = nlohmann::json::object();
     for (int c = 0; c < kSurfaceClassCount; ++c)
         classes[std::to_string(c)] = surfaceClassName(static_cast<SurfaceClass>(c));
-    return {
+    nlohmann::json out = {
         {"generator", "tessera-bake synth " TESSERA_VERSION},
         {"scene", scene.recipe().name},
         {"recipe", nlohmann::json::parse(recipeText, nullptr, false)},
@@ -195,6 +193,13 @@ nlohmann::json captureJson(const SynthScene& scene, const std::string& recipeTex
           {"observations", stats.observations},
           {"outliers", stats.outliers}}},
     };
+    const ibr::Lens& lens = inputs.front().lens;
+    if (!lens.isPinhole()) {
+        out["lens"] = {{"model", std::string(ibr::lensModelName(lens.model))}, {"coefficients", lens.coefficients}};
+        out.erase("depth");
+        out.erase("classes");
+    }
+    return out;
 }
 
 }  // namespace
@@ -223,18 +228,21 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
 
     const SynthScene scene(recipe, o.seed);
     const ibr::Intrinsics k = synthIntrinsics(scene.recipe().camera, o.width, o.height);
-    const std::vector<SynthView> inputs = makeInputViews(scene.recipe().camera, k, o.views, o.seed);
-    const std::vector<SynthView> tests =
-        makeTestViews(scene.recipe().camera, k, o.testViews, o.seed);
+    TESSERA_TRY(const ibr::Lens lens, parseSynthLens(o.lens));
+    std::vector<SynthView> inputs = makeInputViews(scene.recipe().camera, k, o.views, o.seed);
+    std::vector<SynthView> tests = makeTestViews(scene.recipe().camera, k, o.testViews, o.seed);
+    for (auto* views : {&inputs, &tests})
+        for (SynthView& view : *views) view.lens = lens;
     logInfo("synth: scene '{}' ({} primitives), {} input + {} test views at {}x{}, {} spp",
             scene.recipe().name, scene.primitiveCount(), o.views, o.testViews, o.width, o.height,
             o.samples);
 
     TESSERA_CHECK(prepareOutput(o.out));
     const fs::path gt = o.out / "gt";
-    for (const fs::path& d : {o.out / "images", o.out / "sparse", gt / "sparse", gt / "images",
-                              gt / "depth", gt / "classes"})
+    for (const fs::path& d : {o.out / "images", o.out / "sparse", gt / "sparse", gt / "images"})
         TESSERA_CHECK(makeDirs(d));
+    if (lens.isPinhole())
+        for (const fs::path& d : {gt / "depth", gt / "classes"}) TESSERA_CHECK(makeDirs(d));
 
     PointCloudStats stats;
     {
@@ -248,7 +256,7 @@ Result<SynthSummary> runSynth(const SynthOptions& o) {
         progress.finish();
     }
     TESSERA_CHECK(
-        colmap::writeModel(camerasModel(tests, k), gt / "sparse", colmap::ModelFormat::Text));
+        colmap::writeModel(camerasModel(tests, k, lens), gt / "sparse", colmap::ModelFormat::Text));
     TESSERA_CHECK(writeTextFileAtomic(gt / "README.md", groundTruthReadme()));
     const nlohmann::json capture = captureJson(scene, recipeText, o, inputs, tests, stats);
     TESSERA_CHECK(writeTextFileAtomic(o.out / "capture.json", capture.dump(2) + "\n"));

@@ -25,6 +25,9 @@ struct SynthOptions {
     // real capture's: a larger spacing makes a smaller capture, quicker to make and to read.
     double pointSpacing = 8;
     int threads = 0;  // 0: all cores
+    // The lens the photos are taken through (synth/SynthLens.h): "pinhole", "simple-radial",
+    // "opencv", or COLMAP's model name and coefficients.
+    std::string lens = "pinhole";
 };
 
 struct SynthSummary {

@@ -31,9 +31,10 @@ Vec3 toVec3(const Eigen::Vector3d& v) {
 }
 
 // Does view `camera` see the surface point (with normal n) un-occluded?
-bool sees(const SynthScene& scene, const ibr::Camera& camera, const Eigen::Vector3d& point,
-          const Vec3& n, double minCos) {
-    const auto pixel = camera.project(point);
+bool sees(const SynthScene& scene, const SynthView& view, const Eigen::Vector3d& point, const Vec3& n,
+          double minCos) {
+    const ibr::Camera& camera = view.camera;
+    const auto pixel = projectThroughLens(camera, view.lens, point);
     if (!pixel || !camera.inImage(*pixel)) return false;
     const Eigen::Vector3d c = camera.centre();
     const Eigen::Vector3d toPoint = point - c;
@@ -69,7 +70,7 @@ std::optional<PointCandidate> sampleCell(const SynthScene& scene,
     const ibr::Camera& cam = views[viewIndex].camera;
     Rng rng(hashCombine(seed, hashCombine(viewIndex, static_cast<uint64_t>(gy) * 65536 + gx)));
     const double px = (gx + rng.uniform()) * grid.step, py = (gy + rng.uniform()) * grid.step;
-    const Ray ray = cameraRay(cam, px, py);
+    const Ray ray = cameraRay(cam, views[viewIndex].lens, px, py);
     const SurfaceHit hit = scene.trace(ray);
     if (hit.sky) return std::nullopt;
     const MaterialRecipe& m = scene.recipe().materials[static_cast<size_t>(hit.material)];
@@ -80,7 +81,7 @@ std::optional<PointCandidate> sampleCell(const SynthScene& scene,
     const Eigen::Vector3d truth(hit.point.x, hit.point.y, hit.point.z);
     std::vector<uint32_t> seeing;
     for (size_t j = 0; j < views.size(); ++j)
-        if (sees(scene, views[j].camera, truth, hit.normal, o.minGrazingCos))
+        if (sees(scene, views[j], truth, hit.normal, o.minGrazingCos))
             seeing.push_back(static_cast<uint32_t>(j));
     if (seeing.size() < 2) return std::nullopt;
 
@@ -99,7 +100,7 @@ std::optional<PointCandidate> sampleCell(const SynthScene& scene,
     c.colour = {render.rgb[pi], render.rgb[pi + 1], render.rgb[pi + 2]};
     double errorSum = 0;
     for (uint32_t j : seeing) {
-        const auto proj = views[j].camera.project(c.position);
+        const auto proj = projectThroughLens(views[j].camera, views[j].lens, c.position);
         if (!proj) continue;
         // Gaussian truncated at 3 sigma, so every observation stays within its noise.
         const Eigen::Vector2d noise(std::clamp(rng.normal(), -3.0, 3.0) * o.pixelNoise,

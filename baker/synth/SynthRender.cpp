@@ -38,7 +38,24 @@ Ray cameraRay(const ibr::Camera& camera, double px, double py) {
         Vec3{static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z())}};
 }
 
-ViewRender renderView(const SynthScene& scene, const ibr::Camera& camera, int samples) {
+Ray cameraRay(const ibr::Camera& camera, const ibr::Lens& lens, double px, double py) {
+    if (lens.isPinhole()) return cameraRay(camera, px, py);
+    const ibr::Intrinsics& k = camera.intrinsics();
+    const Eigen::Vector2d distorted((px - k.cx) / k.fx, (py - k.cy) / k.fy);
+    const Eigen::Vector2d n = lens.undistort(distorted).value_or(distorted);
+    return cameraRay(camera, k.fx * n.x() + k.cx, k.fy * n.y() + k.cy);
+}
+
+std::optional<Eigen::Vector2d> projectThroughLens(const ibr::Camera& camera, const ibr::Lens& lens,
+                                                  const Eigen::Vector3d& world) {
+    auto pixel = camera.project(world);
+    if (!pixel || lens.isPinhole()) return pixel;
+    const ibr::Intrinsics& k = camera.intrinsics();
+    const Eigen::Vector2d d = lens.distort(Eigen::Vector2d((pixel->x() - k.cx) / k.fx, (pixel->y() - k.cy) / k.fy));
+    return Eigen::Vector2d(k.fx * d.x() + k.cx, k.fy * d.y() + k.cy);
+}
+
+ViewRender renderView(const SynthScene& scene, const ibr::Camera& camera, int samples, const ibr::Lens& lens) {
     ViewRender out;
     out.width = camera.width();
     out.height = camera.height();
@@ -59,13 +76,13 @@ ViewRender renderView(const SynthScene& scene, const ibr::Camera& camera, int sa
                     const size_t i = static_cast<size_t>(y) * static_cast<size_t>(out.width) +
                                      static_cast<size_t>(x);
                     // Ground truth from the exact pixel centre.
-                    const Ray centreRay = cameraRay(camera, x + 0.5, y + 0.5);
+                    const Ray centreRay = cameraRay(camera, lens, x + 0.5, y + 0.5);
                     const SurfaceHit centre = scene.trace(centreRay);
                     out.depth[i] = centre.sky ? 0.0f : centre.t * dot(centreRay.dir, fwd);
                     out.classes[i] = static_cast<uint8_t>(centre.surfaceClass);
                     Vec3 sum;
                     for (const auto& [sx, sy] : pattern)
-                        sum += shadeRay(scene, cameraRay(camera, x + sx, y + sy));
+                        sum += shadeRay(scene, cameraRay(camera, lens, x + sx, y + sy));
                     sum = sum * weight;
                     out.rgb[i * 3 + 0] = toSrgb8(sum.x);
                     out.rgb[i * 3 + 1] = toSrgb8(sum.y);

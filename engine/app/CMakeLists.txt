@@ -7,6 +7,7 @@ find_package(glfw3 REQUIRED)
 add_library(tessera_viewer
   src/Bench.cpp
   src/Eval.cpp
+  src/LensResample.cpp
   src/EvalReport.cpp
   src/FlyCamera.cpp
   src/FramePresenter.cpp

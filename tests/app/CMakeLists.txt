@@ -34,3 +34,10 @@ tessera_add_test(test_viewer_scene WHOLE
   SOURCES ViewerSceneTest.cpp
   LIBS tessera::baker tessera::format PkgConfig::STB)
 add_dependencies(test_viewer_scene tessera-view)
+
+# Photos taken through a lens with distortion, synthesised, baked and evaluated by the real
+# programs against their pinhole twin; --eval finding the photos of a moved capture.
+tessera_add_test(test_viewer_lens WHOLE
+  SOURCES LensEvalTest.cpp
+  LIBS PkgConfig::STB fmt::fmt)
+add_dependencies(test_viewer_lens tessera-view tessera-bake)

@@ -12,7 +12,9 @@ FakeRenderer::FakeRenderer(vk::Device& device, std::filesystem::path heldOutImag
         m_views.push_back({"view_" + std::to_string(i), ibr::Camera(in, Eigen::Matrix3d::Identity(), -centre)});
     }
     const ibr::Intrinsics in{50, 50, 40, 30, 80, 60};
-    m_tests.push_back({"held_out", std::move(heldOutImage), ibr::Camera(in, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0, 0))});
+    const std::filesystem::path inCapture = heldOutImage.filename();
+    m_tests.push_back({"held_out", std::move(heldOutImage), inCapture,
+                       ibr::Camera(in, Eigen::Matrix3d::Identity(), Eigen::Vector3d(-0.5, 0, 0)), {}, {}});
     m_stats.viewsUsed.fill(-1);
     for (int i = 0; i < 3; ++i) m_stats.viewsUsed[size_t(i)] = i;
     m_stats.superpixelsDrawn = {10, 20, 30};

@@ -139,9 +139,17 @@ TEST_F(Import, UndistortionInvertsTheModel) {
     // A distorted observation moves to where a pinhole camera with the same intrinsics sees it.
     const Eigen::Vector2d normalized(0.4, -0.3);
     const Eigen::Vector2d distorted = colmap::projectNormalized(cam, normalized);
-    const Eigen::Vector2d pinhole = undistortPoint(distorted, cam);
-    EXPECT_NEAR(pinhole.x(), 500 * 0.4 + 320, 1e-6);
-    EXPECT_NEAR(pinhole.y(), 500 * -0.3 + 240, 1e-6);
+    // A barrel lens pushes the photo's edges outwards: the undistorted frame grows to hold
+    // what the photo sees beyond its own size, the principal point moving with its corner.
+    const ibr::Intrinsics undistorted = undistortedIntrinsics(cam);
+    EXPECT_GT(undistorted.width, 640);
+    EXPECT_GT(undistorted.height, 480);
+    EXPECT_LE(undistorted.width, 800);
+    EXPECT_GT(undistorted.cx, 320);
+    EXPECT_EQ(undistorted.fx, 500);
+    const Eigen::Vector2d pinhole = undistortPoint(distorted, cam, undistorted);
+    EXPECT_NEAR(pinhole.x(), 500 * 0.4 + undistorted.cx, 1e-6);
+    EXPECT_NEAR(pinhole.y(), 500 * -0.3 + undistorted.cy, 1e-6);
     // And the image remap puts a distorted dot at its pinhole place.
     cv::Mat image(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
     cv::circle(image, cv::Point(static_cast<int>(distorted.x()), static_cast<int>(distorted.y())), 3,
@@ -157,6 +165,41 @@ TEST_F(Import, UndistortionInvertsTheModel) {
 
     cam.params = {500, 320, 240};  // wrong parameter count
     EXPECT_FALSE(checkSupported(cam).ok());
+}
+
+// A pincushion lens pulls the photo's edges inwards: the undistorted image is cut to the
+// pixels that see into the photo, so none of it is the black of no photo, and a point keeps
+// its place in the cut frame.
+TEST_F(Import, UndistortionCutsTheFrameToThePhoto) {
+    for (colmap::CameraModel model : {colmap::CameraModel::SimpleRadial, colmap::CameraModel::OpenCV}) {
+        colmap::Camera cam;
+        cam.id = 1;
+        cam.model = model;
+        cam.width = 640;
+        cam.height = 480;
+        cam.params = model == colmap::CameraModel::SimpleRadial
+                         ? std::vector<double>{500, 320, 240, 0.08}
+                         : std::vector<double>{500, 505, 316, 244, 0.08, 0.01, 0.001, -0.001};
+        const ibr::Intrinsics k = undistortedIntrinsics(cam);
+        EXPECT_LT(k.width, 640);
+        EXPECT_LT(k.height, 480);
+        EXPECT_GT(k.width, 560);
+        EXPECT_GT(k.height, 420);
+        const cv::Mat white(480, 640, CV_8UC3, cv::Scalar(255, 255, 255));
+        auto out = undistortImage(white, cam);
+        ASSERT_TRUE(out.ok());
+        ASSERT_EQ(out->cols, k.width);
+        ASSERT_EQ(out->rows, k.height);
+        cv::Mat grey;
+        cv::cvtColor(*out, grey, cv::COLOR_BGR2GRAY);
+        double darkest = 0;
+        cv::minMaxLoc(grey, &darkest);
+        EXPECT_GT(darkest, 100) << colmap::cameraModelName(model);
+        const Eigen::Vector2d normalized(0.2, -0.15);
+        const Eigen::Vector2d p = undistortPoint(colmap::projectNormalized(cam, normalized), cam, k);
+        EXPECT_NEAR(p.x(), k.fx * 0.2 + k.cx, 1e-6);
+        EXPECT_NEAR(p.y(), k.fy * -0.15 + k.cy, 1e-6);
+    }
 }
 
 namespace {

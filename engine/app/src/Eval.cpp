@@ -9,6 +9,7 @@
 
 #include "EvalReport.h"
 #include "ImageInput.h"
+#include "LensResample.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
@@ -19,26 +20,49 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The photo recorded for a held-out camera: absolute in packages made by tessera-bake; a
-// relative one is taken relative to the package's folder.
-fs::path photoPath(const std::string& package, const renderer::TestCamera& test) {
-    if (test.image.empty() || test.image.is_absolute()) return test.image;
-    return fs::path(package).parent_path() / test.image;
+// Where a held-out photo may be, in order: in --photos DIR by its file name (or by its
+// path in the capture, when DIR is the capture); where the bake found it; beside the package
+// by its path in the capture (a capture folder moved with the package inside it). The recorded
+// path is absolute in packages made by tessera-bake; a relative one is taken relative to
+// the package's folder.
+std::vector<fs::path> photoCandidates(const ViewerOptions& o, const renderer::TestCamera& test) {
+    const fs::path packageDir = fs::path(o.package).parent_path();
+    const fs::path recorded = test.image.is_absolute() ? test.image : packageDir / test.image;
+    std::vector<fs::path> out;
+    if (!o.photos.empty()) {
+        out.push_back(fs::path(o.photos) / test.image.filename());
+        if (test.inCapture != test.image.filename()) out.push_back(fs::path(o.photos) / test.inCapture);
+    }
+    out.push_back(recorded);
+    out.push_back((packageDir.empty() ? fs::path(".") : packageDir) / test.inCapture);
+    return out;
 }
 
-// Every photo is read and checked before anything is rendered.
-Result<std::vector<eval::Image>> readPhotos(const std::string& package,
-                                            const renderer::Renderer& renderer) {
+// Every photo is found, read and checked before anything is rendered; a photo found
+// nowhere is one line that says where it was looked for.
+Result<std::vector<eval::Image>> readPhotos(const ViewerOptions& o, const renderer::Renderer& renderer) {
     std::vector<eval::Image> photos;
     for (const renderer::TestCamera& test : renderer.testCameras()) {
-        const fs::path path = photoPath(package, test);
-        if (path.empty())
-            return makeError("{}: held-out view '{}' records no photo", package, test.name);
-        TESSERA_TRY(eval::Image photo, readImage(path));
-        if (photo.width != test.camera.width() || photo.height != test.camera.height())
+        if (test.image.empty())
+            return makeError("{}: held-out view '{}' records no photo", o.package, test.name);
+        const std::vector<fs::path> candidates = photoCandidates(o, test);
+        const auto found = std::find_if(candidates.begin(), candidates.end(), [](const fs::path& p) {
+            std::error_code ec;
+            return fs::is_regular_file(p, ec);
+        });
+        if (found == candidates.end()) {
+            std::string looked;
+            for (const fs::path& p : candidates) looked += (looked.empty() ? "" : ", ") + p.string();
+            return makeError("{}: the photo of held-out view '{}' is not found (looked at {}); give its folder with "
+                             "--photos DIR",
+                             o.package, test.name, looked);
+        }
+        TESSERA_TRY(eval::Image photo, readImage(*found));
+        const int w = test.lens.isPinhole() ? test.camera.width() : test.photo.width;
+        const int h = test.lens.isPinhole() ? test.camera.height() : test.photo.height;
+        if (photo.width != w || photo.height != h)
             return makeError("{}: the held-out photo is {}x{} but its camera ('{}' in {}) is {}x{}",
-                             path.string(), photo.width, photo.height, test.name, package,
-                             test.camera.width(), test.camera.height());
+                             found->string(), photo.width, photo.height, test.name, o.package, w, h);
         photos.push_back(std::move(photo));
     }
     return photos;
@@ -56,7 +80,7 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
             "{}: the package records no held-out cameras (bake a synthetic capture, or a real one "
             "with --holdout)",
             o.package);
-    TESSERA_TRY(std::vector<eval::Image> photos, readPhotos(o.package, *renderer));
+    TESSERA_TRY(std::vector<eval::Image> photos, readPhotos(o, *renderer));
     std::optional<EvalReport> report;
     if (!o.report.empty()) {
         TESSERA_TRY(auto created, EvalReport::create(o.report, o.package));
@@ -67,8 +91,18 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
     for (renderer::RenderMode mode : renderer::kAllModes)
         results.modes.push_back(renderer::modeName(mode));
     results.device = device->info().name;
-    results.width = tests.front().camera.width();
-    results.height = tests.front().camera.height();
+    results.width = photos.front().width;
+    results.height = photos.front().height;
+    // The photos taken through a lens with distortion: rendered in a pinhole frame that holds
+    // all of each and resampled onto its pixels.
+    std::vector<std::optional<LensResample>> lenses(tests.size());
+    for (size_t t = 0; t < tests.size(); ++t) {
+        if (tests[t].lens.isPinhole()) continue;
+        lenses[t] = LensResample::create(tests[t]);
+        if (!lenses[t])
+            return makeError("{}: held-out view '{}': its lens ({}) cannot be inverted over the photo's border",
+                             o.package, tests[t].name, ibr::lensModelName(tests[t].lens.model));
+    }
     results.renderScale = o.renderScale;
     logInfo("{}: {} held-out view(s), {} modes, on {}{}", o.package, tests.size(),
             results.modes.size(), results.device,
@@ -84,20 +118,22 @@ Status runEval(const ViewerOptions& o, const RendererFactory& factory) {
         const renderer::TestCamera& test = tests[t];
         eval::EvalResults::View view{test.name, {}, {}, {}, {}};
         ViewImages images;
+        const ibr::Camera& full = lenses[t] ? lenses[t]->renderCamera() : test.camera;
         // Streaming is not what is measured: the views are resident before the clock starts.
-        TESSERA_CHECK(renderer->waitForViews(test.camera));
+        TESSERA_CHECK(renderer->waitForViews(full));
         // The camera rendered: the held-out one, or at --render-scale of its size.
-        const int w = test.camera.width(), h = test.camera.height();
+        const int w = full.width(), h = full.height();
         const int scaledW = std::max(1, int(std::lround(w * o.renderScale)));
         const int scaledH = std::max(1, int(std::lround(h * o.renderScale)));
         const ibr::Camera camera =
             scaledW == w && scaledH == h
-                ? test.camera
-                : ibr::Camera(test.camera.intrinsics().scaled(scaledW, scaledH),
-                              test.camera.rotation(), test.camera.translation());
-        // A render at the photo's size: upscaled as the window upscales a scaled frame.
+                ? full
+                : ibr::Camera(full.intrinsics().scaled(scaledW, scaledH), full.rotation(), full.translation());
+        // A render on the photo's pixels: upscaled as the window upscales a scaled frame, and
+        // through the photo's lens.
         auto atPhotoSize = [&](std::vector<uint8_t> pixels) {
-            return eval::resizeBilinear(eval::Image(scaledW, scaledH, std::move(pixels)), w, h);
+            eval::Image image = eval::resizeBilinear(eval::Image(scaledW, scaledH, std::move(pixels)), w, h);
+            return lenses[t] ? lenses[t]->toPhoto(image) : image;
         };
         for (renderer::RenderMode mode : renderer::kAllModes) {
             renderer::RenderSettings settings = o.renderSettings();

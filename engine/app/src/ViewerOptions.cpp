@@ -158,6 +158,12 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
         ->check(CLI::Range(3, 100000))
         ->capture_default_str()
         ->group(measure);
+    app.add_option("--photos", o.photos,
+                   "With --eval: the folder of the held-out photos (by their names), when the capture the "
+                   "package was baked from has moved (default: where the bake found them, else beside the "
+                   "package as in the capture)")
+        ->option_text("DIR")
+        ->group(measure);
     app.add_option("--json", o.json, "Write the numbers of --eval or --bench to this JSON file (for scripts)")
         ->option_text("FILE")
         ->group(measure);

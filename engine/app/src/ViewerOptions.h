@@ -78,6 +78,7 @@ struct ViewerOptions {
     bool eval = false;   // --eval: every held-out camera in every mode against its photo
     std::string json;    // --json: the numbers of --eval or --bench for scripts
     std::string report;  // --report DIR: image sheets, a PSNR plot and index.html (--eval)
+    std::string photos;  // --photos DIR: where --eval finds the held-out photos, by name
     // --render-scale: --eval renders at this fraction of each photo's size and upscales
     // bilinearly, as the window's dynamic resolution does (1: exactly the photo's size).
     double renderScale = 1.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 
@@ -18,6 +19,35 @@ namespace {
 
 constexpr VkDeviceSize kStagingBytesPerFrame = 8ull << 20;
 constexpr int kUploadsPerFrame = 2;  // a frame never stalls on more than this much copying
+
+// A held-out photo's lens: a known model with its number of finite coefficients.
+Result<ibr::Lens> lensOf(const nlohmann::json& lens) {
+    const std::string name = lens.at("model").get<std::string>();
+    const auto model = ibr::lensModelFromName(name);
+    if (!model) return makeError("unknown lens model '{}'", name);
+    ibr::Lens out{*model, lens.at("coefficients").get<std::vector<double>>()};
+    if (static_cast<int>(out.coefficients.size()) != ibr::lensCoefficientCount(*model))
+        return makeError("lens model {} has {} coefficients, not {}", name, ibr::lensCoefficientCount(*model),
+                         out.coefficients.size());
+    for (double c : out.coefficients)
+        if (!std::isfinite(c)) return makeError("lens model {}: a coefficient is not finite", name);
+    return out;
+}
+
+// The photo's frame of a lens record: its size and pinhole part, checked as a camera is.
+Result<ibr::Intrinsics> lensFrameOf(const nlohmann::json& lens) {
+    format::CameraRecord r;
+    r.width = lens.at("width").get<uint32_t>();
+    r.height = lens.at("height").get<uint32_t>();
+    r.fx = lens.at("fx");
+    r.fy = lens.at("fy");
+    r.cx = lens.at("cx");
+    r.cy = lens.at("cy");
+    r.rotation = {1, 0, 0, 0};
+    r.translation = {0, 0, 0};
+    TESSERA_CHECK(ibr::checkCameraRecord(r));
+    return ibr::Intrinsics{r.fx, r.fy, r.cx, r.cy, static_cast<int>(r.width), static_cast<int>(r.height)};
+}
 
 Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reader) {
     TESSERA_TRY(auto meta, reader.metadata());
@@ -38,9 +68,22 @@ Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reade
             if (Status usable = ibr::checkCameraRecord(r); !usable)
                 return usable.error().withContext(
                     fmt::format("{}: test camera {}", reader.name(), name));
-            out.push_back({t.at("name").get<std::string>(),
-                           std::filesystem::path(t.value("image", std::string())),
-                           ibr::cameraFromRecord(r)});
+            const std::filesystem::path image(t.value("image", std::string()));
+            std::filesystem::path inCapture = image.filename();
+            if (image.is_absolute() && meta.contains("source") && meta.at("source").is_string()) {
+                const auto relative = image.lexically_relative(meta.at("source").get<std::string>());
+                if (!relative.empty() && *relative.begin() != "..") inCapture = relative;
+            }
+            out.push_back({name, image, inCapture, ibr::cameraFromRecord(r), {}, {}});
+            if (t.contains("lens")) {
+                auto lens = lensOf(t.at("lens"));
+                auto frame = lensFrameOf(t.at("lens"));
+                const std::string context = fmt::format("{}: test camera {}: lens", reader.name(), name);
+                if (!lens) return lens.error().withContext(context);
+                if (!frame) return frame.error().withContext(context);
+                out.back().lens = std::move(*lens);
+                out.back().photo = *frame;
+            }
         }
     } catch (const std::exception& e) {
         return makeError("{}: bad test_cameras metadata: {}", reader.name(), e.what());

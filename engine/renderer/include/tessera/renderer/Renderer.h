@@ -25,6 +25,7 @@
 
 #include "tessera/core/Result.h"
 #include "tessera/ibr/Camera.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::vk {
 class Device;
@@ -179,7 +180,15 @@ struct ViewInfo {
 struct TestCamera {
     std::string name;
     std::filesystem::path image;
-    ibr::Camera camera;
+    // The photo's path in the capture folder the package was baked from ("images/x.jpg"),
+    // for finding it when that folder has moved; its file name when it lay elsewhere.
+    std::filesystem::path inCapture;
+    ibr::Camera camera;  // pinhole: what is rendered
+    // The photo's own lens and pinhole part, where it was taken through a lens with
+    // distortion (lens.isPinhole() otherwise): a render of `camera` is resampled onto the
+    // photo's pixels before it is compared with it.
+    ibr::Lens lens;
+    ibr::Intrinsics photo;
 };
 
 class Renderer {
