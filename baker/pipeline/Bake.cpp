@@ -257,7 +257,8 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
         record.optionsHash = hex64(hash64(options.toJson().dump()));
         shardRecord = record.toJson();
     }
-    TESSERA_TRY(PackStream pack, PackStream::create(outPath, capture, options.toJson(), own.size(), shardRecord));
+    TESSERA_TRY(PackStream pack, PackStream::create(outPath, capture, options.toJson(), own.size(), shardRecord,
+                                                        run.maxPendingBytes));
 
     const ViewWorkOptions work{options.superpixels, options.depthSamples, options.synthesis, options.geometry};
     ResidentViews resident(capture, work, schedule, report.memoryBudget);
@@ -353,6 +354,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     report.computations = resident.computations();
     report.recomputed = resident.recomputed();
     report.peakResidentBytes = peakResident;
+    report.spilledBytes = pack.spilledBytes();
     report.largestViewBytes = resident.largestView();
     report.peakRssBytes = peakRssBytes();
     report.heldOut = capture.heldOut.size();
@@ -390,9 +392,12 @@ std::string formatStageTimes(const BakeReport& report) {
                        report.megapixels, report.views);
     out += fmt::format("  (stage times are summed over views; views are computed in parallel)\n");
     out += fmt::format("  memory: budget {:.1f} MB; view data resident at most {:.1f} MB (largest view {:.1f} MB), "
-                       "peak RSS {:.1f} MB; {} view computations for {} views ({} again after eviction){}\n",
+                       "peak RSS {:.1f} MB; {} view computations for {} views ({} again after eviction){}{}\n",
                        report.memoryBudget / 1e6, report.peakResidentBytes / 1e6, report.largestViewBytes / 1e6,
                        report.peakRssBytes / 1e6, report.computations, report.computed, report.recomputed,
+                       report.spilledBytes ? fmt::format("; {:.1f} MB of decided views waited for the package on disk",
+                                                         report.spilledBytes / 1e6)
+                                           : std::string(),
                        report.peakResidentBytes > report.memoryBudget
                            ? " -- over the budget: the views one decision reads did not fit in it"
                            : "");

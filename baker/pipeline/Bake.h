@@ -51,6 +51,7 @@ struct BakeReport {
     uint64_t memoryBudget = 0;
     uint64_t peakResidentBytes = 0;
     uint64_t largestViewBytes = 0;
+    uint64_t spilledBytes = 0;  // decided views that waited for the package in the temporary file
     uint64_t peakRssBytes = 0;
     size_t computations = 0;  // view states computed (a view dropped over the budget is computed again)
     size_t recomputed = 0;
@@ -72,6 +73,9 @@ struct BakeReport {
 struct BakeRun {
     std::optional<ShardSpec> shard;  // only that shard's views, into a shard package (Shard.h)
     uint64_t memoryBudget = 0;       // bytes of view data kept resident; 0: defaultMemoryBudget()
+    // Decided views waiting for those before them in the package kept in memory at most
+    // (PackStream); beyond, in a temporary file beside the package.
+    uint64_t maxPendingBytes = uint64_t{256} << 20;
 };
 
 // Half the machine's physical memory.

@@ -20,7 +20,7 @@ uint64_t EncodedView::bytes() const {
 
 Result<PackStream> PackStream::create(const std::filesystem::path& path, const Capture& capture,
                                       const nlohmann::json& options, size_t views,
-                                      const std::optional<nlohmann::json>& shard) {
+                                      const std::optional<nlohmann::json>& shard, uint64_t maxPendingBytes) {
     nlohmann::json metadata = packageMetadata(capture, options);
     if (shard) metadata["shard"] = *shard;
     TESSERA_TRY(auto meta, format::encodeMetadataChunk(metadata));
@@ -30,7 +30,8 @@ Result<PackStream> PackStream::create(const std::filesystem::path& path, const C
     TESSERA_TRY(auto stream, format::PackageStream::create(path, static_cast<uint32_t>(chunks),
                                                            static_cast<uint32_t>(views)));
     TESSERA_CHECK(stream.append(meta));
-    return PackStream(std::move(stream), views);
+    const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    return PackStream(std::move(stream), views, folder, maxPendingBytes);
 }
 
 Result<EncodedView> PackStream::encode(const PackInput& input, bool shard) {
@@ -55,21 +56,56 @@ Status PackStream::add(size_t slot, EncodedView view) {
     if (slot < m_next || slot >= m_views || m_pending.count(slot))
         return makeError("package stream: view {} handed over twice or out of range", slot);
     m_pendingBytes += view.bytes();
-    m_pending.emplace(slot, std::move(view));
+    m_pending.emplace(slot, Pending{std::move(view), {}});
     // Write every view that is now next in line.
     for (auto it = m_pending.find(m_next); it != m_pending.end(); it = m_pending.find(m_next)) {
-        for (auto& chunk : it->second.chunks) {
-            chunk.entry.view = static_cast<uint32_t>(m_next);
-            TESSERA_CHECK(m_stream.append(chunk));
-        }
-        format::ViewLabelCounts counts{};
-        counts.view = static_cast<uint32_t>(m_next);
-        counts.counts = it->second.labelCounts;
-        m_statistics.push_back(counts);
-        m_pendingBytes -= it->second.bytes();
+        TESSERA_CHECK(write(it->second));
         m_pending.erase(it);
         ++m_next;
     }
+    // Over the limit, the views needed last go to the temporary file first.
+    while (m_pendingBytes > m_maxPendingBytes) TESSERA_CHECK(spillLast());
+    return {};
+}
+
+Status PackStream::spillLast() {
+    for (auto it = m_pending.rbegin(); it != m_pending.rend(); ++it) {
+        Pending& p = it->second;
+        if (!p.spilledAt.empty()) continue;
+        if (!m_spill) {
+            TESSERA_TRY(colmap::SpillFile file,
+                        colmap::SpillFile::create(m_folder, "the package's views waiting for those before them"));
+            m_spill.emplace(std::move(file));
+        }
+        const uint64_t bytes = p.view.bytes();
+        for (auto& chunk : p.view.chunks) {
+            p.spilledAt.emplace_back(m_spill->size(), chunk.stored.size());
+            TESSERA_CHECK(m_spill->append(chunk.stored));
+            std::vector<std::byte>().swap(chunk.stored);  // the entry keeps the size
+        }
+        m_pendingBytes -= bytes;
+        m_spilledBytes += bytes;
+        return {};
+    }
+    return {};  // every waiting view is in the file already
+}
+
+Status PackStream::write(Pending& p) {
+    for (size_t c = 0; c < p.view.chunks.size(); ++c) {
+        format::EncodedChunk& chunk = p.view.chunks[c];
+        if (!p.spilledAt.empty()) {
+            chunk.stored.resize(p.spilledAt[c].second);
+            TESSERA_CHECK(m_spill->readAt(p.spilledAt[c].first, chunk.stored));
+        }
+        chunk.entry.view = static_cast<uint32_t>(m_next);
+        TESSERA_CHECK(m_stream.append(chunk));
+        if (!p.spilledAt.empty()) std::vector<std::byte>().swap(chunk.stored);
+    }
+    format::ViewLabelCounts counts{};
+    counts.view = static_cast<uint32_t>(m_next);
+    counts.counts = p.view.labelCounts;
+    m_statistics.push_back(counts);
+    if (p.spilledAt.empty()) m_pendingBytes -= p.view.bytes();
     return {};
 }
 

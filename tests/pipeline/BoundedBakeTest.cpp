@@ -154,3 +154,38 @@ TEST(BoundedBake, ByteIdenticalToTheStageByStagePipelineWhateverTheBudget) {
     EXPECT_TRUE(bytesOf(dir / "four.tpk") == expected);
     EXPECT_LE(report->peakResidentBytes, run.memoryBudget + largest);
 }
+
+// The street with its photos' names in the reverse order of the walk: the views are decided
+// along the walk, so each waits for those after it on the walk, which come before it in the
+// package. Kept in memory or all of them in the temporary file, the package is the same.
+TEST(BoundedBake, ViewsWaitingForThePackageGoToDiskWithTheSameBytes) {
+    const fs::path capture = pipeline_test::scratch("reversed-names") / "capture";
+    fs::copy(streetCapture(), capture, fs::copy_options::recursive);
+    fs::remove_all(capture / "gt" / "classes");  // named by the views' old names; not needed here
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(capture / "images")) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    auto images = readTextFile(capture / "sparse" / "images.txt");
+    ASSERT_TRUE(images.ok());
+    std::string text = *images;
+    for (size_t i = 0; i < names.size(); ++i) {
+        const std::string reversed = "r" + names[names.size() - 1 - i];
+        for (size_t at = text.find(" " + names[i] + "\n"); at != std::string::npos; at = text.find(" " + names[i] + "\n"))
+            text.replace(at + 1, names[i].size(), reversed);
+        fs::rename(capture / "images" / names[i], capture / "images" / reversed);
+    }
+    ASSERT_TRUE(writeTextFileAtomic(capture / "sparse" / "images.txt", text).ok());
+
+    const BakeOptions options = smallOptions();
+    const fs::path dir = capture.parent_path();
+    auto inMemory = bakeCapture(capture, dir / "memory.tpk", options, BakeRun{});
+    ASSERT_TRUE(inMemory.ok()) << inMemory.error().message;
+    EXPECT_EQ(inMemory->spilledBytes, 0u);
+    BakeRun run;
+    run.maxPendingBytes = 0;
+    auto spilled = bakeCapture(capture, dir / "spilled.tpk", options, run);
+    ASSERT_TRUE(spilled.ok()) << spilled.error().message;
+    EXPECT_GT(spilled->spilledBytes, 0u);
+    EXPECT_TRUE(bytesOf(dir / "spilled.tpk") == bytesOf(dir / "memory.tpk"));
+    std::cout << "[ spill ] " << spilled->spilledBytes / 1e6 << " MB of decided views waited on disk\n";
+}
