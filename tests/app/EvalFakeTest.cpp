@@ -156,7 +156,7 @@ TEST_F(EvalFake, MissingOrMisSizedPhotoIsAClearError) {
     const std::string output =
         testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
     EXPECT_EQ(missing, 1);
-    EXPECT_NE(output.find("nowhere.png: no such image file"), std::string::npos) << output;
+    EXPECT_NE(output.find("not found (looked at " + (m_dir / "nowhere.png").string()), std::string::npos) << output;
     EXPECT_EQ(wrongSize, 1);
     EXPECT_NE(output.find("small.png: the held-out photo is 40x30 but its camera ('held_out'"),
               std::string::npos)

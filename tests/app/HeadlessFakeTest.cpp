@@ -164,10 +164,13 @@ TEST_F(HeadlessFake, BenchWritesJsonAndPlot) {
 }
 
 TEST_F(HeadlessFake, EvalNamesTheMissingPhoto) {
-    // The fake's held-out camera records held_out.png, which is not beside the fixture.
+    // The fake's held-out camera records held_out.png, which is not beside the fixture: the
+    // one line names the view and where it was looked for.
     const RunResult r = run({"--eval"});
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    EXPECT_NE(r.output.find("held_out.png: no such image file"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the photo of held-out view 'held_out' is not found (looked at "), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("held_out.png); give its folder with --photos DIR"), std::string::npos) << r.output;
 }
 
 TEST_F(HeadlessFake, VideoThroughFfmpeg) {

@@ -4,6 +4,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 
@@ -52,7 +54,9 @@ inline std::filesystem::path makeTinyCapture(const std::string& name, int views 
 // A small synthetic street (8 input + 3 test views, 480x320), made once per process.
 inline const std::filesystem::path& smallSyntheticCapture() {
     static const std::filesystem::path dir = [] {
-        std::filesystem::path out = scratch("synthetic") / "capture";
+        // A folder of this process's own: suites run side by side (ctest --parallel), and one
+        // would otherwise remove and rewrite the capture another is reading.
+        std::filesystem::path out = scratch("synthetic-" + std::to_string(::getpid())) / "capture";
         synth::SynthOptions options;
         options.out = out;
         options.views = 8;

@@ -34,7 +34,8 @@ std::vector<fs::path> photoCandidates(const ViewerOptions& o, const renderer::Te
         if (test.inCapture != test.image.filename()) out.push_back(fs::path(o.photos) / test.inCapture);
     }
     out.push_back(recorded);
-    out.push_back((packageDir.empty() ? fs::path(".") : packageDir) / test.inCapture);
+    const fs::path beside = (packageDir.empty() ? fs::path(".") : packageDir) / test.inCapture;
+    if (beside.lexically_normal() != recorded.lexically_normal()) out.push_back(beside);
     return out;
 }
 
