@@ -12,11 +12,6 @@ size_t extraOffset(CameraModel model) {
     return static_cast<size_t>(cameraModelParamCount(model) - ibr::lensCoefficientCount(static_cast<ibr::LensModel>(model)));
 }
 
-// The two numberings are COLMAP's model ids.
-static_assert(static_cast<int>(CameraModel::SimpleRadial) == static_cast<int>(ibr::LensModel::SimpleRadial));
-static_assert(static_cast<int>(CameraModel::OpenCV) == static_cast<int>(ibr::LensModel::OpenCV));
-static_assert(static_cast<int>(CameraModel::ThinPrismFisheye) == static_cast<int>(ibr::LensModel::ThinPrismFisheye));
-
 }  // namespace
 
 bool isPinholeModel(CameraModel model) {

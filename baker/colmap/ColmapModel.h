@@ -17,23 +17,13 @@
 #include <vector>
 
 #include "tessera/core/Result.h"
+#include "tessera/ibr/Lens.h"
 
 namespace tessera::colmap {
 
-// COLMAP's camera model ids (src/colmap/sensor/models.h), in id order.
-enum class CameraModel : int {
-    SimplePinhole = 0,
-    Pinhole = 1,
-    SimpleRadial = 2,
-    Radial = 3,
-    OpenCV = 4,
-    OpenCVFisheye = 5,
-    FullOpenCV = 6,
-    FOV = 7,
-    SimpleRadialFisheye = 8,
-    RadialFisheye = 9,
-    ThinPrismFisheye = 10,
-};
+// COLMAP's camera model ids (src/colmap/sensor/models.h), in id order: the engine's lens
+// models, which number them as COLMAP does.
+using CameraModel = ibr::LensModel;
 
 // "PINHOLE" etc. as COLMAP spells them; number of parameters each model takes.
 std::string_view cameraModelName(CameraModel model);

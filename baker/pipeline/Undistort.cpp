@@ -56,19 +56,15 @@ Result<cv::Mat> undistortImage(const cv::Mat& image, const colmap::Camera& camer
     // distortion, gives where to sample the input. Pixel centres are at +0.5 (COLMAP),
     // OpenCV's remap samples at integer coordinates: shift by 0.5.
     const ibr::Intrinsics k = undistortedIntrinsics(camera);
-    // The model's pixels are the photo's: a photo decoded at another size (a downscaled
-    // one) is undistorted at the model's size and scaled after.
-    const double sx = double(image.cols) / double(camera.width), sy = double(image.rows) / double(camera.height);
-    const int outW = std::max(1, int(std::lround(k.width * sx))), outH = std::max(1, int(std::lround(k.height * sy)));
-    cv::Mat mapX(outH, outW, CV_32F), mapY(outH, outW, CV_32F);
-    for (int y = 0; y < outH; ++y) {
+    cv::Mat mapX(k.height, k.width, CV_32F), mapY(k.height, k.width, CV_32F);
+    for (int y = 0; y < k.height; ++y) {
         float* mx = mapX.ptr<float>(y);
         float* my = mapY.ptr<float>(y);
-        for (int x = 0; x < outW; ++x) {
-            const Eigen::Vector2d n(((x + 0.5) / sx - k.cx) / k.fx, ((y + 0.5) / sy - k.cy) / k.fy);
+        for (int x = 0; x < k.width; ++x) {
+            const Eigen::Vector2d n((x + 0.5 - k.cx) / k.fx, (y + 0.5 - k.cy) / k.fy);
             const Eigen::Vector2d p = colmap::projectNormalized(camera, n);
-            mx[x] = static_cast<float>(p.x() * sx - 0.5);
-            my[x] = static_cast<float>(p.y() * sy - 0.5);
+            mx[x] = static_cast<float>(p.x() - 0.5);
+            my[x] = static_cast<float>(p.y() - 0.5);
         }
     }
     cv::Mat out;

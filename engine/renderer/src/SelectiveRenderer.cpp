@@ -34,17 +34,23 @@ Result<ibr::Lens> lensOf(const nlohmann::json& lens) {
     return out;
 }
 
-// The photo's frame of a lens record: its size and pinhole part, checked as a camera is.
-Result<ibr::Intrinsics> lensFrameOf(const nlohmann::json& lens) {
+// The size and pinhole part of a test camera or lens record, at the identity pose.
+format::CameraRecord pinholeRecordOf(const nlohmann::json& j) {
     format::CameraRecord r;
-    r.width = lens.at("width").get<uint32_t>();
-    r.height = lens.at("height").get<uint32_t>();
-    r.fx = lens.at("fx");
-    r.fy = lens.at("fy");
-    r.cx = lens.at("cx");
-    r.cy = lens.at("cy");
+    r.width = j.at("width").get<uint32_t>();
+    r.height = j.at("height").get<uint32_t>();
+    r.fx = j.at("fx");
+    r.fy = j.at("fy");
+    r.cx = j.at("cx");
+    r.cy = j.at("cy");
     r.rotation = {1, 0, 0, 0};
     r.translation = {0, 0, 0};
+    return r;
+}
+
+// The photo's frame of a lens record: its size and pinhole part, checked as a camera is.
+Result<ibr::Intrinsics> lensFrameOf(const nlohmann::json& lens) {
+    const format::CameraRecord r = pinholeRecordOf(lens);
     TESSERA_CHECK(ibr::checkCameraRecord(r));
     return ibr::Intrinsics{r.fx, r.fy, r.cx, r.cy, static_cast<int>(r.width), static_cast<int>(r.height)};
 }
@@ -55,13 +61,7 @@ Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reade
     if (!meta.contains("test_cameras")) return out;
     try {
         for (const auto& t : meta.at("test_cameras")) {
-            format::CameraRecord r;
-            r.width = t.at("width").get<uint32_t>();
-            r.height = t.at("height").get<uint32_t>();
-            r.fx = t.at("fx");
-            r.fy = t.at("fy");
-            r.cx = t.at("cx");
-            r.cy = t.at("cy");
+            format::CameraRecord r = pinholeRecordOf(t);
             r.rotation = t.at("rotation").get<std::array<double, 4>>();
             r.translation = t.at("translation").get<std::array<double, 3>>();
             const std::string name = t.at("name").get<std::string>();
