@@ -64,7 +64,9 @@ void referenceBake(const fs::path& capturePath, const fs::path& out, const BakeO
 // decision reads 3 views of 10, so a small budget really drops and recomputes views.
 const fs::path& streetCapture() {
     static const fs::path dir = [] {
-        fs::path out = pipeline_test::scratch("bounded") / "capture";
+        // A folder of this process's own: the tests of this file run side by side (ctest
+        // --parallel), and one would otherwise rewrite the capture another is baking.
+        fs::path out = pipeline_test::scratch("bounded-" + std::to_string(::getpid())) / "capture";
         synth::SynthOptions options;
         options.out = out;
         options.views = 10;
