@@ -18,6 +18,24 @@ add_custom_target(tessera-sanitizer-suites)
 string(REPLACE ";" " " suites "${TESSERA_SANITIZER_SUITES}")
 file(WRITE ${CMAKE_BINARY_DIR}/sanitizer-suites.txt "${suites}\n")
 
+# The suites of the quick loop (ctest --preset quick): they get the ctest label "quick". Each
+# needs no Vulkan device, no dataset from ../shared/datasets and no Slurm, so that the loop
+# runs on any machine that builds Tessera, in a couple of minutes on two cores. Left out: the
+# Vulkan suites (vulkan, renderer, the viewer's programs and scenes, the editor's GUI scene),
+# the two longest suites, the bake's memory measurement (whole bakes of the long street) and
+# the sharded bakes and merges (test_shard, the longest chain in the loop, which sets its
+# length), the Slurm bake, the fuzz targets and the install test (it renders a frame).
+set(TESSERA_QUICK_SUITES
+  test_core test_format test_format_info test_colmap tessera_synth_tests test_ibr stages_tests
+  test_pipeline test_bake test_capture test_densify test_camera_path test_fly_camera
+  test_ui test_eval test_eval_opencv test_editor_core test_replay_script test_docs_links)
+# The tests of a quick suite that read a dataset (gtest filters): they stay out of the quick
+# loop. TESSERA_NOT_QUICK_<suite> is "PART FILTER": a WHOLE suite runs them as a second ctest
+# test, <suite>_PART.
+set(TESSERA_NOT_QUICK_test_colmap datasets "Datasets/RealCapture.*:RealColmap.*")
+set(TESSERA_NOT_QUICK_test_bake datasets "Shared/DatasetBake.*")
+set(TESSERA_NOT_QUICK_test_capture datasets "Capture.RegistersSixDownscaledPhotosOfARealCapture")
+
 # tessera_add_test(NAME [WHOLE] SOURCES ... LIBS ...): one gtest executable, its tests
 # discovered into ctest one by one; WHOLE runs the executable as one ctest test instead (for
 # suites that share an expensive fixture, such as a rendered capture, within one process).
@@ -32,22 +50,61 @@ function(tessera_add_test name)
     TESSERA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
     TESSERA_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   tessera_project_target(${name})
-  set(label "")
+  set(labels "")
+  set(environment "")
   if(name IN_LIST TESSERA_SANITIZER_SUITES)
-    set(label LABELS sanitize)
+    list(APPEND labels sanitize)
     if(TESSERA_SANITIZE)
       # The run under ASan + UBSan: tests that compare one computation over a matrix of
       # settings run a reduced one there (support/SanitizerRun.h); the Release run, all.
-      list(APPEND label ENVIRONMENT TESSERA_SANITIZER_RUN=1)
+      set(environment ENVIRONMENT TESSERA_SANITIZER_RUN=1)
     endif()
     add_dependencies(tessera-sanitizer-suites ${name})
   endif()
-  if(ARG_WHOLE)
-    add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 900 ${label})
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ${label})
+  set(quick_labels ${labels})
+  if(name IN_LIST TESSERA_QUICK_SUITES)
+    list(APPEND quick_labels quick)
   endif()
+  set(not_quick_part "")
+  set(not_quick_filter "")
+  if(DEFINED TESSERA_NOT_QUICK_${name})
+    list(GET TESSERA_NOT_QUICK_${name} 0 not_quick_part)
+    list(GET TESSERA_NOT_QUICK_${name} 1 not_quick_filter)
+  endif()
+  if(ARG_WHOLE)
+    if(not_quick_filter)
+      add_test(NAME ${name} COMMAND ${name} --gtest_filter=-${not_quick_filter})
+      add_test(NAME ${name}_${not_quick_part} COMMAND ${name} --gtest_filter=${not_quick_filter})
+      set_tests_properties(${name}_${not_quick_part} PROPERTIES
+                           TIMEOUT 900 LABELS "${labels}" ${environment})
+    else()
+      add_test(NAME ${name} COMMAND ${name})
+    endif()
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS "${quick_labels}" ${environment})
+    return()
+  endif()
+  # gtest_discover_tests hands its PROPERTIES on as one flat list, which splits a list of
+  # labels: the labels are set by a script of this folder's that ctest runs after the
+  # discovered tests' (TEST_INCLUDE_FILES, in order), on the names discovery listed.
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  if(not_quick_filter)
+    gtest_discover_tests(${name} TEST_FILTER -${not_quick_filter} TEST_LIST ${name}_quick_tests
+                         DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ${environment})
+    gtest_discover_tests(${name} TEST_FILTER ${not_quick_filter} TEST_LIST ${name}_rest_tests
+                         DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ${environment})
+  else()
+    gtest_discover_tests(${name} TEST_LIST ${name}_quick_tests
+                         DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 ${environment})
+  endif()
+  file(WRITE ${label_script}
+"if(${name}_quick_tests)
+  set_tests_properties(\${${name}_quick_tests} PROPERTIES LABELS \"${quick_labels}\")
+endif()
+if(${name}_rest_tests)
+  set_tests_properties(\${${name}_rest_tests} PROPERTIES LABELS \"${labels}\")
+endif()
+")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
 add_subdirectory(core)
