@@ -42,9 +42,9 @@ if(TESSERA_FUZZ_INSTRUMENT)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# The source tree's assets (scene recipes) and the shared folder are found at run time
-# relative to the build, so that programs work from build/bin without installing.
-set(TESSERA_ASSETS_DIR ${CMAKE_SOURCE_DIR}/assets)
+# The programs find their assets relative to their own file (tessera/core/InstallPaths.h):
+# build/share/tessera/assets beside build/bin, as in an installed prefix.
+include(TesseraAssets)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
@@ -58,3 +58,5 @@ endif()
 if(TESSERA_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+include(TesseraInstall)

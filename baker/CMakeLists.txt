@@ -12,7 +12,6 @@ target_link_libraries(tessera_baker_lib PUBLIC
   CLI11::CLI11 nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb ${OpenCV_LIBS}
   PkgConfig::EXIF)
 target_compile_definitions(tessera_baker_lib PUBLIC
-  TESSERA_ASSETS_DIR="${TESSERA_ASSETS_DIR}"
   TESSERA_VERSION="${PROJECT_VERSION}")
 tessera_project_target(tessera_baker_lib)
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "tessera/core/FileIO.h"
+#include "tessera/core/InstallPaths.h"
 
 namespace tessera::synth {
 namespace {
@@ -336,7 +337,7 @@ Result<SceneRecipe> loadSceneRecipe(const std::filesystem::path& file) {
 
 std::filesystem::path sceneRecipePath(const std::string& scene) {
     if (scene.find('/') != std::string::npos || scene.ends_with(".json")) return scene;
-    return std::filesystem::path(TESSERA_ASSETS_DIR) / "scenes" / (scene + ".json");
+    return installedAssetsDir() / "scenes" / (scene + ".json");
 }
 
 }  // namespace tessera::synth

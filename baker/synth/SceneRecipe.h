@@ -133,7 +133,8 @@ struct SceneRecipe {
 Result<SceneRecipe> loadSceneRecipe(const std::filesystem::path& file);
 Result<SceneRecipe> parseSceneRecipe(const std::string& text, const std::filesystem::path& file);
 
-// assets/scenes/<name>.json (TESSERA_ASSETS_DIR, or a path if `scene` names a file).
+// <assets>/scenes/<name>.json, the assets found beside the program (installedAssetsDir()),
+// or `scene` itself if it names a file.
 std::filesystem::path sceneRecipePath(const std::string& scene);
 
 }  // namespace tessera::synth

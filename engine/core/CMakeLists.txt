@@ -1,7 +1,9 @@
-# core: errors, logging, progress, bounded byte reading, file mapping, atomic writes, hashing.
+# core: errors, logging, progress, bounded byte reading, file mapping, atomic writes, hashing,
+# the programs' data folder found from their own location.
 add_library(tessera_core
   src/FileIO.cpp
   src/Hash.cpp
+  src/InstallPaths.cpp
   src/Log.cpp
   src/Progress.cpp
 )

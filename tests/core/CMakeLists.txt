@@ -1,3 +1,3 @@
 tessera_add_test(test_core
-  SOURCES ByteReaderTest.cpp FileIOTest.cpp
+  SOURCES ByteReaderTest.cpp FileIOTest.cpp InstallPathsTest.cpp
   LIBS tessera::core)

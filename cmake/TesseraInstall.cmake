@@ -1,0 +1,10 @@
+# cmake --install build --prefix P: the programs in P/bin, their assets in
+# P/share/tessera/assets (found from the program's own folder, tessera/core/InstallPaths.h,
+# so P can be moved), the guide and the docs in P/share/doc/tessera (README.md beside docs/,
+# so that its links hold). Every library of Tessera's own is static, and the installed
+# programs carry no RPATH (CMake's default for the install tree): they depend on the system's
+# shared libraries only, never on the build tree.
+install(TARGETS tessera-bake tessera-view tessera-edit RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/ DESTINATION share/tessera/assets)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/tessera)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/tessera/docs)
