@@ -7,6 +7,7 @@
 
 #include "ViewerTestUtil.h"
 #include "pipeline/Bake.h"
+#include "support/SynthTestCapture.h"
 #include "synth/SynthCapture.h"
 #include "tessera/format/PackageReader.h"
 
@@ -24,21 +25,15 @@ struct Scene {
 const Scene& scene() {
     static const Scene s = [] {
         Scene out;
-        const fs::path dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "viewer-scene";
-        fs::create_directories(dir);
-        synth::SynthOptions options;
-        options.out = dir / "capture";
-        options.views = 4;
-        options.testViews = 1;
-        options.width = 192;
-        options.height = 128;
-        options.samples = 1;
-        if (auto r = synth::runSynth(options); !r) {
-            out.error = r.error().message;
+        const fs::path dir = tessera::test::processFolder("viewer-scene", "scene");
+        const auto capture = tessera::test::synthTestCapture(
+            {.views = 4, .testViews = 1, .width = 192, .height = 128, .samples = 1, .seed = 1}, dir);
+        if (!capture) {
+            out.error = capture.error().message;
             return out;
         }
         out.package = dir / "scene.tpk";
-        if (auto r = baker::bakeCapture(options.out, out.package, {}); !r) {
+        if (auto r = baker::bakeCapture(*capture, out.package, {}); !r) {
             out.error = r.error().message;
             return out;
         }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "densify/Densify.h"
-#include "synth/SynthCapture.h"
+#include "support/SynthTestCapture.h"
 #include "tessera/core/Progress.h"
 
 namespace tessera::test {
@@ -27,16 +27,11 @@ inline const Densified& densified() {
     static const Densified d = [] {
         Progress::setQuiet(true);
         Densified out;
-        out.capture = scratch("synthetic") / "capture";
-        synth::SynthOptions s;
-        s.out = out.capture;
-        s.views = 6;
-        s.testViews = 1;
-        s.width = 240;
-        s.height = 160;
-        s.samples = 2;
-        auto synth = synth::runSynth(s);
-        if (!synth) throw std::runtime_error(synth.error().message);
+        auto capture = synthTestCapture(
+            {.views = 6, .testViews = 1, .width = 240, .height = 160, .samples = 2, .seed = 1},
+            processFolder("densify", "synthetic"));
+        if (!capture) throw std::runtime_error(capture.error().message);
+        out.capture = *capture;
         densify::DensifyOptions o;
         o.capture = out.capture;
         o.maxSize = 0;

@@ -1,10 +1,11 @@
 #pragma once
-// A tiny synthetic capture (4 views of 192x128) baked once per test process.
+// A tiny synthetic capture (4 views of 192x128) baked once per test process, in a folder of
+// the process's own.
 #include <filesystem>
 #include <string>
 
 #include "pipeline/Bake.h"
-#include "synth/SynthCapture.h"
+#include "support/SynthTestCapture.h"
 
 namespace tessera::editor {
 
@@ -17,22 +18,15 @@ inline const TestPackage& testPackage() {
     static const TestPackage b = [] {
         namespace fs = std::filesystem;
         TestPackage out;
-        out.dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "editor";
-        fs::remove_all(out.dir);
-        fs::create_directories(out.dir);
-        synth::SynthOptions s;
-        s.out = out.dir / "capture";
-        s.views = 4;
-        s.testViews = 1;
-        s.width = 192;
-        s.height = 128;
-        s.samples = 1;
-        if (auto r = synth::runSynth(s); !r) {
-            out.error = r.error().message;
+        out.dir = test::processFolder("editor", "scene");
+        const auto capture = test::synthTestCapture(
+            {.views = 4, .testViews = 1, .width = 192, .height = 128, .samples = 1, .seed = 1}, out.dir);
+        if (!capture) {
+            out.error = capture.error().message;
             return out;
         }
         out.package = out.dir / "scene.tpk";
-        if (auto r = baker::bakeCapture(s.out, out.package, {}); !r) out.error = r.error().message;
+        if (auto r = baker::bakeCapture(*capture, out.package, {}); !r) out.error = r.error().message;
         return out;
     }();
     return b;

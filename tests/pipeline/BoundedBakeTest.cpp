@@ -64,19 +64,11 @@ void referenceBake(const fs::path& capturePath, const fs::path& out, const BakeO
 // decision reads 3 views of 10, so a small budget really drops and recomputes views.
 const fs::path& streetCapture() {
     static const fs::path dir = [] {
-        // A folder of this process's own: the tests of this file run side by side (ctest
-        // --parallel), and one would otherwise rewrite the capture another is baking.
-        fs::path out = pipeline_test::scratch("bounded-" + std::to_string(::getpid())) / "capture";
-        synth::SynthOptions options;
-        options.out = out;
-        options.views = 10;
-        options.testViews = 1;
-        options.width = 160;
-        options.height = 107;
-        options.samples = 1;
-        auto summary = synth::runSynth(options);
-        if (!summary) throw std::runtime_error(summary.error().message);
-        return out;
+        auto capture = tessera::test::synthTestCapture(
+            {.views = 10, .testViews = 1, .width = 160, .height = 107, .samples = 1, .seed = 1},
+            tessera::test::processFolder("pipeline", "bounded"));
+        if (!capture) throw std::runtime_error(capture.error().message);
+        return *capture;
     }();
     return dir;
 }

@@ -4,13 +4,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 
 #include "colmap/ColmapModel.h"
-#include "synth/SynthCapture.h"
+#include "support/SynthTestCapture.h"
 
 namespace tessera::pipeline_test {
 
@@ -54,19 +52,11 @@ inline std::filesystem::path makeTinyCapture(const std::string& name, int views 
 // A small synthetic street (8 input + 3 test views, 480x320), made once per process.
 inline const std::filesystem::path& smallSyntheticCapture() {
     static const std::filesystem::path dir = [] {
-        // A folder of this process's own: suites run side by side (ctest --parallel), and one
-        // would otherwise remove and rewrite the capture another is reading.
-        std::filesystem::path out = scratch("synthetic-" + std::to_string(::getpid())) / "capture";
-        synth::SynthOptions options;
-        options.out = out;
-        options.views = 8;
-        options.testViews = 3;
-        options.width = 480;
-        options.height = 320;
-        options.samples = 2;
-        auto summary = synth::runSynth(options);
-        if (!summary) throw std::runtime_error(summary.error().message);
-        return out;
+        auto capture = test::synthTestCapture(
+            {.views = 8, .testViews = 3, .width = 480, .height = 320, .samples = 2, .seed = 1},
+            test::processFolder("pipeline", "synthetic"));
+        if (!capture) throw std::runtime_error(capture.error().message);
+        return *capture;
     }();
     return dir;
 }

@@ -1,11 +1,11 @@
 #pragma once
 // The renderer tests' synthetic capture (6 views of 320x224, 3 held out), synthesised and
-// baked once per test process.
+// baked once per test process, in a folder of the process's own.
 #include <filesystem>
 #include <string>
 
 #include "pipeline/Bake.h"
-#include "synth/SynthCapture.h"
+#include "support/SynthTestCapture.h"
 
 namespace tessera {
 
@@ -18,19 +18,15 @@ inline const RendererCapture& rendererCapture() {
     static const RendererCapture c = [] {
         namespace fs = std::filesystem;
         RendererCapture out;
-        out.dir = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "capture";
-        out.package = fs::path(TESSERA_TEST_OUTPUT_DIR) / "renderer" / "scene.tpk";
-        synth::SynthOptions s;
-        s.out = out.dir;
-        s.views = 6;
-        s.testViews = 3;
-        s.width = 320;
-        s.height = 224;
-        s.samples = 2;
-        if (auto r = synth::runSynth(s); !r) {
-            out.error = r.error().message;
+        const fs::path folder = test::processFolder("renderer", "scene");
+        out.package = folder / "scene.tpk";
+        const auto capture = test::synthTestCapture(
+            {.views = 6, .testViews = 3, .width = 320, .height = 224, .samples = 2, .seed = 1}, folder);
+        if (!capture) {
+            out.error = capture.error().message;
             return out;
         }
+        out.dir = *capture;
         if (auto r = baker::bakeCapture(out.dir, out.package, {}); !r) out.error = r.error().message;
         return out;
     }();

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "support/RunTool.h"
-#include "synth/SynthCapture.h"
+#include "support/SynthTestCapture.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/format/PackageVerify.h"
@@ -32,17 +32,11 @@ fs::path scratch(const std::string& name) {
 }
 
 fs::path makeCapture(const std::string& name, uint64_t seed) {
-    tessera::synth::SynthOptions options;
-    options.out = scratch(name) / "capture";
-    options.views = 8;
-    options.testViews = 2;
-    options.width = 240;
-    options.height = 160;
-    options.samples = 1;
-    options.seed = seed;
-    auto summary = tessera::synth::runSynth(options);
-    if (!summary) throw std::runtime_error(summary.error().message);
-    return options.out;
+    auto capture = tessera::test::synthTestCapture(
+        {.views = 8, .testViews = 2, .width = 240, .height = 160, .samples = 1, .seed = seed},
+        tessera::test::processFolder("shard", name));
+    if (!capture) throw std::runtime_error(capture.error().message);
+    return *capture;
 }
 
 // --neighbours 3: each shard computes only its views and their 3 nearest, so the subset
