@@ -1,5 +1,5 @@
-// bench_densify: seconds per megapixel-image of `tessera-bake densify` (target: on the order
-// of 10 s on the 2-core development machine), with the point counts and, on the synthetic
+// bench_densify: seconds per megapixel-image of `tessera-bake densify` (its target and
+// what it measured: docs/results.md), with the point counts and, on the synthetic
 // capture, the depth accuracy. By default it renders the default synthetic capture (12
 // views, 960x640) once into the build folder; --capture densifies another into a scratch PLY
 // (the capture itself is not written to).

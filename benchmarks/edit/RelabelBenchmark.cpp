@@ -1,8 +1,8 @@
 // How long an edit takes to reach the novel view: from new labels to the first frame drawn
 // with them, headless, at the first held-out camera (or the first view's).
-//   before: what tessera-edit did — write the labels to a preview package (LabelSave) and
-//           open a renderer on it (its views decoded and uploaded again);
-//   after:  Renderer::setViewLabels on the views that changed, then the frame.
+//   preview package: write the labels to a preview package (LabelSave) and open a renderer
+//                    on it (its views decoded and uploaded again);
+//   setViewLabels:   Renderer::setViewLabels on the views that changed, then the frame.
 // Each edit moves the labels of the views the frame uses on by one. Prints milliseconds
 // (median of --repeats).
 #include <CLI/CLI.hpp>

@@ -1,6 +1,5 @@
-// Opening a package of many views (issue 14, "the runtime at scale"): the mapping, the
-// header and TOC checks, and every view's camera -- what tessera-view reads before its first
-// frame, beyond which views stream. Packages of 100, 2000 and 10,000 views, each view a
+// Opening a package of many views: the mapping, the header and TOC checks, and every view's
+// camera -- what tessera-view reads before its first frame, beyond which views stream. Packages of 100, 2000 and 10,000 views, each view a
 // camera, a 2 KB image and its labels (the per-view chunks at open are the cameras alone).
 // The counters heap_KB and mapped_KB are what one open package adds to the process's resident
 // memory, measured once outside the timed loop: the heap it allocates (glibc's mallinfo2: in

@@ -1,6 +1,5 @@
-// View selection at scale (issue 14, "the runtime at scale"): the renderer picks the views
-// for a frame among every view of the package, twice a frame (prefetch and draw). Side by
-// side on the same street of 100, 2000 and 10,000 cameras: the scan (ibr::selectViews) and
+// View selection at scale: the renderer picks the views for a frame among every view of the
+// package, twice a frame (prefetch and draw). Side by side on the same street of 100, 2000 and 10,000 cameras: the scan (ibr::selectViews) and
 // the k-d tree (ibr::ViewIndex), per query; and what opening a package costs for the camera
 // spacing, the scan's O(n^2) against the tree's O(n log n), plus building the tree.
 #include <benchmark/benchmark.h>

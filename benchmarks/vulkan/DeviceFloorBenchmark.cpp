@@ -1,7 +1,7 @@
 // The floor of a frame on this device: the cost of the simplest passes a frame of the
 // renderer is made of, at the renderer's size.
-//   compute: a compute pass that stores one constant per pixel (fill.comp, 16x16 groups; 8x8 ones
-//            took 19.6 ms against 15.2 at 1280x720 on lavapipe, 32x32 ones no less) —
+//   compute: a compute pass that stores one constant per pixel (fill.comp, 16x16 groups: on
+//            lavapipe faster than 8x8 ones and no slower than 32x32) —
 //            what the blend and the hole filling can cost at the very least, each;
 //   layers:  4 render passes that clear colour + depth and draw one full-screen triangle
 //            writing its interpolated texture coordinate (fullscreen_uv.frag) — what

@@ -244,7 +244,7 @@ TEST_F(ViewerScene, EvalWritesJsonTableAndReport) {
     EXPECT_GT(readPng(sheet).width, 4 * scene().heldOutWidth) << sheet;
 }
 
-// --report's full-size renders (issue 13): per mode the scored render, alpha 255, and the
+// --report's full-size renders: per mode the scored render, alpha 255, and the
 // same render unfilled, whose alpha-0 pixels are exactly the JSON's hole fraction, black,
 // and everywhere else the scored render's pixels; `--headless --no-fill` gives the same
 // unfilled picture of that camera.
@@ -301,10 +301,9 @@ TEST_F(ViewerScene, BlendViewsChangesTheBlend) {
     EXPECT_EQ(readPng(m_dir / "default" / "frame_0000.png").rgba, three.rgba) << "the default is 3";
 }
 
-// Issue 5's quality regression test: on the synthetic capture, selective within 0.3 dB of
-// the best single mode (mean PSNR over the held-out views). Measured on lavapipe, this 4-view
-// 192x128 capture: selective 19.21 dB, best single mode PLAN 19.04 dB (+0.17 dB); before
-// the SWARP plausibility check (ibr/WarpPlausibility.h) it was -1.53 dB.
+// The quality regression test: on the synthetic capture, selective within 0.3 dB of the best
+// single mode (mean PSNR over the held-out views), through the real program's --eval, since
+// choosing a method per superpixel must never cost more than always using the best one.
 TEST_F(ViewerScene, EvalSelectiveWithinBestMode) {
     const fs::path json = m_dir / "eval.json";
     expectClean(view({"--eval", "--json", json.string()}));

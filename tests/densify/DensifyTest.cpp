@@ -24,8 +24,8 @@ TEST(Densify, DepthMapsMatchTheGroundTruth) {
     ASSERT_TRUE(s.rawAccuracy);
     // The consistency filter must remove errors, not only pixels.
     EXPECT_LT(s.filteredAccuracy->medianRelativeError, s.rawAccuracy->medianRelativeError);
-    // Measured: 0.0085 median (0.021 before filtering), 53 % within 1 %, 33 % complete
-    // (surface pixels, plaster and foliage included).
+    // Floors with a margin under what this capture gives (the summary prints it), over the
+    // surface pixels, plaster and foliage included.
     EXPECT_LT(s.filteredAccuracy->medianRelativeError, 0.015);
     EXPECT_GT(s.filteredAccuracy->within1Percent, 0.4);
     EXPECT_GT(s.filteredAccuracy->completeness, 0.25);

@@ -1,7 +1,7 @@
 // The densify streams over its views in bounded memory (ViewStream.h); its points must be,
-// byte for byte, what the densify it replaced writes: every view's image and depth maps in
-// memory at once, every map swept, then filtered, then fused (referenceDensify below, that
-// pipeline as it was). Whatever the memory budget (down to one byte: every map dropped as
+// byte for byte, what the all-in-memory densify writes: every view's image and depth maps in
+// memory at once, every map swept, then filtered, then fused (referenceDensify below, the
+// reference the streaming densify is held to). Whatever the memory budget (down to one byte: every map dropped as
 // soon as it may be, and computed again when needed), the thread count and the block size;
 // and for --fuse of sharded depth maps too.
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ using namespace tessera::densify;
 
 namespace {
 
-// The single-process densify before streaming: all images imported, all maps held.
+// The all-in-memory densify: all images imported, all maps held.
 void referenceDensify(const DensifyOptions& options, const fs::path& out) {
     baker::ImportOptions import;
     import.maxSize = options.maxSize;

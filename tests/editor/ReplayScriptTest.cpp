@@ -28,9 +28,9 @@ TEST(ReplayScript, ParsesEvents) {
     EXPECT_EQ((*events)[3].frames, 2);
 }
 
-// A count too large for an int was converted unchecked (undefined behaviour, UBSan's
-// float-cast-overflow): now it is clamped to the count's range, and a count that is not a
-// number is an error naming the event.
+// A count too large for an int is clamped to the count's range, never converted unchecked
+// (undefined behaviour, UBSan's float-cast-overflow), and a count that is not a number is an
+// error naming the event.
 TEST(ReplayScript, HugeCountsAreClampedNotOverflowed) {
     auto events = parseReplay(R"([{"wait": 1e300}, {"key": "a", "hold": -1e300},
                                   {"drag": {"from": {"screen": [0, 0]}, "to": {"screen": [1, 1]},

@@ -156,9 +156,9 @@ TEST(PackageRoundTrip, WriterRejectsInconsistentLabelMap) {
     EXPECT_FALSE(writer.serialize().ok());
 }
 
-// Found by tests/fuzz/PackageRoundTripFuzz.cpp: metadata holding a string that is not
-// UTF-8 (an image name from a COLMAP model can be any bytes) made serialize() throw
-// nlohmann's type_error out of the writer; it is an error now.
+// Metadata holding a string that is not UTF-8 (an image name from a COLMAP model can be any
+// bytes) is an error of serialize(), never nlohmann's type_error thrown out of the writer
+// (a case tests/fuzz/PackageRoundTripFuzz.cpp reaches).
 TEST(PackageRoundTrip, WriterRejectsMetadataThatIsNotUtf8) {
     PackageWriter writer = sampleWriter();
     writer.setMetadata({{"test_cameras", {{{"name", "caf\xE9.jpg"}}}}});
@@ -168,9 +168,9 @@ TEST(PackageRoundTrip, WriterRejectsMetadataThatIsNotUtf8) {
     EXPECT_NE(bytes.error().message.find("metadata"), std::string::npos) << bytes.error().message;
 }
 
-// Found by tests/fuzz/PackageRoundTripFuzz.cpp: a warp triangle naming a vertex past the
-// end was written, Draco truncated its index into a valid-looking one, and the package read
-// back with a different mesh. The writer refuses it now.
+// A warp triangle naming a vertex past the end is refused by the writer: Draco would
+// truncate its index into a valid-looking one, and the package would read back with a
+// different mesh (a case tests/fuzz/PackageRoundTripFuzz.cpp reaches).
 TEST(PackageRoundTrip, WriterRejectsTriangleIndexPastTheVertices) {
     PackageWriter writer;
     ViewContent view = sampleView(0);
@@ -182,9 +182,9 @@ TEST(PackageRoundTrip, WriterRejectsTriangleIndexPastTheVertices) {
         << bytes.error().message;
 }
 
-// Found by tests/fuzz/PackageRoundTripFuzz.cpp: a non-finite warp vertex made Draco's
-// encoder throw std::length_error through serialize() (from inside the TBB loop, so the
-// program terminated). The writer refuses it now.
+// A non-finite warp vertex is refused by the writer: Draco's encoder would throw
+// std::length_error through serialize() from inside the TBB loop, ending the program (a case
+// tests/fuzz/PackageRoundTripFuzz.cpp reaches).
 TEST(PackageRoundTrip, WriterRejectsNonFiniteWarpVertices) {
     for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
         PackageWriter writer;

@@ -51,7 +51,7 @@ TEST(CameraCheck, AcceptsOrdinaryCamerasAndRefusesUnusableOnes) {
 }
 
 // What the check accepts, the runtime renders: the default path through the most extreme
-// accepted cameras loads (it used to refuse "fov_y 180").
+// accepted cameras loads ("fov_y 180" included).
 TEST(CameraCheck, AcceptedCamerasMakeALoadableDefaultPath) {
     auto wide = goodRecord();
     wide.fx = wide.fy = 3.0;  // about 178 degrees across: still accepted

@@ -89,7 +89,7 @@ TEST(DepthMesh, ACurvedSurfaceIsFollowedWhereOnePlaneCannot) {
         }
     meshError = std::sqrt(meshError / n), planeError = std::sqrt(planeError / n);
     std::printf("RMS depth error: mesh %.4f, best plane %.4f\n", meshError, planeError);
-    // Measured 0.015 against 0.066.
+    // The mesh follows the curved surface that no one plane can: well under half the error.
     EXPECT_LT(meshError, 0.4 * planeError) << "mesh " << meshError << ", plane " << planeError;
 }
 

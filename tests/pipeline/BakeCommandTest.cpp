@@ -24,8 +24,8 @@ void expectRefused(const ToolRun& run, std::initializer_list<std::string> parts)
 
 }  // namespace
 
-// The output is checked before the capture is even read: a bad --out fails at once, not
-// after the bake (an existing folder used to fail only at the final rename).
+// The output is checked before the capture is even read: a bad --out (an existing folder
+// included) fails at once, not at the final rename after the bake.
 TEST(BakeCommand, BadOutputPathsFailFirst) {
     const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-out");
     const fs::path scratch = tessera::pipeline_test::scratch("cli-out-dir");
@@ -44,7 +44,8 @@ TEST(BakeCommand, BadOutputPathsFailFirst) {
     EXPECT_FALSE(fs::exists(capture / "dense"));
 }
 
-// Images too small to cut into superpixels used to end the bake with SIGSEGV.
+// Images too small to cut into superpixels are an error naming them, never a crash of the
+// superpixel stage.
 TEST(BakeCommand, TinyImagesAreAnErrorNotACrash) {
     const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-tiny");
     auto model = tessera::colmap::readModel(capture / "sparse");

@@ -1,7 +1,7 @@
 // The bake works through its views one at a time in bounded memory (Bake.h); its package
-// must be, byte for byte, what the stage-by-stage pipeline it replaced writes: every stage
-// over every view, all of them in memory, then one package (referenceBake below, that
-// pipeline as it was). Whatever the memory budget (down to one byte: every view dropped
+// must be, byte for byte, what the stage-by-stage pipeline writes: every stage over every
+// view, all of them in memory, then one package (referenceBake below, the reference the
+// bounded bake is held to). Whatever the memory budget (down to one byte: every view dropped
 // as soon as it may be, and computed again when needed) and the thread count.
 //
 // Under the sanitizers (support/SanitizerRun.h) the matrix is reduced to the cases that take
@@ -27,7 +27,7 @@ using namespace tessera::baker;
 
 namespace {
 
-// The pipeline before the bounded-memory bake: each stage over all views, then the package.
+// The stage-by-stage pipeline: each stage over all views, then the package.
 void referenceBake(const fs::path& capturePath, const fs::path& out, const BakeOptions& options) {
     ImportOptions import = options.import;
     import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);

@@ -118,16 +118,16 @@ TEST_F(RendererTest, ModesAgainstGroundTruth) {
             meanTest[size_t(mode)] += value / double(r->testCameras().size());
             std::printf("[ psnr ] %-9s %-12s %.2f dB\n", renderer::modeName(mode),
                         test.name.c_str(), value);
-            // Threshold from measurement (lavapipe, this capture: 19.6 to 22.9 dB per
-            // camera and mode), set 1.5 dB under the lowest measured value.
+            // The floor sits a margin under what lavapipe renders of this capture per camera
+            // and mode (the lines above print it), so that a regression fails and noise does not.
             EXPECT_GT(value, 18.0) << renderer::modeName(mode) << " at " << test.name;
         }
         std::printf("[ psnr ] %-9s at input %.2f dB, test mean %.2f dB\n",
                     renderer::modeName(mode), atInput, meanTest[size_t(mode)]);
         // The blend weights' epipole factor (ibr::epipoleFactor) makes the view at its own
-        // camera the blend wherever its surface is the one drawn: measured 30.5 (fplan) to
-        // 31.7 dB (selective), against 23.2-23.7 dB without it (the one-view bound is 36 dB,
-        // SingleViewReproducesInput); the threshold is 1.5 dB under.
+        // camera the blend wherever its surface is the one drawn, so an input camera renders
+        // close to its photo in every mode (the one-view bound is SingleViewReproducesInput's);
+        // without the factor it falls far under this floor.
         EXPECT_GT(atInput, 29.0) << renderer::modeName(mode);
     }
     const double best = *std::max_element(meanTest.begin() + 1, meanTest.end());
@@ -136,10 +136,9 @@ TEST_F(RendererTest, ModesAgainstGroundTruth) {
     s_selectiveGap = best - meanTest[0];
 }
 
-// Issue 4's criterion: selective within 0.3 dB of the best single mode on average over the
-// test cameras. Measured: selective 22.30 dB, best single mode PLAN 22.12 dB (22.27 before the
-// blend's surface consensus, ibr::blendSurfaceDepth; before the SWARP plausibility check,
-// ibr/WarpPlausibility.h: 21.12 dB, -1.0 dB).
+// The selection's criterion: selective within 0.3 dB of the best single mode on average over
+// the test cameras, since choosing a method per superpixel must never cost more than always
+// using the best one (ModesAgainstGroundTruth prints both means).
 TEST_F(RendererTest, SelectiveWithinBestSingleMode) {
     ASSERT_GE(s_selectiveGap, -100.0) << "run ModesAgainstGroundTruth first";
     EXPECT_LE(s_selectiveGap, 0.3);
@@ -159,12 +158,12 @@ TEST_F(RendererTest, SingleViewReproducesInput) {
         ASSERT_TRUE(pixels.ok()) << pixels.error().message;
         ASSERT_EQ(ref.pixels.size(), pixels->size());
         const double value = psnr(*pixels, ref.pixels);
-        // Only superpixels without depth (sky) are left out: 3.0 % measured.
+        // Only superpixels without depth (sky) are left out: a few percent of this capture.
         EXPECT_LT(r->lastStats().holeFraction, 0.06) << renderer::modeName(mode);
         EXPECT_GT(r->lastStats().holeFraction, 0.0) << "hole counter not read back";
         std::printf("[ psnr ] %-9s one view at %s: %.2f dB\n", renderer::modeName(mode),
                     input.name.c_str(), value);
-        // Measured 33.5 dB for every mode: the package stores the image as JPEG.
+        // Not exact: the package stores the image as JPEG.
         EXPECT_GT(value, 32.0) << renderer::modeName(mode);
     }
 }
@@ -410,8 +409,8 @@ TEST_F(RendererTest, LoneViewFillSmoothsOnlyAwayFromTheViewsCamera) {
 
 // A pixel whose blended views disagree fades into the fill (RenderSettings::agreementFill),
 // also without the bake's confidences. At the two-view blend: with three (the default) and
-// without the confidences the rule fades 29 % of this capture's pixels, more than the
-// quarter the helper allows, at 0.39 dB at most against the ground truth (measured).
+// without the confidences the rule fades more of this capture's pixels than the quarter the
+// helper allows.
 TEST_F(RendererTest, AgreementFillFadesOnlyWhereViewsDisagree) {
     auto r = open();
     ASSERT_TRUE(r);

@@ -55,8 +55,8 @@ TEST_F(WarpOnDeviceTest, MatchesTheCpuReference) {
             }
             // Within 1/255 but where a pixel centre lies within the vertices' float error
             // (~1e-4 px) of a triangle edge: it goes to the neighbouring superpixel, which
-            // textures it from nearly the same place. Measured on this capture: one pixel of
-            // 71680 at 2/255 (swarp at test_000), every other channel within 1/255.
+            // textures it from nearly the same place. So a handful of channels may be a step
+            // over, never more than one in ten thousand nor any pixel far off.
             EXPECT_LE(over * 10000, pixels[0].size())
                 << what << ": " << over << " channels over 1/255";
             EXPECT_LE(worstPixel, 4) << what;
