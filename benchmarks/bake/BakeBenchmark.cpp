@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "pipeline/Bake.h"
+#include "bake/Bake.h"
 #include "synth/SynthCapture.h"
 #include "tessera/core/Log.h"
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ViewerTestUtil.h"
-#include "pipeline/Bake.h"
+#include "bake/Bake.h"
 #include "support/SynthTestCapture.h"
 #include "synth/SynthCapture.h"
 #include "tessera/format/PackageReader.h"

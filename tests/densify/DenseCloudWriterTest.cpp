@@ -6,7 +6,7 @@
 
 #include "densify/DenseCloudWriter.h"
 #include "densify/ErrorHistogram.h"
-#include "pipeline/DensePoints.h"
+#include "import/DensePoints.h"
 #include "DensifyFixture.h"
 
 namespace fs = std::filesystem;

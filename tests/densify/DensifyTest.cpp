@@ -8,8 +8,8 @@
 
 #include "densify/DenseCloudWriter.h"
 #include "densify/Densify.h"
-#include "pipeline/CaptureImport.h"
-#include "pipeline/DensePoints.h"
+#include "import/CaptureImport.h"
+#include "import/DensePoints.h"
 #include "DensifyFixture.h"
 
 namespace fs = std::filesystem;

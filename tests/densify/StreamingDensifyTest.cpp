@@ -16,7 +16,7 @@
 #include "densify/DenseCloudWriter.h"
 #include "densify/Densify.h"
 #include "densify/DensifySchedule.h"
-#include "pipeline/CaptureImport.h"
+#include "import/CaptureImport.h"
 #include "tessera/core/FileIO.h"
 #include "DensifyFixture.h"
 

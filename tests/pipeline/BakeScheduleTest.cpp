@@ -1,7 +1,7 @@
 // The bake's schedule: what each decision reads, and when a view is read next.
 #include <gtest/gtest.h>
 
-#include "pipeline/BakeSchedule.h"
+#include "bake/BakeSchedule.h"
 
 using tessera::baker::BakeSchedule;
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/Bake.h"
+#include "bake/Bake.h"
 #include "support/SanitizerRun.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Progress.h"

@@ -15,9 +15,9 @@
 #include <tbb/global_control.h>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/Bake.h"
-#include "pipeline/Exposure.h"
-#include "pipeline/Pack.h"
+#include "bake/Bake.h"
+#include "bake/Exposure.h"
+#include "package/Pack.h"
 #include "support/SanitizerRun.h"
 #include "tessera/core/FileIO.h"
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/Bake.h"
+#include "bake/Bake.h"
 #include "support/SanitizerRun.h"
 #include "tessera/core/Progress.h"
 #include "tessera/format/PackageReader.h"

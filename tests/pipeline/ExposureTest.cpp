@@ -8,8 +8,8 @@
 #include <random>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/CaptureImport.h"
-#include "pipeline/Exposure.h"
+#include "import/CaptureImport.h"
+#include "bake/Exposure.h"
 #include "tessera/core/Progress.h"
 
 namespace tessera::baker {

@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/Bake.h"
-#include "pipeline/CaptureImport.h"
-#include "pipeline/ImageFile.h"
+#include "bake/Bake.h"
+#include "import/CaptureImport.h"
+#include "import/ImageFile.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Progress.h"
 

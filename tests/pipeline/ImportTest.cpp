@@ -7,9 +7,9 @@
 #include <set>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/Bake.h"
-#include "pipeline/CaptureImport.h"
-#include "pipeline/Undistort.h"
+#include "bake/Bake.h"
+#include "import/CaptureImport.h"
+#include "import/Undistort.h"
 #include "colmap/CameraModels.h"
 #include "tessera/core/Progress.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pipeline/Likelihood.h"
+#include "stages/Likelihood.h"
 
 using namespace tessera::baker;
 

@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "PipelineTestUtil.h"
-#include "pipeline/CaptureImport.h"
-#include "pipeline/ObservationStore.h"
+#include "import/CaptureImport.h"
+#include "import/ObservationStore.h"
 #include "tessera/core/Progress.h"
 
 using namespace tessera;

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "pipeline/Bake.h"
+#include "bake/Bake.h"
 #include "support/SynthTestCapture.h"
 
 namespace tessera {

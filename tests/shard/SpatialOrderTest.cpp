@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "pipeline/SpatialOrder.h"
+#include "shard/SpatialOrder.h"
 
 using tessera::baker::spatialOrder;
 using tessera::baker::spatialPartition;
