@@ -156,6 +156,7 @@ public:
     }
     const ViewState& state(size_t v) const { return *m_states[v]; }
     bool has(size_t v) const { return m_states[v].has_value(); }
+    size_t viewCount() const { return m_states.size(); }
 
     uint64_t bytes() const { return m_bytes; }
     uint64_t largestView() const { return m_largest; }
@@ -194,6 +195,127 @@ uint64_t peakRssBytes() {
     return static_cast<uint64_t>(usage.ru_maxrss) * 1024;
 }
 
+// The views baked here (own: all, or the shard's, by index) and the order they are decided
+// in: spatially coherent, so that the views a decision reads are mostly those the previous
+// decisions read.
+struct BakeOrder {
+    std::vector<size_t> order;
+    std::vector<size_t> own;
+};
+
+Result<BakeOrder> bakeOrder(const fs::path& capturePath, std::span<const Eigen::Vector3d> centres,
+                            const std::optional<ShardSpec>& shard) {
+    const size_t n = centres.size();
+    BakeOrder out;
+    out.order = spatialOrder(centres);
+    out.own = out.order;
+    std::sort(out.own.begin(), out.own.end());
+    if (shard) {
+        if (shard->count > n)
+            return makeError("{}: --shard {}/{}: the capture has only {} views to bake, fewer than {} shards",
+                             capturePath.string(), shard->index, shard->count, n, shard->count);
+        out.own = spatialPartition(centres, shard->count)[shard->index];
+        std::vector<char> mine(n, 0);
+        for (size_t v : out.own) mine[v] = 1;
+        std::erase_if(out.order, [&](size_t v) { return !mine[v]; });
+    }
+    return out;
+}
+
+// A shard package's "shard" record (none for an unsharded bake).
+Result<std::optional<nlohmann::json>> shardRecordOf(const Capture& capture, const BakeOptions& options,
+                                                    const std::optional<ShardSpec>& shard,
+                                                    const std::vector<size_t>& own) {
+    if (!shard) return std::optional<nlohmann::json>();
+    ShardRecord record;
+    record.spec = *shard;
+    record.viewCount = capture.views.size();
+    record.views.assign(own.begin(), own.end());
+    TESSERA_TRY(uint64_t fingerprint, captureFingerprint(capture));
+    record.captureFingerprint = hex64(fingerprint);
+    record.optionsHash = hex64(hash64(options.toJson().dump()));
+    return std::optional<nlohmann::json>(record.toJson());
+}
+
+// The end of the batch that starts at step `first`: following steps while what they add to
+// compute stays small (at most batchViews views) and within the memory budget.
+size_t batchEnd(size_t first, const BakeSchedule& schedule, const ResidentViews& resident, size_t batchViews,
+                uint64_t memoryBudget) {
+    size_t end = first + 1;
+    std::vector<char> counted(resident.viewCount(), 0);
+    size_t adds = 0;
+    auto add = [&](size_t step, bool commit) {
+        size_t extra = 0;
+        for (size_t v : schedule.needsOf(step))
+            if (!counted[v] && !resident.has(v)) ++extra;
+        if (commit)
+            for (size_t v : schedule.needsOf(step)) counted[v] = 1;
+        return extra;
+    };
+    adds = add(first, true);
+    while (end < schedule.steps() && adds + add(end, false) <= batchViews &&
+           resident.bytes() + (adds + add(end, false)) * resident.perViewBytes() <= memoryBudget) {
+        adds += add(end, true);
+        ++end;
+    }
+    return end;
+}
+
+// Steps [first, end) encoded in parallel (each step's result or error, in step order).
+std::vector<std::optional<Result<EncodedView>>> encodeBatch(size_t first, size_t end, const BakeSchedule& schedule,
+                                                            const ResidentViews& resident, const Capture& capture,
+                                                            const std::vector<ViewSelection>& selections,
+                                                            bool sharded) {
+    std::vector<std::optional<Result<EncodedView>>> encoded(end - first);
+    tbb::parallel_for(first, end, [&](size_t step) {
+        const size_t v = schedule.viewAt(step);
+        const ViewState& s = resident.state(v);
+        const PackInput input{&capture.views[v], &s.image, &s.superpixels, &s.geometry, &selections[step - first]};
+        encoded[step - first].emplace(PackStream::encode(input, sharded));
+    });
+    return encoded;
+}
+
+// What the report keeps of one decided view: its label counts, name, synthesis counts and,
+// with ground truth, its confusion against the true classes.
+Status reportView(BakeReport& report, size_t slot, const fs::path& capturePath, const InputView& view,
+                  const ViewState& state, const ViewSelection& selection, const EncodedView& encoded) {
+    report.labelCounts[slot] = encoded.labelCounts;
+    report.viewNames[slot] = view.name;
+    report.synthesis[slot] = state.synthesis;
+    if (!report.confusion) return {};
+    std::vector<bool> syntheticOnly;
+    for (const auto& g : state.geometry.superpixels) syntheticOnly.push_back(g.syntheticDepth);
+    const ConfusionInput in{view.name, &state.superpixels, &selection, &syntheticOnly};
+    TESSERA_TRY(LabelConfusion one, labelConfusion(capturePath, std::span(&in, 1)));
+    report.confusion->add(one);
+    return {};
+}
+
+// The stage times and the counts of the finished bake.
+void finishReport(BakeReport& report, const Capture& capture, const std::vector<size_t>& own,
+                  const ResidentViews& resident, const PackStream& pack, double importSeconds,
+                  double selectionSeconds, double packSeconds) {
+    const ViewStageTimes& times = resident.times();
+    report.stages = {{"import", importSeconds + times.image},
+                     {"superpixels", times.superpixels},
+                     {"depth samples", times.samples},
+                     {"depth synthesis", times.synthesis},
+                     {"geometry", times.geometry},
+                     {"selection", selectionSeconds},
+                     {"pack", packSeconds}};
+    report.views = own.size();
+    report.computations = resident.computations();
+    report.recomputed = resident.recomputed();
+    report.spilledBytes = pack.spilledBytes();
+    report.largestViewBytes = resident.largestView();
+    report.peakRssBytes = peakRssBytes();
+    report.heldOut = capture.heldOut.size();
+    report.points = capture.pointCount;
+    for (size_t v : own)
+        report.megapixels += capture.views[v].camera.width() * static_cast<double>(capture.views[v].camera.height()) / 1e6;
+}
+
 }  // namespace
 
 Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outPath,
@@ -214,24 +336,12 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     std::vector<Eigen::Vector3d> centres;
     for (const auto& v : capture.views) centres.push_back(v.camera.centre());
 
-    // The views baked here (all, or the shard's), in a spatially coherent order: then the
-    // views a decision reads are mostly those the previous decisions read.
-    std::vector<size_t> order = spatialOrder(centres);
-    std::vector<size_t> own = order;
-    std::sort(own.begin(), own.end());
-    if (shard) {
-        if (shard->count > n)
-            return makeError("{}: --shard {}/{}: the capture has only {} views to bake, fewer than {} shards",
-                             capturePath.string(), shard->index, shard->count, n, shard->count);
-        own = spatialPartition(centres, shard->count)[shard->index];
-        std::vector<char> mine(n, 0);
-        for (size_t v : own) mine[v] = 1;
-        std::erase_if(order, [&](size_t v) { return !mine[v]; });
-    }
+    TESSERA_TRY(const BakeOrder baked, bakeOrder(capturePath, centres, shard));
+    const std::vector<size_t>& own = baked.own;
     std::vector<SelectionInput> cameras;  // what the selector reads of every view
     for (const auto& v : capture.views) cameras.push_back({&v, nullptr, nullptr, nullptr});
     TESSERA_TRY(LabelSelector selector, LabelSelector::create(cameras, options.selection));
-    const BakeSchedule schedule(order, selector.neighbours(), n);
+    const BakeSchedule schedule(baked.order, selector.neighbours(), n);
     const std::vector<size_t> needed = schedule.neededViews();
     // Every photo, also those a shard does not bake: the exposures are the whole capture's,
     // the same in every shard (merged packages are the unsharded bake's bytes). It decodes
@@ -241,17 +351,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     std::vector<size_t> slotOf(n, 0);  // a view's index in the package
     for (size_t k = 0; k < own.size(); ++k) slotOf[own[k]] = k;
 
-    std::optional<nlohmann::json> shardRecord;
-    if (shard) {
-        ShardRecord record;
-        record.spec = *shard;
-        record.viewCount = n;
-        record.views.assign(own.begin(), own.end());
-        TESSERA_TRY(uint64_t fingerprint, captureFingerprint(capture));
-        record.captureFingerprint = hex64(fingerprint);
-        record.optionsHash = hex64(hash64(options.toJson().dump()));
-        shardRecord = record.toJson();
-    }
+    TESSERA_TRY(const std::optional<nlohmann::json> shardRecord, shardRecordOf(capture, options, shard, own));
     TESSERA_TRY(PackStream pack, PackStream::create(outPath, capture, options.toJson(), own.size(), shardRecord,
                                                         run.maxPendingBytes));
 
@@ -268,26 +368,7 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     uint64_t peakResident = 0;
     Progress progress("bake", schedule.steps(), "views");
     for (size_t first = 0; first < schedule.steps();) {
-        // The batch: following steps while what they add to compute stays small.
-        size_t end = first + 1;
-        {
-            std::vector<char> counted(n, 0);
-            size_t adds = 0;
-            auto add = [&](size_t step, bool commit) {
-                size_t extra = 0;
-                for (size_t v : schedule.needsOf(step))
-                    if (!counted[v] && !resident.has(v)) ++extra;
-                if (commit)
-                    for (size_t v : schedule.needsOf(step)) counted[v] = 1;
-                return extra;
-            };
-            adds = add(first, true);
-            while (end < schedule.steps() && adds + add(end, false) <= batchViews &&
-                   resident.bytes() + (adds + add(end, false)) * resident.perViewBytes() <= report.memoryBudget) {
-                adds += add(end, true);
-                ++end;
-            }
-        }
+        const size_t end = batchEnd(first, schedule, resident, batchViews, report.memoryBudget);
         TESSERA_CHECK(resident.ensure(first, end, pack.pendingBytes()));
         peakResident = std::max(peakResident, resident.bytes() + pack.pendingBytes());
 
@@ -302,28 +383,13 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
         selectionSeconds += secondsSince(t0);
 
         t0 = std::chrono::steady_clock::now();
-        std::vector<std::optional<Result<EncodedView>>> encoded(end - first);
-        tbb::parallel_for(first, end, [&](size_t step) {
-            const size_t v = schedule.viewAt(step);
-            const ViewState& s = resident.state(v);
-            const PackInput input{&capture.views[v], &s.image, &s.superpixels, &s.geometry, &selections[step - first]};
-            encoded[step - first].emplace(PackStream::encode(input, shard.has_value()));
-        });
+        auto encoded = encodeBatch(first, end, schedule, resident, capture, selections, shard.has_value());
         for (size_t step = first; step < end; ++step) {
             const size_t v = schedule.viewAt(step);
             auto& e = *encoded[step - first];
             if (!e.ok()) return e.error().withContext(fmt::format("{} (pack)", capture.views[v].name));
-            report.labelCounts[slotOf[v]] = e->labelCounts;
-            report.viewNames[slotOf[v]] = capture.views[v].name;
-            report.synthesis[slotOf[v]] = resident.state(v).synthesis;
-            if (groundTruth) {
-                const ViewState& s = resident.state(v);
-                std::vector<bool> syntheticOnly;
-                for (const auto& g : s.geometry.superpixels) syntheticOnly.push_back(g.syntheticDepth);
-                const ConfusionInput in{capture.views[v].name, &s.superpixels, &selections[step - first], &syntheticOnly};
-                TESSERA_TRY(LabelConfusion one, labelConfusion(capturePath, std::span(&in, 1)));
-                report.confusion->add(one);
-            }
+            TESSERA_CHECK(reportView(report, slotOf[v], capturePath, capture.views[v], resident.state(v),
+                                     selections[step - first], *e));
             TESSERA_CHECK(pack.add(slotOf[v], std::move(e).value()));
             peakResident = std::max(peakResident, resident.bytes() + pack.pendingBytes());
             resident.release(step);
@@ -336,26 +402,9 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     TESSERA_TRY(report.packageBytes, pack.finish());
     packSeconds += secondsSince(t0);
 
-    const ViewStageTimes& times = resident.times();
-    report.stages = {{"import", importSeconds + times.image},
-                     {"superpixels", times.superpixels},
-                     {"depth samples", times.samples},
-                     {"depth synthesis", times.synthesis},
-                     {"geometry", times.geometry},
-                     {"selection", selectionSeconds},
-                     {"pack", packSeconds}};
-    report.views = own.size();
+    finishReport(report, capture, own, resident, pack, importSeconds, selectionSeconds, packSeconds);
     report.computed = needed.size();
-    report.computations = resident.computations();
-    report.recomputed = resident.recomputed();
     report.peakResidentBytes = peakResident;
-    report.spilledBytes = pack.spilledBytes();
-    report.largestViewBytes = resident.largestView();
-    report.peakRssBytes = peakRssBytes();
-    report.heldOut = capture.heldOut.size();
-    report.points = capture.pointCount;
-    for (size_t v : own)
-        report.megapixels += capture.views[v].camera.width() * static_cast<double>(capture.views[v].camera.height()) / 1e6;
     report.totalSeconds = secondsSince(start);
     return report;
 }

@@ -38,6 +38,43 @@ Status runStage(const std::string& label, const std::vector<std::string>& args, 
     return {};
 }
 
+// The largest of the models the mapper made in `sparse`; the summary gets the model count
+// and the photos it registered. Fewer than all photos registered is an error unless
+// options.allowPartial.
+Result<std::unique_ptr<colmap::Model>> largestModel(const fs::path& sparse, const std::vector<Photo>& photos,
+                                                    const CaptureOptions& options, CaptureSummary& summary) {
+    const uint64_t n = photos.size();
+    std::unique_ptr<colmap::Model> best;
+    for (const auto& entry : fs::directory_iterator(sparse)) {
+        if (!entry.is_directory()) continue;
+        TESSERA_TRY(colmap::Model m, colmap::readBinaryModel(entry.path()));
+        ++summary.models;
+        if (!best || m.images.size() > best->images.size())
+            best = std::make_unique<colmap::Model>(std::move(m));
+    }
+    if (!best || best->images.empty())
+        return makeError("{}: reconstruction failed: COLMAP's mapper registered no images "
+                         "(too little overlap or texture?); see {}",
+                         options.photos.string(), summary.log.string());
+    std::set<std::string> registered;
+    for (const auto& [id, image] : best->images) registered.insert(image.name);
+    for (const Photo& p : photos)
+        if (!registered.count(p.name)) summary.unregistered.push_back(p.name);
+    summary.registered = registered.size();
+    if (!summary.unregistered.empty()) {
+        std::string names;
+        for (const auto& name : summary.unregistered) names += (names.empty() ? "" : ", ") + name;
+        if (!options.allowPartial)
+            return makeError("{}: COLMAP registered only {} of {} photos ({} models); not "
+                             "registered: {}. Rerun with --allow-partial to continue with the "
+                             "largest model",
+                             options.photos.string(), summary.registered, n, summary.models, names);
+        logInfo("capture: warning: continuing with {} of {} photos; not registered: {}",
+                summary.registered, n, names);
+    }
+    return best;
+}
+
 }  // namespace
 
 Result<CaptureSummary> runCapture(const CaptureOptions& options) {
@@ -127,35 +164,7 @@ Result<CaptureSummary> runCapture(const CaptureOptions& options) {
                            matcher == Matcher::Exhaustive ? blocks * blocks : n, summary.log));
     TESSERA_CHECK(runStage("capture: mapping (COLMAP)", mapperArgs(s), n, summary.log));
 
-    // The largest of the models the mapper made.
-    std::unique_ptr<colmap::Model> best;
-    for (const auto& entry : fs::directory_iterator(work / "sparse")) {
-        if (!entry.is_directory()) continue;
-        TESSERA_TRY(colmap::Model m, colmap::readBinaryModel(entry.path()));
-        ++summary.models;
-        if (!best || m.images.size() > best->images.size())
-            best = std::make_unique<colmap::Model>(std::move(m));
-    }
-    if (!best || best->images.empty())
-        return makeError("{}: reconstruction failed: COLMAP's mapper registered no images "
-                         "(too little overlap or texture?); see {}",
-                         options.photos.string(), summary.log.string());
-    std::set<std::string> registered;
-    for (const auto& [id, image] : best->images) registered.insert(image.name);
-    for (const Photo& p : photos)
-        if (!registered.count(p.name)) summary.unregistered.push_back(p.name);
-    summary.registered = registered.size();
-    if (!summary.unregistered.empty()) {
-        std::string names;
-        for (const auto& name : summary.unregistered) names += (names.empty() ? "" : ", ") + name;
-        if (!options.allowPartial)
-            return makeError("{}: COLMAP registered only {} of {} photos ({} models); not "
-                             "registered: {}. Rerun with --allow-partial to continue with the "
-                             "largest model",
-                             options.photos.string(), summary.registered, n, summary.models, names);
-        logInfo("capture: warning: continuing with {} of {} photos; not registered: {}",
-                summary.registered, n, names);
-    }
+    TESSERA_TRY(const std::unique_ptr<colmap::Model> best, largestModel(work / "sparse", photos, options, summary));
     const colmap::ModelStats stats = colmap::computeModelStats(*best);
     summary.points = stats.points;
     summary.meanReprojectionError = stats.meanReprojectionError;

@@ -63,21 +63,69 @@ Result<uint64_t> parseByteSize(const std::string& text, const std::string& optio
     return static_cast<uint64_t>(bytes);
 }
 
+namespace {
+
+// What `bake` reads from its command line.
+struct BakeCommandOptions {
+    std::string capture;
+    std::string out;
+    std::string prior = "1,1,1,0";
+    bool noMesh = false;
+    std::string slic = "slic";
+    int threads = 0;
+    bool noDense = false;
+    bool noDenseVisibility = false;
+    std::string shard;
+    std::string memoryBudget;
+    BakeOptions bake;
+};
+
+// Runs `bake` with the options its command line gave.
+Status runBake(const BakeCommandOptions& o) {
+    TESSERA_CHECK(checkOutputFile(o.out, "--out"));
+    BakeOptions options = o.bake;
+    options.import.useDense = !o.noDense;
+    options.import.denseVisibility.enabled = !o.noDenseVisibility;
+    TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o.prior));
+    options.geometry.meshEnabled = !o.noMesh;
+    if (o.slic == "slic") options.superpixels.algorithm = SlicAlgorithm::Slic;
+    else if (o.slic == "slico") options.superpixels.algorithm = SlicAlgorithm::Slico;
+    else if (o.slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;
+    else return makeError("--slic: unknown variant '{}' (slic, slico, mslic)", o.slic);
+    if (o.threads < 0) return makeError("--threads must be >= 0");
+    if (o.bake.import.maxImagePixels < 1) return makeError("--max-image-pixels must be >= 1");
+    const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+    cv::setNumThreads(threads);
+
+    BakeRun run;
+    if (!o.shard.empty()) {
+        TESSERA_TRY(run.shard, parseShardSpec(o.shard));
+    }
+    if (!o.memoryBudget.empty()) {
+        TESSERA_TRY(run.memoryBudget, parseByteSize(o.memoryBudget, "--memory-budget"));
+    }
+    const std::optional<ShardSpec>& shard = run.shard;
+
+    TESSERA_TRY(BakeReport report, bakeCapture(o.capture, o.out, options, run));
+    if (shard)
+        logInfo("shard {}/{}: baked {} views ({} computed for their selection) into {} ({:.1f} MB)",
+                shard->index, shard->count, report.views, report.computed, o.out, report.packageBytes / 1e6);
+    else
+        logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
+                report.points, o.out, report.packageBytes / 1e6);
+    logInfo("stage times:\n{}", formatStageTimes(report));
+    logInfo("{}", formatSynthesisCounts(report));
+    logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
+    if (report.confusion)
+        logInfo("labels by ground-truth class (synthetic capture):\n{}", report.confusion->format());
+    return {};
+}
+
+}  // namespace
+
 Command registerBakeCommand(CLI::App& root) {
-    struct Options {
-        std::string capture;
-        std::string out;
-        std::string prior = "1,1,1,0";
-        bool noMesh = false;
-        std::string slic = "slic";
-        int threads = 0;
-        bool noDense = false;
-        bool noDenseVisibility = false;
-        std::string shard;
-        std::string memoryBudget;
-        BakeOptions bake;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<BakeCommandOptions>();
     BakeOptions& b = o->bake;
     CLI::App* app = root.add_subcommand(
         "bake", "Bake a capture (images/ + sparse/) into a scene package: superpixels, depth "
@@ -169,46 +217,7 @@ Command registerBakeCommand(CLI::App& root) {
                     "Score against the K nearest views (0: all when <= 30 views, else 30)")
         ->capture_default_str()->group(sel);
 
-    return Command{app, [o]() -> Status {
-        TESSERA_CHECK(checkOutputFile(o->out, "--out"));
-        BakeOptions options = o->bake;
-        options.import.useDense = !o->noDense;
-        options.import.denseVisibility.enabled = !o->noDenseVisibility;
-        TESSERA_TRY(options.selection.likelihood.prior, parsePrior(o->prior));
-        options.geometry.meshEnabled = !o->noMesh;
-        if (o->slic == "slic") options.superpixels.algorithm = SlicAlgorithm::Slic;
-        else if (o->slic == "slico") options.superpixels.algorithm = SlicAlgorithm::Slico;
-        else if (o->slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;
-        else return makeError("--slic: unknown variant '{}' (slic, slico, mslic)", o->slic);
-        if (o->threads < 0) return makeError("--threads must be >= 0");
-        if (o->bake.import.maxImagePixels < 1) return makeError("--max-image-pixels must be >= 1");
-        const int threads = o->threads > 0 ? o->threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
-        cv::setNumThreads(threads);
-
-        BakeRun run;
-        if (!o->shard.empty()) {
-            TESSERA_TRY(run.shard, parseShardSpec(o->shard));
-        }
-        if (!o->memoryBudget.empty()) {
-            TESSERA_TRY(run.memoryBudget, parseByteSize(o->memoryBudget, "--memory-budget"));
-        }
-        const std::optional<ShardSpec>& shard = run.shard;
-
-        TESSERA_TRY(BakeReport report, bakeCapture(o->capture, o->out, options, run));
-        if (shard)
-            logInfo("shard {}/{}: baked {} views ({} computed for their selection) into {} ({:.1f} MB)",
-                    shard->index, shard->count, report.views, report.computed, o->out, report.packageBytes / 1e6);
-        else
-            logInfo("baked {} views ({} held out, {} points) into {} ({:.1f} MB)", report.views, report.heldOut,
-                    report.points, o->out, report.packageBytes / 1e6);
-        logInfo("stage times:\n{}", formatStageTimes(report));
-        logInfo("{}", formatSynthesisCounts(report));
-        logInfo("labels:\n{}", formatLabelTable(report.labelCounts));
-        if (report.confusion)
-            logInfo("labels by ground-truth class (synthetic capture):\n{}", report.confusion->format());
-        return {};
-    }};
+    return Command{app, [o]() { return runBake(*o); }};
 }
 
 }  // namespace tessera::baker

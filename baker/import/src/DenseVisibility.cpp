@@ -97,6 +97,153 @@ Status forEachChunk(const std::filesystem::path& ply, bool withLists, Visit visi
     }
 }
 
+// The dense cloud's colours, and one observed flag per point: false (and logged) when the
+// cloud has no colours, so that no view gains points.
+Result<bool> hasDenseColours(const std::filesystem::path& ply, const std::vector<bool>& observed) {
+    TESSERA_TRY(const DensePointReader probe, DensePointReader::open(ply));
+    if (!probe.hasColour()) {
+        logInfo("import: {} has no uchar red, green and blue: dense points stay in the views their .vis lists",
+                ply.string());
+        return false;
+    }
+    if (observed.size() != probe.size())
+        return makeError("dense visibility: {} flags for the {} points of {}", observed.size(), probe.size(),
+                         ply.string());
+    return true;
+}
+
+// Batches [begin, end) of views whose grids fit the budget, in view order.
+std::vector<std::pair<size_t, size_t>> gridBatches(const Capture& capture, int cellSize, uint64_t memoryBudget) {
+    std::vector<std::pair<size_t, size_t>> batches;
+    for (size_t begin = 0; begin < capture.views.size();) {
+        size_t end = begin, bytes = 0;
+        while (end < capture.views.size() &&
+               (end == begin || bytes + kBytesPerCell * cellsOf(capture.views[end], cellSize).area() <= memoryBudget))
+            bytes += kBytesPerCell * cellsOf(capture.views[end++], cellSize).area();
+        batches.push_back({begin, end});
+        begin = end;
+    }
+    return batches;
+}
+
+// The empty grids of views [begin, begin + count), with each view's image at cell size.
+Status makeGrids(const Capture& capture, size_t begin, int cellSize, std::vector<ViewGrid>& grids) {
+    const size_t count = grids.size();
+    std::vector<Status> failures(count);
+    tbb::parallel_for(size_t{0}, count, [&](size_t b) {
+        const InputView& view = capture.views[begin + b];
+        ViewGrid& g = grids[b];
+        const cv::Size size = cellsOf(view, cellSize);
+        g.nearest.create(size, CV_32F);
+        g.nearest.setTo(std::numeric_limits<float>::infinity());
+        g.nearestListed = g.nearest.clone();
+        g.front = cv::Mat::zeros(size, CV_16U);
+        cv::Mat image = view.image;
+        if (image.empty()) {
+            auto loaded = loadImage(view);
+            if (!loaded) {
+                failures[b] = loaded.error();
+                return;
+            }
+            image = std::move(*loaded);
+        }
+        cv::resize(image, g.colour, size, 0, 0, cv::INTER_AREA);
+    });
+    for (const Status& s : failures) TESSERA_CHECK(s);
+    return {};
+}
+
+// The three passes over the cloud for one batch of views: the points each of them gains,
+// appended to the observation file.
+Status extendBatch(const std::filesystem::path& ply, const Capture& capture, ObservationStore& store,
+                   uint64_t firstId, std::vector<bool>& observed, const DenseVisibilityOptions& options,
+                   size_t begin, std::vector<ViewGrid>& grids, DenseVisibilityReport& report, Progress& progress) {
+    const size_t count = grids.size();
+    const int cellSize = options.cellSize;
+    const auto tolerance = static_cast<float>(1 + options.depthTolerance);
+    const double colourTolerance = options.colourTolerance * 255.0 * 3.0;  // sum over B, G, R
+
+    // visit(b, k, depth, pixel, cell) for every point k of the chunk that lands in view
+    // begin + b of the batch; one task per view.
+    auto project = [&](const Chunk& chunk, auto visit) {
+        tbb::parallel_for(size_t{0}, count, [&](size_t b) {
+            const ibr::Camera& camera = capture.views[begin + b].camera;
+            for (size_t k = 0; k < chunk.size(); ++k) {
+                auto q = camera.project(chunk.positions[k]);
+                if (!q || !camera.inImage(*q)) continue;
+                visit(b, k, static_cast<float>(camera.depthOf(chunk.positions[k])), *q,
+                      grids[b].cellOf(*q, cellSize));
+            }
+        });
+    };
+    auto isFront = [&](size_t b, float depth, cv::Point cell) {
+        return depth <= tolerance * grids[b].nearest.at<float>(cell);
+    };
+
+    // Pass 1: the nearest point of every cell, and the nearest the view lists.
+    TESSERA_CHECK(forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
+        project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d&, cv::Point cell) {
+            float& n = grids[b].nearest.at<float>(cell);
+            n = std::min(n, depth);
+            if (chunk.listsView(k, capture.views[begin + b].modelIndex)) {
+                float& l = grids[b].nearestListed.at<float>(cell);
+                l = std::min(l, depth);
+            }
+        });
+        return {};
+    }));
+    for (ViewGrid& g : grids) {
+        nearestAround(g.nearest);
+        nearestAround(g.nearestListed);
+    }
+    progress.advance();
+
+    // Pass 2: the front points of every cell.
+    TESSERA_CHECK(forEachChunk(ply, false, [&](const Chunk& chunk) -> Status {
+        project(chunk, [&](size_t b, size_t, float depth, const Eigen::Vector2d&, cv::Point cell) {
+            uint16_t& f = grids[b].front.at<uint16_t>(cell);
+            if (isFront(b, depth, cell) && f < std::numeric_limits<uint16_t>::max()) ++f;
+        });
+        return {};
+    }));
+    // The sum over the 3x3 cells around, saturated at the type's maximum.
+    for (ViewGrid& g : grids)
+        cv::boxFilter(g.front, g.front, -1, cv::Size(3, 3), cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+    progress.advance();
+
+    // Pass 3: the points each view adds, appended chunk by chunk in view order.
+    std::vector<std::vector<PointObservation>> added(count);
+    const Status appended = forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
+        for (auto& a : added) a.clear();
+        project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d& q, cv::Point cell) {
+            const ViewGrid& g = grids[b];
+            if (!isFront(b, depth, cell) || g.front.at<uint16_t>(cell) < options.minSupport ||
+                chunk.listsView(k, capture.views[begin + b].modelIndex))
+                return;
+            // What the view's stereo saw there already, the point only repeats.
+            if (depth * tolerance >= g.nearestListed.at<float>(cell)) return;
+            const cv::Vec3b& c = g.colour.at<cv::Vec3b>(cell);
+            const auto& rgb = chunk.rgb[k];
+            const int difference = std::abs(c[0] - rgb[2]) + std::abs(c[1] - rgb[1]) + std::abs(c[2] - rgb[0]);
+            if (difference > colourTolerance) return;
+            added[b].push_back(PointObservation{firstId + chunk.first + k, chunk.positions[k], q, chunk.listed(k)});
+        });
+        for (size_t b = 0; b < count; ++b) {
+            if (added[b].empty()) continue;
+            TESSERA_CHECK(store.append(capture.views[begin + b].observationRecord, added[b]));
+            report.added += added[b].size();
+            for (const PointObservation& o : added[b]) {
+                const uint64_t index = o.pointId - firstId;
+                if (!observed[index]) observed[index] = true, ++report.newPoints;
+            }
+        }
+        return {};
+    });
+    TESSERA_CHECK(appended);
+    progress.advance();
+    return {};
+}
+
 }  // namespace
 
 Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path& ply, const Capture& capture,
@@ -108,136 +255,16 @@ Result<DenseVisibilityReport> extendDenseVisibility(const std::filesystem::path&
     if (options.cellSize < 1 || options.minSupport < 1 || !(options.depthTolerance >= 0) ||
         !(options.colourTolerance >= 0))
         return makeError("dense visibility: cell size and support must be positive, tolerances not negative");
-    {
-        TESSERA_TRY(const DensePointReader probe, DensePointReader::open(ply));
-        if (!probe.hasColour()) {
-            logInfo("import: {} has no uchar red, green and blue: dense points stay in the views their .vis lists",
-                    ply.string());
-            return report;
-        }
-        if (observed.size() != probe.size())
-            return makeError("dense visibility: {} flags for the {} points of {}", observed.size(), probe.size(),
-                             ply.string());
-    }
-    const int cellSize = options.cellSize;
-    const auto tolerance = static_cast<float>(1 + options.depthTolerance);
-    const double colourTolerance = options.colourTolerance * 255.0 * 3.0;  // sum over B, G, R
+    TESSERA_TRY(const bool coloured, hasDenseColours(ply, observed));
+    if (!coloured) return report;
 
-    // Batches of views whose grids fit the budget, in view order.
-    std::vector<std::pair<size_t, size_t>> batches;
-    for (size_t begin = 0; begin < capture.views.size();) {
-        size_t end = begin, bytes = 0;
-        while (end < capture.views.size() &&
-               (end == begin || bytes + kBytesPerCell * cellsOf(capture.views[end], cellSize).area() <= options.memoryBudget))
-            bytes += kBytesPerCell * cellsOf(capture.views[end++], cellSize).area();
-        batches.push_back({begin, end});
-        begin = end;
-    }
+    const auto batches = gridBatches(capture, options.cellSize, options.memoryBudget);
     Progress progress("dense visibility", 3 * batches.size(), "passes");
-
     for (const auto& batch : batches) {
-        const size_t begin = batch.first, count = batch.second - batch.first;
-        std::vector<ViewGrid> grids(count);
-        std::vector<Status> failures(count);
-        tbb::parallel_for(size_t{0}, count, [&](size_t b) {
-            const InputView& view = capture.views[begin + b];
-            ViewGrid& g = grids[b];
-            const cv::Size size = cellsOf(view, cellSize);
-            g.nearest.create(size, CV_32F);
-            g.nearest.setTo(std::numeric_limits<float>::infinity());
-            g.nearestListed = g.nearest.clone();
-            g.front = cv::Mat::zeros(size, CV_16U);
-            cv::Mat image = view.image;
-            if (image.empty()) {
-                auto loaded = loadImage(view);
-                if (!loaded) {
-                    failures[b] = loaded.error();
-                    return;
-                }
-                image = std::move(*loaded);
-            }
-            cv::resize(image, g.colour, size, 0, 0, cv::INTER_AREA);
-        });
-        for (const Status& s : failures) TESSERA_CHECK(s);
-
-        // visit(b, k, depth, pixel, cell) for every point k of the chunk that lands in view
-        // begin + b of the batch; one task per view.
-        auto project = [&](const Chunk& chunk, auto visit) {
-            tbb::parallel_for(size_t{0}, count, [&](size_t b) {
-                const ibr::Camera& camera = capture.views[begin + b].camera;
-                for (size_t k = 0; k < chunk.size(); ++k) {
-                    auto q = camera.project(chunk.positions[k]);
-                    if (!q || !camera.inImage(*q)) continue;
-                    visit(b, k, static_cast<float>(camera.depthOf(chunk.positions[k])), *q,
-                          grids[b].cellOf(*q, cellSize));
-                }
-            });
-        };
-        auto isFront = [&](size_t b, float depth, cv::Point cell) {
-            return depth <= tolerance * grids[b].nearest.at<float>(cell);
-        };
-
-        // Pass 1: the nearest point of every cell, and the nearest the view lists.
-        TESSERA_CHECK(forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
-            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d&, cv::Point cell) {
-                float& n = grids[b].nearest.at<float>(cell);
-                n = std::min(n, depth);
-                if (chunk.listsView(k, capture.views[begin + b].modelIndex)) {
-                    float& l = grids[b].nearestListed.at<float>(cell);
-                    l = std::min(l, depth);
-                }
-            });
-            return {};
-        }));
-        for (ViewGrid& g : grids) {
-            nearestAround(g.nearest);
-            nearestAround(g.nearestListed);
-        }
-        progress.advance();
-
-        // Pass 2: the front points of every cell.
-        TESSERA_CHECK(forEachChunk(ply, false, [&](const Chunk& chunk) -> Status {
-            project(chunk, [&](size_t b, size_t, float depth, const Eigen::Vector2d&, cv::Point cell) {
-                uint16_t& f = grids[b].front.at<uint16_t>(cell);
-                if (isFront(b, depth, cell) && f < std::numeric_limits<uint16_t>::max()) ++f;
-            });
-            return {};
-        }));
-        // The sum over the 3x3 cells around, saturated at the type's maximum.
-        for (ViewGrid& g : grids)
-            cv::boxFilter(g.front, g.front, -1, cv::Size(3, 3), cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
-        progress.advance();
-
-        // Pass 3: the points each view adds, appended chunk by chunk in view order.
-        std::vector<std::vector<PointObservation>> added(count);
-        const Status appended = forEachChunk(ply, true, [&](const Chunk& chunk) -> Status {
-            for (auto& a : added) a.clear();
-            project(chunk, [&](size_t b, size_t k, float depth, const Eigen::Vector2d& q, cv::Point cell) {
-                const ViewGrid& g = grids[b];
-                if (!isFront(b, depth, cell) || g.front.at<uint16_t>(cell) < options.minSupport ||
-                    chunk.listsView(k, capture.views[begin + b].modelIndex))
-                    return;
-                // What the view's stereo saw there already, the point only repeats.
-                if (depth * tolerance >= g.nearestListed.at<float>(cell)) return;
-                const cv::Vec3b& c = g.colour.at<cv::Vec3b>(cell);
-                const auto& rgb = chunk.rgb[k];
-                const int difference = std::abs(c[0] - rgb[2]) + std::abs(c[1] - rgb[1]) + std::abs(c[2] - rgb[0]);
-                if (difference > colourTolerance) return;
-                added[b].push_back(PointObservation{firstId + chunk.first + k, chunk.positions[k], q, chunk.listed(k)});
-            });
-            for (size_t b = 0; b < count; ++b) {
-                if (added[b].empty()) continue;
-                TESSERA_CHECK(store.append(capture.views[begin + b].observationRecord, added[b]));
-                report.added += added[b].size();
-                for (const PointObservation& o : added[b]) {
-                    const uint64_t index = o.pointId - firstId;
-                    if (!observed[index]) observed[index] = true, ++report.newPoints;
-                }
-            }
-            return {};
-        });
-        TESSERA_CHECK(appended);
-        progress.advance();
+        std::vector<ViewGrid> grids(batch.second - batch.first);
+        TESSERA_CHECK(makeGrids(capture, batch.first, options.cellSize, grids));
+        TESSERA_CHECK(extendBatch(ply, capture, store, firstId, observed, options, batch.first, grids, report,
+                                  progress));
     }
     return report;
 }

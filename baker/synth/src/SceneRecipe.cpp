@@ -133,6 +133,62 @@ void checkMaterial(const SceneRecipe& r, const std::string& name, const std::str
     if (r.materialIndex(name) < 0) fail(key, "unknown material '" + name + "'");
 }
 
+// One of "boxes" (its key prefix p, e.g. "boxes[2]."), with its openings.
+BoxRecipe parseBox(const json& box, const std::string& p, const SceneRecipe& r) {
+    requireObject(box, p);
+    BoxRecipe b;
+    b.min = requireVec3(box, "min", p);
+    b.max = requireVec3(box, "max", p);
+    if (!(b.min.x < b.max.x && b.min.y < b.max.y && b.min.z < b.max.z))
+        fail(p + "max", "must be greater than min on every axis");
+    b.material = requireString(box, "material", p);
+    checkMaterial(r, b.material, p + "material");
+    if (const json* o = member(box, "openings")) {
+        const std::string q = p + "openings.";
+        requireObject(*o, q);
+        OpeningsRecipe& op = b.openings;
+        op.rows = getInt(*o, "rows", q, 0, 0, 50);
+        op.columns = getInt(*o, "columns", q, 0, 0, 50);
+        op.width = getFloat(*o, "width", q, op.width);
+        op.height = getFloat(*o, "height", q, op.height);
+        op.firstX = getFloat(*o, "firstX", q, op.firstX);
+        op.firstY = getFloat(*o, "firstY", q, op.firstY);
+        op.spacingX = getFloat(*o, "spacingX", q, op.spacingX);
+        op.spacingY = getFloat(*o, "spacingY", q, op.spacingY);
+        if (op.rows * op.columns > 0) {
+            op.windowMaterial = requireString(*o, "windowMaterial", q);
+            checkMaterial(r, op.windowMaterial, q + "windowMaterial");
+        }
+        op.door = getBool(*o, "door", q, false);
+        if (op.door) {
+            op.doorX = requireFloat(*o, "doorX", q);
+            op.doorWidth = getFloat(*o, "doorWidth", q, op.doorWidth);
+            op.doorHeight = getFloat(*o, "doorHeight", q, op.doorHeight);
+            op.doorMaterial = requireString(*o, "doorMaterial", q);
+            checkMaterial(r, op.doorMaterial, q + "doorMaterial");
+        }
+    }
+    return b;
+}
+
+// The "camera" object over the defaults in cam.
+void parseCamera(const json& c, CameraRecipe& cam) {
+    requireObject(c, "camera");
+    cam.pathStart = getVec3(c, "pathStart", "camera.", cam.pathStart);
+    cam.pathEnd = getVec3(c, "pathEnd", "camera.", cam.pathEnd);
+    cam.lookAt = getVec3(c, "lookAt", "camera.", cam.lookAt);
+    cam.fovXDegrees = getFloat(c, "fovXDegrees", "camera.", cam.fovXDegrees);
+    if (cam.fovXDegrees < 5 || cam.fovXDegrees > 150)
+        fail("camera.fovXDegrees", "must be in [5, 150]");
+    cam.jitterPosition = getFloat(c, "jitterPosition", "camera.", cam.jitterPosition);
+    cam.jitterRotationDegrees =
+        getFloat(c, "jitterRotationDegrees", "camera.", cam.jitterRotationDegrees);
+    cam.offPathForward = getFloat(c, "offPathForward", "camera.", cam.offPathForward);
+    cam.offPathSideways = getFloat(c, "offPathSideways", "camera.", cam.offPathSideways);
+    cam.offPathRotationDegrees =
+        getFloat(c, "offPathRotationDegrees", "camera.", cam.offPathRotationDegrees);
+}
+
 SceneRecipe parse(const json& root, const std::filesystem::path& file) {
     requireObject(root, "(root)");
     SceneRecipe r;
@@ -154,40 +210,7 @@ SceneRecipe parse(const json& root, const std::filesystem::path& file) {
     const json& boxes = arrayOrEmpty(root, "boxes");
     for (size_t i = 0; i < boxes.size(); ++i) {
         const std::string p = fmt::format("boxes[{}].", i);
-        requireObject(boxes[i], p);
-        BoxRecipe b;
-        b.min = requireVec3(boxes[i], "min", p);
-        b.max = requireVec3(boxes[i], "max", p);
-        if (!(b.min.x < b.max.x && b.min.y < b.max.y && b.min.z < b.max.z))
-            fail(p + "max", "must be greater than min on every axis");
-        b.material = requireString(boxes[i], "material", p);
-        checkMaterial(r, b.material, p + "material");
-        if (const json* o = member(boxes[i], "openings")) {
-            const std::string q = p + "openings.";
-            requireObject(*o, q);
-            OpeningsRecipe& op = b.openings;
-            op.rows = getInt(*o, "rows", q, 0, 0, 50);
-            op.columns = getInt(*o, "columns", q, 0, 0, 50);
-            op.width = getFloat(*o, "width", q, op.width);
-            op.height = getFloat(*o, "height", q, op.height);
-            op.firstX = getFloat(*o, "firstX", q, op.firstX);
-            op.firstY = getFloat(*o, "firstY", q, op.firstY);
-            op.spacingX = getFloat(*o, "spacingX", q, op.spacingX);
-            op.spacingY = getFloat(*o, "spacingY", q, op.spacingY);
-            if (op.rows * op.columns > 0) {
-                op.windowMaterial = requireString(*o, "windowMaterial", q);
-                checkMaterial(r, op.windowMaterial, q + "windowMaterial");
-            }
-            op.door = getBool(*o, "door", q, false);
-            if (op.door) {
-                op.doorX = requireFloat(*o, "doorX", q);
-                op.doorWidth = getFloat(*o, "doorWidth", q, op.doorWidth);
-                op.doorHeight = getFloat(*o, "doorHeight", q, op.doorHeight);
-                op.doorMaterial = requireString(*o, "doorMaterial", q);
-                checkMaterial(r, op.doorMaterial, q + "doorMaterial");
-            }
-        }
-        r.boxes.push_back(b);
+        r.boxes.push_back(parseBox(boxes[i], p, r));
     }
     const json& quads = arrayOrEmpty(root, "quads");
     for (size_t i = 0; i < quads.size(); ++i) {
@@ -242,23 +265,7 @@ SceneRecipe parse(const json& root, const std::filesystem::path& file) {
         r.sky.horizon = getVec3(*s, "horizon", "sky.", r.sky.horizon);
         r.sky.groundColour = getVec3(*s, "groundColour", "sky.", r.sky.groundColour);
     }
-    if (const json* c = member(root, "camera")) {
-        requireObject(*c, "camera");
-        CameraRecipe& cam = r.camera;
-        cam.pathStart = getVec3(*c, "pathStart", "camera.", cam.pathStart);
-        cam.pathEnd = getVec3(*c, "pathEnd", "camera.", cam.pathEnd);
-        cam.lookAt = getVec3(*c, "lookAt", "camera.", cam.lookAt);
-        cam.fovXDegrees = getFloat(*c, "fovXDegrees", "camera.", cam.fovXDegrees);
-        if (cam.fovXDegrees < 5 || cam.fovXDegrees > 150)
-            fail("camera.fovXDegrees", "must be in [5, 150]");
-        cam.jitterPosition = getFloat(*c, "jitterPosition", "camera.", cam.jitterPosition);
-        cam.jitterRotationDegrees =
-            getFloat(*c, "jitterRotationDegrees", "camera.", cam.jitterRotationDegrees);
-        cam.offPathForward = getFloat(*c, "offPathForward", "camera.", cam.offPathForward);
-        cam.offPathSideways = getFloat(*c, "offPathSideways", "camera.", cam.offPathSideways);
-        cam.offPathRotationDegrees =
-            getFloat(*c, "offPathRotationDegrees", "camera.", cam.offPathRotationDegrees);
-    }
+    if (const json* c = member(root, "camera")) parseCamera(*c, r.camera);
     if (const json* rep = member(root, "repeat")) {
         requireObject(*rep, "repeat");
         RepeatRecipe repeat;
