@@ -232,7 +232,7 @@ nlohmann::json packageMetadata(const Capture& capture, const nlohmann::json& opt
                                     {"cy", h.photo.cy}};
     }
     meta["test_cameras"] = tests;
-    // The runtime's blend divides it out (README "Exposure"); in view order.
+    // The runtime's blend divides it out (bake/Exposure.h); in view order.
     if (!capture.exposure.empty()) meta["exposure"] = capture.exposure;
     return meta;
 }

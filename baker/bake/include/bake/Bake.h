@@ -89,7 +89,8 @@ Result<BakeReport> bakeCapture(const std::filesystem::path& capturePath,
                                const std::filesystem::path& outPath, const BakeOptions& options,
                                const BakeRun& run = {});
 
-// "FPLAN 36.6 ± 5.8 %"-style table of a report (the paper's Table 1) and stage times.
+// The label table of a report (per label, mean ± standard deviation over the views of the
+// share of superpixels: the paper's Table 1), and its stage times.
 std::string formatLabelTable(const std::vector<std::array<uint32_t, kLabelCount>>& counts);
 std::string formatStageTimes(const BakeReport& report);
 // One line over the baked views: how many superpixels had no real depth sample, and what

@@ -4,7 +4,7 @@
 // auto-exposure, white balance and veiling glare, to first order a gain). The runtime's
 // blend compares views' colours after dividing this out (ibr::blendAgreement), so that two
 // views that see the same surface under different exposures are not taken for views that
-// disagree about it (README "Exposure").
+// disagree about it (docs/baking.md).
 //
 // Estimated from the structure-from-motion tracks (well spread, verified points; the dense
 // points add many more samples of the same surfaces and nothing else): a track's colour in a

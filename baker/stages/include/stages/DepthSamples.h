@@ -1,6 +1,6 @@
 #pragma once
 // Stage 3 of the bake: the view's sparse 3D points become depth samples of the superpixels
-// under their projections (ALGORITHMS.md, "Depth samples").
+// under their projections (docs/baking.md).
 //
 // Pure function of its inputs; safe for untrusted data (non-finite points are dropped,
 // a label map that does not match the camera is an Error).
@@ -41,18 +41,17 @@ struct DepthSampleOptions {
     // right wall. Weak samples are dropped where a superpixel also has well-seen ones (SfM
     // points, dense points three or more views agreed on), and by default also where they
     // are all it has: the superpixel is then a target of depth synthesis. Only in views
-    // where that is the exception: minWellSeenShare. Measured on every capture in
-    // docs/quality-decomposition.md ("Two-view dense points").
+    // where that is the exception: minWellSeenShare. The captures of
+    // docs/quality-decomposition.md compare the settings.
     std::uint32_t minViews = 3;
     // A superpixel whose samples are all weak keeps them where it has at least this many
     // (default: never; 1: always).
     int minWeakSamples = std::numeric_limits<int>::max();
     // Weak samples are dropped only in a view whose dense samples are mostly well seen (at
     // least this share of them): there a two-view depth is the exception, and suspect. Where
-    // few points are seen by three views (a wide baseline: lundstreet, 19 % of its dense
-    // samples; a view at the end of a capture), two-view depth is much of the geometry, and
-    // is kept. Dropping them in every view (0) gains more on herzjesu25 and castle30 and
-    // loses on sceaux, lundstreet and the densified synthetic street; 0.75 loses on none.
+    // few points are seen by three views (a wide baseline, a view at the end of a capture),
+    // two-view depth is much of the geometry, and is kept. Dropping them in every view (0)
+    // helps some captures and hurts others; 0.75 hurts none of docs/quality-decomposition.md.
     double minWellSeenShare = 0.75;
 };
 

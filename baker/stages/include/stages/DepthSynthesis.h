@@ -1,7 +1,7 @@
 #pragma once
 // Stage 4 of the bake: depth synthesis for superpixels with too few real samples (by
-// default those without any; targetFraction below) (Chaurasia et al. 2013; ALGORITHMS.md,
-// "Depth synthesis").
+// default those without any; targetFraction below) (Chaurasia et al. 2013;
+// docs/baking.md).
 //
 // For each target superpixel: the candidateCount sample-bearing superpixels nearest in
 // Lab-histogram chi2; Dijkstra over the adjacency graph (edge weight = chi2 of the two
@@ -32,11 +32,10 @@ namespace tessera::baker {
 
 struct DepthSynthesisOptions {
     // A superpixel is a target when it has fewer real samples than
-    // max(targetFraction * pixelCount, minRealSamples). The literature's 0.5 % of the pixels
+    // max(targetFraction * pixelCount, minRealSamples). The literature's 0.005 of the pixels
     // (for sparse SfM points) lets the synthetic samples outvote a superpixel's own few real
-    // ones; 0, only superpixels without any real sample, measured better on every capture,
-    // sparse and densified (docs/quality-decomposition.md, "Depth synthesis only where no
-    // real sample is"; the synthetic street +0.51 dB, herzjesu25 +0.14, sceaux +0.33).
+    // ones; 0 synthesises depth only for superpixels without any real sample, which renders
+    // better on sparse and densified captures alike (docs/quality-decomposition.md).
     double targetFraction = 0.0;
     int minRealSamples = 1;
     int candidateCount = 40;

@@ -18,14 +18,14 @@ struct LikelihoodOptions {
     // Photometric sigma on the colour MSE (RGB in [0, 1]) for SWARP (Eq. 13).
     double sigmaPhoto = 0.04;
     // The same for FPLAN and PLAN: smaller, so that a planar method wins a tie. The -log(sigma)
-    // of the normalised Gaussian is what makes it win (ALGORITHMS.md). With a ratio of 2, a
+    // of the normalised Gaussian is what makes it win (docs/baking.md). With a ratio of 2, a
     // planar method wins equal errors up to an MSE of about 0.027 (RMS 0.16).
     // Defaults chosen on the synthetic street against its ground-truth classes
     // (docs/selection-tuning.md).
     double sigmaPhotoPlanar = 0.02;
     // Prior p(l) for FPLAN, PLAN, SWARP, MESH (normalised internally). The paper's three are
-    // uniform; MESH is 0 by default, so the selection does not choose it: it measured at most
-    // +0.03 dB for about twice the frame time on lavapipe (README "MESH"). Its grids are still
+    // uniform; MESH is 0 by default, so the selection does not choose it: it renders barely
+    // better for a much longer frame (docs/quality-decomposition.md). Its grids are still
     // baked, for mesh mode, the editor and a bake with a MESH prior > 0; a label with prior 0
     // is not scored (its terms are stored as for a superpixel without a grid).
     std::array<double, kLabelCount> prior{1.0, 1.0, 1.0, 0.0};

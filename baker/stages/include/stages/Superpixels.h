@@ -1,7 +1,7 @@
 #pragma once
 // Stage 2 of the bake: SLIC oversegmentation of one view, with what the later stages need
 // per superpixel (bounding box, size, centroid, Lab colour and histogram) and the
-// 4-neighbour adjacency graph (ALGORITHMS.md, "Oversegmentation").
+// 4-neighbour adjacency graph (docs/baking.md).
 //
 // Pure function of its inputs; safe for untrusted images (bad type or size is an Error).
 

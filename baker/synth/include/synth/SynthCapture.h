@@ -21,8 +21,8 @@ struct SynthOptions {
     int samples = 4;  // anti-aliasing samples per pixel
     // Spacing of the SfM points' sampling grid, in pixels of a 960-pixel-wide image (scaled
     // with the width, so that the points per view do not depend on the image size). The
-    // default gives about 140,000 observations per view of the long street, ten times a
-    // real capture's: a larger spacing makes a smaller capture, quicker to make and to read.
+    // default gives many times the observations per view of a real capture: a larger spacing
+    // makes a smaller capture, quicker to make and to read.
     double pointSpacing = 8;
     int threads = 0;  // 0: all cores
     // The lens the photos are taken through (synth/SynthLens.h): "pinhole", "simple-radial",
