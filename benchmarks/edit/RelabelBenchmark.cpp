@@ -12,11 +12,11 @@
 #include <filesystem>
 #include <vector>
 
-#include "GpuContext.h"
 #include "tessera/core/Log.h"
 #include "tessera/editor/LabelSave.h"
 #include "tessera/format/PackageReader.h"
 #include "tessera/renderer/Renderer.h"
+#include "tessera/shell/GpuContext.h"
 
 using namespace tessera;
 namespace fs = std::filesystem;
@@ -38,9 +38,9 @@ Status run(const std::string& packagePath, int repeats, const std::string& size)
         TESSERA_TRY(auto l, reader.labels(v));
         labels.push_back(std::move(l));
     }
-    app::GpuContextOptions options;
-    TESSERA_TRY(auto instance, app::createInstance(options));
-    TESSERA_TRY(auto device, app::createDevice(instance, options, VK_NULL_HANDLE));
+    shell::GpuContextOptions options;
+    TESSERA_TRY(auto instance, shell::createInstance(options));
+    TESSERA_TRY(auto device, shell::createDevice(instance, options, VK_NULL_HANDLE));
     TESSERA_TRY(auto r, renderer::Renderer::open(*device, packagePath));
     ibr::Camera camera = r->testCameras().empty() ? r->views()[0].camera : r->testCameras()[0].camera;
     int w = 0, h = 0;

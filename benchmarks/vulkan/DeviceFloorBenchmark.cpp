@@ -20,8 +20,8 @@
 
 #include <tessera/shaders/Shaders.h>
 
-#include "GpuContext.h"
 #include "tessera/core/Log.h"
+#include "tessera/shell/GpuContext.h"
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
@@ -137,13 +137,13 @@ int main(int argc, char** argv) {
         return 2;
     }
     const VkExtent2D extent{uint32_t(w), uint32_t(h)};
-    app::GpuContextOptions options;
-    auto instance = app::createInstance(options);
+    shell::GpuContextOptions options;
+    auto instance = shell::createInstance(options);
     if (!instance) {
         logError("{}", instance.error().message);
         return 1;
     }
-    auto device = app::createDevice(*instance, options, VK_NULL_HANDLE);
+    auto device = shell::createDevice(*instance, options, VK_NULL_HANDLE);
     if (!device) {
         logError("{}", device.error().message);
         return 1;

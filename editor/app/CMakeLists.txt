@@ -1,5 +1,5 @@
-# tessera-edit: the GUI over tessera_editor_core, on the viewer's window, presenter and fly
-# camera (tessera_viewer) and the public renderer contract.
+# tessera-edit: the GUI over tessera_editor_core, on the shell (window, GPU context, presenter,
+# fly camera, the shared flags) and the public renderer contract.
 find_package(CLI11 REQUIRED)
 
 # The replay script's parser alone (no ImGui, no window), for tessera-edit and its fuzz
@@ -22,6 +22,7 @@ add_executable(tessera-edit
   src/StateDump.cpp
 )
 target_include_directories(tessera-edit PRIVATE src)
-target_link_libraries(tessera-edit PRIVATE tessera::replay_script tessera::editor_core tessera::viewer tessera::ui CLI11::CLI11)
+target_link_libraries(tessera-edit PRIVATE tessera::replay_script tessera::editor_core tessera::shell
+                                           tessera::renderer tessera::ui CLI11::CLI11)
 target_compile_definitions(tessera-edit PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 tessera_project_target(tessera-edit)

@@ -1,7 +1,8 @@
-# app: tessera-view. The program's logic is a library (tessera_viewer) so that tests can run
-# it in-process with a stand-in renderer; main.cpp only hands it Renderer::open.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+# app: tessera-view, on the shell (window, GPU context, presenter, fly camera, the shared
+# flags). The program's logic is a library (tessera_viewer) so that tests can run it
+# in-process with a stand-in renderer; main.cpp only hands it Renderer::open. Its public
+# headers (include/) are what the tests drive: the entry point, the session logic and the
+# streaming statistics.
 find_package(CLI11 REQUIRED)
 find_package(glfw3 REQUIRED)
 add_library(tessera_viewer
@@ -9,26 +10,21 @@ add_library(tessera_viewer
   src/Eval.cpp
   src/LensResample.cpp
   src/EvalReport.cpp
-  src/FlyCamera.cpp
-  src/FramePresenter.cpp
-  src/GpuContext.cpp
-  src/WindowedGpu.cpp
-  src/WindowFrames.cpp
   src/Headless.cpp
   src/HeadlessPanel.cpp
   src/ImageInput.cpp
-  src/ImageOutput.cpp
   src/SceneCameras.cpp
   src/StreamingStats.cpp
+  src/ViewerGpu.cpp
   src/ViewerMain.cpp
   src/ViewerOptions.cpp
   src/ViewerSession.cpp
   src/WindowedViewer.cpp
 )
 add_library(tessera::viewer ALIAS tessera_viewer)
-target_include_directories(tessera_viewer PUBLIC src)
-target_link_libraries(tessera_viewer PUBLIC tessera::ui tessera::vulkan_window tessera::renderer
-  tessera::ibr tessera::format tessera::eval CLI11::CLI11 PkgConfig::STB glfw)
+target_include_directories(tessera_viewer PUBLIC include PRIVATE src)
+target_link_libraries(tessera_viewer PUBLIC tessera::shell tessera::ui tessera::renderer tessera::ibr
+  PRIVATE tessera::format tessera::eval CLI11::CLI11 PkgConfig::STB glfw)
 target_compile_definitions(tessera_viewer PRIVATE TESSERA_VERSION="${PROJECT_VERSION}")
 tessera_project_target(tessera_viewer)
 

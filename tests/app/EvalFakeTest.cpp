@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "FakeRenderer.h"
-#include "ViewerMain.h"
 #include "ViewerTestUtil.h"
+#include "tessera/app/ViewerMain.h"
 #include "tessera/eval/ImageMetrics.h"
 #include "vulkan/VulkanFixture.h"
 

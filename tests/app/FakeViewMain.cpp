@@ -2,6 +2,6 @@
 // the window, the panel and --screenshot can be tested under Xvfb before and without a
 // real scene.
 #include "FakeRenderer.h"
-#include "ViewerMain.h"
+#include "tessera/app/ViewerMain.h"
 
 int main(int argc, char** argv) { return tessera::app::runViewer(argc, argv, tessera::app::test::openFake); }

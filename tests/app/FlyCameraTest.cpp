@@ -2,9 +2,9 @@
 // turns without rolling, reset and jumps restore poses exactly.
 #include <gtest/gtest.h>
 
-#include "FlyCamera.h"
+#include "tessera/shell/FlyCamera.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 namespace {
 
 ibr::CameraKeyframe home() {
@@ -77,4 +77,4 @@ TEST(FlyCamera, ResetAndJumpRestorePoses) {
 }
 
 }  // namespace
-}  // namespace tessera::app
+}  // namespace tessera::shell

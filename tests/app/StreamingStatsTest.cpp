@@ -1,4 +1,4 @@
-#include "StreamingStats.h"
+#include "tessera/app/StreamingStats.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "ViewerSession.h"
+#include "tessera/app/ViewerSession.h"
 
 namespace tessera::app {
 namespace {
@@ -46,7 +46,7 @@ TEST(ViewerSession, StartsAtTheFirstViewByNameAndJumpsToTheNearest) {
     ViewerSession session(views, {});
     // v0 (by name) is the view at x = 4.
     EXPECT_LT((session.camera(160, 120).centre() - Eigen::Vector3d(4, 0, 0)).norm(), 1e-12);
-    FlyInput left;
+    shell::FlyInput left;
     left.right = -1;
     session.update(left, 1.6);  // speed: 2 units/s (the views' spacing) -> x = 0.8
     session.jumpToNearestView();
@@ -59,7 +59,7 @@ TEST(ViewerSession, RecordSaveLoadPlay) {
     ViewsOnly views;
     ViewerSession session(views, {});
     session.toggleRecording();
-    FlyInput forward;
+    shell::FlyInput forward;
     forward.forward = 1;
     for (int i = 0; i < 20; ++i) session.update(forward, 0.1);  // 2 s: keyframes at 0, 0.5, ... 2.0
     session.toggleRecording();

@@ -45,16 +45,7 @@ int runEditorMain(int argc, char** argv) {
     app.add_option("--size", o.size, "Window size WxH")->capture_default_str();
     app.add_option("--overlay-opacity", o.overlayOpacity, "Label tint opacity 0..1 at start")
         ->check(CLI::Range(0.0f, 1.0f))->capture_default_str();
-    app.add_option("--target-fps", o.targetFps,
-                   "Novel view: render at a lower internal resolution (upscaled to the view) while the camera "
-                   "moves to hold this frame rate; full resolution once it stops (the panel shows the scale; "
-                   "always full resolution with --screenshot, --replay and --dump-state)")
-        ->check(CLI::Range(1.0, 1000.0))
-        ->capture_default_str();
-    app.add_flag("!--no-dynamic-resolution", o.dynamicResolution,
-                 "Novel view: always render at the view's size");
-    app.add_flag("--validation", o.validation, "Vulkan validation layers (synchronisation checks on)");
-    app.add_option("--device", o.device, "Vulkan device index");
+    shell::addSharedFlags(app, o.shared);
     app.set_version_flag("--version", "tessera-edit " TESSERA_VERSION);
     try {
         app.parse(argc, argv);

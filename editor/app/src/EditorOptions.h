@@ -1,10 +1,10 @@
 #pragma once
 // tessera-edit's command line, and the program's entry (parse, run, one error line).
 
-#include <optional>
 #include <string>
 
 #include "tessera/core/Result.h"
+#include "tessera/shell/SharedFlags.h"
 
 namespace tessera::edit {
 
@@ -16,12 +16,9 @@ struct EditorOptions {
     std::string dumpState;   // --dump-state FILE: the editor state as JSON at exit
     std::string size = "1280x800";
     float overlayOpacity = 0.6f;
-    // The novel view holds this frame rate by dynamic resolution (--target-fps; off with
-    // --no-dynamic-resolution, and always off for --screenshot, --replay and --dump-state).
-    double targetFps = 30;
-    bool dynamicResolution = true;
-    bool validation = false;
-    std::optional<uint32_t> device;
+    // --target-fps, --no-dynamic-resolution, --validation, --device. The novel view's dynamic
+    // resolution is always off for --screenshot, --replay and --dump-state.
+    shell::SharedFlags shared;
 };
 
 int runEditorMain(int argc, char** argv);

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "FlyCamera.h"
 #include "tessera/editor/EditorScene.h"
 #include "tessera/editor/LabelDocument.h"
 #include "tessera/editor/Overlay.h"
 #include "tessera/ibr/CameraPath.h"
 #include "tessera/renderer/Renderer.h"
+#include "tessera/shell/FlyCamera.h"
 
 namespace tessera::edit {
 
@@ -44,7 +44,7 @@ struct EditorState {
     float brushRadius = 6;
 
     renderer::RenderSettings render{renderer::RenderMode::Selective, true, true};
-    app::FlyCamera fly;
+    shell::FlyCamera fly;
     std::vector<ibr::CameraKeyframe> keyframes;
     int selectedKeyframe = -1;
     bool previewing = false;

@@ -13,16 +13,15 @@
 #include "EditorOptions.h"
 #include "EditorPanels.h"
 #include "EditorState.h"
-#include "GpuContext.h"
 #include "GpuImages.h"
-#include "ImageOutput.h"
 #include "Replay.h"
 #include "StateDump.h"
-#include "ViewerOptions.h"
-#include "WindowFrames.h"
-#include "WindowedGpu.h"
 #include "tessera/core/Log.h"
 #include "tessera/editor/Pick.h"
+#include "tessera/shell/ImageOutput.h"
+#include "tessera/shell/SizeOption.h"
+#include "tessera/shell/WindowFrames.h"
+#include "tessera/shell/WindowedGpu.h"
 #include "tessera/ui/CameraResolution.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
@@ -57,11 +56,11 @@ std::vector<uint8_t> downscale(const editor::ViewData& d, int width, int& height
     return out;
 }
 
-using Gpu = app::WindowedGpu;
+using Gpu = shell::WindowedGpu;
 
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
-    std::unique_ptr<app::WindowFrames> window;
+    std::unique_ptr<shell::WindowFrames> window;
     Canvas canvas;
     GpuPicture overlay;
     std::map<uint32_t, GpuPicture> thumbnails;
@@ -77,10 +76,33 @@ bool deterministicRun(const EditorOptions& o) {
 class Editor {
 public:
     Editor(const EditorOptions& o, Gpu& gpu, DeviceObjects& d)
-        : m_o(o), m_gpu(gpu), m_d(d), m_resolution(o.targetFps, o.dynamicResolution && !deterministicRun(o)) {}
+        : m_o(o), m_gpu(gpu), m_d(d),
+          m_resolution(o.shared.targetFps, o.shared.dynamicResolution && !deterministicRun(o)) {}
     Status run();
 
 private:
+    // What the frames of one run share.
+    struct RunState {
+        std::optional<ReplayPlayer> player;
+        bool screenshot = false;
+        bool scripted = false;  // a fixed layout (no ini) and every frame with its views resident
+        int framesDone = 0;
+        int novelW = 640, novelH = 360;  // the novel view's size in the last frame's layout
+        ScreenRect lastNovel{};
+    };
+    // The window's layout of the last interactive run (not for scripted runs: theirs is fixed).
+    void loadLayout();
+    // The package on the command line, with its renderer; true when it could not be opened.
+    bool openStartPackage();
+    // A scene opened from the GUI: its renderer, the camera at its first view.
+    void adoptOpenedScene();
+    void homeCamera();  // the fly camera at the first view's pose
+    PanelInput panelInput(VkExtent2D extent, const renderer::FrameStats& stats) const;
+    Status renderNovel(VkCommandBuffer cmd, const RunState& r);
+    // One frame with a swapchain image; true when the run ends with it.
+    Result<bool> drawFrame(shell::WindowFrame& frame, RunState& r, double seconds);
+    // Where the overlay and the novel view were drawn (the screenshot tests read it).
+    void logLayout(const ScreenRect& novel) const;
     Status openRenderer(const std::filesystem::path& package);
     Status refreshRendererLabels();
     Status updateOverlay();
@@ -245,7 +267,7 @@ std::vector<Blit> Editor::blits(const PanelOutput& out) {
 
 void Editor::updateCamera(double seconds, const PanelOutput& out) {
     const ImGuiIO& io = ImGui::GetIO();
-    app::FlyInput in;
+    shell::FlyInput in;
     if (!io.WantTextInput && out.novelHovered) {
         // Through ImGui's input state (the GLFW backend fills it; a replay writes it).
     const auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0 : 0.0; };
@@ -302,23 +324,19 @@ void Editor::pickNovel(const Eigen::Vector2d& pixel) {
     }
 }
 
-Status Editor::run() {
-    vk::Device& device = *m_gpu.device;
-    const bool screenshot = !m_o.screenshot.empty();
-    std::optional<ReplayPlayer> player;
-    if (!m_o.replay.empty()) {
-        TESSERA_TRY(auto events, loadReplay(m_o.replay));
-        player.emplace(std::move(events));
-    }
-    // Scripted runs: a fixed layout (no ini) and every frame with its views resident.
-    const bool scripted = screenshot || player.has_value();
+void Editor::loadLayout() {
     static std::string ini;  // ImGui keeps the pointer
-    if (!scripted) {
-        ini = layoutFile();
-        ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
-        if (!ini.empty()) ImGui::LoadIniSettingsFromDisk(ini.c_str());
-    }
-    m_s.overlay.opacity = m_o.overlayOpacity;
+    ini = layoutFile();
+    ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+    if (!ini.empty()) ImGui::LoadIniSettingsFromDisk(ini.c_str());
+}
+
+void Editor::homeCamera() {
+    if (m_d.renderer && !m_d.renderer->views().empty())
+        m_s.fly = shell::FlyCamera(ibr::keyframeFromCamera(m_d.renderer->views()[0].camera, 0), 1.0);
+}
+
+bool Editor::openStartPackage() {
     bool openFailed = false;
     if (!m_o.package.empty()) {
         openFailed = !m_s.open(m_o.package);
@@ -331,15 +349,145 @@ Status Editor::run() {
         }
     }
     if (m_s.scene && m_d.renderer && !m_d.renderer->views().empty()) {
-        m_s.fly = app::FlyCamera(ibr::keyframeFromCamera(m_d.renderer->views()[0].camera, 0), 1.0);
+        homeCamera();
         m_rendererScene = m_s.scene.get();
         m_rendererRevision = m_s.doc.revision();
     }
-    int framesDone = 0;
+    return openFailed;
+}
+
+void Editor::adoptOpenedScene() {
+    if (const Status r = openRenderer(m_s.scene->path()); !r) m_s.fail(r.error().message);
+    m_rendererScene = m_s.scene.get();
+    m_rendererRevision = m_s.doc.revision();
+    homeCamera();
+    m_d.thumbnails.clear();
+    m_overlayBuilt = false;
+}
+
+PanelInput Editor::panelInput(VkExtent2D extent, const renderer::FrameStats& stats) const {
+    PanelInput in;
+    in.windowWidth = float(extent.width);
+    in.windowHeight = float(extent.height);
+    in.novelWidth = m_novelW;
+    in.novelHeight = m_novelH;
+    if (m_d.renderer && m_novelW > 0) {
+        const ui::RenderSize size = m_resolution.renderSize(m_novelW, m_novelH);  // as this frame's
+        in.renderWidth = size.width;
+        in.renderHeight = size.height;
+    }
+    in.dynamicResolution = m_resolution.enabled();
+    in.resolutionScale = m_resolution.scale();
+    in.refining = m_resolution.refining();
+    in.targetFps = m_resolution.targetFps();
+    in.stats = &stats;
+    return in;
+}
+
+Status Editor::renderNovel(VkCommandBuffer cmd, const RunState& r) {
+    m_novelCamera = m_s.fly.camera(r.novelW, r.novelH);
+    // The frame at the scale of the view's size (upscaled onto it by the blit).
+    const ui::RenderSize size = m_resolution.renderSize(r.novelW, r.novelH);
+    const bool resized = size.width != m_renderW || size.height != m_renderH;
+    const ibr::Camera renderCamera = m_s.fly.camera(size.width, size.height);
+    if (r.scripted) TESSERA_CHECK(m_d.renderer->waitForViews(renderCamera));
+    m_d.renderer->prefetch(renderCamera);
+    const renderer::RenderSettings settings = m_s.render;
+    if (novelNeedsFrame(renderCamera, settings)) {
+        // The renderer cycles its per-frame buffers with the frame ring's slots: after frames
+        // without it, nothing of it may still be in flight; nor may anything use its render
+        // targets when a new size re-creates them.
+        if (m_novelSkipped || resized) TESSERA_VK_CHECK(vkQueueWaitIdle, m_gpu.device->queue());
+        m_novelSkipped = false;
+        TESSERA_CHECK(m_d.renderer->recordFrame(cmd, renderCamera, settings));
+        m_novelKey = {m_d.renderer.get(), renderCamera, settings, m_rendererRevision};
+        m_renderW = size.width;
+        m_renderH = size.height;
+    } else {
+        m_novelSkipped = true;  // the last frame is still in the output image
+    }
+    m_novelW = r.novelW;
+    m_novelH = r.novelH;
+    return {};
+}
+
+void Editor::logLayout(const ScreenRect& novel) const {
+    logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0, m_overlayRect.y0,
+            m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0, m_d.overlay.width,
+            m_d.overlay.height);
+    logInfo("novel: at {} {} size {} {} rendered {}x{}", novel.x0, novel.y0, novel.x1 - novel.x0, novel.y1 - novel.y0,
+            m_renderW, m_renderH);
+}
+
+Result<bool> Editor::drawFrame(shell::WindowFrame& frame, RunState& r, double seconds) {
+    shell::WindowFrames& wf = *m_d.window;
+    const VkExtent2D extent = frame.extent;
+    ReplayRequests requests;
+    Status replayed;
+    wf.ui().beginFrame([&] {
+        if (!r.player) return;
+        auto step = r.player->step(r.framesDone, m_targets);
+        if (step) requests = std::move(step).value();
+        else replayed = step.error();
+    });
+    const renderer::FrameStats stats = m_d.renderer ? m_d.renderer->lastStats() : renderer::FrameStats{};
+    const PanelOutput out = drawPanels(m_s, panelInput(extent, stats));
+    m_targets = out.targets;
+    if (out.novelClick) pickNovel(*out.novelClick);
+    // An edit reaches the renderer as soon as it is complete (a stroke when it ends), in time
+    // for this frame.
+    if (m_s.scene && m_s.doc.revision() != m_rendererRevision && !m_s.doc.inStroke()) {
+        if (const Status refreshed = refreshRendererLabels(); !refreshed) m_s.fail(refreshed.error().message);
+        m_rendererRevision = m_s.doc.revision();
+    }
+    updateCamera(seconds, out);
+    TESSERA_CHECK(updateOverlay());
+    r.lastNovel = out.novelRect;
+    r.novelW = std::max(64, int(out.novelRect.x1 - out.novelRect.x0));
+    r.novelH = std::max(64, int(out.novelRect.y1 - out.novelRect.y0));
+    if (m_d.renderer) TESSERA_CHECK(renderNovel(frame.cmd, r));
+    const std::vector<Blit> list = blits(out);
+    TESSERA_CHECK(m_d.canvas.record(*m_gpu.device, frame.cmd, extent, list));
+    wf.recordPresent(frame, m_d.canvas.image(), extent);
+    const bool lastFrame = r.player ? (r.player->finished() || !replayed.ok())
+                                    : r.screenshot && r.framesDone + 1 >= m_o.screenshotFrames;
+    std::string shot = requests.screenshot;
+    if (lastFrame && r.screenshot) shot = m_o.screenshot;
+    if (!shot.empty()) TESSERA_CHECK(wf.recordScreenshot(frame));
+    TESSERA_CHECK(wf.submit(frame));
+    ++r.framesDone;
+    if (!requests.dump.empty()) TESSERA_CHECK(writeStateJson(requests.dump, m_s, dumpContext(r.framesDone)));
+    if (!shot.empty()) {
+        TESSERA_CHECK(wf.waitAll());
+        TESSERA_TRY(auto pixels, wf.screenshotPixels());
+        TESSERA_CHECK(shell::writePng(shot, int(extent.width), int(extent.height), pixels));
+        logInfo("screenshot: {} ({}x{}, {} frames)", shot, extent.width, extent.height, r.framesDone);
+    }
+    if (!replayed) {
+        TESSERA_CHECK(wf.waitAll());
+        return replayed.error();
+    }
+    if (lastFrame || out.quit) {
+        TESSERA_CHECK(wf.waitAll());
+        if (lastFrame && r.screenshot) logLayout(r.lastNovel);
+        return true;
+    }
+    return false;
+}
+
+Status Editor::run() {
+    RunState r;
+    r.screenshot = !m_o.screenshot.empty();
+    if (!m_o.replay.empty()) {
+        TESSERA_TRY(auto events, loadReplay(m_o.replay));
+        r.player.emplace(std::move(events));
+    }
+    r.scripted = r.screenshot || r.player.has_value();
+    if (!r.scripted) loadLayout();
+    m_s.overlay.opacity = m_o.overlayOpacity;
+    const bool openFailed = openStartPackage();
     double lastFrameMs = -1;  // the previous frame's time, for dynamic resolution
     auto last = Clock::now();
-    int novelW = 640, novelH = 360;
-    ScreenRect lastNovel{};
     while (!m_gpu.window->shouldClose()) {
         m_gpu.window->pollEvents();
         if (m_gpu.window->minimised()) {
@@ -348,149 +496,44 @@ Status Editor::run() {
         }
         const double seconds = std::chrono::duration<double>(Clock::now() - last).count();
         last = Clock::now();
-        if (framesDone > 0) lastFrameMs = seconds * 1000.0;
+        if (r.framesDone > 0) lastFrameMs = seconds * 1000.0;
 
         // A newly opened scene gets its renderer; edits reach the renderer once a stroke ends.
-        if (m_s.scene && m_s.scene.get() != m_rendererScene) {
-            if (const Status r = openRenderer(m_s.scene->path()); !r) m_s.fail(r.error().message);
-            m_rendererScene = m_s.scene.get();
-            m_rendererRevision = m_s.doc.revision();
-            if (m_d.renderer && !m_d.renderer->views().empty())
-                m_s.fly = app::FlyCamera(ibr::keyframeFromCamera(m_d.renderer->views()[0].camera, 0), 1.0);
-            m_d.thumbnails.clear();
-            m_overlayBuilt = false;
-        }
+        if (m_s.scene && m_s.scene.get() != m_rendererScene) adoptOpenedScene();
 
-        app::WindowFrames& wf = *m_d.window;
+        shell::WindowFrames& wf = *m_d.window;
         // Dynamic resolution, decided before the frame begins (as in tessera-view's window):
         // from the frame before's time and whether its camera moved. A new scale re-creates
         // the renderer's targets, which frames in flight may still use: they finish first.
-        if (m_d.renderer && m_resolution.beginFrame(m_s.fly.camera(novelW, novelH), lastFrameMs)) {
+        if (m_d.renderer && m_resolution.beginFrame(m_s.fly.camera(r.novelW, r.novelH), lastFrameMs)) {
             TESSERA_CHECK(wf.waitAll());
-            logInfo("dynamic resolution: novel view at {}", m_resolution.describe(novelW, novelH));
+            logInfo("dynamic resolution: novel view at {}", m_resolution.describe(r.novelW, r.novelH));
         }
-        TESSERA_TRY(app::WindowFrame frame, wf.begin());
+        TESSERA_TRY(shell::WindowFrame frame, wf.begin());
         if (frame.image) {
-            const VkExtent2D extent = frame.extent;
-            ReplayRequests requests;
-            Status replayed;
-            wf.ui().beginFrame([&] {
-                if (!player) return;
-                auto step = player->step(framesDone, m_targets);
-                if (step) requests = std::move(step).value();
-                else replayed = step.error();
-            });
-            PanelInput in;
-            in.windowWidth = float(extent.width);
-            in.windowHeight = float(extent.height);
-            in.novelWidth = m_novelW;
-            in.novelHeight = m_novelH;
-            if (m_d.renderer && m_novelW > 0) {
-                const ui::RenderSize size = m_resolution.renderSize(m_novelW, m_novelH);  // as this frame's
-                in.renderWidth = size.width;
-                in.renderHeight = size.height;
-            }
-            in.dynamicResolution = m_resolution.enabled();
-            in.resolutionScale = m_resolution.scale();
-            in.refining = m_resolution.refining();
-            in.targetFps = m_resolution.targetFps();
-            const renderer::FrameStats stats = m_d.renderer ? m_d.renderer->lastStats() : renderer::FrameStats{};
-            in.stats = &stats;
-            const PanelOutput out = drawPanels(m_s, in);
-            m_targets = out.targets;
-            if (out.novelClick) pickNovel(*out.novelClick);
-            // An edit reaches the renderer as soon as it is complete (a stroke when it ends),
-            // in time for this frame.
-            if (m_s.scene && m_s.doc.revision() != m_rendererRevision && !m_s.doc.inStroke()) {
-                if (const Status r = refreshRendererLabels(); !r) m_s.fail(r.error().message);
-                m_rendererRevision = m_s.doc.revision();
-            }
-            updateCamera(seconds, out);
-            TESSERA_CHECK(updateOverlay());
-            lastNovel = out.novelRect;
-            novelW = std::max(64, int(out.novelRect.x1 - out.novelRect.x0));
-            novelH = std::max(64, int(out.novelRect.y1 - out.novelRect.y0));
-            if (m_d.renderer) {
-                m_novelCamera = m_s.fly.camera(novelW, novelH);
-                // The frame at the scale of the view's size (upscaled onto it by the blit).
-                const ui::RenderSize size = m_resolution.renderSize(novelW, novelH);
-                const bool resized = size.width != m_renderW || size.height != m_renderH;
-                const ibr::Camera renderCamera = m_s.fly.camera(size.width, size.height);
-                if (scripted) TESSERA_CHECK(m_d.renderer->waitForViews(renderCamera));
-                m_d.renderer->prefetch(renderCamera);
-                const renderer::RenderSettings settings = m_s.render;
-                if (novelNeedsFrame(renderCamera, settings)) {
-                    // The renderer cycles its per-frame buffers with the frame ring's slots:
-                    // after frames without it, nothing of it may still be in flight; nor may
-                    // anything use its render targets when a new size re-creates them.
-                    if (m_novelSkipped || resized) TESSERA_VK_CHECK(vkQueueWaitIdle, device.queue());
-                    m_novelSkipped = false;
-                    TESSERA_CHECK(m_d.renderer->recordFrame(frame.cmd, renderCamera, settings));
-                    m_novelKey = {m_d.renderer.get(), renderCamera, settings, m_rendererRevision};
-                    m_renderW = size.width;
-                    m_renderH = size.height;
-                } else {
-                    m_novelSkipped = true;  // the last frame is still in the output image
-                }
-                m_novelW = novelW;
-                m_novelH = novelH;
-            }
-            const std::vector<Blit> list = blits(out);
-            TESSERA_CHECK(m_d.canvas.record(device, frame.cmd, extent, list));
-            wf.recordPresent(frame, m_d.canvas.image(), extent);
-            const bool lastFrame = player ? (player->finished() || !replayed.ok())
-                                          : screenshot && framesDone + 1 >= m_o.screenshotFrames;
-            std::string shot = requests.screenshot;
-            if (lastFrame && screenshot) shot = m_o.screenshot;
-            if (!shot.empty()) TESSERA_CHECK(wf.recordScreenshot(frame));
-            TESSERA_CHECK(wf.submit(frame));
-            ++framesDone;
-            if (!requests.dump.empty()) TESSERA_CHECK(writeStateJson(requests.dump, m_s, dumpContext(framesDone)));
-            if (!shot.empty()) {
-                TESSERA_CHECK(wf.waitAll());
-                TESSERA_TRY(auto pixels, wf.screenshotPixels());
-                TESSERA_CHECK(app::writePng(shot, int(extent.width), int(extent.height), pixels));
-                logInfo("screenshot: {} ({}x{}, {} frames)", shot, extent.width, extent.height, framesDone);
-            }
-            if (!replayed) {
-                TESSERA_CHECK(wf.waitAll());
-                return replayed;
-            }
-            if (lastFrame || out.quit) {
-                TESSERA_CHECK(wf.waitAll());
-                if (lastFrame && screenshot) {
-                    logInfo("overlay: view {} at {} {} size {} {} image {} {}", m_s.currentView, m_overlayRect.x0,
-                            m_overlayRect.y0, m_overlayRect.x1 - m_overlayRect.x0, m_overlayRect.y1 - m_overlayRect.y0,
-                            m_d.overlay.width, m_d.overlay.height);
-                    logInfo("novel: at {} {} size {} {} rendered {}x{}", lastNovel.x0, lastNovel.y0,
-                            lastNovel.x1 - lastNovel.x0, lastNovel.y1 - lastNovel.y0, m_renderW, m_renderH);
-                }
-                break;
-            }
+            TESSERA_TRY(const bool done, drawFrame(frame, r, seconds));
+            if (done) break;
         } else {
             TESSERA_CHECK(wf.submit(frame));
         }
         TESSERA_CHECK(wf.recreateIfNeeded(frame));
     }
     TESSERA_CHECK(m_d.window->waitAll());
-    if (!m_o.dumpState.empty()) TESSERA_CHECK(writeStateJson(m_o.dumpState, m_s, dumpContext(framesDone)));
-    if (openFailed && screenshot) return makeError("{}: could not be opened (the error dialog is in the screenshot)", m_o.package);
+    if (!m_o.dumpState.empty()) TESSERA_CHECK(writeStateJson(m_o.dumpState, m_s, dumpContext(r.framesDone)));
+    if (openFailed && r.screenshot) return makeError("{}: could not be opened (the error dialog is in the screenshot)", m_o.package);
     return {};
 }
 
 }  // namespace
 
 Status runEditorWindow(const EditorOptions& o) {
-    TESSERA_TRY(const auto size, app::parseSize(o.size));
-    app::GpuContextOptions options;
-    options.deviceIndex = o.device;
-    options.validation = o.validation;
-    TESSERA_TRY(Gpu gpu, Gpu::open("tessera-edit " + o.package, size, options));
+    TESSERA_TRY(const auto size, shell::parseSize(o.size));
+    TESSERA_TRY(Gpu gpu, Gpu::open("tessera-edit " + o.package, size, o.shared.gpuContextOptions()));
     vk::Device& device = *gpu.device;
     Status status;
     {
         DeviceObjects d;
-        TESSERA_TRY(d.window, app::WindowFrames::create(gpu));
+        TESSERA_TRY(d.window, shell::WindowFrames::create(gpu));
         Editor editor(o, gpu, d);
         status = editor.run();
         (void)device.waitIdle();
@@ -499,7 +542,7 @@ Status runEditorWindow(const EditorOptions& o) {
     }
     TESSERA_CHECK(device.waitIdle());
     gpu.device.reset();
-    app::reportValidation(gpu.instance);
+    shell::reportValidation(gpu.instance);
     return status;
 }
 

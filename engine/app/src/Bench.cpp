@@ -5,14 +5,16 @@
 #include <filesystem>
 #include <optional>
 
-#include "ImageOutput.h"
 #include "SceneCameras.h"
+#include "ViewerGpu.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
 #include "tessera/core/ThreadClock.h"
 #include "tessera/eval/BenchResults.h"
 #include "tessera/eval/Plot.h"
+#include "tessera/shell/ImageOutput.h"
+#include "tessera/shell/SizeOption.h"
 #include "tessera/ui/DynamicResolution.h"
 #include "tessera/vulkan/FrameRing.h"
 
@@ -54,7 +56,7 @@ Status writeBenchPlot(const std::string& path, const eval::BenchResults& r) {
     for (size_t m = 0; m < r.modes.size(); ++m)
         plot.groups.push_back({r.modes[m], eval::paletteColour(m), r.frameMs[m]});
     const eval::Image image = eval::renderBoxPlot(plot);
-    return writePng(path, image.width, image.height, image.pixels);
+    return shell::writePng(path, image.width, image.height, image.pixels);
 }
 
 }  // namespace
@@ -72,7 +74,7 @@ std::string benchPlotPath(const ViewerOptions& o) {
 Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& renderer, vk::FrameRing& frames,
                               const ibr::CameraPath& path, std::pair<int, int> size) {
     ui::DynamicResolutionOptions options;
-    options.targetMs = 1000.0 / o.targetFps;
+    options.targetMs = 1000.0 / o.shared.targetFps;
     ui::DynamicResolution resolution(options);
     const int count = std::max(o.benchFrames, 4 * options.settleFrames * 7);
     std::vector<double> ms, scales;
@@ -106,7 +108,7 @@ Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& render
     for (size_t i = scales.size() / 2 + 1; i < scales.size(); ++i) changes += scales[i] != scales[i - 1];
     logInfo("dynamic resolution (selective, target {:g} fps, {} frames): settled at {:.0f}% ({}x{} of {}x{}){}, "
             "median frame {:.1f} ms = {:.1f} fps over the second half ({} scale changes there)",
-            o.targetFps, count, 100 * scales.back(), ui::DynamicResolution::scaled(size.first, scales.back()),
+            o.shared.targetFps, count, 100 * scales.back(), ui::DynamicResolution::scaled(size.first, scales.back()),
             ui::DynamicResolution::scaled(size.second, scales.back()), size.first, size.second,
             lo != hi ? fmt::format(" (between {:.0f}% and {:.0f}%)", 100 * lo, 100 * hi) : std::string(), median,
             1000.0 / median, changes);
@@ -116,7 +118,7 @@ Status benchDynamicResolution(const ViewerOptions& o, renderer::Renderer& render
 Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     std::pair<int, int> size{1280, 720};
     if (!o.size.empty()) {
-        TESSERA_TRY(size, parseSize(o.size));
+        TESSERA_TRY(size, shell::parseSize(o.size));
     }
     TESSERA_TRY(HeadlessGpu gpu, HeadlessGpu::open(o, factory));
     const std::unique_ptr<vk::Device>& device = gpu.device;
@@ -195,7 +197,7 @@ Status runBench(const ViewerOptions& o, const RendererFactory& factory) {
     for (size_t f = 0; f < inFlight; ++f)
         TESSERA_CHECK(renderOne(cameras.back(), f % modes, false));
     progress.finish();
-    if (o.dynamicResolution) TESSERA_CHECK(benchDynamicResolution(o, *renderer, *frames, *path, size));
+    if (o.shared.dynamicResolution) TESSERA_CHECK(benchDynamicResolution(o, *renderer, *frames, *path, size));
 
     std::string table = eval::benchTable(results);
     table.pop_back();  // logInfo ends the line

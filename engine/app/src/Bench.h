@@ -6,8 +6,8 @@
 // is that mode's frame latency (CPU recording + GPU), untouched by its neighbours. Prints
 // the median, p90 and time per pass per mode and the ratios; --json and a box plot PNG.
 
-#include "GpuContext.h"
 #include "ViewerOptions.h"
+#include "tessera/app/RendererFactory.h"
 
 namespace tessera::app {
 

@@ -10,6 +10,7 @@
 #include "EvalReport.h"
 #include "ImageInput.h"
 #include "LensResample.h"
+#include "ViewerGpu.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"

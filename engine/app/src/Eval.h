@@ -3,8 +3,8 @@
 // camera's size and compared with its photo (PSNR, SSIM, hole-filled fraction, frame time);
 // the table on stdout, --json for scripts, --report DIR for people (EvalReport.h).
 
-#include "GpuContext.h"
 #include "ViewerOptions.h"
+#include "tessera/app/RendererFactory.h"
 
 namespace tessera::app {
 

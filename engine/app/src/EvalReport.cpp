@@ -2,13 +2,13 @@
 
 #include <fmt/format.h>
 
-#include "ImageOutput.h"
 #include "tessera/core/FileIO.h"
 #include "tessera/eval/Canvas.h"
 #include "tessera/eval/HtmlReport.h"
 #include "tessera/eval/ImageMetrics.h"
 #include "tessera/eval/ImageSheet.h"
 #include "tessera/eval/Plot.h"
+#include "tessera/shell/ImageOutput.h"
 
 namespace tessera::app {
 namespace {
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 constexpr int kMaxTileWidth = 480;  // sheets of large photos stay a few MB
 
 Status writeImage(const fs::path& path, const eval::Image& image) {
-    return writePng(path, image.width, image.height, image.pixels);
+    return shell::writePng(path, image.width, image.height, image.pixels);
 }
 
 std::string stem(const std::string& name) {

@@ -2,8 +2,8 @@
 // The files of `--eval --report DIR`: per held-out view an image sheet and every mode's
 // render at full size, filled and not (written as the views are rendered, so that only one
 // view's images are in memory), then the PSNR plot, eval.json and index.html. Every file is
-// written atomically. The full-size renders are for outside scoring tools (issue 13: the
-// ULR-on-mesh script's --tessera-dir takes DIR/full/selective):
+// written atomically. The full-size renders are for outside scoring tools (a script's
+// --tessera-dir, say, takes DIR/full/selective):
 //   DIR/full/<mode>/<view stem>.png         the render as scored (holes filled, alpha 255)
 //   DIR/full/<mode>/<view stem>_nofill.png  the same render unfilled: alpha 0 at the holes
 

@@ -4,11 +4,13 @@
 #include <filesystem>
 
 #include "HeadlessPanel.h"
-#include "ImageOutput.h"
 #include "SceneCameras.h"
-#include "StreamingStats.h"
+#include "ViewerGpu.h"
+#include "tessera/app/StreamingStats.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/Progress.h"
+#include "tessera/shell/ImageOutput.h"
+#include "tessera/shell/SizeOption.h"
 
 namespace tessera::app {
 namespace {
@@ -24,7 +26,7 @@ Result<FramePlan> planFrames(const ViewerOptions& o, const renderer::Renderer& r
                              const std::optional<ibr::CameraPath>& loaded) {
     std::optional<std::pair<int, int>> size;
     if (!o.size.empty()) {
-        TESSERA_TRY(size, parseSize(o.size));
+        TESSERA_TRY(size, shell::parseSize(o.size));
     }
     FramePlan plan;
     if (!o.cameraOf.empty()) {
@@ -77,9 +79,9 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) return makeError("{}: cannot create the output folder: {}", o.out, ec.message());
-    std::optional<VideoEncoder> video;
+    std::optional<shell::VideoEncoder> video;
     if (!o.video.empty()) {
-        TESSERA_TRY(auto encoder, VideoEncoder::start(o.video, plan.width, plan.height, o.fps));
+        TESSERA_TRY(auto encoder, shell::VideoEncoder::start(o.video, plan.width, plan.height, o.fps));
         video.emplace(std::move(encoder));
     }
 
@@ -118,7 +120,8 @@ Status runHeadless(const ViewerOptions& o, const RendererFactory& factory,
             input.cameraPosition = plan.cameras[i].centre();
             TESSERA_CHECK(panel->drawOver(pixels, input, panelState));
         }
-        TESSERA_CHECK(writePng(out / frameFileName(static_cast<int>(i)), plan.width, plan.height, pixels));
+        TESSERA_CHECK(shell::writePng(out / shell::frameFileName(static_cast<int>(i)), plan.width, plan.height,
+                                      pixels));
         if (video) TESSERA_CHECK(video->addFrame(pixels));
         progress.advance();
     }

@@ -4,8 +4,8 @@
 
 #include <optional>
 
-#include "GpuContext.h"
 #include "ViewerOptions.h"
+#include "tessera/app/RendererFactory.h"
 #include "tessera/ibr/CameraPath.h"
 
 namespace tessera::app {

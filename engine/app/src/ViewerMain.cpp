@@ -1,4 +1,4 @@
-#include "ViewerMain.h"
+#include "tessera/app/ViewerMain.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -4,6 +4,7 @@
 
 #include "tessera/core/FileIO.h"
 #include "tessera/ibr/LayerCount.h"
+#include "tessera/shell/SizeOption.h"
 
 namespace tessera::app {
 
@@ -12,20 +13,12 @@ void addViewerOptions(CLI::App& app, ViewerOptions& o) {
     app.add_option("--mode", o.mode, "Rendering mode: selective (the baked labels), fplan, plan, swarp, mesh (the depth grids, FPLAN without one)")
         ->check(CLI::IsMember({"selective", "fplan", "plan", "swarp", "mesh"}))
         ->capture_default_str();
-    app.add_option("--device", o.device, "Vulkan device index (default: the best device; a discrete GPU first)");
     app.add_option("--gpu-budget", o.gpuBudgetMb, "GPU memory budget for resident views, in MiB (LRU eviction)")
         ->capture_default_str();
     app.add_option("--host-budget", o.hostBudgetMb,
                    "Host memory budget for decoded views, in MiB (LRU: views drawn or resident on the GPU stay)")
         ->capture_default_str();
-    app.add_option("--target-fps", o.targetFps,
-                   "Window: render at a lower internal resolution (upscaled to the window) while moving to "
-                   "hold this frame rate; full resolution once the camera stops")
-        ->check(CLI::Range(1.0, 1000.0))
-        ->capture_default_str();
-    app.add_flag("!--no-dynamic-resolution", o.dynamicResolution,
-                 "Window: always render at the window's size");
-    app.add_flag("--validation", o.validation, "Enable the Vulkan validation layers");
+    shell::addSharedFlags(app, o.shared);
     app.add_flag("--tint", o.labelTint, "Tint pixels by the label of their superpixel (FPLAN dark red, PLAN red, SWARP blue)");
     app.add_flag("--no-fill", o.noFill,
                  "Leave the holes (pixels no input view covers) unfilled: black with alpha 0 in the PNG frames, "
@@ -207,7 +200,7 @@ Status validateOptions(const ViewerOptions& o) {
         if (o.headless || !o.out.empty() || !o.screenshot.empty())
             return makeError("--bench renders on its own: drop --headless, --out and --screenshot");
         if (o.noFill) return makeError("--bench times the whole frame, hole fill included: drop --no-fill");
-        if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
+        if (!o.size.empty()) TESSERA_CHECK(shell::parseSize(o.size));
         return {};
     }
     if (o.headless && o.out.empty()) return makeError("--headless needs --out DIR");
@@ -215,7 +208,7 @@ Status validateOptions(const ViewerOptions& o) {
         return makeError("--out, --path, --video and --camera-of need --headless");
     if (o.headless && !o.screenshot.empty()) return makeError("--screenshot opens a window: drop --headless");
     if (!o.cameraOf.empty() && !o.path.empty()) return makeError("use either --camera-of or --path, not both");
-    if (!o.size.empty()) TESSERA_CHECK(parseSize(o.size));
+    if (!o.size.empty()) TESSERA_CHECK(shell::parseSize(o.size));
     return {};
 }
 
@@ -227,19 +220,6 @@ Status checkOutputs(const ViewerOptions& o) {
     if (!o.plot.empty()) TESSERA_CHECK(checkOutputFile(o.plot, "--plot"));
     if (!o.screenshot.empty()) TESSERA_CHECK(checkOutputFile(o.screenshot, "--screenshot"));
     return {};
-}
-
-Result<std::pair<int, int>> parseSize(const std::string& text) {
-    const size_t x = text.find('x');
-    int w = 0, h = 0;
-    const char* begin = text.data();
-    const char* end = text.data() + text.size();
-    if (x == std::string::npos || std::from_chars(begin, begin + x, w).ptr != begin + x ||
-        std::from_chars(begin + x + 1, end, h).ptr != end)
-        return makeError("--size: expected WxH such as 1280x720, got '{}'", text);
-    if (w < 1 || h < 1 || w > 16384 || h > 16384)
-        return makeError("--size: {}x{} is outside 1..16384 pixels", w, h);
-    return std::pair{w, h};
 }
 
 }  // namespace tessera::app

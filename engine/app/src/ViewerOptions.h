@@ -4,25 +4,22 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
 #include "tessera/core/Result.h"
 #include "tessera/renderer/Renderer.h"
+#include "tessera/shell/SharedFlags.h"
 
 namespace tessera::app {
 
 struct ViewerOptions {
     std::string package;
     std::string mode = "selective";
-    std::optional<uint32_t> device;  // --device N
     uint64_t gpuBudgetMb = 1024;
     uint64_t hostBudgetMb = 2048;
-    // Window: dynamic resolution holds this frame rate (--target-fps; off with
-    // --no-dynamic-resolution). Headless, eval and bench render at exactly the size asked.
-    double targetFps = 30;
-    bool dynamicResolution = true;
-    bool validation = false;  // --validation: Vulkan validation layers on
+    // --device, --validation, --target-fps, --no-dynamic-resolution. Headless frames and eval
+    // render at exactly the size asked; bench times the dynamic resolution at --target-fps.
+    shell::SharedFlags shared;
     // Headless.
     bool headless = false;
     std::string path;  // a JSON file, "default" or "free"; empty: default
@@ -96,8 +93,5 @@ Status validateOptions(const ViewerOptions& options);
 // The output paths (--out, --video, --json, --plot, --report, --screenshot) can be written:
 // checked before the package is opened, so that a bad path fails at once.
 Status checkOutputs(const ViewerOptions& options);
-
-// "1280x720" -> {1280, 720}; errors name the option.
-Result<std::pair<int, int>> parseSize(const std::string& text);
 
 }  // namespace tessera::app

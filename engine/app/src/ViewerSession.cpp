@@ -1,4 +1,4 @@
-#include "ViewerSession.h"
+#include "tessera/app/ViewerSession.h"
 
 #include <limits>
 
@@ -12,14 +12,14 @@ constexpr double kRecordInterval = 0.5;
 
 // Home: the first view of the default walkthrough; speed: the mean spacing of the views
 // per second, so that crossing the capture takes a few seconds whatever its scale.
-FlyCamera homeCamera(const renderer::Renderer& renderer) {
+shell::FlyCamera homeCamera(const renderer::Renderer& renderer) {
     auto path = ibr::defaultPath(pathViews(renderer));
-    if (!path) return FlyCamera(ibr::CameraKeyframe{}, 1.0);
+    if (!path) return shell::FlyCamera(ibr::CameraKeyframe{}, 1.0);
     const auto& k = path->keyframes();
     double spacing = 0;
     for (size_t i = 1; i < k.size(); ++i) spacing += (k[i].position - k[i - 1].position).norm();
     const double speed = k.size() > 1 && spacing > 0 ? spacing / static_cast<double>(k.size() - 1) : 1.0;
-    return FlyCamera(k.front(), speed);
+    return shell::FlyCamera(k.front(), speed);
 }
 
 }  // namespace
@@ -29,7 +29,7 @@ ViewerSession::ViewerSession(const renderer::Renderer& renderer, renderer::Rende
     m_panel.settings = settings;
 }
 
-void ViewerSession::update(const FlyInput& input, double seconds) {
+void ViewerSession::update(const shell::FlyInput& input, double seconds) {
     if (m_playing) {
         m_playTime += seconds;
         if (m_path.empty() || m_playTime > m_path.duration()) {

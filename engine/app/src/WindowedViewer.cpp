@@ -5,14 +5,16 @@
 
 #include <chrono>
 
-#include "ImageOutput.h"
-#include "ViewerSession.h"
-#include "WindowFrames.h"
-#include "WindowedGpu.h"
+#include "ViewerGpu.h"
+#include "tessera/app/ViewerSession.h"
 #include "tessera/core/Log.h"
 #include "tessera/core/ThreadClock.h"
-#include "tessera/ui/DebugPanel.h"
+#include "tessera/shell/ImageOutput.h"
+#include "tessera/shell/SizeOption.h"
+#include "tessera/shell/WindowFrames.h"
+#include "tessera/shell/WindowedGpu.h"
 #include "tessera/ui/CameraResolution.h"
+#include "tessera/ui/DebugPanel.h"
 #include "tessera/ui/FrameTimeGraph.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/Commands.h"
@@ -44,8 +46,8 @@ struct MouseLook {
     double x = 0, y = 0;
 };
 
-FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
-    FlyInput in;
+shell::FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
+    shell::FlyInput in;
     const auto held = [w](int key) { return glfwGetKey(w, key) == GLFW_PRESS ? 1.0 : 0.0; };
     if (!ui.wantsKeyboard()) {
         in.forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
@@ -70,7 +72,7 @@ FlyInput readInput(GLFWwindow* w, const ui::ImGuiLayer& ui, MouseLook& look) {
 // Everything that lives on the device, destroyed before it.
 struct DeviceObjects {
     std::unique_ptr<renderer::Renderer> renderer;
-    std::unique_ptr<WindowFrames> window;
+    std::unique_ptr<shell::WindowFrames> window;
 };
 
 Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
@@ -82,7 +84,7 @@ Status canReadBack(const vk::Device& device, VkSurfaceKHR surface) {
     return {};
 }
 
-Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
+Status loop(const ViewerOptions& o, shell::WindowedGpu& run, DeviceObjects& d) {
     vk::Device& device = *run.device;
     renderer::RenderSettings settings = o.renderSettings();
     TESSERA_TRY(settings.mode, renderer::modeFromName(o.mode));
@@ -103,7 +105,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                                                               int(d.window->extent().height))));
     }
     // A screenshot is of the full-size picture.
-    ui::CameraResolution resolution(o.targetFps, o.dynamicResolution && !screenshot);
+    ui::CameraResolution resolution(o.shared.targetFps, o.shared.dynamicResolution && !screenshot);
     double lastFrameMs = -1;
     int framesDone = 0;
     auto last = Clock::now();
@@ -128,7 +130,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
         }
         session.update(readInput(w, d.window->ui(), look), seconds);
 
-        WindowFrames& wf = *d.window;
+        shell::WindowFrames& wf = *d.window;
         // Dynamic resolution, decided before the frame begins: a new internal size
         // re-creates the render targets, which frames in flight may still read, so they
         // finish first (rare: the scale moves in steps, and settles).
@@ -140,7 +142,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                 logInfo("dynamic resolution: {}", resolution.describe(int(window.width), int(window.height)));
             }
         }
-        TESSERA_TRY(WindowFrame frame, wf.begin());
+        TESSERA_TRY(shell::WindowFrame frame, wf.begin());
         if (frame.image) {
             const VkExtent2D extent = frame.extent;
             const ui::RenderSize render = resolution.renderSize(int(extent.width), int(extent.height));
@@ -164,7 +166,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
                 input.dynamicResolution = resolution.enabled();
                 input.resolutionScale = resolution.scale();
                 input.refining = resolution.refining();
-                input.targetFps = o.targetFps;
+                input.targetFps = o.shared.targetFps;
                 input.renderWidth = int(renderExtent.width);
                 input.renderHeight = int(renderExtent.height);
                 session.describe(input);
@@ -180,7 +182,7 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
             if (lastFrame) {
                 TESSERA_CHECK(wf.waitAll());
                 TESSERA_TRY(auto pixels, wf.screenshotPixels());
-                TESSERA_CHECK(writePng(o.screenshot, static_cast<int>(extent.width),
+                TESSERA_CHECK(shell::writePng(o.screenshot, static_cast<int>(extent.width),
                                        static_cast<int>(extent.height), pixels));
                 logInfo("screenshot: {} ({}x{}, {} frames)", o.screenshot, extent.width, extent.height, framesDone);
                 break;
@@ -199,26 +201,18 @@ Status loop(const ViewerOptions& o, WindowedGpu& run, DeviceObjects& d) {
 Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
     std::pair<int, int> size{1280, 720};
     if (!o.size.empty()) {
-        TESSERA_TRY(size, parseSize(o.size));
+        TESSERA_TRY(size, shell::parseSize(o.size));
     }
-    GpuContextOptions gpu;
-    gpu.deviceIndex = o.device;
-    gpu.validation = o.validation;
-    TESSERA_TRY(WindowedGpu run, WindowedGpu::open("tessera-view " + o.package, size, gpu));
+    TESSERA_TRY(shell::WindowedGpu run,
+                shell::WindowedGpu::open("tessera-view " + o.package, size, o.shared.gpuContextOptions()));
     vk::Device& device = *run.device;
 
     Status status;
     {
         DeviceObjects d;
-        renderer::RendererOptions rendererOptions;
-        rendererOptions.gpuBudgetBytes = o.gpuBudgetMb << 20;
-        rendererOptions.hostBudgetBytes = o.hostBudgetMb << 20;
-        rendererOptions.viewsPerFrame = o.layers;
-        rendererOptions.coverageWeight = o.coverageWeight;
-        rendererOptions.warpSolve = o.warpSolve();
-        TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions));
+        TESSERA_TRY(d.renderer, factory(device, o.package, rendererOptions(o)));
         reportLayerCount(o, *d.renderer);
-        TESSERA_TRY(d.window, WindowFrames::create(run));
+        TESSERA_TRY(d.window, shell::WindowFrames::create(run));
         status = loop(o, run, d);
         (void)device.waitIdle();
         d.window.reset();
@@ -226,7 +220,7 @@ Status runWindowed(const ViewerOptions& o, const RendererFactory& factory) {
     // The swapchain went through the deletion queue: empty it before the surface goes.
     TESSERA_CHECK(device.waitIdle());
     run.device.reset();
-    reportValidation(run.instance);
+    shell::reportValidation(run.instance);
     return status;
 }
 

@@ -3,8 +3,8 @@
 // ImGui debug panel over it, free navigation and camera-path record/save/load/play; and
 // --screenshot, which renders a few frames with the panel open, saves the last, and exits.
 
-#include "GpuContext.h"
 #include "ViewerOptions.h"
+#include "tessera/app/RendererFactory.h"
 
 namespace tessera::app {
 

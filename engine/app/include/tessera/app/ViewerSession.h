@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "FlyCamera.h"
 #include "tessera/ibr/CameraPath.h"
 #include "tessera/renderer/Renderer.h"
+#include "tessera/shell/FlyCamera.h"
 #include "tessera/ui/DebugPanel.h"
 
 namespace tessera::app {
@@ -17,7 +17,7 @@ public:
     ViewerSession(const renderer::Renderer& renderer, renderer::RenderSettings settings);
 
     // Advances recording and playback by `seconds` of wall time, then the camera.
-    void update(const FlyInput& input, double seconds);
+    void update(const shell::FlyInput& input, double seconds);
     // Acts on what the panel reported.
     void apply(const ui::PanelActions& actions);
 
@@ -25,7 +25,7 @@ public:
     ui::PanelState& panel() { return m_panel; }
     // Fills the path part of the panel's input.
     void describe(ui::PanelInput& input) const;
-    const FlyCamera& fly() const { return m_fly; }
+    const shell::FlyCamera& fly() const { return m_fly; }
 
     void jumpToNearestView();
     void reset() { m_fly.reset(); m_playing = false; }
@@ -39,7 +39,7 @@ public:
 
 private:
     const renderer::Renderer* m_renderer;
-    FlyCamera m_fly;
+    shell::FlyCamera m_fly;
     ui::PanelState m_panel;
     ibr::CameraPath m_path;  // recorded or loaded
     bool m_recording = false, m_playing = false;

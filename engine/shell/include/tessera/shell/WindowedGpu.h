@@ -8,10 +8,10 @@
 #include <string>
 #include <utility>
 
-#include "GpuContext.h"
+#include "tessera/shell/GpuContext.h"
 #include "tessera/vulkan/window/Window.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 struct WindowedGpu {
     std::unique_ptr<vk::Window> window;
@@ -24,4 +24,4 @@ struct WindowedGpu {
                                     GpuContextOptions options);
 };
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

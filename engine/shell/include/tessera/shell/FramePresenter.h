@@ -12,7 +12,7 @@
 #include "tessera/vulkan/Owned.h"
 #include "tessera/vulkan/window/Swapchain.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 class FramePresenter {
 public:
@@ -44,4 +44,4 @@ private:
     VkFormat m_readbackFormat = VK_FORMAT_UNDEFINED;
 };
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

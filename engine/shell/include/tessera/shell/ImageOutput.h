@@ -1,5 +1,6 @@
 #pragma once
-// Frames out of tessera-view: PNG files (written atomically) and an MP4 through ffmpeg.
+// Frames out of tessera-view and tessera-edit: PNG files (written atomically) and an MP4
+// through ffmpeg.
 
 #include <cstdint>
 #include <cstdio>
@@ -11,7 +12,7 @@
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Result.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 // Tightly packed RGBA8 rows, top to bottom.
 Status writePng(const std::filesystem::path& path, int width, int height,
@@ -44,4 +45,4 @@ private:
     size_t m_frameBytes = 0;
 };
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

@@ -1,6 +1,6 @@
-#include "WindowedGpu.h"
+#include "tessera/shell/WindowedGpu.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 Result<WindowedGpu> WindowedGpu::open(const std::string& title, std::pair<int, int> size,
                                       GpuContextOptions options) {
@@ -20,4 +20,4 @@ Result<WindowedGpu> WindowedGpu::open(const std::string& title, std::pair<int, i
     return gpu;
 }
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

@@ -1,9 +1,9 @@
-#include "WindowFrames.h"
+#include "tessera/shell/WindowFrames.h"
 
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/window/Window.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 Result<std::unique_ptr<WindowFrames>> WindowFrames::create(WindowedGpu& gpu) {
     vk::Device& device = *gpu.device;
@@ -72,4 +72,4 @@ Status WindowFrames::recreateIfNeeded(const WindowFrame& f) {
     return {};
 }
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

@@ -1,10 +1,10 @@
-#include "FlyCamera.h"
+#include "tessera/shell/FlyCamera.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace tessera::app {
+namespace tessera::shell {
 namespace {
 constexpr double kRadiansPerPixel = 0.003;
 constexpr double kWheelFactor = 1.2;
@@ -45,4 +45,4 @@ void FlyCamera::update(const FlyInput& input, double seconds) {
     if (move.squaredNorm() > 0) m_position += toWorld * move.normalized() * step;
 }
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

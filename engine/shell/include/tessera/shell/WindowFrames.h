@@ -10,14 +10,14 @@
 #include <optional>
 #include <vector>
 
-#include "FramePresenter.h"
-#include "WindowedGpu.h"
+#include "tessera/shell/FramePresenter.h"
+#include "tessera/shell/WindowedGpu.h"
 #include "tessera/core/Result.h"
 #include "tessera/ui/ImGuiLayer.h"
 #include "tessera/vulkan/FrameRing.h"
 #include "tessera/vulkan/window/Swapchain.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 // One frame in the making. Without `image` (the swapchain was out of date) only submit it.
 struct WindowFrame {
@@ -60,4 +60,4 @@ private:
     std::unique_ptr<ui::ImGuiLayer> m_ui;
 };
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

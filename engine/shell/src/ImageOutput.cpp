@@ -1,4 +1,4 @@
-#include "ImageOutput.h"
+#include "tessera/shell/ImageOutput.h"
 
 #include <stb_image_write.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 
 #include "tessera/core/FileIO.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 namespace {
 
 void appendBytes(void* context, void* data, int size) {
@@ -84,4 +84,4 @@ Status VideoEncoder::finish() {
     return m_file->commit();
 }
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

@@ -9,7 +9,7 @@
 
 #include "tessera/ibr/CameraPath.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 struct FlyInput {
     double forward = 0, right = 0, up = 0;  // -1..1 per axis (keys held)
@@ -41,4 +41,4 @@ private:
     double m_speed = 1;             // world units per second
 };
 
-}  // namespace tessera::app
+}  // namespace tessera::shell

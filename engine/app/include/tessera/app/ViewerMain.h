@@ -2,7 +2,7 @@
 // tessera-view's entry point, with the renderer factory as a parameter so that tests can
 // run the whole program in-process with a stand-in renderer.
 
-#include "GpuContext.h"
+#include "tessera/app/RendererFactory.h"
 
 namespace tessera::app {
 

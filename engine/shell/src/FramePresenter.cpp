@@ -1,4 +1,4 @@
-#include "FramePresenter.h"
+#include "tessera/shell/FramePresenter.h"
 
 #include <array>
 
@@ -6,7 +6,7 @@
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/RenderPass.h"
 
-namespace tessera::app {
+namespace tessera::shell {
 
 Result<FramePresenter> FramePresenter::create(vk::Device& device, const vk::Swapchain& swapchain) {
     FramePresenter presenter;
@@ -110,4 +110,4 @@ Result<std::vector<uint8_t>> FramePresenter::screenshotPixels() {
     return pixels;
 }
 
-}  // namespace tessera::app
+}  // namespace tessera::shell
