@@ -169,39 +169,33 @@ void appendPng(void* context, void* data, int size) {
     out->insert(out->end(), p, p + size);
 }
 
-}  // namespace
-
-Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::filesystem::path& out) {
-    const std::string& name = in.source;
-    const uint32_t view = in.index;
-    const size_t pixels = size_t(std::max(0, in.width)) * size_t(std::max(0, in.height));
-    if (in.rgba.size() != pixels * 4 || in.labelIds.size() != pixels)
-        return makeError("{}: view {}: the image or label map is not {}x{}", name, view, in.width, in.height);
-    if (in.labels.size() != in.superpixels.size())
-        return makeError("{}: view {}: {} labels for {} superpixels", name, view, in.labels.size(), in.superpixels.size());
-    if (!in.meshes) return makeError("{}: view {}: no warp meshes given", name, view);
-    const format::WarpMeshes& meshes = *in.meshes;
-    const auto& labels = in.labels;
-    std::vector<const format::WarpMeshRange*> meshOf(in.superpixels.size(), nullptr);
-    for (const auto& range : meshes.ranges)
-        if (range.superpixel < meshOf.size() && range.vertexCount > 0) meshOf[range.superpixel] = &range;
-
-    GltfExportStats stats;
-    const auto rects = packAtlas(in.superpixels, stats.atlasWidth, stats.atlasHeight);
-    // The atlas: each superpixel's box of the input image, alpha = its mask.
-    std::vector<uint8_t> atlas(size_t(stats.atlasWidth) * size_t(stats.atlasHeight) * 4, 0);
+// The atlas: each superpixel's box of the input image, alpha = its mask.
+std::vector<uint8_t> buildAtlas(const GltfViewInput& in, const std::vector<Rect>& rects, int atlasWidth,
+                                int atlasHeight) {
+    std::vector<uint8_t> atlas(size_t(atlasWidth) * size_t(atlasHeight) * 4, 0);
     const int w = in.width;
     for (size_t s = 0; s < in.superpixels.size(); ++s) {
         const auto& r = in.superpixels[s];
         for (int y = r.y0; y < r.y1; ++y)
             for (int x = r.x0; x < r.x1; ++x) {
                 const size_t src = size_t(y) * size_t(w) + size_t(x);
-                const size_t dst = (size_t(rects[s].y + y - r.y0) * size_t(stats.atlasWidth) + size_t(rects[s].x + x - r.x0)) * 4;
+                const size_t dst = (size_t(rects[s].y + y - r.y0) * size_t(atlasWidth) + size_t(rects[s].x + x - r.x0)) * 4;
                 std::memcpy(&atlas[dst], &in.rgba[src * 4], 3);
                 atlas[dst + 3] = in.labelIds[src] == s ? 255 : 0;
             }
     }
+    return atlas;
+}
 
+// Each superpixel's surface in the primitive of its label: MESH its depth grid, SWARP its warp
+// mesh, PLAN its plane, and FPLAN (or any of them without its data) its fronto-parallel quad.
+std::array<Primitive, format::kLabelCount> buildPrimitives(const GltfViewInput& in, const std::vector<Rect>& rects,
+                                                           GltfExportStats& stats) {
+    const format::WarpMeshes& meshes = *in.meshes;
+    const auto& labels = in.labels;
+    std::vector<const format::WarpMeshRange*> meshOf(in.superpixels.size(), nullptr);
+    for (const auto& range : meshes.ranges)
+        if (range.superpixel < meshOf.size() && range.vertexCount > 0) meshOf[range.superpixel] = &range;
     const ibr::Camera& camera = in.camera;
     const Builder builder{camera, stats.atlasWidth, stats.atlasHeight};
     std::vector<const format::DepthMeshRecord*> gridOf(in.superpixels.size(), nullptr);
@@ -230,14 +224,14 @@ Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::files
             done = builder.addQuad(prims[label], r, rects[s], ibr::frontoParallelPlane(camera, r.fplanDepth));
         if (done) ++stats.superpixels[label];
     }
+    return prims;
+}
 
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "tessera export-gltf";
-    model.buffers.resize(1);
+// The atlas as the model's one PNG image, sampler and texture; false when it cannot be encoded.
+bool addAtlasTexture(tinygltf::Model& model, const std::vector<uint8_t>& atlas, int atlasWidth, int atlasHeight) {
     std::vector<unsigned char> png;
-    if (!stbi_write_png_to_func(appendPng, &png, stats.atlasWidth, stats.atlasHeight, 4, atlas.data(), stats.atlasWidth * 4))
-        return makeError("{}: view {}: could not encode the texture atlas", name, view);
+    if (!stbi_write_png_to_func(appendPng, &png, atlasWidth, atlasHeight, 4, atlas.data(), atlasWidth * 4))
+        return false;
     tinygltf::Image image;
     image.name = "atlas";
     image.mimeType = "image/png";
@@ -252,50 +246,86 @@ Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::files
     texture.source = 0;
     texture.sampler = 0;
     model.textures.push_back(texture);
+    return true;
+}
+
+// Label l's material (the atlas tinted by the label's colour, alpha-masked).
+tinygltf::Material labelMaterial(size_t l) {
+    tinygltf::Material material;
+    material.name = kLabelNames[l];
+    const auto& c = format::kLabelColoursRgb8[l];
+    const auto tint = [](uint8_t v) { return 0.75 + 0.25 * double(v) / 255.0; };
+    material.pbrMetallicRoughness.baseColorFactor = {tint(c[0]), tint(c[1]), tint(c[2]), 1.0};
+    material.pbrMetallicRoughness.baseColorTexture.index = 0;
+    material.pbrMetallicRoughness.metallicFactor = 0;
+    material.pbrMetallicRoughness.roughnessFactor = 1;
+    material.alphaMode = "MASK";
+    material.alphaCutoff = 0.5;
+    material.doubleSided = true;
+    return material;
+}
+
+// Label l's primitive as a mesh and its node in the scene (material l).
+void addLabelMesh(tinygltf::Model& model, tinygltf::Scene& scene, size_t l, const Primitive& p) {
+    std::vector<double> lo(3, 1e300), hi(3, -1e300);
+    for (size_t i = 0; i < p.positions.size(); ++i) {
+        lo[i % 3] = std::min(lo[i % 3], double(p.positions[i]));
+        hi[i % 3] = std::max(hi[i % 3], double(p.positions[i]));
+    }
+    tinygltf::Primitive prim;
+    prim.attributes["POSITION"] = addAccessor(
+        model, addBufferView(model, p.positions.data(), p.positions.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+        TINYGLTF_COMPONENT_TYPE_FLOAT, p.vertexCount(), TINYGLTF_TYPE_VEC3, lo, hi);
+    prim.attributes["TEXCOORD_0"] = addAccessor(
+        model, addBufferView(model, p.uvs.data(), p.uvs.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+        TINYGLTF_COMPONENT_TYPE_FLOAT, p.vertexCount(), TINYGLTF_TYPE_VEC2);
+    prim.indices = addAccessor(
+        model, addBufferView(model, p.indices.data(), p.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+        TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
+    prim.material = static_cast<int>(l);
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh mesh;
+    mesh.name = kLabelNames[l];
+    mesh.primitives.push_back(prim);
+    model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.name = kLabelNames[l];
+    node.mesh = static_cast<int>(model.meshes.size() - 1);
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+}
+
+}  // namespace
+
+Result<GltfExportStats> exportViewGltf(const GltfViewInput& in, const std::filesystem::path& out) {
+    const std::string& name = in.source;
+    const uint32_t view = in.index;
+    const size_t pixels = size_t(std::max(0, in.width)) * size_t(std::max(0, in.height));
+    if (in.rgba.size() != pixels * 4 || in.labelIds.size() != pixels)
+        return makeError("{}: view {}: the image or label map is not {}x{}", name, view, in.width, in.height);
+    if (in.labels.size() != in.superpixels.size())
+        return makeError("{}: view {}: {} labels for {} superpixels", name, view, in.labels.size(), in.superpixels.size());
+    if (!in.meshes) return makeError("{}: view {}: no warp meshes given", name, view);
+
+    GltfExportStats stats;
+    const auto rects = packAtlas(in.superpixels, stats.atlasWidth, stats.atlasHeight);
+    const std::vector<uint8_t> atlas = buildAtlas(in, rects, stats.atlasWidth, stats.atlasHeight);
+    const std::array<Primitive, format::kLabelCount> prims = buildPrimitives(in, rects, stats);
+
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "tessera export-gltf";
+    model.buffers.resize(1);
+    if (!addAtlasTexture(model, atlas, stats.atlasWidth, stats.atlasHeight))
+        return makeError("{}: view {}: could not encode the texture atlas", name, view);
 
     tinygltf::Scene gltfScene;
     gltfScene.name = in.name;
     for (size_t l = 0; l < prims.size(); ++l) {
-        tinygltf::Material material;
-        material.name = kLabelNames[l];
-        const auto& c = format::kLabelColoursRgb8[l];
-        const auto tint = [](uint8_t v) { return 0.75 + 0.25 * double(v) / 255.0; };
-        material.pbrMetallicRoughness.baseColorFactor = {tint(c[0]), tint(c[1]), tint(c[2]), 1.0};
-        material.pbrMetallicRoughness.baseColorTexture.index = 0;
-        material.pbrMetallicRoughness.metallicFactor = 0;
-        material.pbrMetallicRoughness.roughnessFactor = 1;
-        material.alphaMode = "MASK";
-        material.alphaCutoff = 0.5;
-        material.doubleSided = true;
-        model.materials.push_back(material);
+        model.materials.push_back(labelMaterial(l));
         const Primitive& p = prims[l];
         if (p.indices.empty()) continue;
-        std::vector<double> lo(3, 1e300), hi(3, -1e300);
-        for (size_t i = 0; i < p.positions.size(); ++i) {
-            lo[i % 3] = std::min(lo[i % 3], double(p.positions[i]));
-            hi[i % 3] = std::max(hi[i % 3], double(p.positions[i]));
-        }
-        tinygltf::Primitive prim;
-        prim.attributes["POSITION"] = addAccessor(
-            model, addBufferView(model, p.positions.data(), p.positions.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-            TINYGLTF_COMPONENT_TYPE_FLOAT, p.vertexCount(), TINYGLTF_TYPE_VEC3, lo, hi);
-        prim.attributes["TEXCOORD_0"] = addAccessor(
-            model, addBufferView(model, p.uvs.data(), p.uvs.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
-            TINYGLTF_COMPONENT_TYPE_FLOAT, p.vertexCount(), TINYGLTF_TYPE_VEC2);
-        prim.indices = addAccessor(
-            model, addBufferView(model, p.indices.data(), p.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
-        prim.material = static_cast<int>(l);
-        prim.mode = TINYGLTF_MODE_TRIANGLES;
-        tinygltf::Mesh mesh;
-        mesh.name = kLabelNames[l];
-        mesh.primitives.push_back(prim);
-        model.meshes.push_back(mesh);
-        tinygltf::Node node;
-        node.name = kLabelNames[l];
-        node.mesh = static_cast<int>(model.meshes.size() - 1);
-        model.nodes.push_back(node);
-        gltfScene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+        addLabelMesh(model, gltfScene, l, p);
         stats.triangles += static_cast<uint32_t>(p.indices.size() / 3);
         stats.vertices += p.vertexCount();
     }

@@ -25,19 +25,20 @@ gpu::vec4 vec(const Eigen::Vector3d& v) {
     return {float(v.x()), float(v.y()), float(v.z()), 0.0f};
 }
 
-// Relative: fragments within 50 % of the surface's depth blend, two layers within it agree
-// on the surface, and a view sees past a fragment by more than it. Measured on the synthetic
-// capture (tests/renderer): 0.02 / 0.1 / 0.3 gave 20.5 / 21.3 / 22.0 dB (FPLAN, test views);
-// the approximate per-superpixel geometry needs the slack. On the shared captures and the
-// street 0.5 against 0.3 (docs/quality-decomposition.md, "The blend's depth tolerance"): no
-// capture loses, the street gains 0.13 dB sparse; 0.15 loses everywhere, 0.8 and more cost
-// castle30 what the street still gains.
+// Relative: fragments within half the surface's depth behind it blend, two layers within it
+// agree on the surface, and a view sees past a fragment by more than it. The approximate
+// per-superpixel geometry needs the slack; a tighter tolerance loses on every capture, a
+// much looser one costs the captures around buildings (docs/quality-decomposition.md).
 constexpr float kDepthTolerance = 0.5f;
-constexpr float kResolutionWeight = 0.1f;  // ALGORITHMS.md "Runtime"
+constexpr float kResolutionWeight = 0.1f;  // ibr::blendPenalty's resolutionWeight
 static_assert(gpu::kRefutingViews == ibr::kRefutingViews, "the blend's visibility test mirrors ibr");
 
 // The compute shaders' workgroups are kFillTile x kFillTile.
 uint32_t groups(uint32_t n) { return (n + gpu::kFillTile - 1) / gpu::kFillTile; }
+
+const vk::StageAccess kComputeUse{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                  VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+const vk::StageAccess kTransferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
 
 void computeBarrier(VkCommandBuffer cmd) {
     vk::memoryBarrier(cmd,
@@ -55,15 +56,11 @@ bool translucentPixels(const RenderSettings& s) { return confidenceFill(s) || s.
 
 }  // namespace
 
-Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
-                                 const RenderSettings& settings, const std::vector<int>& chosen) {
-    using Clock = std::chrono::steady_clock;
-    const RendererPipelines& p = *m_pipelines;
-    FrameTargets& t = *m_targets;
+Result<std::vector<std::shared_ptr<const ViewData>>> SelectiveRenderer::writeUniforms(
+    uint32_t slot, const ibr::Camera& camera, const RenderSettings& settings, const std::vector<int>& chosen) {
+    const FrameTargets& t = *m_targets;
     const VkExtent2D extent = t.extent;
     const size_t mode = size_t(settings.mode);
-
-    // Uniforms.
     gpu::FrameUniforms u{};
     const auto proj = camera.projectionMatrix();
     u.novelProj0 = row(proj, 0);
@@ -118,19 +115,28 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         vkUpdateDescriptorSets(m_device.handle(), 1, &write, 0, nullptr);
     }
     TESSERA_CHECK(vk::flushMapped(m_device, m_uniforms[slot].allocation));
+    return data;
+}
 
-    // SWARP: on the device (recorded below; each layer draws its view's whole triangle list,
+Status SelectiveRenderer::prepareWarps(uint32_t slot, const ibr::Camera& camera, const RenderSettings& settings,
+                                       const std::vector<int>& chosen, FrameLayers& layers) {
+    // SWARP: on the device (recorded later; each layer draws its view's whole triangle list,
     // counting the superpixels given to the solve), or the CPU reference on worker threads,
     // one vertex range per layer.
+    using Clock = std::chrono::steady_clock;
+    const size_t mode = size_t(settings.mode);
+    const auto& data = layers.data;
+    auto& first = layers.first;
+    auto& count = layers.count;
     const auto solveStart = Clock::now();
     std::vector<WarpVertex> vertices;
-    std::array<uint32_t, gpu::kMaxLayers> first{}, count{};
     if (settings.warpSolve == WarpSolve::Device && !m_deviceWarp)
         return makeError("renderer: the frame asks for the SWARP solve on the device, but the "
                          "renderer was opened to solve on the CPU (RendererOptions::warpSolve)");
     const bool warpOnDevice =
         m_deviceWarp && (settings.warpSolve == WarpSolve::Device ||
                          (settings.warpSolve == WarpSolve::Auto && !m_cpuDevice));
+    layers.warpOnDevice = warpOnDevice;
     for (size_t i = 0; i < data.size(); ++i) {
         if (warpOnDevice) {
             count[i] = data[i]->modes[mode].warpVertexCount;
@@ -159,7 +165,11 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         std::memcpy(vb.mapped(), vertices.data(), vertices.size() * sizeof(WarpVertex));
         TESSERA_CHECK(vk::flushMapped(m_device, vb.allocation));
     }
+    return {};
+}
 
+void SelectiveRenderer::recordFrameStart(VkCommandBuffer cmd, uint32_t slot) {
+    FrameTargets& t = *m_targets;
     m_timer->beginFrame(cmd, slot);
     m_fragments->beginFrame(cmd, slot);
     m_timer->begin(cmd, kTimerTotal);
@@ -182,21 +192,18 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                           0},
                          {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT});
     }
+}
 
-    m_timer->begin(cmd, kTimerWarpSolve);
-    if (warpOnDevice) {
-        warpSolveBarrierBefore(cmd);
-        for (size_t i = 0; i < data.size(); ++i)
-            recordWarpSolve(cmd, p, *m_gpuViews[size_t(chosen[i])], *data[i], data[i]->modes[mode],
-                            camera);
-        warpSolveBarrierAfter(cmd);
-    }
-    m_timer->end(cmd, kTimerWarpSolve);
-
+void SelectiveRenderer::recordLayers(VkCommandBuffer cmd, uint32_t slot, size_t mode,
+                                     const std::vector<int>& chosen, const FrameLayers& layers) {
     // Every layer in one render pass each: cleared (the blend samples all of them), its
     // planar batches, then its warp batch over what they drew. One pass per layer, not one
     // for the planar and another for the warp batches: each pass loads and stores the
-    // layer's attachments, which on lavapipe costs about a millisecond a pass at 1280x720.
+    // layer's attachments, which is a large share of a frame on a CPU device (lavapipe).
+    const RendererPipelines& p = *m_pipelines;
+    const FrameTargets& t = *m_targets;
+    const VkExtent2D extent = t.extent;
+    const auto& data = layers.data;
     std::array<VkClearValue, 3> clears{};
     VkRenderPassBeginInfo begin{};
     begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
@@ -228,64 +235,75 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                 vkCmdDraw(cmd, quads * 6, 1, 0, 0);
             }
             m_fragments->end(cmd, fragmentsPlanar(i));
-            if (count[i] > 0) {
+            if (layers.count[i] > 0) {
                 m_fragments->begin(cmd, fragmentsWarp(i));
                 vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.warp.get());
-                const VkBuffer buffer =
-                    warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get() : vb.get();
+                const VkBuffer buffer = layers.warpOnDevice ? m_gpuViews[size_t(chosen[i])]->warpOutput.get()
+                                                            : m_warpVertices[slot].get();
                 const VkDeviceSize offset = 0;
                 vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
                 gpu::LayerPush push{{uint32_t(i), 0, 3, 0}};
                 vkCmdPushConstants(cmd, p.layerLayout.get(),
                                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                    sizeof(push), &push);
-                vkCmdDraw(cmd, count[i], 1, first[i], 0);
+                vkCmdDraw(cmd, layers.count[i], 1, layers.first[i], 0);
                 m_fragments->end(cmd, fragmentsWarp(i));
             }
         }
         vkCmdEndRenderPass(cmd);
     }
     m_timer->end(cmd, kTimerLayers);
+}
 
+void SelectiveRenderer::recordHoleTilesReset(VkCommandBuffer cmd) {
     // The hole tile list: an empty dispatch of 1x1 groups, no hole counted, no tile flagged
     // (after the last frame's output fill read them).
-    const vk::StageAccess computeUse{VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
-    const vk::StageAccess transferWrite{VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT};
+    const FrameTargets& t = *m_targets;
     vk::bufferBarrier(cmd, t.holeTiles.get(),
                       {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
                            VK_PIPELINE_STAGE_TRANSFER_BIT,
                        0},
-                      transferWrite);
+                      kTransferWrite);
     const std::array<uint32_t, gpu::kHoleTilesHeaderWords> header{0, 1, 1, 0};
     vkCmdUpdateBuffer(cmd, t.holeTiles.get(), 0, sizeof(header), header.data());
     vkCmdFillBuffer(cmd, t.holeTiles.get(), sizeof(header), VkDeviceSize(t.tileCount) * 4, 0);
-    vk::bufferBarrier(cmd, t.holeTiles.get(), transferWrite, computeUse);
+    vk::bufferBarrier(cmd, t.holeTiles.get(), kTransferWrite, kComputeUse);
+}
 
+void SelectiveRenderer::recordBlend(VkCommandBuffer cmd, uint32_t slot, size_t layerCount) {
     // Blend: a full-screen triangle into the output.
-    m_timer->begin(cmd, kTimerBlend);
+    const RendererPipelines& p = *m_pipelines;
+    const FrameTargets& t = *m_targets;
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderArea = {{0, 0}, t.extent};
     begin.renderPass = p.outputPass.get();
     begin.framebuffer = t.outputFramebuffer.get();
     begin.clearValueCount = 0;
     begin.pClearValues = nullptr;
+    m_timer->begin(cmd, kTimerBlend);
     m_fragments->begin(cmd, kFragmentsBlend);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    vk::setViewportAndScissor(cmd, extent);
+    vk::setViewportAndScissor(cmd, t.extent);
     // Frames of up to 4 layers (the default) take the blend compiled for 4.
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      data.size() <= 4 ? p.blend4.get() : p.blend.get());
+                      layerCount <= 4 ? p.blend4.get() : p.blend.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.blendLayout.get(), 0, 1,
                             &t.blendSets[slot], 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRenderPass(cmd);
     m_fragments->end(cmd, kFragmentsBlend);
     m_timer->end(cmd, kTimerBlend);
+}
 
+void SelectiveRenderer::recordFill(VkCommandBuffer cmd, uint32_t slot, const RenderSettings& settings) {
     // Pull-push: pull level 0 from the output (counting the holes and flagging their tiles,
     // also when they are not filled) and up the levels, push down to level 0, then fill the
     // output's holes and its translucent pixels (confidence and agreement). Unfilled renders still
     // take the fill's share of their translucent pixels, so that their covered pixels are the
     // filled render's.
+    const RendererPipelines& p = *m_pipelines;
+    const FrameTargets& t = *m_targets;
     m_timer->begin(cmd, kTimerFill);
     auto bind = [&](const vk::Owned<VkPipeline>& pipeline, VkDescriptorSet set) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.get());
@@ -320,13 +338,13 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
         computeBarrier(cmd);
     }
     // The hole count (the list's header word 3) for the host, in this slot's counter.
-    m_slotPixels[slot] = uint64_t(extent.width) * extent.height;
+    m_slotPixels[slot] = uint64_t(t.extent.width) * t.extent.height;
     vk::bufferBarrier(cmd, t.holeTiles.get(),
                       {VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT},
                       {VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT});
     const VkBufferCopy holeCount{3 * sizeof(uint32_t), 0, sizeof(uint32_t)};
     vkCmdCopyBuffer(cmd, t.holeTiles.get(), m_holeCounters[slot].get(), 1, &holeCount);
-    vk::bufferBarrier(cmd, m_holeCounters[slot].get(), transferWrite,
+    vk::bufferBarrier(cmd, m_holeCounters[slot].get(), kTransferWrite,
                       {VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT});
     m_timer->end(cmd, kTimerFill);
     vk::imageBarrier(cmd, t.output.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
@@ -335,6 +353,28 @@ Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::
                      {VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
                           VK_PIPELINE_STAGE_TRANSFER_BIT,
                       VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT});
+}
+
+Status SelectiveRenderer::record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
+                                 const RenderSettings& settings, const std::vector<int>& chosen) {
+    const size_t mode = size_t(settings.mode);
+    FrameLayers layers;
+    TESSERA_TRY(layers.data, writeUniforms(slot, camera, settings, chosen));
+    TESSERA_CHECK(prepareWarps(slot, camera, settings, chosen, layers));
+    recordFrameStart(cmd, slot);
+    m_timer->begin(cmd, kTimerWarpSolve);
+    if (layers.warpOnDevice) {
+        warpSolveBarrierBefore(cmd);
+        for (size_t i = 0; i < layers.data.size(); ++i)
+            recordWarpSolve(cmd, *m_pipelines, *m_gpuViews[size_t(chosen[i])], *layers.data[i],
+                            layers.data[i]->modes[mode], camera);
+        warpSolveBarrierAfter(cmd);
+    }
+    m_timer->end(cmd, kTimerWarpSolve);
+    recordLayers(cmd, slot, mode, chosen, layers);
+    recordHoleTilesReset(cmd);
+    recordBlend(cmd, slot, layers.data.size());
+    recordFill(cmd, slot, settings);
     m_timer->end(cmd, kTimerTotal);
     return {};
 }

@@ -64,8 +64,8 @@ private:
     // weighed against what each adds to the image's coverage (ibr/ViewCoverage.h).
     std::vector<int> pickCovering(const ibr::Camera& camera, const std::vector<int>& candidates,
                                   int count) const;
-    // ibr::viewFootprint of `view`, read from the package once and kept (768 bytes a view;
-    // with its cells below, 1.5 KB: 15 MB for a walk through 10,000 views).
+    // ibr::viewFootprint of `view`, read from the package once and kept (small and fixed per
+    // view, so that a long walk keeps every view's).
     const ibr::ViewFootprint& footprint(int view) const;
     // `view`'s ibr::coveredCells for `camera`, computed once per camera.
     const std::vector<char>& coverageCells(const ibr::Camera& camera, int view) const;
@@ -88,6 +88,27 @@ private:
     void readTimer(uint32_t slot);
     Status record(VkCommandBuffer cmd, uint32_t slot, const ibr::Camera& camera,
                   const RenderSettings& settings, const std::vector<int>& chosen);
+    // The steps of record(), in its order (FrameRecorder.cpp).
+    // The frame's layers: the views drawn, one per layer, and where their warp vertices are.
+    struct FrameLayers {
+        std::vector<std::shared_ptr<const ViewData>> data;
+        bool warpOnDevice = false;
+        std::array<uint32_t, gpu::kMaxLayers> first{}, count{};  // per layer: its warp vertex range
+    };
+    // This slot's uniforms and blend depth images; the chosen views' data.
+    Result<std::vector<std::shared_ptr<const ViewData>>> writeUniforms(uint32_t slot, const ibr::Camera& camera,
+                                                                       const RenderSettings& settings,
+                                                                       const std::vector<int>& chosen);
+    // Where SWARP is solved; on the CPU, the solve and its vertices uploaded.
+    Status prepareWarps(uint32_t slot, const ibr::Camera& camera, const RenderSettings& settings,
+                        const std::vector<int>& chosen, FrameLayers& layers);
+    void recordFrameStart(VkCommandBuffer cmd, uint32_t slot);
+    void recordLayers(VkCommandBuffer cmd, uint32_t slot, size_t mode, const std::vector<int>& chosen,
+                      const FrameLayers& layers);
+    void recordHoleTilesReset(VkCommandBuffer cmd);
+    void recordBlend(VkCommandBuffer cmd, uint32_t slot, size_t layerCount);
+    // Pull-push hole filling, the hole count for the host, the output left for sampling.
+    void recordFill(VkCommandBuffer cmd, uint32_t slot, const RenderSettings& settings);
 
     vk::Device& m_device;
     // The Vulkan device is the CPU (lavapipe): WarpSolve::Auto solves on worker threads.

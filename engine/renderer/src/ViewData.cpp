@@ -88,6 +88,144 @@ uint64_t hostBytesOf(const ViewData& view) {
     return bytes;
 }
 
+namespace {
+
+// Warp systems: the package mesh as a one-cell grid (locateInMesh then searches all
+// triangles, at load time only), samples weighted as the baker weighs them. Returns each
+// superpixel's warp (its index in view.warps), -1 for those without.
+std::vector<int> buildWarps(ViewData& view, const std::vector<format::SuperpixelRecord>& superpixels,
+                            const std::vector<format::DepthSample>& samples, const format::WarpMeshes& meshes) {
+    const size_t n = superpixels.size();
+    // Samples grouped by superpixel (the reader checked the ids are in range).
+    std::vector<std::vector<const format::DepthSample*>> bySuperpixel(n);
+    for (const auto& s : samples)
+        if (s.superpixel < n) bySuperpixel[s.superpixel].push_back(&s);
+
+    std::vector<int> warpOf(n, -1);
+    for (const auto& range : meshes.ranges) {
+        if (range.superpixel >= n || range.triangleCount == 0) continue;
+        const auto& sp = superpixels[range.superpixel];
+        if (sp.flags & format::kSuperpixelNoDepth) continue;
+        ibr::WarpMesh mesh;
+        mesh.box = ibr::PixelBox::fromPixels(sp.x0, sp.y0, sp.x1 - 1, sp.y1 - 1);
+        mesh.cols = mesh.rows = 1;
+        mesh.cellWidth = std::max(1.0, mesh.box.width());
+        mesh.cellHeight = std::max(1.0, mesh.box.height());
+        mesh.cellTriangle = {-1};
+        for (uint32_t v = 0; v < range.vertexCount; ++v) {
+            const auto& p = meshes.vertices[range.firstVertex + v];
+            mesh.vertices.emplace_back(p[0], p[1]);
+        }
+        for (uint32_t t = 0; t < range.triangleCount; ++t) {
+            const auto& tri = meshes.triangles[range.firstTriangle + t];
+            mesh.triangles.push_back({tri[0] - range.firstVertex, tri[1] - range.firstVertex,
+                                      tri[2] - range.firstVertex});
+        }
+        std::vector<Eigen::Vector2d> sources;
+        std::vector<double> weights;
+        std::vector<Eigen::Vector3d> world;
+        for (const auto* s : bySuperpixel[range.superpixel]) {
+            const Eigen::Vector2d pixel(s->x, s->y);
+            sources.push_back(pixel);
+            weights.push_back((s->flags & format::kDepthSampleSynthetic) ? kSyntheticSampleWeight
+                                                                           : 1.0);
+            world.push_back(view.camera.unproject(pixel, s->depth));
+        }
+        if (sources.empty()) continue;
+        auto system = ibr::WarpSystem::build(mesh, sources, weights);
+        if (!system) continue;  // drawn as FPLAN instead, as the contract says
+        const auto sourceDepth = ibr::medianDepth(view.camera, world);
+        if (!sourceDepth) continue;
+        warpOf[range.superpixel] = int(view.warps.size());
+        view.warps.push_back(SuperpixelWarp{range.superpixel,
+                                             superpixelWord(range.superpixel,
+                                                            confidenceCode(sp, format::RenderLabel::Swarp)),
+                                             std::move(system).value(),
+                                             std::move(mesh.vertices), std::move(mesh.triangles),
+                                             std::move(world), *sourceDepth});
+    }
+    return warpOf;
+}
+
+// Each superpixel's flags, quads and the words its methods draw with.
+void buildDraws(ViewData& view, const std::vector<format::SuperpixelRecord>& superpixels,
+                const std::vector<int>& warpOf) {
+    const size_t n = superpixels.size();
+    view.draws.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const auto& sp = superpixels[i];
+        SuperpixelDraw& d = view.draws[i];
+        d.hasDepth = (sp.flags & format::kSuperpixelNoDepth) == 0;
+        d.hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
+        d.warp = warpOf[i];
+        d.fplanQuad = sp.fplanQuad;
+        d.planQuad = sp.planQuad;
+        for (format::RenderLabel l : {format::RenderLabel::Fplan, format::RenderLabel::Plan,
+                                      format::RenderLabel::Swarp, format::RenderLabel::Mesh})
+            d.words[size_t(l)] = superpixelWord(uint32_t(i), confidenceCode(sp, l));
+    }
+}
+
+void buildSeamOwners(ViewData& view) {
+    const size_t n = view.draws.size();
+    // Each superpixel's depth in the view's camera: its FPLAN quad's, fronto-parallel, so
+    // any corner gives it.
+    std::vector<float> depth(n, 0.0f);
+    for (size_t i = 0; i < n; ++i)
+        if (view.draws[i].hasDepth) {
+            const auto& c = view.draws[i].fplanQuad[0];
+            depth[i] = float(view.camera.depthOf(Eigen::Vector3d(c[0], c[1], c[2])));
+        }
+    view.seamOwners = seamFillOwners(view.labelIds, view.width, view.height, depth);
+}
+
+// MESH: each grid's vertices pushed out to their depths once, here; a cell is a quad
+// record whose two triangles (0, 1, 2) and (0, 2, 3) are the format's (00, 10, 11) and
+// (00, 11, 01). Only the cells that hold a pixel the superpixel draws (its own, or its
+// seam fill fringe) are kept: the grid spans the superpixel's box, and the others would
+// be rasterised only for the label mask to discard every fragment.
+void buildMeshCells(ViewData& view, const format::DepthMeshes& meshes) {
+    const double cell = meshes.cellSize;
+    for (const format::DepthMeshRecord& m : meshes.meshes) {
+        SuperpixelDraw& d = view.draws[m.superpixel];
+        if (!d.hasDepth) continue;
+        const uint32_t stride = m.cols + 1;
+        auto corner = [&](uint32_t c, uint32_t r) {
+            const Eigen::Vector2d pixel(m.x0 + cell * c, m.y0 + cell * r);
+            const Eigen::Vector3d w =
+                view.camera.unproject(pixel, meshes.depths[m.firstDepth + r * stride + c]);
+            return std::array<float, 3>{float(w.x()), float(w.y()), float(w.z())};
+        };
+        // The cell's source pixels, and one more on each side: a fragment on the cell's
+        // edge may take its texel from the neighbour's side.
+        auto drawsIn = [&](uint32_t c, uint32_t r) {
+            const int64_t w = view.width, h = view.height;
+            const int64_t x0 = std::max<int64_t>(int64_t(std::floor(m.x0 + cell * c)) - 1, 0);
+            const int64_t y0 = std::max<int64_t>(int64_t(std::floor(m.y0 + cell * r)) - 1, 0);
+            const int64_t x1 = std::min<int64_t>(int64_t(std::ceil(m.x0 + cell * (c + 1))) + 1, w);
+            const int64_t y1 = std::min<int64_t>(int64_t(std::ceil(m.y0 + cell * (r + 1))) + 1, h);
+            for (int64_t y = y0; y < y1; ++y)
+                for (int64_t x = x0; x < x1; ++x) {
+                    const size_t p = size_t(y) * view.width + size_t(x);
+                    if (view.labelIds[p] == m.superpixel ||
+                        (p < view.seamOwners.size() && view.seamOwners[p] == m.superpixel))
+                        return true;
+                }
+            return false;
+        };
+        d.meshFirst = uint32_t(view.meshCells.size());
+        for (uint32_t r = 0; r < m.rows; ++r)
+            for (uint32_t c = 0; c < m.cols; ++c)
+                if (drawsIn(c, r))
+                    view.meshCells.push_back(quadRecord(
+                        {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)},
+                        wordFor(d, Method::Mesh)));
+        d.meshCount = uint32_t(view.meshCells.size()) - d.meshFirst;
+    }
+}
+
+}  // namespace
+
 Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& reader, uint32_t view,
                                                const std::vector<uint8_t>* labelsOverride,
                                                bool deviceWarp) {
@@ -123,128 +261,14 @@ Result<std::shared_ptr<ViewData>> loadViewData(const format::PackageReader& read
         return makeError("{}: {} superpixels, more than the renderer draws per view (2^{})", what, n,
                          gpu::kSuperpixelIdBits);
 
-    // Samples grouped by superpixel (the reader checked the ids are in range).
-    std::vector<std::vector<const format::DepthSample*>> bySuperpixel(n);
-    for (const auto& s : samples)
-        if (s.superpixel < n) bySuperpixel[s.superpixel].push_back(&s);
-
-    // Warp systems: the package mesh as a one-cell grid (locateInMesh then searches all
-    // triangles, at load time only), samples weighted as the baker weighs them.
-    std::vector<int> warpOf(n, -1);
-    for (const auto& range : meshes.ranges) {
-        if (range.superpixel >= n || range.triangleCount == 0) continue;
-        const auto& sp = superpixels[range.superpixel];
-        if (sp.flags & format::kSuperpixelNoDepth) continue;
-        ibr::WarpMesh mesh;
-        mesh.box = ibr::PixelBox::fromPixels(sp.x0, sp.y0, sp.x1 - 1, sp.y1 - 1);
-        mesh.cols = mesh.rows = 1;
-        mesh.cellWidth = std::max(1.0, mesh.box.width());
-        mesh.cellHeight = std::max(1.0, mesh.box.height());
-        mesh.cellTriangle = {-1};
-        for (uint32_t v = 0; v < range.vertexCount; ++v) {
-            const auto& p = meshes.vertices[range.firstVertex + v];
-            mesh.vertices.emplace_back(p[0], p[1]);
-        }
-        for (uint32_t t = 0; t < range.triangleCount; ++t) {
-            const auto& tri = meshes.triangles[range.firstTriangle + t];
-            mesh.triangles.push_back({tri[0] - range.firstVertex, tri[1] - range.firstVertex,
-                                      tri[2] - range.firstVertex});
-        }
-        std::vector<Eigen::Vector2d> sources;
-        std::vector<double> weights;
-        std::vector<Eigen::Vector3d> world;
-        for (const auto* s : bySuperpixel[range.superpixel]) {
-            const Eigen::Vector2d pixel(s->x, s->y);
-            sources.push_back(pixel);
-            weights.push_back((s->flags & format::kDepthSampleSynthetic) ? kSyntheticSampleWeight
-                                                                           : 1.0);
-            world.push_back(data->camera.unproject(pixel, s->depth));
-        }
-        if (sources.empty()) continue;
-        auto system = ibr::WarpSystem::build(mesh, sources, weights);
-        if (!system) continue;  // drawn as FPLAN instead, as the contract says
-        const auto sourceDepth = ibr::medianDepth(data->camera, world);
-        if (!sourceDepth) continue;
-        warpOf[range.superpixel] = int(data->warps.size());
-        data->warps.push_back(SuperpixelWarp{range.superpixel,
-                                             superpixelWord(range.superpixel,
-                                                            confidenceCode(sp, format::RenderLabel::Swarp)),
-                                             std::move(system).value(),
-                                             std::move(mesh.vertices), std::move(mesh.triangles),
-                                             std::move(world), *sourceDepth});
-    }
+    const std::vector<int> warpOf = buildWarps(*data, superpixels, samples, meshes);
 
     data->deviceWarp = deviceWarp;
     if (deviceWarp) data->warpGpu = buildWarpGpuData(*data);
 
-    data->draws.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const auto& sp = superpixels[i];
-        SuperpixelDraw& d = data->draws[i];
-        d.hasDepth = (sp.flags & format::kSuperpixelNoDepth) == 0;
-        d.hasPlane = (sp.flags & format::kSuperpixelHasPlane) != 0;
-        d.warp = warpOf[i];
-        d.fplanQuad = sp.fplanQuad;
-        d.planQuad = sp.planQuad;
-        for (format::RenderLabel l : {format::RenderLabel::Fplan, format::RenderLabel::Plan,
-                                      format::RenderLabel::Swarp, format::RenderLabel::Mesh})
-            d.words[size_t(l)] = superpixelWord(uint32_t(i), confidenceCode(sp, l));
-    }
-    {
-        // Each superpixel's depth in the view's camera: its FPLAN quad's, fronto-parallel, so
-        // any corner gives it.
-        std::vector<float> depth(n, 0.0f);
-        for (size_t i = 0; i < n; ++i)
-            if (data->draws[i].hasDepth) {
-                const auto& c = data->draws[i].fplanQuad[0];
-                depth[i] = float(data->camera.depthOf(Eigen::Vector3d(c[0], c[1], c[2])));
-            }
-        data->seamOwners = seamFillOwners(data->labelIds, data->width, data->height, depth);
-    }
-    // MESH: each grid's vertices pushed out to their depths once, here; a cell is a quad
-    // record whose two triangles (0, 1, 2) and (0, 2, 3) are the format's (00, 10, 11) and
-    // (00, 11, 01). Only the cells that hold a pixel the superpixel draws (its own, or its
-    // seam fill fringe) are kept: the grid spans the superpixel's box, and the others would
-    // be rasterised only for the label mask to discard every fragment.
-    if (depthMeshes) {
-        const double cell = depthMeshes->cellSize;
-        for (const format::DepthMeshRecord& m : depthMeshes->meshes) {
-            SuperpixelDraw& d = data->draws[m.superpixel];
-            if (!d.hasDepth) continue;
-            const uint32_t stride = m.cols + 1;
-            auto corner = [&](uint32_t c, uint32_t r) {
-                const Eigen::Vector2d pixel(m.x0 + cell * c, m.y0 + cell * r);
-                const Eigen::Vector3d w =
-                    data->camera.unproject(pixel, depthMeshes->depths[m.firstDepth + r * stride + c]);
-                return std::array<float, 3>{float(w.x()), float(w.y()), float(w.z())};
-            };
-            // The cell's source pixels, and one more on each side: a fragment on the cell's
-            // edge may take its texel from the neighbour's side.
-            auto drawsIn = [&](uint32_t c, uint32_t r) {
-                const int64_t w = data->width, h = data->height;
-                const int64_t x0 = std::max<int64_t>(int64_t(std::floor(m.x0 + cell * c)) - 1, 0);
-                const int64_t y0 = std::max<int64_t>(int64_t(std::floor(m.y0 + cell * r)) - 1, 0);
-                const int64_t x1 = std::min<int64_t>(int64_t(std::ceil(m.x0 + cell * (c + 1))) + 1, w);
-                const int64_t y1 = std::min<int64_t>(int64_t(std::ceil(m.y0 + cell * (r + 1))) + 1, h);
-                for (int64_t y = y0; y < y1; ++y)
-                    for (int64_t x = x0; x < x1; ++x) {
-                        const size_t p = size_t(y) * data->width + size_t(x);
-                        if (data->labelIds[p] == m.superpixel ||
-                            (p < data->seamOwners.size() && data->seamOwners[p] == m.superpixel))
-                            return true;
-                    }
-                return false;
-            };
-            d.meshFirst = uint32_t(data->meshCells.size());
-            for (uint32_t r = 0; r < m.rows; ++r)
-                for (uint32_t c = 0; c < m.cols; ++c)
-                    if (drawsIn(c, r))
-                        data->meshCells.push_back(quadRecord(
-                            {corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)},
-                            wordFor(d, Method::Mesh)));
-            d.meshCount = uint32_t(data->meshCells.size()) - d.meshFirst;
-        }
-    }
+    buildDraws(*data, superpixels, warpOf);
+    buildSeamOwners(*data);
+    if (depthMeshes) buildMeshCells(*data, *depthMeshes);
     data->depthImage = viewDepthImage(data->camera, data->width, data->height, data->labelIds,
                                       data->draws);
     rebuildBatches(*data, labels);
