@@ -8,3 +8,17 @@ install(TARGETS tessera-bake tessera-view tessera-edit RUNTIME DESTINATION bin)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/ DESTINATION share/tessera/assets)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/tessera)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/tessera/docs)
+
+# cpack -G DEB (run in the build folder): the same install as a Debian package under /usr, its
+# dependencies the Debian packages of the programs' shared libraries (dpkg-shlibdeps).
+set(CPACK_PACKAGE_NAME tessera)
+set(CPACK_PACKAGE_VENDOR Tessera)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Selective image-based rendering: the baker, the viewer and the label editor")
+set(CPACK_PACKAGE_CONTACT "Tessera maintainers <tessera@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_GENERATOR DEB)
+include(CPack)
