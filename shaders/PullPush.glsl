@@ -1,8 +1,8 @@
-// Pull-push hole filling (ALGORITHMS.md "Hole filling") over a chain of half-size levels:
+// Pull-push hole filling over a chain of half-size levels:
 // premultiplied colour, alpha = coverage. One shader per step (fill_pull*.comp,
 // fill_push.comp, fill_output.comp), each image readonly or writeonly where it can be: on
-// lavapipe one shader holding every step behind a mode switch, its images read-write, took
-// 51 ms for the output step at 1280x720 where the step's own shader takes 30.
+// lavapipe one shader holding every step behind a mode switch, its images read-write, is
+// slower than each step's own shader.
 #include "SharedTypes.h"
 
 layout(local_size_x = kFillTile, local_size_y = kFillTile) in;

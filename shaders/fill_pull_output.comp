@@ -32,7 +32,7 @@ void main() {
                  uint(right && below && c11.a == 0.0);
     if (holes != 0u) atomicAdd(header.w, holes);
     if (min(min(c00.a, c10.a), min(c01.a, c11.a)) >= 1.0) return;
-    // A plain store: every writer writes 1 (an atomic per hole cost 6 ms at 1280x720).
+    // A plain store: every writer writes 1 (an atomic per hole is costly on lavapipe).
     ivec2 tiles = (size + kFillTile - 1) / kFillTile;
     ivec2 tile = (2 * p) / kFillTile;
     tileWords[tile.y * tiles.x + tile.x] = 1u;

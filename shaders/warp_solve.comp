@@ -8,8 +8,8 @@
 // triangle list for warp.vert. A superpixel that is not drawn writes degenerate triangles
 // (w = 0: clipped), so every superpixel's vertex range is fixed at load.
 // No shared memory and no barriers: on lavapipe a barrier turns a shader into coroutines, and
-// a workgroup per superpixel (64 invocations, 5 barriers) cost 175 ms a frame in swarp mode
-// at 1280x720, against a few ms for this; on a GPU the work per superpixel is small either way.
+// a workgroup per superpixel (64 invocations, 5 barriers) costs many times this shader's
+// frame time in swarp mode; on a GPU the work per superpixel is small either way.
 #extension GL_GOOGLE_include_directive : require
 #include "SharedTypes.h"
 

@@ -1,4 +1,4 @@
-# renderer: streaming, per-label batches, blending, hole filling. (Runtime issue.)
+# renderer: streaming, per-label batches, blending, hole filling.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(tessera_renderer STATIC

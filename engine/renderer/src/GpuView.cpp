@@ -163,8 +163,8 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
                                       VK_IMAGE_LAYOUT_UNDEFINED,
                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     // The label map is a storage image: the mask test reads it for every layer fragment, and
-    // on lavapipe an imageLoad costs a fraction of a texelFetch through a sampler (the planar
-    // and warp passes took 12-15 % less at 1280x720). The colour keeps its linear sampler:
+    // on lavapipe an imageLoad costs a fraction of a texelFetch through a sampler, which the
+    // planar and warp passes feel. The colour keeps its linear sampler:
     // four imageLoads and a hand-written bilinear were no faster. Per pixel it holds the
     // superpixel and the one whose seam fill fringe holds the pixel (SeamFill.h), interleaved,
     // so that the layer fragment's mask test stays one load.

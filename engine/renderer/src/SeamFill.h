@@ -9,11 +9,10 @@
 // neighbour that lies no nearer than the pixel's owner (their depths in the view's camera):
 // a fringe is at its superpixel's depth, not behind the layer's own surfaces, and a
 // foreground superpixel's fringe over a farther neighbour would fatten it at every depth
-// edge (castle30 -0.12 dB with the blend's 30 % tolerance allowed). Pixels of superpixels
-// without depth (never drawn) may go to any drawn neighbour: they are holes of the view
-// (herzjesu25 lost 0.17 dB without them, in a first form of the fill). In the blend a fringe fragment weighs with half
-// its superpixel's confidence (kSeamFillConfidence): it stands in for a pixel its view
-// does not draw.
+// edge. Pixels of superpixels without depth (never drawn) may go to any drawn neighbour:
+// they are holes of the view, which the fringe covers. In the blend a fringe fragment
+// weighs with half its superpixel's confidence (kSeamFillConfidence): it stands in for a
+// pixel its view does not draw.
 
 #include <cstdint>
 #include <span>

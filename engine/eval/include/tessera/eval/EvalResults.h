@@ -10,8 +10,8 @@
 // and "render_scale" (--render-scale) when the views were rendered below their size, with
 // the modes in the order they were rendered. "holes" is the fraction of the view's
 // pixels that needed hole filling (0 = all covered by the input views), "coverage" the
-// fraction the input views covered, 1 - holes (issue 13: until then "coverage" held the
-// hole fraction). Non-finite numbers (PSNR of identical images) are written as null.
+// fraction the input views covered, 1 - holes. Non-finite numbers (PSNR of identical
+// images) are written as null.
 
 #include <string>
 #include <vector>

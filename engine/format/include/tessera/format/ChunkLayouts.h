@@ -153,7 +153,7 @@ struct SuperpixelRecord {
     // 1.2, per label (FPLAN, PLAN, SWARP, MESH): the superpixel's photo-consistency, the RMS
     // colour error of the label's mapping into its target views over the pixels that land
     // visible inside them (median over the targets), encoded by encodePhotoError; 0: not
-    // evaluated (every record of a 1.0 or 1.1 package, where this was `reserved`).
+    // evaluated (every record of a 1.0 or 1.1 package, whose layout has `reserved` here).
     std::array<uint8_t, kLabelCount> photoError;
     bool operator==(const SuperpixelRecord&) const = default;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // A full check of a scene package: what opening it checks (header, TOC, chunk layout), plus
 // every chunk's content hash, every known chunk decoded, and every byte between chunks
-// zero. Opening a package checks only its header and TOC (~0.2 % of a typical package), and
+// zero. Opening a package checks only its header and TOC (a small part of the file), and
 // chunks are verified lazily when first read; this reads everything, so that any flipped
 // byte anywhere in the file is found. `tessera-bake info --verify` runs it.
 

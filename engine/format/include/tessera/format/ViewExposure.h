@@ -25,7 +25,7 @@ inline constexpr double kMaxExposure = 16.0;
 // The exposures of `viewCount` views from package metadata, checked as untrusted input: an
 // error naming `packageName` (and the view) unless "exposure" is an array of one
 // [R, G, B] of numbers within [kMinExposure, kMaxExposure] per view. Without the key (a
-// package from before the bake estimated them): every view {1, 1, 1}.
+// package whose bake did not estimate them): every view {1, 1, 1}.
 Result<std::vector<ViewExposure>> viewExposures(const nlohmann::json& metadata, size_t viewCount,
                                                 std::string_view packageName);
 

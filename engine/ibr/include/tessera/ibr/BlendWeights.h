@@ -1,6 +1,6 @@
 #pragma once
 // Per-fragment blending weights in the style of unstructured lumigraph rendering (Buehler et
-// al. 2001), as ALGORITHMS.md "Runtime" describes. Written in plain float arithmetic with
+// al. 2001). Written in plain float arithmetic with
 // fixed-size arrays and no library calls beyond sqrt/acos/min/max, so that the blend shader
 // can mirror it line by line (shaders/ must keep the same constants).
 
@@ -29,10 +29,9 @@ float blendPenalty(const Vec3f& point, const Vec3f& inputCentre, const Vec3f& no
 // input camera the blend gives that view's photo back (their "epipole consistency"):
 // blendWeights multiplies by 1 + kEpipolePenalty / P. The factor is 2 at this penalty (about
 // 3 degrees) and tends to 1 beyond it, where the blend is the plain 1 - P / P_thresh one.
-// Measured (README "At an input camera, its photo"): 0.005 to 0.15 leave the real captures'
-// held-out views within 0.02 dB; the synthetic street, whose held-out cameras lie near its
-// input path, gains 0.07 dB at 0.005, 0.20 at 0.05 and 0.24 at 0.15, where herzjesu25
-// starts to lose (-0.02).
+// A small penalty leaves held-out views far from the input cameras as they are and helps
+// those near the input path; a larger one starts to cost the real captures (the sweep is in
+// docs/quality-decomposition.md).
 inline constexpr float kEpipolePenalty = 0.05f;
 float epipoleFactor(float penalty);  // 1 + kEpipolePenalty / max(P, 1e-6)
 
@@ -71,9 +70,8 @@ float blendOpacity(const float* weights, const float* confidence, const float* p
 // candidate that passes the blend's depth test), with that view's penalty: no other view
 // confirms what it shows there, so the hole fill (a local average, mostly of that same
 // view's pixels) takes 1 - kLoneViewOpacity of it, faded in with the penalty as blendOpacity
-// is, so that at its own camera the view stays its photo. Measured on the shared captures
-// (README "One view alone"): what lone views draw wrong costs more than the detail they
-// draw right.
+// is, so that at its own camera the view stays its photo. On the shared captures what lone
+// views draw wrong costs more than the detail they draw right (docs/quality-decomposition.md).
 inline constexpr float kLoneViewOpacity = 0.25f;
 float loneViewOpacity(float penalty);
 
@@ -85,7 +83,7 @@ float loneViewOpacity(float penalty);
 // local average of the neighbourhood (the fill) is the better guess than their mix; ULR's
 // wider blend smooths such pixels the same way. `exposures` (count, or null: all 1): each
 // view's exposure (renderer ViewInfo::exposure), divided out of its colour first, so that
-// two photos of one surface at different exposures agree (README "Exposure").
+// two photos of one surface at different exposures agree (docs/quality-decomposition.md).
 inline constexpr float kAgreementMse = 0.003f;
 float blendAgreement(const float* weights, const Vec3f* colours, int count, const Vec3f* exposures = nullptr);
 
@@ -114,10 +112,9 @@ bool seesPast(float viewNearest, float pointDepth, float tolerance);
 // at least kRefutableConfidence. The views' depth is their superpixels' planes, which miss
 // thin and poorly reconstructed objects (a tree trunk, a tractor), and a well-explained
 // fragment there is the better witness. One view alone does not refute: its geometry may be
-// the wrong one. Measured, README "The blend's visibility test": one view cost the synthetic
-// street 0.66 dB; two, without the confidence, cost the renderer tests' capture 0.4-0.9 dB.
-// In frames of more layers, at least half of the other views (rounded down): 2 of 7 cost the
-// street's 8-layer frames 0.14-0.16 dB, 3 of 7 0.08-0.10.
+// the wrong one, and two without the confidence refute surfaces that are there. In frames of
+// more layers, at least half of the other views (rounded down): fewer refute too much of
+// what a wide frame draws (the measurements are in docs/quality-decomposition.md).
 inline constexpr int kRefutingViews = 2;
 inline constexpr float kRefutableConfidence = 0.5f;
 int refutingViews(int layers);  // max(kRefutingViews, (layers - 1) / 2)

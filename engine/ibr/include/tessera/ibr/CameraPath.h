@@ -1,5 +1,5 @@
 #pragma once
-// Camera paths for walkthroughs (issue 4, "Walkthroughs"): keyframes with a position, an
+// Camera paths for walkthroughs: keyframes with a position, an
 // orientation, a vertical field of view and a time, interpolated smoothly (cubic Hermite
 // with Catmull-Rom tangents on positions and field of view, squad on orientations), saved as
 // JSON (docs/camera-paths.md). Pure logic: no Vulkan, no files other than the JSON.

@@ -1,5 +1,5 @@
 #pragma once
-// MESH, the fourth rendering method (issue 13): a superpixel drawn as a grid of fixed 3D
+// MESH, the fourth rendering method: a superpixel drawn as a grid of fixed 3D
 // vertices at per-pixel depth, so that a curved or creased surface inside one superpixel is
 // not flattened onto one plane (the per-view meshes of later IBR work, Hedman et al. 2016).
 // The vertices are the source pixels of a square grid over the superpixel's box, pushed out

@@ -7,9 +7,8 @@
 // fragments of the same surfaces: more layers lose there. Where the cameras turn around an
 // object or inside a courtyard, each view sees a different part of the novel view's field,
 // and 8 layers cover and blend what 4 leave to the hole fill. The threshold sits between the
-// two kinds measured (README and docs/quality-decomposition.md, "The layer count from the
-// cameras"): the streets 1.7-3.1 degrees, the captures around buildings 8.9-20.6 (their
-// packages, held-out views left out).
+// turns of the two kinds of capture (docs/quality-decomposition.md lists them): a few
+// degrees along streets, several times that around buildings.
 
 #include "tessera/ibr/ViewIndex.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Runtime view selection: the k input views nearest a novel camera (ALGORITHMS.md "Runtime").
+// Runtime view selection: the k input views nearest a novel camera.
 
 #include "tessera/ibr/Camera.h"
 

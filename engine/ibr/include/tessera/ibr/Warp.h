@@ -1,5 +1,5 @@
 #pragma once
-// SWARP, the shape-preserving warp (Chaurasia et al. 2013; ALGORITHMS.md "SWARP"): a
+// SWARP, the shape-preserving warp (Chaurasia et al. 2013): a
 // triangle mesh over a superpixel and the least-squares system that moves its vertices so
 // that the depth samples land where the target camera sees them while every triangle stays
 // close to a similarity of itself. The system matrix does not depend on the target camera:

@@ -3,9 +3,8 @@
 // at two depths (foliage with the facade seen through it, a sky superpixel that caught a few
 // leaves, a superpixel straddling a tree trunk's silhouette) gets conflicting targets, and the
 // least-squares warp resolves the conflict by stretching the mesh between them, far beyond
-// what any single surface would do. Measured on the synthetic street: a handful of such
-// superpixels smear across the sky and cost selective rendering most of a decibel, and
-// trunk-coloured slivers bent onto the wall behind cost another 0.06 dB. The check compares
+// what any single surface would do: a handful of such superpixels smear across the sky, and
+// trunk-coloured slivers bend onto the wall behind. The check compares
 // the warp with the fronto-parallel reprojection of the same mesh (FPLAN's geometry): a warp
 // that flips a triangle, or changes any triangle's area by more than a factor of
 // `maxTriangleAreaRatio` relative to it, is implausible, and the caller draws the
@@ -25,9 +24,9 @@
 namespace tessera::ibr {
 
 struct WarpPlausibilityOptions {
-    // Per triangle: warped area / fronto-parallel area, and its inverse. Selective PSNR on
-    // the synthetic street's 8 held-out views, baked and drawn with the bound: 3 -> 23.60 dB,
-    // 2 -> 23.61, 1.5 -> 23.66, 1.25 -> 23.67 (the whole mesh's area within 2x: 23.58).
+    // Per triangle: warped area / fronto-parallel area, and its inverse. A looser bound lets
+    // smears through; a tighter one gains little more on the synthetic street and leaves a
+    // warp less room to bend a real surface.
     double maxTriangleAreaRatio = 1.5;
 };
 

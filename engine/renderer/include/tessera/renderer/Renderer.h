@@ -1,5 +1,5 @@
 #pragma once
-// The selective IBR renderer (issue 4, "Rendering a frame"): streams a scene package's views
+// The selective IBR renderer: streams a scene package's views
 // to the GPU and renders novel views of it. Contract shared by the viewer application, the
 // editor and the evaluation; the implementation lives in engine/renderer/src.
 //
@@ -52,9 +52,8 @@ struct RenderSettings {
     bool fillHoles = true;
     // Per pixel, the views (of the frame's layers that pass the soft depth test) that blend:
     // the best blendViews by ULR penalty, weighted against the next one's (1..kMaxLayers).
-    // Chaurasia et al. blend the two best. Three, with the exposures divided out of the
-    // agreement, gain 0.1-0.15 dB on herzjesu25 and sceaux and cost castle30 0.06 and the
-    // synthetic street 0.05-0.15 (README "Photos at different exposures").
+    // Chaurasia et al. blend the two best; three, with the exposures divided out of the
+    // agreement, gain more on the real captures than they cost (docs/quality-decomposition.md).
     int blendViews = 3;
     // Of the blended views, weigh each also by its superpixel's photo-consistency at bake
     // time (ibr::blendConfidence: how well its surface explained the other photos), so that a
@@ -102,14 +101,14 @@ struct RenderSettings {
     // texture unit's bilinear. Bilinear interpolation between texels is a low-pass filter (at
     // half a texel it averages the two), so every layer came out softer than its photo; the
     // bicubic keeps more of the detail, and gives the photo back at its own camera as the
-    // bilinear does (README "Sharper layers"). 9 bilinear taps instead of one. tessera-view
+    // bilinear does (docs/quality-decomposition.md). 9 bilinear taps instead of one. tessera-view
     // --bilinear turns it off.
     bool bicubic = true;
     // Where the per-frame SWARP work (project the samples, solve, plausibility check) runs:
     // Device, one compute dispatch per layer; Cpu, on worker threads, the reference the
     // device path matches (tests/renderer WarpOnDevice); Auto, on the device when it is a
     // GPU and on the CPU when the Vulkan device is the CPU itself (lavapipe: there the shader
-    // solve costs about 3x the threaded one, README Speed). tessera-view --cpu-warp,
+    // solve costs several times the threaded one, docs/results.md). tessera-view --cpu-warp,
     // --device-warp.
     WarpSolve warpSolve = WarpSolve::Auto;
 };
@@ -131,8 +130,8 @@ struct RendererOptions {
     // the nearest views only (the paper's choice).
     double coverageWeight = 1.0;
     int loaderThreads = 0;  // 0: hardware concurrency - 1 (at least 1)
-    // Where frames may solve SWARP. The device solve's data (explicit operators: a resident
-    // street view takes 15 MB on the GPU with it, 5.5 without) is decoded and uploaded only
+    // Where frames may solve SWARP. The device solve's data (explicit operators: most of a
+    // resident view's GPU memory) is decoded and uploaded only
     // when frames may use it: Device, or Auto on a GPU. Frames can always solve on the CPU;
     // a frame that asks for the device solve of a renderer opened without it fails.
     WarpSolve warpSolve = WarpSolve::Auto;

@@ -1,5 +1,5 @@
 #pragma once
-// The viewer's debug panel (issue 4, "ImGui debug panel"): FPS and frame-time graph, time
+// The viewer's debug panel: FPS and frame-time graph, time
 // per pass, superpixels drawn per label, the views in use, streaming state, the mode switch,
 // the label-tint toggle, the camera position and the camera-path controls. The panel only
 // shows state and reports what the user asked for; the viewer acts on it.
