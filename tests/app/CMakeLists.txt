@@ -7,7 +7,7 @@ tessera_add_test(test_camera_path
 
 tessera_add_test(test_fly_camera
   SOURCES FlyCameraTest.cpp ViewerSessionTest.cpp StreamingStatsTest.cpp
-  LIBS tessera::viewer)
+  LIBS tessera::viewer tessera::shell)
 
 add_executable(fake-view FakeViewMain.cpp FakeRenderer.cpp)
 target_link_libraries(fake-view PRIVATE tessera::viewer)

@@ -270,7 +270,7 @@ void Editor::updateCamera(double seconds, const PanelOutput& out) {
     shell::FlyInput in;
     if (!io.WantTextInput && out.novelHovered) {
         // Through ImGui's input state (the GLFW backend fills it; a replay writes it).
-    const auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0 : 0.0; };
+        const auto held = [](int key) { return ImGui::IsKeyDown(key) ? 1.0 : 0.0; };
         in.forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
         in.right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
         in.up = held(GLFW_KEY_E) - held(GLFW_KEY_Q);
