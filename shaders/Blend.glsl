@@ -49,14 +49,19 @@ vec4 before(float pj, int j, vec4 pen, ivec4 index) {
 
 float sum4(vec4 v) { return v.x + v.y + v.z + v.w; }
 
-// The blended colour of pixel p, alpha its opacity; alpha 0 where no layer covers it. Layers
-// 0-3 are the "a" half of each vector, 4-7 the "b" half.
-vec4 blendPixel(ivec2 p) {
-    int count = int(frame.viewport.w);
-    vec4 colour[kMaxLayers];
-    float depth[kMaxLayers];
-    // Constant descriptor indices: a loop index into the image arrays makes lavapipe take
-    // its generic (dynamically indexed) path, several times slower per load.
+// A fragment's blend confidence (1..kFullConfidence) from its layer alpha, which holds it over
+// the fragment's label code.
+float fragmentConfidence(float alpha) {
+    return floor(alpha * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
+}
+vec4 fragmentConfidence(vec4 alpha) {
+    return floor(alpha * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
+}
+
+// Pixel p of every layer: its colour (0 past the frame's layers) and depth (1e30 where the
+// layer does not cover it). Constant descriptor indices: a loop index into the image arrays
+// makes lavapipe take its generic (dynamically indexed) path, several times slower per load.
+void loadLayers(ivec2 p, int count, out vec4 colour[kMaxLayers], out float depth[kMaxLayers]) {
     colour[0] = count > 0 ? imageLoad(layerColour[0], p) : vec4(0.0);
     colour[1] = count > 1 ? imageLoad(layerColour[1], p) : vec4(0.0);
     colour[2] = count > 2 ? imageLoad(layerColour[2], p) : vec4(0.0);
@@ -80,17 +85,15 @@ vec4 blendPixel(ivec2 p) {
         depth[i] = 1e30;
     }
 #endif
-    vec4 depthA = vec4(depth[0], depth[1], depth[2], depth[3]);
-    vec4 depthB = vec4(depth[4], depth[5], depth[6], depth[7]);
-    vec4 m = min(depthA, depthB);
-    float nearest = min(min(m.x, m.y), min(m.z, m.w));
-    if (nearest >= 1e30) return vec4(0.0);
-    // ibr::blendSurfaceDepth: the nearest fragment that another layer agrees with (within
-    // the tolerance), so that one view's misplaced fragment in front does not hide the
-    // surface the others draw; where no two layers agree, the nearest.
-    float tol = frame.blend.x;
+}
+
+// ibr::blendSurfaceDepth: the nearest fragment that another layer agrees with (within the
+// tolerance), so that one view's misplaced fragment in front does not hide the surface the
+// others draw; where no two layers agree, the nearest. agreed[i]: another layer agrees with
+// layer i (the visibility test reuses it).
+float agreedSurfaceDepth(float depth[kMaxLayers], vec4 depthA, vec4 depthB, float nearest,
+                         float tol, out bool agreed[kMaxLayers]) {
     float surface = 1e30;
-    bool agreed[kMaxLayers];  // another layer agrees with this one (the visibility test reuses it)
     for (int i = 0; i < BLEND_LAYERS; ++i) {
         float d = depth[i];
         vec4 agreeA = vec4(lessThanEqual(abs(depthA - d), tol * min(depthA, vec4(d))));
@@ -99,31 +102,14 @@ vec4 blendPixel(ivec2 p) {
         if (agreed[i]) surface = min(surface, d);
     }
     if (surface >= 1e30) surface = nearest;
-    vec3 pix = vec3(vec2(p) + 0.5, 1.0);
-    vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
-                    dot(frame.novelRay2.xyz, pix));
-    // ibr::blendVisibleSurfaceDepth, the visibility test: where the layers disagree (a
-    // fragment in front of the surface or beyond its tolerance), a fragment that
-    // kRefutingViews of the frame's other views see past (ibr::seesPast: all they draw at its
-    // pixel lies farther, viewDepth; in frames of more layers, half the other views:
-    // ibr::refutingViews) is empty space, unless its superpixel's confidence is at least
-    // ibr::kRefutableConfidence (ibr::refutedFragment). The surface is then the nearest
-    // agreed fragment not refuted, else the nearest not refuted. Only there: elsewhere it is
-    // what the rule above gives, and the test's projections are not run.
-    if (frame.visibility.x > 0.5) {
-        float lim = surface * (1.0 + tol);
-        bool conflict = false;
-        for (int i = 0; i < BLEND_LAYERS; ++i)
-            conflict = conflict || depth[i] < surface || (depth[i] > lim && depth[i] < 1e30);
-        if (conflict) {
-            int refuting = max(kRefutingViews, (count - 1) / 2);  // ibr::refutingViews
-            float agreedFront = 1e30, lone = 1e30;
-            for (int i = 0; i < BLEND_LAYERS; ++i) {
-                float d = depth[i];
-                if (!(d < 1e30)) continue;
-                vec4 X4 = vec4(frame.novelCentre.xyz + d * ray, 1.0);
-                int past = 0;
-                // Constant descriptor indices (see the loads above).
+    return surface;
+}
+
+// How many of the frame's views other than layer i see past the point X4 (ibr::seesPast): it
+// projects into the view and all the view draws at that pixel (viewDepth) lies beyond it.
+int seesPastCount(int i, vec4 X4, int count, float tol) {
+    int past = 0;
+    // Constant descriptor indices (see loadLayers).
 #define SEES_PAST(J)                                                                               \
     if ((J) != i && (J) < count) {                                                                 \
         float z = dot(frame.layers[J].proj2, X4);                                                  \
@@ -136,65 +122,102 @@ vec4 blendPixel(ivec2 p) {
             if (seen >= 0.0 && seen > z * (1.0 + tol)) ++past;                                     \
         }                                                                                          \
     }
-                SEES_PAST(0)
-                SEES_PAST(1)
-                SEES_PAST(2)
-                SEES_PAST(3)
+    SEES_PAST(0)
+    SEES_PAST(1)
+    SEES_PAST(2)
+    SEES_PAST(3)
 #if BLEND_LAYERS > 4
-                SEES_PAST(4)
-                SEES_PAST(5)
-                SEES_PAST(6)
-                SEES_PAST(7)
+    SEES_PAST(4)
+    SEES_PAST(5)
+    SEES_PAST(6)
+    SEES_PAST(7)
 #endif
 #undef SEES_PAST
-                float confidence = floor(colour[i].a * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
-                if (past >= refuting && confidence < frame.visibility.y) continue;
-                if (agreed[i])
-                    agreedFront = min(agreedFront, d);
-                else
-                    lone = min(lone, d);
-            }
-            if (agreedFront < 1e30)
-                surface = agreedFront;
-            else if (lone < 1e30)
-                surface = lone;
-        }
+    return past;
+}
+
+// ibr::blendVisibleSurfaceDepth, the visibility test: where the layers disagree (a fragment
+// in front of the surface or beyond its tolerance), a fragment that kRefutingViews of the
+// frame's other views see past (ibr::seesPast: all they draw at its pixel lies farther,
+// viewDepth; in frames of more layers, half the other views: ibr::refutingViews) is empty
+// space, unless its superpixel's confidence is at least ibr::kRefutableConfidence
+// (ibr::refutedFragment). The surface is then the nearest agreed fragment not refuted, else
+// the nearest not refuted. Only there: elsewhere it is what agreedSurfaceDepth gives, and the
+// test's projections are not run.
+float visibleSurfaceDepth(float surface, vec4 colour[kMaxLayers], float depth[kMaxLayers],
+                          bool agreed[kMaxLayers], vec3 ray, int count, float tol) {
+    float lim = surface * (1.0 + tol);
+    bool conflict = false;
+    for (int i = 0; i < BLEND_LAYERS; ++i)
+        conflict = conflict || depth[i] < surface || (depth[i] > lim && depth[i] < 1e30);
+    if (!conflict) return surface;
+    int refuting = max(kRefutingViews, (count - 1) / 2);  // ibr::refutingViews
+    float agreedFront = 1e30, lone = 1e30;
+    for (int i = 0; i < BLEND_LAYERS; ++i) {
+        float d = depth[i];
+        if (!(d < 1e30)) continue;
+        vec4 X4 = vec4(frame.novelCentre.xyz + d * ray, 1.0);
+        int past = seesPastCount(i, X4, count, tol);
+        float confidence = fragmentConfidence(colour[i].a);
+        if (past >= refuting && confidence < frame.visibility.y) continue;
+        if (agreed[i])
+            agreedFront = min(agreedFront, d);
+        else
+            lone = min(lone, d);
     }
+    if (agreedFront < 1e30)
+        surface = agreedFront;
+    else if (lone < 1e30)
+        surface = lone;
+    return surface;
+}
+
+// Candidates pass the soft depth test (from the surface to its tolerance behind it); the
+// others get an infinite penalty. Written as vector selects, not branches and indexed loops:
+// on lavapipe that halves the blend.
+const float kNone = 1e30;
+
+// Each layer's ULR penalty at the surface point (kNone for the layers that are not
+// candidates) and whether it is a candidate.
+void candidatePenalties(float surface, float tol, vec3 ray, vec4 depthA, vec4 depthB,
+                        out vec4 penA, out vec4 penB, out bvec4 validA, out bvec4 validB) {
     vec3 point = frame.novelCentre.xyz + surface * ray;
     float limit = surface * (1.0 + tol);
-    // Candidates pass the soft depth test; the others get an infinite penalty. Written as
-    // vector selects, not branches and indexed loops: on lavapipe that halves the blend.
-    const float kNone = 1e30;
     // Uncovered layers hold depth 1e30; fragments in front of the surface are outliers.
-    bvec4 validA = bvec4(vec4(lessThanEqual(depthA, vec4(limit))) * vec4(greaterThanEqual(depthA, vec4(surface))));
+    validA = bvec4(vec4(lessThanEqual(depthA, vec4(limit))) *
+                   vec4(greaterThanEqual(depthA, vec4(surface))));
 #if BLEND_LAYERS > 4
-    bvec4 validB = bvec4(vec4(lessThanEqual(depthB, vec4(limit))) * vec4(greaterThanEqual(depthB, vec4(surface))));
+    validB = bvec4(vec4(lessThanEqual(depthB, vec4(limit))) *
+                   vec4(greaterThanEqual(depthB, vec4(surface))));
 #else
-    const bvec4 validB = bvec4(false);
+    validB = bvec4(false);
 #endif
     vec3 toNovel = frame.novelCentre.xyz - point;
     float dn = length(toNovel);
     float invDn = dn > 0.0 ? 1.0 / dn : 0.0;
     float rw = frame.blend.y;
-    vec4 penA = vec4(blendPenalty(point, frame.layers[0].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[1].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[2].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[3].centre.xyz, toNovel, dn, invDn, rw));
+    penA = vec4(blendPenalty(point, frame.layers[0].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[1].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[2].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[3].centre.xyz, toNovel, dn, invDn, rw));
 #if BLEND_LAYERS > 4
-    vec4 penB = vec4(blendPenalty(point, frame.layers[4].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[5].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[6].centre.xyz, toNovel, dn, invDn, rw),
-                     blendPenalty(point, frame.layers[7].centre.xyz, toNovel, dn, invDn, rw));
+    penB = vec4(blendPenalty(point, frame.layers[4].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[5].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[6].centre.xyz, toNovel, dn, invDn, rw),
+                blendPenalty(point, frame.layers[7].centre.xyz, toNovel, dn, invDn, rw));
 #else
-    vec4 penB = vec4(kNone);
+    penB = vec4(kNone);
 #endif
     penA = mix(vec4(kNone), penA, validA);
     penB = mix(vec4(kNone), penB, validB);
+}
+
+// blendWeights(pen, n, k) without sorting: a candidate's rank is the number of candidates
+// before it in (penalty, index) order, the same order as the C++ sort; kMaxLayers for the
+// layers that are not candidates.
+void candidateRanks(vec4 penA, vec4 penB, bvec4 validA, bvec4 validB, out ivec4 rankA,
+                    out ivec4 rankB) {
     vec4 validFA = vec4(validA), validFB = vec4(validB);
-    int n = int(sum4(validFA) + sum4(validFB));
-    // blendWeights(pen, n, k) without sorting: a candidate's rank is the number of
-    // candidates before it in (penalty, index) order, the same order as the C++ sort.
-    int k = clamp(int(frame.blend.z), 1, n);
     const ivec4 indexA = ivec4(0, 1, 2, 3), indexB = ivec4(4, 5, 6, 7);
     vec4 rankFA = vec4(0.0), rankFB = vec4(0.0);
     for (int j = 0; j < 4; ++j) {
@@ -205,33 +228,32 @@ vec4 blendPixel(ivec2 p) {
         rankFB += before(penB[j], j + 4, penB, indexB) * validFB[j];
 #endif
     }
-    ivec4 rankA = mix(ivec4(kMaxLayers), ivec4(rankFA + 0.5), validA);
-    ivec4 rankB = mix(ivec4(kMaxLayers), ivec4(rankFB + 0.5), validB);
-    vec4 penValidA = penA * validFA, penValidB = penB * validFB;  // 0 for the others
-    vec4 mx = max(penValidA, penValidB);
-    float worst = max(max(mx.x, mx.y), max(mx.z, mx.w));
-    float thresh = k < n ? dot(vec4(equal(rankA, ivec4(k))), penValidA) +
-                               dot(vec4(equal(rankB, ivec4(k))), penValidB)
-                         : worst + 1e-3;
-    float best = dot(vec4(equal(rankA, ivec4(0))), penValidA) +
-                 dot(vec4(equal(rankB, ivec4(0))), penValidB);
-    vec4 chosenA = vec4(lessThan(rankA, ivec4(k))), chosenB = vec4(lessThan(rankB, ivec4(k)));
-    // Each layer's alpha: its fragment's confidence (1..kFullConfidence) over its label code.
-    vec4 alphaA = vec4(colour[0].a, colour[1].a, colour[2].a, colour[3].a);
-    vec4 alphaB = vec4(colour[4].a, colour[5].a, colour[6].a, colour[7].a);
-    vec4 confA = vec4(1.0), confB = vec4(1.0);
-    if (frame.confidence.x > 0.5) {
-        confA = floor(alphaA * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
-        confB = floor(alphaB * (255.0 / 4.0) + 0.01) * (1.0 / float(kFullConfidence));
-    }
+    rankA = mix(ivec4(kMaxLayers), ivec4(rankFA + 0.5), validA);
+    rankB = mix(ivec4(kMaxLayers), ivec4(rankFB + 0.5), validB);
+}
+
+// The penalty of the candidate of rank `rank` (0 where there is none); penValid holds the
+// candidates' penalties, 0 for the others.
+float penaltyOfRank(int rank, ivec4 rankA, ivec4 rankB, vec4 penValidA, vec4 penValidB) {
+    return dot(vec4(equal(rankA, ivec4(rank))), penValidA) +
+           dot(vec4(equal(rankB, ivec4(rank))), penValidB);
+}
+
+// The ULR weights of the k chosen candidates, normalised: each falls to 0 at thresh (the
+// penalty of the first candidate not chosen) and is scaled by its confidence.
+void ulrWeights(float thresh, float best, vec4 chosenA, vec4 chosenB, vec4 confA, vec4 confB,
+                vec4 penA, vec4 penB, vec4 penValidA, vec4 penValidB, out vec4 wA, out vec4 wB) {
     // ibr::epipoleFactor: near its own camera a view's weight grows as 1 / P, so that at an
     // input camera the blend is that view's photo.
     float eps = frame.epipole.x;
     vec4 nearA = 1.0 + eps / max(penValidA, vec4(1e-6));
     vec4 nearB = 1.0 + eps / max(penValidB, vec4(1e-6));
-    vec4 wA = thresh > 0.0 ? chosenA * confA * max(vec4(0.0), 1.0 - penValidA / thresh) * nearA : vec4(0.0);
-    vec4 wB = thresh > 0.0 ? chosenB * confB * max(vec4(0.0), 1.0 - penValidB / thresh) * nearB : vec4(0.0);
+    wA = thresh > 0.0 ? chosenA * confA * max(vec4(0.0), 1.0 - penValidA / thresh) * nearA
+                     : vec4(0.0);
+    wB = thresh > 0.0 ? chosenB * confB * max(vec4(0.0), 1.0 - penValidB / thresh) * nearB
+                     : vec4(0.0);
     float sum = sum4(wA) + sum4(wB);
+    // Where every chosen weight is 0, the best candidates (ties included) share the pixel.
     if (!(sum > 0.0)) {
         wA = chosenA * vec4(equal(penA, vec4(best)));
         wB = chosenB * vec4(equal(penB, vec4(best)));
@@ -239,44 +261,103 @@ vec4 blendPixel(ivec2 p) {
     }
     wA /= sum;
     wB /= sum;
-    vec3 rgb = wA.x * colour[0].rgb + wA.y * colour[1].rgb + wA.z * colour[2].rgb +
-               wA.w * colour[3].rgb + wB.x * colour[4].rgb + wB.y * colour[5].rgb +
-               wB.z * colour[6].rgb + wB.w * colour[7].rgb;
-    // ibr::blendOpacity: from the confidences of the views that blend here, faded in with
-    // their penalty; the hole fill (fill_output.comp) takes the rest. Never 0, which marks a
-    // hole.
+}
+
+// ibr::blendOpacity: from the confidences of the views that blend here, faded in with their
+// penalty; the hole fill (fill_output.comp) takes the rest. Never 0, which marks a hole.
+float confidenceOpacity(vec4 wA, vec4 wB, vec4 confA, vec4 confB, vec4 penValidA, vec4 penValidB) {
+    vec4 fadeA = min(vec4(1.0), penValidA / frame.confidence.z);
+    vec4 fadeB = min(vec4(1.0), penValidB / frame.confidence.z);
+    vec4 oA = vec4(greaterThan(wA, vec4(0.0))) * (1.0 - (1.0 - confA) * fadeA);
+    vec4 oB = vec4(greaterThan(wB, vec4(0.0))) * (1.0 - (1.0 - confB) * fadeB);
+    vec4 o = max(oA, oB);
+    return clamp(max(max(o.x, o.y), max(o.z, o.w)), 1.0 / 255.0, 1.0);
+}
+
+// ibr::blendAgreement: where the blended views disagree on the colour, the fill (a local
+// average) takes the pixel in proportion, as ULR's wider blend would smooth it. The colours
+// are compared with each view's exposure divided out (1 where that is off; the layers past
+// the frame's hold 0 and weigh 0).
+float agreementOpacity(float opacity, vec4 colour[kMaxLayers], vec4 wA, vec4 wB) {
+    vec3 even[kMaxLayers];
+    vec3 mean = vec3(0.0);
+    for (int i = 0; i < kMaxLayers; ++i)
+        even[i] = colour[i].rgb / max(frame.layers[i].exposure.rgb, vec3(1e-3));
+    for (int i = 0; i < 4; ++i) mean += wA[i] * even[i] + wB[i] * even[i + 4];
+    float spread = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        vec3 a = even[i] - mean, b = even[i + 4] - mean;
+        spread += wA[i] * dot(a, a) + wB[i] * dot(b, b);
+    }
+    return clamp(opacity * exp(-spread / (3.0 * frame.confidence.w)), 1.0 / 255.0, 1.0);
+}
+
+// The pixel's opacity: 1, or from its blended confidences, how much the blended views agree
+// and whether only one view draws it; always 1 under the label tint, which shows every label.
+float pixelOpacity(vec4 colour[kMaxLayers], vec4 wA, vec4 wB, vec4 confA, vec4 confB,
+                   vec4 penValidA, vec4 penValidB, int n, float best) {
     float opacity = 1.0;
-    if (frame.confidence.y > 0.5 && frame.blend.w < 0.5) {  // the tint shows every label
-        vec4 fadeA = min(vec4(1.0), penValidA / frame.confidence.z);
-        vec4 fadeB = min(vec4(1.0), penValidB / frame.confidence.z);
-        vec4 oA = vec4(greaterThan(wA, vec4(0.0))) * (1.0 - (1.0 - confA) * fadeA);
-        vec4 oB = vec4(greaterThan(wB, vec4(0.0))) * (1.0 - (1.0 - confB) * fadeB);
-        vec4 o = max(oA, oB);
-        opacity = clamp(max(max(o.x, o.y), max(o.z, o.w)), 1.0 / 255.0, 1.0);
-    }
-    // ibr::blendAgreement: where the blended views disagree on the colour, the fill (a local
-    // average) takes the pixel in proportion, as ULR's wider blend would smooth it. The
-    // colours are compared with each view's exposure divided out (1 where that is off; the
-    // layers past the frame's hold 0 and weigh 0).
-    if (frame.confidence.w > 0.0 && frame.blend.w < 0.5) {
-        vec3 even[kMaxLayers];
-        vec3 mean = vec3(0.0);
-        for (int i = 0; i < kMaxLayers; ++i)
-            even[i] = colour[i].rgb / max(frame.layers[i].exposure.rgb, vec3(1e-3));
-        for (int i = 0; i < 4; ++i) mean += wA[i] * even[i] + wB[i] * even[i + 4];
-        float spread = 0.0;
-        for (int i = 0; i < 4; ++i) {
-            vec3 a = even[i] - mean, b = even[i + 4] - mean;
-            spread += wA[i] * dot(a, a) + wB[i] * dot(b, b);
-        }
-        opacity = clamp(opacity * exp(-spread / (3.0 * frame.confidence.w)), 1.0 / 255.0, 1.0);
-    }
+    if (frame.confidence.y > 0.5 && frame.blend.w < 0.5)
+        opacity = confidenceOpacity(wA, wB, confA, confB, penValidA, penValidB);
+    if (frame.confidence.w > 0.0 && frame.blend.w < 0.5)
+        opacity = agreementOpacity(opacity, colour, wA, wB);
     // ibr::loneViewOpacity: a surface only one view draws here, unconfirmed, shows the fill
     // through in proportion (not at that view's own camera).
     if (n == 1 && frame.lone.x < 1.0 && frame.blend.w < 0.5) {
         float fade = min(1.0, best / frame.confidence.z);
         opacity = clamp(opacity * (1.0 - (1.0 - frame.lone.x) * fade), 1.0 / 255.0, 1.0);
     }
+    return opacity;
+}
+
+// The blended colour of pixel p, alpha its opacity; alpha 0 where no layer covers it. Layers
+// 0-3 are the "a" half of each vector, 4-7 the "b" half.
+vec4 blendPixel(ivec2 p) {
+    int count = int(frame.viewport.w);
+    vec4 colour[kMaxLayers];
+    float depth[kMaxLayers];
+    loadLayers(p, count, colour, depth);
+    vec4 depthA = vec4(depth[0], depth[1], depth[2], depth[3]);
+    vec4 depthB = vec4(depth[4], depth[5], depth[6], depth[7]);
+    vec4 m = min(depthA, depthB);
+    float nearest = min(min(m.x, m.y), min(m.z, m.w));
+    if (nearest >= 1e30) return vec4(0.0);
+    float tol = frame.blend.x;
+    bool agreed[kMaxLayers];
+    float surface = agreedSurfaceDepth(depth, depthA, depthB, nearest, tol, agreed);
+    vec3 pix = vec3(vec2(p) + 0.5, 1.0);
+    vec3 ray = vec3(dot(frame.novelRay0.xyz, pix), dot(frame.novelRay1.xyz, pix),
+                    dot(frame.novelRay2.xyz, pix));
+    if (frame.visibility.x > 0.5)
+        surface = visibleSurfaceDepth(surface, colour, depth, agreed, ray, count, tol);
+    vec4 penA, penB;
+    bvec4 validA, validB;
+    candidatePenalties(surface, tol, ray, depthA, depthB, penA, penB, validA, validB);
+    vec4 validFA = vec4(validA), validFB = vec4(validB);
+    int n = int(sum4(validFA) + sum4(validFB));
+    int k = clamp(int(frame.blend.z), 1, n);
+    ivec4 rankA, rankB;
+    candidateRanks(penA, penB, validA, validB, rankA, rankB);
+    vec4 penValidA = penA * validFA, penValidB = penB * validFB;  // 0 for the others
+    vec4 mx = max(penValidA, penValidB);
+    float worst = max(max(mx.x, mx.y), max(mx.z, mx.w));
+    float thresh = k < n ? penaltyOfRank(k, rankA, rankB, penValidA, penValidB) : worst + 1e-3;
+    float best = penaltyOfRank(0, rankA, rankB, penValidA, penValidB);
+    vec4 chosenA = vec4(lessThan(rankA, ivec4(k))), chosenB = vec4(lessThan(rankB, ivec4(k)));
+    vec4 alphaA = vec4(colour[0].a, colour[1].a, colour[2].a, colour[3].a);
+    vec4 alphaB = vec4(colour[4].a, colour[5].a, colour[6].a, colour[7].a);
+    vec4 confA = vec4(1.0), confB = vec4(1.0);
+    if (frame.confidence.x > 0.5) {
+        confA = fragmentConfidence(alphaA);
+        confB = fragmentConfidence(alphaB);
+    }
+    vec4 wA, wB;
+    ulrWeights(thresh, best, chosenA, chosenB, confA, confB, penA, penB, penValidA, penValidB, wA,
+               wB);
+    vec3 rgb = wA.x * colour[0].rgb + wA.y * colour[1].rgb + wA.z * colour[2].rgb +
+               wA.w * colour[3].rgb + wB.x * colour[4].rgb + wB.y * colour[5].rgb +
+               wB.z * colour[6].rgb + wB.w * colour[7].rgb;
+    float opacity = pixelOpacity(colour, wA, wB, confA, confB, penValidA, penValidB, n, best);
     if (frame.blend.w > 0.5) {
         // The label of the best candidate (rank 0).
         vec4 isBestA = vec4(equal(rankA, ivec4(0))), isBestB = vec4(equal(rankB, ivec4(0)));
@@ -286,4 +367,3 @@ vec4 blendPixel(ivec2 p) {
     }
     return vec4(rgb, opacity);
 }
-
