@@ -11,9 +11,9 @@
 // blended views agree: ibr::blendOpacity, ibr::blendAgreement); fill_pull_output.comp counts
 // the holes, flags the tiles holding a hole or a translucent pixel and pulls the first
 // pull-push level from the output. A fragment shader, not a compute one: on lavapipe a
-// full-screen draw costs about half a compute dispatch over the same pixels
-// (bench_device_floor). The layers are storage images: an imageLoad costs about a sixth of a
-// texelFetch through a sampler there.
+// full-screen draw is cheaper than a compute dispatch over the same pixels
+// (bench_device_floor measures both). The layers are storage images: an imageLoad is cheaper
+// than a texelFetch through a sampler there.
 #include "SharedTypes.h"
 
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
