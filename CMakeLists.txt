@@ -16,6 +16,16 @@ option(TESSERA_WERROR "Treat warnings in project code as errors" OFF)
 option(TESSERA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The engine, tessera-view and tessera-edit need no OpenCV; the baker needs it with contrib.
+option(TESSERA_BUILD_BAKER "Build tessera-bake (needs OpenCV with contrib: ximgproc, quality)" ON)
+# The tests and benchmarks bake their captures: they need the baker.
+foreach(part TESTS BENCHMARKS)
+  if(TESSERA_BUILD_${part} AND NOT TESSERA_BUILD_BAKER)
+    message(FATAL_ERROR "TESSERA_BUILD_${part} needs TESSERA_BUILD_BAKER (they bake their "
+      "captures): for the engine and the viewer alone, configure with -DTESSERA_BUILD_BAKER=OFF "
+      "-DTESSERA_BUILD_TESTS=OFF -DTESSERA_BUILD_BENCHMARKS=OFF")
+  endif()
+endforeach()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(TesseraDependencies)
@@ -48,7 +58,9 @@ include(TesseraAssets)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
-add_subdirectory(baker)
+if(TESSERA_BUILD_BAKER)
+  add_subdirectory(baker)
+endif()
 add_subdirectory(editor)
 
 if(TESSERA_BUILD_TESTS)

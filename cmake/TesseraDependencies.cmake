@@ -11,8 +11,6 @@ find_package(draco REQUIRED)
 find_package(nanoflann REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-# EXIF focal lengths of photos for `tessera-bake capture` (baker only).
-pkg_check_modules(EXIF REQUIRED IMPORTED_TARGET libexif)
 
 # Debian's draco config exports `draco::draco` on some versions and `draco` on others.
 if(TARGET draco::draco)
@@ -23,8 +21,12 @@ else()
   set(TESSERA_DRACO_TARGET ${DRACO_LIBRARIES})
 endif()
 
-# OpenCV is for the baker only (engine/ never links it).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc quality calib3d)
+# For the baker only (engine/ never links them): OpenCV, and EXIF focal lengths of photos for
+# `tessera-bake capture`.
+if(TESSERA_BUILD_BAKER)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ximgproc quality calib3d)
+  pkg_check_modules(EXIF REQUIRED IMPORTED_TARGET libexif)
+endif()
 
 if(TESSERA_BUILD_TESTS)
   find_package(GTest REQUIRED)

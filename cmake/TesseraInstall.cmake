@@ -4,7 +4,10 @@
 # so that its links hold). Every library of Tessera's own is static, and the installed
 # programs carry no RPATH (CMake's default for the install tree): they depend on the system's
 # shared libraries only, never on the build tree.
-install(TARGETS tessera-bake tessera-view tessera-edit RUNTIME DESTINATION bin)
+install(TARGETS tessera-view tessera-edit RUNTIME DESTINATION bin)
+if(TESSERA_BUILD_BAKER)
+  install(TARGETS tessera-bake RUNTIME DESTINATION bin)
+endif()
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/ DESTINATION share/tessera/assets)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/tessera)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/tessera/docs)
