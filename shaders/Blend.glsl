@@ -17,11 +17,27 @@
 #include "SharedTypes.h"
 
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
-layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
 // Each layer's view in its own camera, coarse (renderer ViewDepthImage.h): per block the
 // nearest depth it draws there, -1 where it draws nothing with depth.
+#ifdef TESSERA_WEB
+// WebGL2 has no storage images: the layers are layers of two texture arrays, the view depth
+// images textures of their own sizes, all read texel by texel.
+layout(set = 0, binding = 1) uniform sampler2DArray layerColour;
+layout(set = 0, binding = 2) uniform sampler2DArray layerDepth;
+layout(set = 0, binding = 3) uniform sampler2D viewDepth[kMaxLayers];
+#define LOAD_LAYER_COLOUR(i, p) texelFetch(layerColour, ivec3(p, i), 0)
+#define LOAD_LAYER_DEPTH(i, p) texelFetch(layerDepth, ivec3(p, i), 0)
+#define LOAD_VIEW_DEPTH(i, p) texelFetch(viewDepth[i], p, 0)
+#define VIEW_DEPTH_SIZE(i) textureSize(viewDepth[i], 0)
+#else
+layout(set = 0, binding = 1, rgba8) uniform readonly image2D layerColour[kMaxLayers];
+layout(set = 0, binding = 2, r32f) uniform readonly image2D layerDepth[kMaxLayers];
 layout(set = 0, binding = 3, r32f) uniform readonly image2D viewDepth[kMaxLayers];
+#define LOAD_LAYER_COLOUR(i, p) imageLoad(layerColour[i], p)
+#define LOAD_LAYER_DEPTH(i, p) imageLoad(layerDepth[i], p)
+#define LOAD_VIEW_DEPTH(i, p) imageLoad(viewDepth[i], p)
+#define VIEW_DEPTH_SIZE(i) imageSize(viewDepth[i])
+#endif
 layout(location = 0) out vec4 outColour;
 
 const vec3 kTint[4] = vec3[4](vec3(0.45, 0.0, 0.0), vec3(0.85, 0.25, 0.25), vec3(0.1, 0.3, 0.95),
@@ -62,23 +78,23 @@ vec4 fragmentConfidence(vec4 alpha) {
 // layer does not cover it). Constant descriptor indices: a loop index into the image arrays
 // makes lavapipe take its generic (dynamically indexed) path, several times slower per load.
 void loadLayers(ivec2 p, int count, out vec4 colour[kMaxLayers], out float depth[kMaxLayers]) {
-    colour[0] = count > 0 ? imageLoad(layerColour[0], p) : vec4(0.0);
-    colour[1] = count > 1 ? imageLoad(layerColour[1], p) : vec4(0.0);
-    colour[2] = count > 2 ? imageLoad(layerColour[2], p) : vec4(0.0);
-    colour[3] = count > 3 ? imageLoad(layerColour[3], p) : vec4(0.0);
-    depth[0] = colour[0].a > 0.0 ? imageLoad(layerDepth[0], p).r : 1e30;
-    depth[1] = colour[1].a > 0.0 ? imageLoad(layerDepth[1], p).r : 1e30;
-    depth[2] = colour[2].a > 0.0 ? imageLoad(layerDepth[2], p).r : 1e30;
-    depth[3] = colour[3].a > 0.0 ? imageLoad(layerDepth[3], p).r : 1e30;
+    colour[0] = count > 0 ? LOAD_LAYER_COLOUR(0, p) : vec4(0.0);
+    colour[1] = count > 1 ? LOAD_LAYER_COLOUR(1, p) : vec4(0.0);
+    colour[2] = count > 2 ? LOAD_LAYER_COLOUR(2, p) : vec4(0.0);
+    colour[3] = count > 3 ? LOAD_LAYER_COLOUR(3, p) : vec4(0.0);
+    depth[0] = colour[0].a > 0.0 ? LOAD_LAYER_DEPTH(0, p).r : 1e30;
+    depth[1] = colour[1].a > 0.0 ? LOAD_LAYER_DEPTH(1, p).r : 1e30;
+    depth[2] = colour[2].a > 0.0 ? LOAD_LAYER_DEPTH(2, p).r : 1e30;
+    depth[3] = colour[3].a > 0.0 ? LOAD_LAYER_DEPTH(3, p).r : 1e30;
 #if BLEND_LAYERS > 4
-    colour[4] = count > 4 ? imageLoad(layerColour[4], p) : vec4(0.0);
-    colour[5] = count > 5 ? imageLoad(layerColour[5], p) : vec4(0.0);
-    colour[6] = count > 6 ? imageLoad(layerColour[6], p) : vec4(0.0);
-    colour[7] = count > 7 ? imageLoad(layerColour[7], p) : vec4(0.0);
-    depth[4] = colour[4].a > 0.0 ? imageLoad(layerDepth[4], p).r : 1e30;
-    depth[5] = colour[5].a > 0.0 ? imageLoad(layerDepth[5], p).r : 1e30;
-    depth[6] = colour[6].a > 0.0 ? imageLoad(layerDepth[6], p).r : 1e30;
-    depth[7] = colour[7].a > 0.0 ? imageLoad(layerDepth[7], p).r : 1e30;
+    colour[4] = count > 4 ? LOAD_LAYER_COLOUR(4, p) : vec4(0.0);
+    colour[5] = count > 5 ? LOAD_LAYER_COLOUR(5, p) : vec4(0.0);
+    colour[6] = count > 6 ? LOAD_LAYER_COLOUR(6, p) : vec4(0.0);
+    colour[7] = count > 7 ? LOAD_LAYER_COLOUR(7, p) : vec4(0.0);
+    depth[4] = colour[4].a > 0.0 ? LOAD_LAYER_DEPTH(4, p).r : 1e30;
+    depth[5] = colour[5].a > 0.0 ? LOAD_LAYER_DEPTH(5, p).r : 1e30;
+    depth[6] = colour[6].a > 0.0 ? LOAD_LAYER_DEPTH(6, p).r : 1e30;
+    depth[7] = colour[7].a > 0.0 ? LOAD_LAYER_DEPTH(7, p).r : 1e30;
 #else
     for (int i = 4; i < kMaxLayers; ++i) {
         colour[i] = vec4(0.0);
@@ -116,9 +132,9 @@ int seesPastCount(int i, vec4 X4, int count, float tol) {
         vec2 uv = vec2(dot(frame.layers[J].proj0, X4), dot(frame.layers[J].proj1, X4)) / z;        \
         if (z > 0.0 && all(greaterThanEqual(uv, vec2(0.0))) &&                                     \
             all(lessThan(uv, frame.layers[J].size.xy))) {                                          \
-            ivec2 sz = imageSize(viewDepth[J]);                                                    \
-            float seen = imageLoad(viewDepth[J],                                                   \
-                                   min(ivec2(uv * vec2(sz) * frame.layers[J].size.zw), sz - 1)).x; \
+            ivec2 sz = VIEW_DEPTH_SIZE(J);                                                         \
+            float seen = LOAD_VIEW_DEPTH(J,                                                        \
+                                    min(ivec2(uv * vec2(sz) * frame.layers[J].size.zw), sz - 1)).x;\
             if (seen >= 0.0 && seen > z * (1.0 + tol)) ++past;                                     \
         }                                                                                          \
     }

@@ -44,7 +44,7 @@ void shadeLayer(vec2 src, uint word, float depth) {
     if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, size))) discard;
     // Its own pixels, and with the seam fill (RenderSettings::seamFill) its fringe: the
     // neighbours' pixels next to its outline that SeamFill.h gives it.
-    uvec2 owners = imageLoad(viewLabels, texel).rg;
+    uvec2 owners = TESSERA_LOAD_LABELS(texel).rg;
     if (owners.x != id && (owners.y != id || frame.visibility.z < 0.5)) discard;
     // A fringe fragment stands in for a pixel its view does not draw there: in the blend it
     // weighs less than the fragments of the superpixels that own their pixels.
