@@ -9,6 +9,7 @@ add_library(tessera_format
   src/PackageVerify.cpp
   src/PackageWriter.cpp
   src/ViewExposure.cpp
+  src/WebChunkGroups.cpp
 )
 add_library(tessera::format ALIAS tessera_format)
 target_include_directories(tessera_format PUBLIC include)

@@ -1,6 +1,6 @@
 tessera_add_test(test_format
   SOURCES PackageRoundTripTest.cpp PackageCorruptionTest.cpp PackageVerifyTest.cpp FixtureTest.cpp
-          PackageStreamTest.cpp ViewExposureTest.cpp
+          PackageStreamTest.cpp ViewExposureTest.cpp SparseReaderTest.cpp
   LIBS tessera::format)
 
 tessera_add_test(test_format_info

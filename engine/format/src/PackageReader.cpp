@@ -77,7 +77,8 @@ Result<PackageReader> PackageReader::open(const std::filesystem::path& path) {
     reader.m_name = path.string();
     reader.m_bytes = file.bytes();
     reader.m_file.emplace(std::move(file));
-    return validate(std::move(reader));
+    const uint64_t size = reader.m_bytes.size();
+    return validate(std::move(reader), size);
 }
 
 Result<PackageReader> PackageReader::fromBytes(std::vector<std::byte> bytes, std::string name) {
@@ -85,10 +86,31 @@ Result<PackageReader> PackageReader::fromBytes(std::vector<std::byte> bytes, std
     reader.m_name = std::move(name);
     reader.m_owned = std::move(bytes);
     reader.m_bytes = reader.m_owned;  // vector moves keep their buffer, so this stays valid
-    return validate(std::move(reader));
+    const uint64_t size = reader.m_bytes.size();
+    return validate(std::move(reader), size);
 }
 
-Result<PackageReader> PackageReader::validate(PackageReader reader) {
+Result<PackageReader> PackageReader::fromHead(std::vector<std::byte> head,
+                                              std::optional<uint64_t> fileSize, std::string name) {
+    PackageReader reader;
+    reader.m_name = std::move(name);
+    reader.m_sparse = true;
+    // Shared so that chunks lying inside the head can point into it as into a web group.
+    reader.m_head = std::make_shared<const std::vector<std::byte>>(std::move(head));
+    reader.m_bytes = *reader.m_head;
+    TESSERA_TRY(PackageReader out, validate(std::move(reader), fileSize));
+    out.m_provided.resize(out.m_entries.size());
+    for (size_t i = 0; i < out.m_entries.size(); ++i) {
+        const TocEntry& e = out.m_entries[i];
+        if (e.offset + e.storedSize <= out.m_head->size()) out.m_provided[i] = {out.m_head, e.offset};
+    }
+    out.m_webPlaces = webChunkGroups(out.m_entries);
+    out.m_webGroupSizes = webGroupSizes(out.m_entries, out.viewCount());
+    return out;
+}
+
+Result<PackageReader> PackageReader::validate(PackageReader reader,
+                                              std::optional<uint64_t> declaredSize) {
     const std::string& name = reader.m_name;
     const std::span<const std::byte> bytes = reader.m_bytes;
     if (bytes.size() < sizeof(FileHeader))
@@ -108,9 +130,12 @@ Result<PackageReader> PackageReader::validate(PackageReader reader) {
     if (header.major != kMajorVersion)
         return makeError("{}: package version {}.{} is not supported (this reader reads {}.x)",
                          name, header.major, header.minor, kMajorVersion);
-    if (header.fileSize != bytes.size())
+    if (declaredSize && header.fileSize != *declaredSize)
         return makeError("{}: file is {} bytes but the header says {} (truncated or appended)",
-                         name, bytes.size(), header.fileSize);
+                         name, *declaredSize, header.fileSize);
+    if (bytes.size() > header.fileSize)
+        return makeError("{}: {} bytes are more than the {} the header says the file has", name,
+                         bytes.size(), header.fileSize);
     if (header.viewCount > kMaxViews)
         return makeError("{}: {} views exceed the limit of {}", name, header.viewCount, kMaxViews);
     if (header.chunkCount > kMaxChunks)
@@ -118,9 +143,12 @@ Result<PackageReader> PackageReader::validate(PackageReader reader) {
                          kMaxChunks);
     const uint64_t tocSize = uint64_t{header.chunkCount} * sizeof(TocEntry);
     if (header.tocOffset < sizeof(FileHeader) || header.tocOffset % 8 != 0 ||
-        !rangeInside(header.tocOffset, tocSize, bytes.size()))
+        !rangeInside(header.tocOffset, tocSize, header.fileSize))
         return makeError("{}: table of contents ({} entries at offset {}) lies outside the file",
                          name, header.chunkCount, header.tocOffset);
+    if (!rangeInside(header.tocOffset, tocSize, bytes.size()))
+        return makeError("{}: the {} bytes given end before the table of contents (bytes {}..{})",
+                         name, bytes.size(), header.tocOffset, header.tocOffset + tocSize - 1);
     const auto tocBytes = bytes.subspan(header.tocOffset, tocSize);
     if (hash64(tocBytes) != header.tocHash)
         return makeError("{}: table of contents checksum mismatch", name);
@@ -259,19 +287,83 @@ std::optional<uint64_t> PackageReader::superpixelCount(uint32_t view) const {
     return m_entries[*index].elementCount;
 }
 
+Status PackageReader::verifyHash(size_t index, std::span<const std::byte> stored) const {
+    const uint64_t expected = m_entries[index].contentHash;
+    const uint64_t actual = hash64(stored);
+    if (actual != expected)
+        return chunkError(index, fmt::format("content hash mismatch (stored {:016x}, "
+                                             "computed {:016x})",
+                                             expected, actual));
+    return {};
+}
+
 Result<std::span<const std::byte>> PackageReader::storedBytes(size_t index) const {
     if (index >= m_entries.size()) return makeError("{}: chunk {} does not exist", m_name, index);
     const TocEntry& e = m_entries[index];
-    const auto stored = m_bytes.subspan(e.offset, e.storedSize);  // bounds checked at open
+    std::span<const std::byte> stored;
+    if (m_sparse) {
+        const Provided& p = m_provided[index];
+        if (!p.buffer) return makeError("{} not loaded", describe(index));
+        stored = std::span(*p.buffer).subspan(p.offset, e.storedSize);  // checked when provided
+    } else {
+        stored = m_bytes.subspan(e.offset, e.storedSize);  // bounds checked at open
+    }
     if (m_verified[index].load(std::memory_order_acquire) == 0) {
-        const uint64_t actual = hash64(stored);
-        if (actual != e.contentHash)
-            return chunkError(index, fmt::format("content hash mismatch (stored {:016x}, "
-                                                 "computed {:016x})",
-                                                 e.contentHash, actual));
+        TESSERA_CHECK(verifyHash(index, stored));
         m_verified[index].store(1, std::memory_order_release);
     }
     return stored;
+}
+
+bool PackageReader::loaded(size_t index) const {
+    if (index >= m_entries.size()) return false;
+    return !m_sparse || m_provided[index].buffer != nullptr;
+}
+
+Status PackageReader::provideChunk(size_t index, std::vector<std::byte> stored) {
+    if (!m_sparse) return makeError("{}: chunks are provided to a sparse reader only", m_name);
+    if (index >= m_entries.size()) return makeError("{}: chunk {} does not exist", m_name, index);
+    const TocEntry& e = m_entries[index];
+    if (stored.size() != e.storedSize)
+        return chunkError(index, fmt::format("{} bytes provided, the table of contents says {}",
+                                             stored.size(), e.storedSize));
+    TESSERA_CHECK(verifyHash(index, stored));
+    m_provided[index] = {std::make_shared<const std::vector<std::byte>>(std::move(stored)), 0};
+    m_verified[index].store(1, std::memory_order_release);
+    return {};
+}
+
+Status PackageReader::provideWebGroup(uint32_t group, std::vector<std::byte> bytes) {
+    if (!m_sparse) return makeError("{}: chunks are provided to a sparse reader only", m_name);
+    if (group >= m_webGroupSizes.size())
+        return makeError("{}: web group {} does not exist ({} views)", m_name, group, viewCount());
+    if (bytes.size() != m_webGroupSizes[group])
+        return makeError("{}: {} has {} bytes, the table of contents says {}", m_name,
+                         webGroupFileName(group), bytes.size(), m_webGroupSizes[group]);
+    auto buffer = std::make_shared<const std::vector<std::byte>>(std::move(bytes));
+    const std::span<const std::byte> all = *buffer;
+    // Every hash first, so that a bad file provides nothing.
+    for (size_t i = 0; i < m_entries.size(); ++i)
+        if (m_webPlaces[i].group == group)
+            TESSERA_CHECK(verifyHash(i, all.subspan(m_webPlaces[i].offset, m_entries[i].storedSize)));
+    for (size_t i = 0; i < m_entries.size(); ++i)
+        if (m_webPlaces[i].group == group) {
+            m_provided[i] = {buffer, m_webPlaces[i].offset};
+            m_verified[i].store(1, std::memory_order_release);
+        }
+    return {};
+}
+
+void PackageReader::dropChunk(size_t index) {
+    if (!m_sparse || index >= m_entries.size()) return;
+    m_provided[index] = {};
+    m_verified[index].store(0, std::memory_order_release);
+}
+
+void PackageReader::dropWebGroup(uint32_t group) {
+    if (!m_sparse) return;
+    for (size_t i = 0; i < m_entries.size(); ++i)
+        if (m_webPlaces[i].group == group) dropChunk(i);
 }
 
 Result<std::vector<std::byte>> PackageReader::rawBytes(size_t index) const {

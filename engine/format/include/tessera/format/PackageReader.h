@@ -6,6 +6,11 @@
 // sizes consistent) before it is returned. Errors name the file, the chunk and the problem.
 // Thread-safe after open(): several threads may decode different (or the same) chunks.
 // A view's chunks are decoded without touching other views' bytes.
+//
+// A sparse reader (fromHead) starts from the header and TOC alone, validated as open() does,
+// and is given chunks as they arrive (a browser fetching them over HTTP): decoding a chunk
+// that has not been provided fails with "<name>: chunk 7 (IMAGE, view 2) not loaded".
+// Providing and dropping chunks must not race with decoding.
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +28,7 @@
 #include "tessera/core/FileIO.h"
 #include "tessera/core/Result.h"
 #include "tessera/format/PackageTypes.h"
+#include "tessera/format/WebChunkGroups.h"
 
 namespace tessera::format {
 
@@ -33,12 +39,31 @@ public:
     // Validates bytes held in memory (tests, fuzzing); `name` appears in errors.
     static Result<PackageReader> fromBytes(std::vector<std::byte> bytes,
                                            std::string name = "<memory>");
+    // A sparse reader from the package's first bytes: at least [0, end of the TOC) and no
+    // more than the whole file. `fileSize`, when known, must match the header's.
+    static Result<PackageReader> fromHead(std::vector<std::byte> head,
+                                          std::optional<uint64_t> fileSize,
+                                          std::string name = "<memory>");
+
+    // Sparse readers only. Provides chunk `index`'s stored bytes; they must have the size and
+    // content hash its TOC entry gives (checked here, so a bad download fails at once).
+    Status provideChunk(size_t index, std::vector<std::byte> stored);
+    // Provides every chunk of web group `group` (WebChunkGroups.h) from that group file's
+    // bytes, which must have the size the TOC gives; nothing is provided on an error.
+    Status provideWebGroup(uint32_t group, std::vector<std::byte> bytes);
+    // Forgets a chunk's bytes (a no-op for a chunk not loaded); decoded values stay valid.
+    void dropChunk(size_t index);
+    void dropWebGroup(uint32_t group);
+    bool sparse() const { return m_sparse; }
+    // Whether chunk `index`'s bytes are at hand (always, for a reader of the whole file).
+    bool loaded(size_t index) const;
 
     const FileHeader& header() const { return m_header; }
     uint32_t viewCount() const { return m_header.viewCount; }
     uint64_t fileSize() const { return m_header.fileSize; }
     const std::string& name() const { return m_name; }
-    // The whole file (mapped or owned), for checks that read every byte.
+    // The whole file (mapped or owned), for checks that read every byte; a sparse reader's
+    // head only.
     std::span<const std::byte> fileBytes() const { return m_bytes; }
     // Every TOC entry, in file order (unknown optional chunks included).
     const std::vector<TocEntry>& entries() const { return m_entries; }
@@ -73,8 +98,11 @@ public:
 
 private:
     PackageReader() = default;
-    static Result<PackageReader> validate(PackageReader reader);
+    // `declaredSize`: the size the file must have (the bytes held, unless sparse).
+    static Result<PackageReader> validate(PackageReader reader, std::optional<uint64_t> declaredSize);
     Status validateEntry(size_t index, uint64_t previousEnd) const;
+    // Checks stored bytes against chunk `index`'s content hash.
+    Status verifyHash(size_t index, std::span<const std::byte> stored) const;
     Result<size_t> require(ChunkType type, uint32_t view) const;
     Error chunkError(size_t index, std::string_view what) const;
     // Superpixel count of a view from its TOC entry (no decode), if the chunk exists.
@@ -89,6 +117,17 @@ private:
     std::unordered_map<uint64_t, size_t> m_index;  // (type << 32 | view) -> entry
     // Per entry: 1 once its hash has been verified (benign race: verification is pure).
     std::unique_ptr<std::atomic<uint8_t>[]> m_verified;
+    // A sparse reader's chunks: per entry, the buffer holding its bytes (a chunk's own or a
+    // whole web group's, shared by the group's chunks) and where they start in it.
+    struct Provided {
+        std::shared_ptr<const std::vector<std::byte>> buffer;
+        uint64_t offset = 0;
+    };
+    bool m_sparse = false;
+    std::shared_ptr<const std::vector<std::byte>> m_head;  // sparse: the bytes m_bytes views
+    std::vector<Provided> m_provided;
+    std::vector<WebChunkPlace> m_webPlaces;  // sparse: each entry's place in the web groups
+    std::vector<uint64_t> m_webGroupSizes;   // sparse: bytes of each web group file
 };
 
 }  // namespace tessera::format
