@@ -13,12 +13,19 @@ fs::path programDir() {
     return program.parent_path();
 }
 
-fs::path installedAssetsDir() {
+namespace {
+
+// <programDir>/../share/tessera. Without /proc the lookup falls back to the working folder's
+// share/: the error of the read that follows still names the path it tried.
+fs::path sharedDataDir() {
     const fs::path bin = programDir();
-    // Without /proc the lookup falls back to the working folder's share/: the error of the
-    // read that follows still names the path it tried.
-    return (bin.empty() ? fs::path("share") : (bin / ".." / "share")).lexically_normal() / "tessera" /
-           "assets";
+    return (bin.empty() ? fs::path("share") : (bin / ".." / "share")).lexically_normal() / "tessera";
 }
+
+}  // namespace
+
+fs::path installedAssetsDir() { return sharedDataDir() / "assets"; }
+
+fs::path installedWebPlayerDir() { return sharedDataDir() / "web" / "player"; }
 
 }  // namespace tessera

@@ -15,4 +15,10 @@ std::filesystem::path programDir();
 // that a read under it fails with an error naming the path it looked at.
 std::filesystem::path installedAssetsDir();
 
+// <programDir>/../share/tessera/web/player, normalised: the web player (the page, its ES
+// modules, the WebAssembly core and the compiled shaders) that `tessera-bake export-web`
+// copies. The build writes it into build/share/tessera/web/player beside build/bin; the
+// install puts it at <prefix>/share/tessera/web/player. Returned whether or not it exists.
+std::filesystem::path installedWebPlayerDir();
+
 }  // namespace tessera
