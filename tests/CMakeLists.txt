@@ -28,7 +28,8 @@ file(WRITE ${CMAKE_BINARY_DIR}/sanitizer-suites.txt "${suites}\n")
 set(TESSERA_QUICK_SUITES
   test_core test_format test_format_info test_colmap tessera_synth_tests test_ibr stages_tests
   test_pipeline test_bake test_capture test_densify test_camera_path test_fly_camera
-  test_ui test_eval test_eval_opencv test_editor_core test_replay_script test_docs_links)
+  test_ui test_eval test_eval_opencv test_editor_core test_replay_script test_docs_links
+  test_web_export)
 # The tests of a quick suite that read a dataset (gtest filters): they stay out of the quick
 # loop. TESSERA_NOT_QUICK_<suite> is "PART FILTER": a WHOLE suite runs them as a second ctest
 # test, <suite>_PART.
@@ -128,4 +129,5 @@ add_subdirectory(eval)
 add_subdirectory(cluster)
 add_subdirectory(memory)
 add_subdirectory(install)
+add_subdirectory(web)
 add_subdirectory(docs)

@@ -6,6 +6,7 @@ tessera_baker_library(commands
   CommandRegistry.cpp
   DensifyCommand.cpp
   ExportGltfCommand.cpp
+  ExportWebCommand.cpp
   InfoCommand.cpp
   MergeCommand.cpp
   SynthCommand.cpp
@@ -16,4 +17,6 @@ target_link_libraries(tessera_baker_commands
     tessera::baker_densify tessera::baker_shard tessera::baker_synth
     tessera::format nlohmann_json::nlohmann_json ${OpenCV_LIBS} TBB::tbb
     # export-gltf shares its exporter with tessera-edit: engine/export.
-    tessera::export)
+    tessera::export
+    # export-web: the default layer count, as tessera-view chooses it.
+    tessera::ibr)

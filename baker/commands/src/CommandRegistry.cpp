@@ -13,6 +13,7 @@ CommandList registerAllCommands(CLI::App& root) {
     commands.push_back(registerCaptureInfoCommand(root));
     commands.push_back(registerInfoCommand(root));
     commands.push_back(registerExportGltfCommand(root));
+    commands.push_back(registerExportWebCommand(root));
     return commands;
 }
 

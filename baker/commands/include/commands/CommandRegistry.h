@@ -34,6 +34,7 @@ Command registerMergeCommand(CLI::App& root);
 Command registerCaptureInfoCommand(CLI::App& root);
 Command registerSynthCommand(CLI::App& root);
 Command registerExportGltfCommand(CLI::App& root);
+Command registerExportWebCommand(CLI::App& root);
 Command registerCaptureCommand(CLI::App& root);
 Command registerDensifyCommand(CLI::App& root);
 
