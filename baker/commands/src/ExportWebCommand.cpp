@@ -1,7 +1,8 @@
 // `tessera-bake export-web PKG --out DIR [--force] [--player DIR]`: a static folder that any
 // HTTP server serves as a page showing the scene:
 //
-//   DIR/index.html, DIR/player/...   the web player (share/tessera/web/player beside the program)
+//   DIR/index.html, DIR/player/...   the web player (share/tessera/web/player beside the
+//                                    program, its page in that folder or beside it)
 //   DIR/scene/head.bin               the package's header and table of contents
 //   DIR/scene/index.bin              what the first frame needs: scene-level chunks, every
 //                                    view's camera and superpixels
@@ -95,7 +96,7 @@ Status checkReplaceable(const fs::path& out, bool force) {
                      out.string());
 }
 
-// The player's page and folder: <player>/index.html and the rest of <player>.
+// The player's page (index.html) and its folder (the page's modules, WebAssembly, shaders).
 struct PlayerFiles {
     fs::path dir;
     fs::path page;
@@ -108,12 +109,14 @@ Result<PlayerFiles> findPlayer(const fs::path& chosen) {
         return makeError("web player not found: {} is not a folder ({}); the build writes it where emscripten "
                          "is installed (scripts/setup) and TESSERA_BUILD_WEB is ON",
                          dir.string(), chosen.empty() ? "share/tessera/web/player beside the program" : "--player");
-    if (!fs::is_regular_file(dir / "index.html", ec))
-        return makeError("web player {}: no index.html in it", dir.string());
-    return PlayerFiles{dir, dir / "index.html"};
+    // The page sits in the player folder or beside it (share/tessera/web/index.html).
+    for (const fs::path& page : {dir / "index.html", dir.parent_path() / "index.html"})
+        if (fs::is_regular_file(page, ec)) return PlayerFiles{dir, page};
+    return makeError("web player {}: no index.html in it or beside it", dir.string());
 }
 
-// Copies the player: the page to <root>/index.html, every other file under <root>/player.
+// Copies the player: the page to <root>/index.html, every other file of the folder under
+// <root>/player.
 Result<uint64_t> copyPlayer(const PlayerFiles& player, const fs::path& root) {
     uint64_t bytes = 0;
     std::error_code ec;
