@@ -1,14 +1,7 @@
-# renderer: streaming, per-label batches, blending, hole filling.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# renderer: streaming, uploads, the frame's Vulkan passes (layers, blend, hole filling); what
+# a frame draws is planned by the frame core (engine/frame).
 add_library(tessera_renderer STATIC
-  src/RenderMode.cpp
-  src/ViewData.cpp
-  src/ViewDepthImage.cpp
-  src/SeamFill.cpp
   src/ViewLoader.cpp
-  src/WarpSolve.cpp
-  src/WarpGpuData.cpp
   src/WarpDispatch.cpp
   src/GpuView.cpp
   src/RendererPipelines.cpp
@@ -18,6 +11,6 @@ add_library(tessera_renderer STATIC
 add_library(tessera::renderer ALIAS tessera_renderer)
 target_include_directories(tessera_renderer PUBLIC include
   PRIVATE src ${CMAKE_SOURCE_DIR}/shaders)
-target_link_libraries(tessera_renderer PUBLIC tessera::vulkan tessera::ibr tessera::format
-  PRIVATE tessera::shaders PkgConfig::STB TBB::tbb)
+target_link_libraries(tessera_renderer PUBLIC tessera::frame tessera::vulkan tessera::ibr tessera::format
+  PRIVATE tessera::shaders)
 tessera_project_target(tessera_renderer)

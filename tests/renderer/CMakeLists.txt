@@ -7,6 +7,4 @@ tessera_add_test(test_renderer WHOLE
   SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp RelabelTest.cpp WarpOnDeviceTest.cpp
     ViewDepthImageTest.cpp SeamFillTest.cpp
   LIBS tessera::renderer tessera::baker tessera::vulkan tessera::editor_core PkgConfig::STB_TEST)
-# ViewDepthImageTest tests a renderer internal (its pure CPU part).
-target_include_directories(test_renderer PRIVATE ${CMAKE_SOURCE_DIR}/engine/renderer/src
-  ${CMAKE_SOURCE_DIR}/shaders)
+# ViewDepthImageTest and SeamFillTest test the frame core (tessera::frame, through the renderer).

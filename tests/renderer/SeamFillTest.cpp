@@ -1,11 +1,11 @@
-// The seam fill's owners (renderer SeamFill.h): which neighbour's fringe holds each pixel.
+// The seam fill's owners (tessera/frame/SeamFill.h): which neighbour's fringe holds each pixel.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "SeamFill.h"
+#include "tessera/frame/SeamFill.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 // A width x height label map whose columns [0, split) are `left` and the rest `right`.
@@ -96,4 +96,4 @@ TEST(SeamFill, OffOrMismatchedGivesNoOwner) {
 }
 
 }  // namespace
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

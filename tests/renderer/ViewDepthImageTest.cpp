@@ -1,13 +1,13 @@
-// A view's coarse depth in its own camera (renderer ViewDepthImage): per block the nearest
+// A view's coarse depth in its own camera (tessera/frame/ViewDepthImage.h): per block the nearest
 // depth of its superpixels, each at its plane or fronto-parallel depth, -1 where none has one.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "ViewData.h"
-#include "ViewDepthImage.h"
+#include "tessera/frame/ViewData.h"
+#include "tessera/frame/ViewDepthImage.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 // A quad of four world points at the given pixels and depths of `camera`.
@@ -92,4 +92,4 @@ TEST(ViewDepthImage, SafeOnMissingOrForeignLabels) {
 }
 
 }  // namespace
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -1,5 +1,5 @@
 // The SWARP solve on the device (shaders/warp_solve.comp) against the CPU reference
-// (engine/renderer/src/WarpSolve.cpp): the same frames rendered both ways agree within 1/255
+// (engine/frame/src/WarpSolve.cpp): the same frames rendered both ways agree within 1/255
 // per channel (but for the rare pixel on a triangle edge, below), and every warped vertex
 // within 1e-3 px, the plausibility fallback included.
 #include <gtest/gtest.h>

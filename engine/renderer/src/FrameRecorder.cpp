@@ -5,11 +5,8 @@
 #include <chrono>
 #include <cstring>
 
-#include "SeamFill.h"
 #include "SelectiveRenderer.h"
 #include "WarpDispatch.h"
-#include "WarpSolve.h"
-#include "tessera/ibr/BlendWeights.h"
 #include "tessera/vulkan/Barriers.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/OffscreenTarget.h"
@@ -17,21 +14,6 @@
 
 namespace tessera::renderer {
 namespace {
-
-gpu::vec4 row(const Eigen::Matrix<double, 3, 4>& m, int r) {
-    return {float(m(r, 0)), float(m(r, 1)), float(m(r, 2)), float(m(r, 3))};
-}
-gpu::vec4 vec(const Eigen::Vector3d& v) {
-    return {float(v.x()), float(v.y()), float(v.z()), 0.0f};
-}
-
-// Relative: fragments within half the surface's depth behind it blend, two layers within it
-// agree on the surface, and a view sees past a fragment by more than it. The approximate
-// per-superpixel geometry needs the slack; a tighter tolerance loses on every capture, a
-// much looser one costs the captures around buildings (docs/quality-decomposition.md).
-constexpr float kDepthTolerance = 0.5f;
-constexpr float kResolutionWeight = 0.1f;  // ibr::blendPenalty's resolutionWeight
-static_assert(gpu::kRefutingViews == ibr::kRefutingViews, "the blend's visibility test mirrors ibr");
 
 // The compute shaders' workgroups are kFillTile x kFillTile.
 uint32_t groups(uint32_t n) { return (n + gpu::kFillTile - 1) / gpu::kFillTile; }
@@ -60,47 +42,17 @@ Result<std::vector<std::shared_ptr<const ViewData>>> SelectiveRenderer::writeUni
     uint32_t slot, const ibr::Camera& camera, const RenderSettings& settings, const std::vector<int>& chosen) {
     const FrameTargets& t = *m_targets;
     const VkExtent2D extent = t.extent;
-    const size_t mode = size_t(settings.mode);
-    gpu::FrameUniforms u{};
-    const auto proj = camera.projectionMatrix();
-    u.novelProj0 = row(proj, 0);
-    u.novelProj1 = row(proj, 1);
-    u.novelProj2 = row(proj, 2);
-    const Eigen::Matrix3d ray = camera.rotation().transpose() * camera.Kinv();
-    u.novelRay0 = vec(ray.row(0).transpose());
-    u.novelRay1 = vec(ray.row(1).transpose());
-    u.novelRay2 = vec(ray.row(2).transpose());
-    u.novelCentre = vec(camera.centre());
-    u.viewport = {float(extent.width), float(extent.height), float(1e-3 * m_spacing),
-                  float(chosen.size())};
-    u.blend = {kDepthTolerance, kResolutionWeight,
-               float(std::clamp(settings.blendViews, 1, gpu::kMaxLayers)),
-               settings.labelTint ? 1.0f : 0.0f};
-    u.confidence = {settings.confidenceWeights ? 1.0f : 0.0f, confidenceFill(settings) ? 1.0f : 0.0f,
-                    ibr::kOpacityFadePenalty, settings.agreementFill ? ibr::kAgreementMse : 0.0f};
-    u.visibility = {settings.visibilityTest ? 1.0f : 0.0f, ibr::kRefutableConfidence,
-                    settings.seamFill ? 1.0f : 0.0f, float(kSeamFillConfidence)};
-    u.epipole = {ibr::kEpipolePenalty, 0.0f, 0.0f, 0.0f};
-    u.sampling = {settings.bicubic ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f};
-    u.lone = {settings.loneViewFill ? ibr::kLoneViewOpacity : 1.0f, 0.0f, 0.0f, 0.0f};
-    m_stats.superpixelsDrawn = {};
     std::vector<std::shared_ptr<const ViewData>> data;
-    for (size_t i = 0; i < chosen.size(); ++i) {
-        data.push_back(m_loader->get(chosen[i]));
-        const ibr::Camera& c = data.back()->camera;
-        const auto pm = c.projectionMatrix();
-        u.layers[i] = {row(pm, 0), row(pm, 1), row(pm, 2), vec(c.centre()),
-                       {float(c.width()), float(c.height()), 1.0f / float(c.width()),
-                        1.0f / float(c.height())},
-                       {1.0f, 1.0f, 1.0f, 1.0f}};
-        if (settings.exposureAgreement) {
-            const auto& e = m_views[size_t(chosen[i])].exposure;
-            u.layers[i].exposure = {e[0], e[1], e[2], 1.0f};
-        }
-        m_stats.superpixelsDrawn[0] += data.back()->modes[mode].fplanCount;
-        m_stats.superpixelsDrawn[1] += data.back()->modes[mode].planCount;
-        m_stats.superpixelsDrawn[3] += data.back()->modes[mode].meshSuperpixels;
+    std::vector<const ViewData*> layers;
+    std::vector<std::array<float, 3>> exposures;
+    for (int v : chosen) {
+        data.push_back(m_loader->get(v));
+        layers.push_back(data.back().get());
+        exposures.push_back(m_views[size_t(v)].exposure);
     }
+    const gpu::FrameUniforms u = frameUniforms(camera, extent.width, extent.height, m_chooser.spacing(),
+                                               settings, layers, exposures);
+    m_stats.superpixelsDrawn = planarSuperpixelsDrawn(layers, settings.mode);
     std::memcpy(m_uniforms[slot].mapped(), &u, sizeof(u));
     // The blend's view depth images: this slot's set, free as its uniform buffer is.
     {

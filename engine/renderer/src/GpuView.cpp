@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "SeamFill.h"
-#include "WarpVertex.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
 
@@ -168,11 +166,7 @@ Result<GpuView> uploadView(vk::Device& device, vk::StagingRing& staging, VkComma
     // four imageLoads and a hand-written bilinear were no faster. Per pixel it holds the
     // superpixel and the one whose seam fill fringe holds the pixel (SeamFill.h), interleaved,
     // so that the layer fragment's mask test stays one load.
-    std::vector<uint32_t> labels(view.labelIds.size() * 2, kNoSeamOwner);
-    for (size_t i = 0; i < view.labelIds.size(); ++i) {
-        labels[2 * i] = view.labelIds[i];
-        if (i < view.seamOwners.size()) labels[2 * i + 1] = view.seamOwners[i];
-    }
+    const std::vector<uint32_t> labels = labelTexels(view);
     TESSERA_TRY(gpu.labels, storageImage(device, staging, cmd, {view.width, view.height},
                                          VK_FORMAT_R32G32_UINT, std::as_bytes(std::span(labels)),
                                          name + " labels"));

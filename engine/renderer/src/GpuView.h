@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "RendererPipelines.h"
-#include "ViewData.h"
+#include "FrameCore.h"
 #include "tessera/vulkan/Memory.h"
 #include "tessera/vulkan/StagingRing.h"
 

@@ -4,8 +4,8 @@
 
 #include <tessera/shaders/Shaders.h>
 
+#include "FrameCore.h"
 #include "SharedTypes.h"
-#include "WarpVertex.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Memory.h"
 #include "tessera/vulkan/Pipelines.h"

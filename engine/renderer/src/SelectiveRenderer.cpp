@@ -7,7 +7,6 @@
 #include <numeric>
 
 #include "tessera/format/ViewExposure.h"
-#include "tessera/ibr/LayerCount.h"
 #include "tessera/vulkan/Commands.h"
 #include "tessera/vulkan/Device.h"
 #include "tessera/vulkan/Pipelines.h"
@@ -19,77 +18,6 @@ namespace {
 
 constexpr VkDeviceSize kStagingBytesPerFrame = 8ull << 20;
 constexpr int kUploadsPerFrame = 2;  // a frame never stalls on more than this much copying
-
-// A held-out photo's lens: a known model with its number of finite coefficients.
-Result<ibr::Lens> lensOf(const nlohmann::json& lens) {
-    const std::string name = lens.at("model").get<std::string>();
-    const auto model = ibr::lensModelFromName(name);
-    if (!model) return makeError("unknown lens model '{}'", name);
-    ibr::Lens out{*model, lens.at("coefficients").get<std::vector<double>>()};
-    if (static_cast<int>(out.coefficients.size()) != ibr::lensCoefficientCount(*model))
-        return makeError("lens model {} has {} coefficients, not {}", name, ibr::lensCoefficientCount(*model),
-                         out.coefficients.size());
-    for (double c : out.coefficients)
-        if (!std::isfinite(c)) return makeError("lens model {}: a coefficient is not finite", name);
-    return out;
-}
-
-// The size and pinhole part of a test camera or lens record, at the identity pose.
-format::CameraRecord pinholeRecordOf(const nlohmann::json& j) {
-    format::CameraRecord r;
-    r.width = j.at("width").get<uint32_t>();
-    r.height = j.at("height").get<uint32_t>();
-    r.fx = j.at("fx");
-    r.fy = j.at("fy");
-    r.cx = j.at("cx");
-    r.cy = j.at("cy");
-    r.rotation = {1, 0, 0, 0};
-    r.translation = {0, 0, 0};
-    return r;
-}
-
-// The photo's frame of a lens record: its size and pinhole part, checked as a camera is.
-Result<ibr::Intrinsics> lensFrameOf(const nlohmann::json& lens) {
-    const format::CameraRecord r = pinholeRecordOf(lens);
-    TESSERA_CHECK(ibr::checkCameraRecord(r));
-    return ibr::Intrinsics{r.fx, r.fy, r.cx, r.cy, static_cast<int>(r.width), static_cast<int>(r.height)};
-}
-
-Result<std::vector<TestCamera>> testCamerasOf(const format::PackageReader& reader) {
-    TESSERA_TRY(auto meta, reader.metadata());
-    std::vector<TestCamera> out;
-    if (!meta.contains("test_cameras")) return out;
-    try {
-        for (const auto& t : meta.at("test_cameras")) {
-            format::CameraRecord r = pinholeRecordOf(t);
-            r.rotation = t.at("rotation").get<std::array<double, 4>>();
-            r.translation = t.at("translation").get<std::array<double, 3>>();
-            const std::string name = t.at("name").get<std::string>();
-            if (Status usable = ibr::checkCameraRecord(r); !usable)
-                return usable.error().withContext(
-                    fmt::format("{}: test camera {}", reader.name(), name));
-            const std::filesystem::path image(t.value("image", std::string()));
-            std::filesystem::path inCapture = image.filename();
-            if (image.is_absolute() && meta.contains("source") && meta.at("source").is_string()) {
-                const auto relative = image.lexically_relative(meta.at("source").get<std::string>());
-                if (!relative.empty() && *relative.begin() != "..") inCapture = relative;
-            }
-            out.push_back({name, image, inCapture, ibr::cameraFromRecord(r), {}, {}});
-            if (t.contains("lens")) {
-                auto lens = lensOf(t.at("lens"));
-                auto frame = lensFrameOf(t.at("lens"));
-                const std::string context = fmt::format("{}: test camera {}: lens", reader.name(), name);
-                if (!lens) return lens.error().withContext(context);
-                if (!frame) return frame.error().withContext(context);
-                out.back().lens = std::move(*lens);
-                out.back().photo = *frame;
-            }
-        }
-    } catch (const std::exception& e) {
-        return makeError("{}: bad test_cameras metadata: {}", reader.name(), e.what());
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -109,30 +37,26 @@ Result<std::unique_ptr<Renderer>> SelectiveRenderer::create(vk::Device& device,
     r->m_cpuDevice = device.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     TESSERA_TRY(auto reader, format::PackageReader::open(package));
     r->m_reader = std::make_shared<const format::PackageReader>(std::move(reader));
-    std::vector<ibr::ViewPose> poses;
+    std::vector<ibr::Camera> cameras;
     for (uint32_t v = 0; v < r->m_reader->viewCount(); ++v) {
         TESSERA_TRY(auto cam, r->m_reader->camera(v));
         if (Status usable = ibr::checkCameraRecord(cam); !usable)
             return usable.error().withContext(
                 fmt::format("{}: view {} ({})", r->m_reader->name(), v, cam.name));
         r->m_views.push_back({cam.name, ibr::cameraFromRecord(cam)});
-        poses.push_back(ibr::ViewPose::of(r->m_views.back().camera));
+        cameras.push_back(r->m_views.back().camera);
     }
     {
         TESSERA_TRY(auto meta, r->m_reader->metadata());
         TESSERA_TRY(auto exposures, format::viewExposures(meta, r->m_views.size(), r->m_reader->name()));
         for (size_t v = 0; v < exposures.size(); ++v) r->m_views[v].exposure = exposures[v];
     }
-    r->m_index = ibr::ViewIndex(poses);
+    r->m_chooser = ViewChooser(*r->m_reader, std::move(cameras), options.coverageWeight);
     r->m_options.viewsPerFrame = options.viewsPerFrame > 0 ? std::min(options.viewsPerFrame, gpu::kMaxLayers)
-                                                           : ibr::defaultLayerCount(r->m_index);
-    TESSERA_TRY(r->m_testCameras, testCamerasOf(*r->m_reader));
-    r->m_spacing = r->m_index.medianSpacing();
+                                                           : r->m_chooser.defaultLayerCount();
+    TESSERA_TRY(r->m_testCameras, frame::testCamerasOf(*r->m_reader));
     r->m_gpuViews.resize(r->m_views.size());
     r->m_relabelled.resize(r->m_views.size(), false);
-    r->m_footprints.resize(r->m_views.size());
-    r->m_cellsStamp.resize(r->m_views.size(), 0);
-    r->m_coverageCells.resize(r->m_views.size());
     int threads = options.loaderThreads;
     if (threads <= 0) threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
     r->m_deviceWarp = options.warpSolve == WarpSolve::Device ||
@@ -172,106 +96,9 @@ SelectiveRenderer::~SelectiveRenderer() {
     m_loader.reset();  // joins the workers before the reader goes
 }
 
-ibr::ViewSelectionOptions SelectiveRenderer::selectionOptions(int count) const {
-    ibr::ViewSelectionOptions options;
-    options.count = count;
-    options.distanceScale = m_spacing;
-    return options;
-}
-
-// How many of the nearest views the coverage choice picks from, per view drawn.
-constexpr int kCoverageCandidatesPerView = 3;
-
-const ibr::ViewFootprint& SelectiveRenderer::footprint(int view) const {
-    auto& cached = m_footprints[size_t(view)];
-    if (cached) return *cached;
-    cached = ibr::viewFootprint(m_views[size_t(view)].camera, {}, {});  // covers nothing
-    // A view whose records do not decode is reported by the loader; here it covers nothing.
-    auto records = m_reader->superpixels(uint32_t(view));
-    if (!records) return *cached;
-    std::vector<Eigen::Vector2f> centres;
-    std::vector<float> depths;
-    for (const auto& sp : *records) {
-        if (sp.flags & format::kSuperpixelNoDepth) continue;
-        centres.emplace_back(0.5f * float(sp.x0 + sp.x1), 0.5f * float(sp.y0 + sp.y1));
-        depths.push_back(sp.fplanDepth);
-    }
-    *cached = ibr::viewFootprint(m_views[size_t(view)].camera, centres, depths);
-    return *cached;
-}
-
-namespace {
-
-bool sameCamera(const ibr::Camera& a, const ibr::Camera& b) {
-    const auto &ka = a.intrinsics(), &kb = b.intrinsics();
-    return ka.fx == kb.fx && ka.fy == kb.fy && ka.cx == kb.cx && ka.cy == kb.cy &&
-           ka.width == kb.width && ka.height == kb.height && a.rotation() == b.rotation() &&
-           a.translation() == b.translation();
-}
-
-}  // namespace
-
-const std::vector<char>& SelectiveRenderer::coverageCells(const ibr::Camera& camera,
-                                                          int view) const {
-    if (m_coverageStamp == 0 || !sameCamera(camera, m_coverageCamera)) {
-        m_coverageCamera = camera;
-        ++m_coverageStamp;
-    }
-    auto& cells = m_coverageCells[size_t(view)];
-    if (m_cellsStamp[size_t(view)] != m_coverageStamp) {
-        ibr::coveredCells(camera, m_views[size_t(view)].camera, footprint(view),
-                          ibr::CoverageOptions{}, cells);
-        m_cellsStamp[size_t(view)] = m_coverageStamp;
-    }
-    return cells;
-}
-
-std::vector<int> SelectiveRenderer::pickCovering(const ibr::Camera& camera,
-                                                 const std::vector<int>& candidates,
-                                                 int count) const {
-    if (!(m_options.coverageWeight > 0) || int(candidates.size()) <= count) {
-        std::vector<int> out(candidates.begin(),
-                             candidates.begin() + std::min<ptrdiff_t>(ptrdiff_t(candidates.size()), count));
-        return out;
-    }
-    ibr::CoverageOptions coverage;
-    coverage.weight = m_options.coverageWeight;
-    const ibr::ViewPose novel = ibr::ViewPose::of(camera);
-    const ibr::ViewSelectionOptions options = selectionOptions(count);
-    std::vector<double> scores;
-    std::vector<std::span<const char>> cells;
-    for (int v : candidates) {
-        scores.push_back(ibr::viewScore(novel, m_index.pose(v), options));
-        cells.push_back(coverageCells(camera, v));
-    }
-    std::vector<int> out;
-    for (int i : ibr::selectCovering(scores, cells, count, coverage))
-        out.push_back(candidates[size_t(i)]);
-    return out;
-}
-
-std::vector<int> SelectiveRenderer::rank(const ibr::Camera& camera,
-                                         const std::vector<int>& candidates, int count) const {
-    std::vector<ibr::ViewPose> poses;
-    for (int v : candidates) poses.push_back(m_index.pose(v));
-    std::vector<int> nearest;
-    for (int i : ibr::selectViews(ibr::ViewPose::of(camera), poses,
-                                  selectionOptions(count * kCoverageCandidatesPerView)))
-        nearest.push_back(candidates[size_t(i)]);
-    return pickCovering(camera, nearest, count);
-}
-
-std::vector<int> SelectiveRenderer::rankAll(const ibr::Camera& camera, int count,
-                                            const std::function<bool(int)>& usable) const {
-    return pickCovering(camera,
-                        m_index.select(ibr::ViewPose::of(camera),
-                                       selectionOptions(count * kCoverageCandidatesPerView), usable),
-                        count);
-}
-
 void SelectiveRenderer::prefetch(const ibr::Camera& camera) {
     // A few beyond the frame's own views, so that moving on finds them decoded.
-    m_loader->request(rankAll(camera, m_options.viewsPerFrame + 2,
+    m_loader->request(m_chooser.rankAll(camera, m_options.viewsPerFrame + 2,
                               [&](int v) { return !m_loader->failed(v); }));
 }
 
@@ -340,7 +167,7 @@ Status SelectiveRenderer::checkNoFailedView() const {
 }
 
 Status SelectiveRenderer::waitForViews(const ibr::Camera& camera) {
-    const std::vector<int> needed = rankAll(camera, m_options.viewsPerFrame);
+    const std::vector<int> needed = m_chooser.rankAll(camera, m_options.viewsPerFrame);
     m_loader->wait(needed);
     TESSERA_CHECK(checkNoFailedView());
     std::vector<int> missing;
@@ -421,7 +248,7 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     // drawing without it.
     TESSERA_CHECK(checkNoFailedView());
     std::vector<int> resident;
-    const std::vector<int> wanted = rankAll(camera, m_options.viewsPerFrame);
+    const std::vector<int> wanted = m_chooser.rankAll(camera, m_options.viewsPerFrame);
     int uploads = 0;
     for (int v : wanted) {
         if (uploads >= kUploadsPerFrame || m_gpuViews[size_t(v)] || !m_loader->get(v)) continue;
@@ -431,7 +258,7 @@ Status SelectiveRenderer::recordFrame(VkCommandBuffer cmd, const ibr::Camera& ca
     }
     for (size_t v = 0; v < m_gpuViews.size(); ++v)
         if (m_gpuViews[v]) resident.push_back(int(v));
-    const std::vector<int> chosen = rank(camera, resident, m_options.viewsPerFrame);
+    const std::vector<int> chosen = m_chooser.rank(camera, resident, m_options.viewsPerFrame);
     for (int v : chosen) m_gpuViews[size_t(v)]->lastUsed = m_frame;
     // Decoded views beyond the host budget go, but never one this frame wants or the GPU holds.
     std::vector<int> keep = resident;

@@ -7,13 +7,11 @@
 #include <optional>
 #include <vector>
 
+#include "FrameCore.h"
 #include "FrameTargets.h"
 #include "GpuView.h"
 #include "RendererPipelines.h"
 #include "ViewLoader.h"
-#include "WarpVertex.h"
-#include "tessera/ibr/ViewCoverage.h"
-#include "tessera/ibr/ViewIndex.h"
 #include "tessera/renderer/Renderer.h"
 #include "tessera/vulkan/FragmentCounter.h"
 #include "tessera/vulkan/GpuTimer.h"
@@ -59,24 +57,6 @@ public:
 
 private:
     explicit SelectiveRenderer(vk::Device& device) : m_device(device) {}
-    ibr::ViewSelectionOptions selectionOptions(int count) const;
-    // Of `candidates` (best first by viewScore), the `count` the frame draws: the nearest
-    // weighed against what each adds to the image's coverage (ibr/ViewCoverage.h).
-    std::vector<int> pickCovering(const ibr::Camera& camera, const std::vector<int>& candidates,
-                                  int count) const;
-    // ibr::viewFootprint of `view`, read from the package once and kept (small and fixed per
-    // view, so that a long walk keeps every view's).
-    const ibr::ViewFootprint& footprint(int view) const;
-    // `view`'s ibr::coveredCells for `camera`, computed once per camera.
-    const std::vector<char>& coverageCells(const ibr::Camera& camera, int view) const;
-    // The views selection ranks for `camera` among `candidates` (a scan: for the few
-    // resident views).
-    std::vector<int> rank(const ibr::Camera& camera, const std::vector<int>& candidates,
-                          int count) const;
-    // The same among every view where usable(view) (all when empty), by the spatial index:
-    // its cost does not grow with the package's view count.
-    std::vector<int> rankAll(const ibr::Camera& camera, int count,
-                             const std::function<bool(int)>& usable = {}) const;
     // Evicts least recently used views (not in `keep`) until `bytes` more fit the budget.
     bool makeRoom(uint64_t bytes, const std::vector<int>& keep);
     // The first view that failed to decode, as an error naming the package and the view.
@@ -116,19 +96,11 @@ private:
     bool m_deviceWarp = false;  // views carry the device solve's data (RendererOptions::warpSolve)
     RendererOptions m_options;
     std::shared_ptr<const format::PackageReader> m_reader;
-    mutable std::vector<std::optional<ibr::ViewFootprint>> m_footprints;
-    // Each view's coverage cells for m_coverageCamera, valid where m_cellsStamp equals
-    // m_coverageStamp: a frame chooses views several times (prefetch, upload, draw) for
-    // one camera, and projects each view's points once.
-    mutable ibr::Camera m_coverageCamera;
-    mutable uint64_t m_coverageStamp = 0;
-    mutable std::vector<uint64_t> m_cellsStamp;
-    mutable std::vector<std::vector<char>> m_coverageCells;
     std::unique_ptr<ViewLoader> m_loader;
     std::vector<ViewInfo> m_views;
-    ibr::ViewIndex m_index;  // every view's pose, for selection
+    // Which views a frame draws (after m_reader, which it reads footprints from).
+    ViewChooser m_chooser;
     std::vector<TestCamera> m_testCameras;
-    double m_spacing = 1;
     std::vector<std::optional<GpuView>> m_gpuViews;
     uint64_t m_residentBytes = 0;
     std::vector<bool> m_relabelled;  // per view: resident quads are older than its labels

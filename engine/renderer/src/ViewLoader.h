@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-#include "ViewData.h"
+#include "FrameCore.h"
 
 namespace tessera::renderer {
 

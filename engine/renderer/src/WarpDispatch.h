@@ -5,9 +5,9 @@
 
 #include <vulkan/vulkan.h>
 
+#include "FrameCore.h"
 #include "GpuView.h"
 #include "RendererPipelines.h"
-#include "ViewData.h"
 #include "tessera/ibr/Camera.h"
 
 namespace tessera::renderer {

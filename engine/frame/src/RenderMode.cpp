@@ -1,6 +1,6 @@
-#include "tessera/renderer/Renderer.h"
+#include "tessera/frame/RenderSettings.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 const char* modeName(RenderMode mode) {
     switch (mode) {
@@ -19,4 +19,4 @@ Result<RenderMode> modeFromName(const std::string& name) {
     return makeError("unknown render mode '{}' (selective, fplan, plan, swarp, mesh)", name);
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 struct WarpVertex {
     float novel[2];
@@ -15,4 +15,4 @@ struct WarpVertex {
 };
 static_assert(sizeof(WarpVertex) == 24);
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

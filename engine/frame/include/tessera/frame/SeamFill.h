@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 inline constexpr int kSeamFillRadius = 2;  // source pixels beyond the outline
 // A neighbour may be nearer than the pixel's owner by this fraction of the owner's depth.
@@ -34,4 +34,4 @@ std::vector<uint32_t> seamFillOwners(std::span<const uint32_t> labelIds, uint32_
                                      int radius = kSeamFillRadius,
                                      double tolerance = kSeamFillDepthTolerance);
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -1,10 +1,10 @@
-#include "WarpSolve.h"
+#include "tessera/frame/WarpSolve.h"
 
-#include <tbb/parallel_for.h>
+#include "Parallel.h"
 
 #include "tessera/ibr/WarpPlausibility.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 // Triangles of one superpixel, or nothing when it cannot be placed in the novel view.
@@ -47,7 +47,7 @@ std::vector<WarpVertex> warpOne(const SuperpixelWarp& w, const ibr::Camera& sour
 uint32_t solveWarps(const ViewData& view, const std::vector<uint32_t>& warps,
                     const ibr::Camera& novel, std::vector<WarpVertex>& out) {
     std::vector<std::vector<WarpVertex>> results(warps.size());
-    tbb::parallel_for(size_t(0), warps.size(), [&](size_t i) {
+    parallelFor(size_t(0), warps.size(), [&](size_t i) {
         results[i] = warpOne(view.warps[warps[i]], view.camera, novel);
     });
     uint32_t drawn = 0;
@@ -59,4 +59,4 @@ uint32_t solveWarps(const ViewData& view, const std::vector<uint32_t>& warps,
     return drawn;
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

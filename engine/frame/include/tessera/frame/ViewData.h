@@ -15,14 +15,17 @@
 #include <Eigen/Core>
 
 #include "SharedTypes.h"
-#include "ViewDepthImage.h"
 #include "tessera/core/Result.h"
 #include "tessera/format/PackageReader.h"
+#include "tessera/frame/ViewDepthImage.h"
 #include "tessera/ibr/Camera.h"
 #include "tessera/ibr/PackageCamera.h"
 #include "tessera/ibr/Warp.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
+
+// The records the shaders read (shaders/SharedTypes.h), by the name the renderer gives them.
+namespace gpu = ::tessera::renderer::gpu;
 
 // A layer fragment's superpixel word: `id` with its blend confidence code
 // (ibr::blendConfidenceCode) above shaders/SharedTypes.h kSuperpixelIdBits.
@@ -113,4 +116,12 @@ Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const st
 // Sets the view's labels and rebuilds its quad records and per-mode batches from them.
 void rebuildBatches(ViewData& view, std::span<const uint8_t> labels);
 
-}  // namespace tessera::renderer
+// The label image as the layer passes read it (an RG32UI image, row-major): per pixel its
+// superpixel (labelIds) and the one whose seam fill fringe holds it (seamOwners; kNoSeamOwner
+// where none), interleaved, so that a fragment's mask test is one load. The renderer's other
+// per-view uploads are the vectors as they are: rgba (RGBA8), quads (the quad buffer, every
+// mode's batches; ModeBatches ranges index it, a MESH cell is a record as a quad is) and
+// depthImage.nearest (R32F, depthImage.width x height).
+std::vector<uint32_t> labelTexels(const ViewData& view);
+
+}  // namespace tessera::frame

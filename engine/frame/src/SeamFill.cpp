@@ -1,8 +1,8 @@
-#include "SeamFill.h"
+#include "tessera/frame/SeamFill.h"
 
-#include <tbb/parallel_for.h>
+#include "Parallel.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 std::vector<uint32_t> seamFillOwners(std::span<const uint32_t> labelIds, uint32_t width,
                                      uint32_t height, std::span<const float> depth, int radius,
@@ -11,7 +11,7 @@ std::vector<uint32_t> seamFillOwners(std::span<const uint32_t> labelIds, uint32_
     if (labelIds.size() != owners.size() || radius <= 0) return owners;
     auto depthOf = [&](uint32_t id) { return id < depth.size() ? depth[id] : 0.0f; };
     const int w = int(width), h = int(height);
-    tbb::parallel_for(0, h, [&](int y) {
+    parallelFor(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
             const uint32_t own = labelIds[size_t(y) * width + x];
             const float ownDepth = depthOf(own);
@@ -44,4 +44,4 @@ std::vector<uint32_t> seamFillOwners(std::span<const uint32_t> labelIds, uint32_
     return owners;
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -1,9 +1,9 @@
 // The device solve's records of a view's warp systems, built on the loader's threads.
-#include "ViewData.h"
+#include "tessera/frame/ViewData.h"
 
 #include "tessera/ibr/Warp.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 gpu::vec4 point(const Eigen::Vector3d& v) {
@@ -53,4 +53,4 @@ WarpGpuData buildWarpGpuData(const ViewData& view) {
     return g;
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "ViewData.h"
-#include "WarpVertex.h"
+#include "tessera/frame/ViewData.h"
+#include "tessera/frame/WarpVertex.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 // Appends the warped triangles (3 vertices each) of the given warps of `view` to `out`,
 // in the order of `warps` (deterministic, also with threads). Superpixels whose samples are
@@ -18,4 +18,4 @@ namespace tessera::renderer {
 uint32_t solveWarps(const ViewData& view, const std::vector<uint32_t>& warps,
                     const ibr::Camera& novel, std::vector<WarpVertex>& out);
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

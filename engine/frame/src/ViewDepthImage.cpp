@@ -1,4 +1,4 @@
-#include "ViewDepthImage.h"
+#include "tessera/frame/ViewDepthImage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <Eigen/Dense>
 
-#include "ViewData.h"
+#include "tessera/frame/ViewData.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 // A plane seen from its camera has an inverse depth affine in the pixel: 1/z = a u + b v + c.
@@ -77,4 +77,4 @@ ViewDepthImage viewDepthImage(const ibr::Camera& camera, uint32_t width, uint32_
     return image;
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -1,15 +1,15 @@
-#include "ViewData.h"
+#include "tessera/frame/ViewData.h"
 
 #include <stb_image.h>
 
 #include <cmath>
 #include <cstring>
 
-#include "SeamFill.h"
+#include "tessera/frame/RenderSettings.h"
+#include "tessera/frame/SeamFill.h"
 #include "tessera/ibr/BlendWeights.h"
-#include "tessera/renderer/Renderer.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 namespace {
 
 constexpr double kSyntheticSampleWeight = 0.5;  // as the baker (GeometryOptions)
@@ -289,6 +289,15 @@ Status checkLabels(size_t superpixels, std::span<const uint8_t> labels, const st
     return {};
 }
 
+std::vector<uint32_t> labelTexels(const ViewData& view) {
+    std::vector<uint32_t> labels(view.labelIds.size() * 2, kNoSeamOwner);
+    for (size_t i = 0; i < view.labelIds.size(); ++i) {
+        labels[2 * i] = view.labelIds[i];
+        if (i < view.seamOwners.size()) labels[2 * i + 1] = view.seamOwners[i];
+    }
+    return labels;
+}
+
 void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
     data.labels.assign(labels.begin(), labels.end());
     data.quads.clear();
@@ -335,4 +344,4 @@ void rebuildBatches(ViewData& data, std::span<const uint8_t> labels) {
     if (data.warpDraws.empty()) data.warpDraws.push_back({});
 }
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame

@@ -12,7 +12,7 @@
 
 #include "tessera/ibr/Camera.h"
 
-namespace tessera::renderer {
+namespace tessera::frame {
 
 struct SuperpixelDraw;
 
@@ -27,4 +27,4 @@ ViewDepthImage viewDepthImage(const ibr::Camera& camera, uint32_t width, uint32_
                               const std::vector<uint32_t>& labelIds,
                               const std::vector<SuperpixelDraw>& draws);
 
-}  // namespace tessera::renderer
+}  // namespace tessera::frame
