@@ -32,7 +32,20 @@ export function turned(camera, yaw, pitch) {
     const cy = Math.cos(yaw), sy = Math.sin(yaw), cp = Math.cos(pitch), sp = Math.sin(pitch);
     const Ry = [cy, 0, -sy, 0, 1, 0, sy, 0, cy];
     const Rx = [1, 0, 0, 0, cp, sp, 0, -sp, cp];
-    return withCentre(camera, multiply(multiply(Rx, Ry), camera.R), c);
+    return withCentre(camera, orthonormal(multiply(multiply(Rx, Ry), camera.R)), c);
+}
+
+// R's rows made orthonormal again (Gram-Schmidt), so that turns do not drift from a
+// rotation (the core checks that R is one).
+function orthonormal(R) {
+    const norm = (v) => { const n = Math.hypot(v[0], v[1], v[2]); return v.map((x) => x / n); };
+    const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const x = norm(R.slice(0, 3));
+    let y = R.slice(3, 6);
+    const d = dot(x, y);
+    y = norm(y.map((v, i) => v - d * x[i]));
+    const z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]];
+    return [...x, ...y, ...z];
 }
 
 // Moved by (right, down, forward) in its own axes.

@@ -90,14 +90,16 @@ async function fetchBytes(path) {
     }
 }
 
-// The camera of a held-out test camera by name, or of input view `name` (its index); null
+// The camera of a held-out test camera by name, or of an input view by name or index; null
 // when there is none.
 function cameraOf(name) {
     if (!state.p) return null;
     const test = JSON.parse(state.p.testCameras()).find((t) => t.name === String(name));
     if (test) return test.camera;
-    const v = Number(name);
-    if (Number.isInteger(v) && v >= 0 && v < state.p.viewCount()) return JSON.parse(state.p.cameraOf(v));
+    for (let v = 0; v < state.p.viewCount(); ++v) {
+        const camera = JSON.parse(state.p.cameraOf(v));
+        if (camera && (camera.name === String(name) || String(v) === String(name))) return camera;
+    }
     return null;
 }
 
@@ -129,9 +131,11 @@ function pump() {
 
 async function loadView(v) {
     const p = state.p;
-    const bytes = await fetchBytes(viewPath(v));
-    if (state.failed) return;
     const expected = p.viewGroupBytes(v);
+    if (expected < 0) throw new Error(`${state.scene.package}: view ${v} is not in the package`);
+    // A view with no chunks of its own beyond the index has an empty file: not fetched.
+    const bytes = expected > 0 ? await fetchBytes(viewPath(v)) : new Uint8Array(0);
+    if (state.failed) return;
     if (bytes.length !== expected)
         throw new Error(`${viewPath(v)}: ${bytes.length} bytes, the package's table of contents says ${expected}`);
     const error = p.loadView(v, bytes);
@@ -231,7 +235,8 @@ async function renderCamera(camera, width, height, settingsJson) {
     const settings = settingsFrom(settingsJson);
     state.busy = true;
     try {
-        await Promise.all(want(cam));
+        // The frame's views (the first viewsPerFrame wanted); the others load meanwhile.
+        await Promise.all(want(cam).slice(0, state.p.viewsPerFrame()).map(requestView));
         if (!drawFrame(cam, settings)) throw new Error('no view of the scene is resident for this camera');
         const rgba = state.renderer.readPixels();
         return {width: cam.width, height: cam.height, rgba: toBase64(rgba)};
@@ -249,7 +254,7 @@ async function benchmark(camera, width, height, frames = 20, settingsJson) {
     const settings = settingsFrom(settingsJson);
     state.busy = true;
     try {
-        await Promise.all(want(cam));
+        await Promise.all(want(cam).slice(0, state.p.viewsPerFrame()).map(requestView));
         drawFrame(cam, settings);
         state.renderer.readPixels();
         const start = performance.now();
@@ -410,6 +415,25 @@ function setupControls(canvas) {
     $('tint').addEventListener('change', (e) => { state.settings.labelTint = e.target.checked; state.dirty = true; });
 }
 
+// The npm decoders the core calls for zstd and Draco chunks (player/vendor, copied from
+// web/node_modules by the build): fzstd is an ES module, draco3d's decoder a classic script
+// that defines DracoDecoderModule and finds its .wasm beside itself.
+async function loadCodecs() {
+    const fzstd = await import('./vendor/fzstd.mjs').catch((e) => {
+        throw new Error(`player/vendor/fzstd.mjs: cannot load the zstd decoder (${e.message})`);
+    });
+    const src = new URL('./vendor/draco/draco_decoder.js', import.meta.url).href;
+    await new Promise((resolve, reject) => {
+        const script = document.createElement('script');
+        script.src = src;
+        script.onload = resolve;
+        script.onerror = () => reject(new Error('player/vendor/draco/draco_decoder.js: cannot load the Draco decoder'));
+        document.head.appendChild(script);
+    });
+    const draco = await window.DracoDecoderModule();
+    return {fzstd, draco};
+}
+
 async function start() {
     const canvas = $('canvas');
     const gl = canvas.getContext('webgl2', {antialias: false, depth: false, alpha: false,
@@ -433,7 +457,7 @@ async function start() {
             throw new Error(`player/tessera-core.js: cannot load the core (${e.message})`);
         })]);
     const createCore = coreModule.default || coreModule.createTesseraCore;
-    const core = await createCore();
+    const core = await createCore(await loadCodecs());
     const p = new core.PlayerCore(String(scene.package || 'package'));
     const error = p.open(head, index);
     if (error) throw new Error(error);
@@ -442,12 +466,14 @@ async function start() {
     $('mode').value = state.settings.mode || 'selective';
     $('tint').checked = !!state.settings.labelTint;
     // The walkthrough at the render size: the path's cameras scaled to kRenderWidth wide.
-    const path = JSON.parse(p.walkthrough(kWalkthroughFrames));
-    if (!path.length) throw new Error(`${scene.package}: the package has no cameras to walk through`);
-    const width = Math.min(kRenderWidth, path[0].width);
-    const height = Math.max(1, Math.round((path[0].height * width) / path[0].width));
-    state.walkthrough = path.map((c) => resized(c, width, height));
-    state.camera = state.walkthrough[0];
+    const first = JSON.parse(p.cameraOf(0));
+    if (!first) throw new Error(`${scene.package}: the package has no views`);
+    const width = Math.min(kRenderWidth, first.width);
+    const height = Math.max(1, Math.round((first.height * width) / first.width));
+    const path = JSON.parse(p.walkthrough(kWalkthroughFrames, width, height));
+    if (!path.length) throw new Error(`${scene.package}: the package has no camera path to walk through`);
+    state.walkthrough = path;
+    state.camera = path[0];
     if (path.length > 1) {
         const a = centreOf(path[0]), b = centreOf(path[1]);
         step = Math.max(1e-4, Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));

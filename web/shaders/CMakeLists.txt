@@ -95,7 +95,32 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E copy ${web_dir}/player/index.html ${web_out}/player/index.html
   DEPENDS ${web_dir}/player/index.html
   VERBATIM)
-add_custom_target(tessera_web_player ALL DEPENDS ${shaders_js} ${player_copies} ${web_out}/player/index.html)
+# The decoders the core calls for zstd and Draco chunks (web/wasm/src/codecs.js), from the npm
+# packages of web/package-lock.json (`npm ci --prefix web`): copied, never downloaded.
+set(node_modules ${web_dir}/node_modules)
+set(vendor_copies)
+foreach(pair "fzstd/esm/index.mjs=vendor/fzstd.mjs"
+             "draco3d/draco_decoder_nodejs.js=vendor/draco/draco_decoder.js"
+             "draco3d/draco_decoder.wasm=vendor/draco/draco_decoder.wasm")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 from)
+  list(GET pair 1 to)
+  if(NOT EXISTS ${node_modules}/${from})
+    message(WARNING "web player: ${node_modules}/${from} is missing (run `npm ci --prefix web`); "
+                    "the player cannot decode zstd or Draco chunks without it")
+    continue()
+  endif()
+  add_custom_command(
+    OUTPUT ${web_out}/player/${to}
+    COMMAND ${CMAKE_COMMAND} -E copy ${node_modules}/${from} ${web_out}/player/${to}
+    DEPENDS ${node_modules}/${from}
+    VERBATIM)
+  list(APPEND vendor_copies ${web_out}/player/${to})
+  get_filename_component(sub ${to} DIRECTORY)
+  install(FILES ${web_out}/player/${to} DESTINATION share/tessera/web/player/${sub})
+endforeach()
+add_custom_target(tessera_web_player ALL DEPENDS ${shaders_js} ${player_copies} ${vendor_copies}
+                                                 ${web_out}/player/index.html)
 
 install(FILES ${shaders_js} ${player_copies} ${web_out}/player/index.html
         DESTINATION share/tessera/web/player)
