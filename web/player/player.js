@@ -51,6 +51,8 @@ window.tessera = {
     renderCamera: (camera, width, height, settings) => guarded(() => renderCamera(camera, width, height, settings)),
     testCameras: () => (state.p ? JSON.parse(state.p.testCameras()) : []),
     cameraOf: (name) => cameraOf(name),
+    // frameMs: the last frame's planning and GL submission on the CPU (benchmark() times
+    // whole frames); fps: frames shown per second by the interactive loop.
     stats: () => ({
         frameMs: state.frameMs, fps: state.fps, bytesFetched: state.bytesFetched,
         bytesBeforeFirstFrame: state.bytesBeforeFirstFrame, viewsResident: state.gpuViews.size,
@@ -318,7 +320,7 @@ function loop(now) {
         }
         if (now - fpsStart > 1000) {
             state.fps = (fpsFrames * 1000) / (now - fpsStart);
-            $('fps').textContent = `${state.fps.toFixed(1)} fps, ${state.frameMs.toFixed(1)} ms`;
+            $('fps').textContent = state.fps > 0 ? `${state.fps.toFixed(1)} fps (${(1000 / state.fps).toFixed(0)} ms)` : '';
             fpsFrames = 0;
             fpsStart = now;
         }
