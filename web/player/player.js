@@ -31,7 +31,9 @@ const state = {
     // ?play=0 or ?test=1 (the test driver) start paused.
     walkthrough: [], frameIndex: 0, playing: params.get('play') !== '0' && params.get('test') !== '1',
     camera: null, busy: false,
-    dirty: true,  // a paused camera draws again only after a change
+    // A paused camera draws again only after a change; the test driver's page draws only
+    // what it asks for.
+    dirty: params.get('test') !== '1',
     batches: new Map(),
 };
 
@@ -168,10 +170,9 @@ function evict(keep) {
     }
 }
 
-// The views camera wants (nearest first, the frame's and the next frames'), asked for;
-// returns them.
-function want(camera) {
-    const count = state.p.viewsPerFrame() + 2;
+// The views camera wants (nearest first: by default the frame's and the next frames'),
+// asked for; returns them.
+function want(camera, count = state.p.viewsPerFrame() + 2) {
     const wanted = JSON.parse(state.p.wantedViews(cameraJson(camera), count));
     ++state.tick;
     for (const v of wanted) {
@@ -237,8 +238,8 @@ async function renderCamera(camera, width, height, settingsJson) {
     const settings = settingsFrom(settingsJson);
     state.busy = true;
     try {
-        // The frame's views (the first viewsPerFrame wanted); the others load meanwhile.
-        await Promise.all(want(cam).slice(0, state.p.viewsPerFrame()).map(requestView));
+        // The frame's views, nothing ahead of them: the driver renders one camera at a time.
+        await Promise.all(want(cam, state.p.viewsPerFrame()).map(requestView));
         if (!drawFrame(cam, settings)) throw new Error('no view of the scene is resident for this camera');
         const rgba = state.renderer.readPixels();
         return {width: cam.width, height: cam.height, rgba: toBase64(rgba)};
@@ -256,7 +257,7 @@ async function benchmark(camera, width, height, frames = 20, settingsJson) {
     const settings = settingsFrom(settingsJson);
     state.busy = true;
     try {
-        await Promise.all(want(cam).slice(0, state.p.viewsPerFrame()).map(requestView));
+        await Promise.all(want(cam, state.p.viewsPerFrame()).map(requestView));
         drawFrame(cam, settings);
         state.renderer.readPixels();
         const start = performance.now();
