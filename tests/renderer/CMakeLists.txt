@@ -5,6 +5,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB_TEST REQUIRED IMPORTED_TARGET stb)
 tessera_add_test(test_renderer WHOLE
   SOURCES ../vulkan/VulkanFixture.cpp RendererTest.cpp RelabelTest.cpp WarpOnDeviceTest.cpp
-    ViewDepthImageTest.cpp SeamFillTest.cpp
+    ViewDepthImageTest.cpp SeamFillTest.cpp FrameCoreTest.cpp
   LIBS tessera::renderer tessera::baker tessera::vulkan tessera::editor_core PkgConfig::STB_TEST)
-# ViewDepthImageTest and SeamFillTest test the frame core (tessera::frame, through the renderer).
+# ViewDepthImageTest, SeamFillTest and FrameCoreTest test the frame core (tessera::frame, through the renderer).
