@@ -1,7 +1,8 @@
 // The WebGL2 renderer: draws what engine/renderer/src/FrameRecorder.cpp records, with the
 // same shaders (shaders.js: the renderer's GLSL cross-compiled, web/shaders/CMakeLists.txt).
 // Per layer (a layer of an RGBA8 and of an R32F texture array, and a depth buffer; reversed
-// depth: cleared to 0, GREATER passes, as RendererPipelines.cpp) its view's planar batches
+// depth: cleared to 0, GREATER passes, as RendererPipelines.cpp; Vulkan's clip depth range
+// [0, w] through EXT_clip_control where the browser has it) its view's planar batches
 // (FPLAN, PLAN, MESH: label codes 1, 2, 4), then its warp batch (code 3); the blend (the
 // 4-layer variant for frames of up to 4 layers); the pull-push fill as fragment passes.
 // Rows: rendering with Vulkan's coordinates unchanged puts Vulkan's row 0 in the
@@ -26,8 +27,14 @@ export class Renderer {
         if (!gl.getExtension('EXT_color_buffer_float'))
             throw new Error('WebGL2: this browser cannot render to float textures ' +
                             '(EXT_color_buffer_float), which the renderer needs');
-        this.planar = createProgram(gl, shaders, 'planar.vert', 'planar.frag');
-        this.warp = createProgram(gl, shaders, 'warp.vert', 'warp.frag');
+        // Vulkan's depth range: window depth = clip z / w = near / z, every bit of the float
+        // depth buffer used. Without the extension the _fixup shaders map it to GL's range.
+        const clip = gl.getExtension('EXT_clip_control');
+        if (clip) clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
+        this.clipControl = !!clip;
+        const fixup = clip ? '' : '_fixup';
+        this.planar = createProgram(gl, shaders, `planar${fixup}.vert`, 'planar.frag');
+        this.warp = createProgram(gl, shaders, `warp${fixup}.vert`, 'warp.frag');
         this.blend4 = createProgram(gl, shaders, 'fullscreen_position.vert', 'blend4.frag');
         this.blend8 = createProgram(gl, shaders, 'fullscreen_position.vert', 'blend.frag');
         this.pullOutput = createProgram(gl, shaders, 'fullscreen_position.vert', 'fill_pull_output.frag');

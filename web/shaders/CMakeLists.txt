@@ -14,12 +14,16 @@ set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 get_filename_component(web_dir ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 get_filename_component(renderer_shaders ${web_dir}/../shaders ABSOLUTE)
 # name|source|spirv-cross flags. The layer passes' vertex shaders write Vulkan's clip depth
-# [0, w] (reversed: near / z); --fixup-clipspace maps it to GL's [-w, w], so that the depth
-# buffer holds the same near / z.
+# [0, w] (reversed: near / z), which WebGL2 takes as it is with EXT_clip_control's
+# ZERO_TO_ONE. The _fixup variants, for browsers without it, map it to GL's [-w, w]
+# (--fixup-clipspace): the depth buffer then holds near / z through 2 near / z - 1, which
+# keeps far fewer of its bits, so that nearly coplanar fragments can test differently.
 set(web_shaders
-    "planar.vert|${renderer_shaders}/planar.vert|--fixup-clipspace"
+    "planar.vert|${renderer_shaders}/planar.vert|"
+    "planar_fixup.vert|${renderer_shaders}/planar.vert|--fixup-clipspace"
     "planar.frag|${renderer_shaders}/planar.frag|"
-    "warp.vert|${renderer_shaders}/warp.vert|--fixup-clipspace"
+    "warp.vert|${renderer_shaders}/warp.vert|"
+    "warp_fixup.vert|${renderer_shaders}/warp.vert|--fixup-clipspace"
     "warp.frag|${renderer_shaders}/warp.frag|"
     "blend.frag|${renderer_shaders}/blend.frag|"
     "blend4.frag|${renderer_shaders}/blend4.frag|"
