@@ -62,6 +62,8 @@ if(TESSERA_BUILD_BAKER)
   add_subdirectory(baker)
 endif()
 add_subdirectory(editor)
+# The web player: its page, shaders and WebAssembly core (TESSERA_BUILD_WEB, docs/web.md).
+add_subdirectory(web)
 
 if(TESSERA_BUILD_TESTS)
   enable_testing()
