@@ -35,6 +35,7 @@ const state = {
     // what it asks for.
     dirty: params.get('test') !== '1',
     batches: new Map(),
+    frameWanted: [],  // the views the current camera's frame draws (wantedViews' first)
 };
 
 function fail(message) {
@@ -151,12 +152,18 @@ async function loadView(v) {
     state.dirty = true;
 }
 
-// Least recently wanted views dropped while the resident ones exceed the budget; never one
-// in `keep` (the views of the frame being drawn).
-function evict(keep) {
+function residentBytes() {
     let total = 0;
     for (const g of state.gpuViews.values()) total += g.bytes + g.hostBytes;
+    return total;
+}
+
+// Least recently wanted views dropped while the resident ones exceed the budget; never one
+// in `keep` (the views of the frame being drawn) or one the current camera draws.
+function evict(keep) {
+    let total = residentBytes();
     if (total <= kBudgetBytes) return;
+    for (const v of state.frameWanted) keep.add(v);
     const order = [...state.gpuViews.keys()].filter((v) => !keep.has(v))
         .sort((a, b) => state.lastUsed.get(a) - state.lastUsed.get(b));
     for (const v of order) {
@@ -171,14 +178,22 @@ function evict(keep) {
 }
 
 // The views camera wants (nearest first: by default the frame's and the next frames'),
-// asked for; returns them.
+// asked for; returns them. The ones past the frame's (prefetch) only while the budget has
+// room for them, so that a tight budget does not drop and fetch the same views every frame.
 function want(camera, count = state.p.viewsPerFrame() + 2) {
+    const vpf = state.p.viewsPerFrame();
     const wanted = JSON.parse(state.p.wantedViews(cameraJson(camera), count));
+    state.frameWanted = wanted.slice(0, vpf);
     ++state.tick;
-    for (const v of wanted) {
+    const perView = state.gpuViews.size ? residentBytes() / state.gpuViews.size : 0;
+    let planned = residentBytes() + state.pending.size * perView;
+    wanted.forEach((v, i) => {
         state.lastUsed.set(v, state.tick);
+        if (state.gpuViews.has(v) || state.pending.has(v)) return;
+        if (i >= vpf && planned + perView > kBudgetBytes) return;
+        planned += perView;
         requestView(v).catch((e) => fail(e.message || e));
-    }
+    });
     return wanted;
 }
 
