@@ -6,6 +6,7 @@ set(_tessera_format_reader
   src/PackageReader.cpp
   src/ViewExposure.cpp
   src/WebChunkGroups.cpp
+  src/ZstdFrame.cpp
 )
 if(EMSCRIPTEN)
   # The web player's build (web/wasm): the reader alone, its zstd and Draco decoding done by

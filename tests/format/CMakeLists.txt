@@ -1,7 +1,7 @@
 tessera_add_test(test_format
   SOURCES PackageRoundTripTest.cpp PackageCorruptionTest.cpp PackageVerifyTest.cpp FixtureTest.cpp
-          PackageStreamTest.cpp ViewExposureTest.cpp SparseReaderTest.cpp
-  LIBS tessera::format)
+          PackageStreamTest.cpp ViewExposureTest.cpp SparseReaderTest.cpp ZstdFrameTest.cpp
+  LIBS tessera::format PkgConfig::ZSTD)
 
 tessera_add_test(test_format_info
   SOURCES InfoCommandTest.cpp

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "PackageTestUtil.h"
+#include "tessera/core/Hash.h"
 #include "tessera/format/WebChunkGroups.h"
 
 using namespace tessera;
@@ -264,6 +265,59 @@ TEST(SparseReader, RandomHeadCorruptionFailsExactlyWhenOpenFails) {
         const std::string sparse = headError(head, bytes.size());
         const std::string whole = openError(mutated);
         EXPECT_EQ(sparse.empty(), whole.empty()) << "sparse: " << sparse << "\nwhole: " << whole;
+    }
+}
+
+// Every accessor of a view gives the same value or the same error from both readers.
+template <class T>
+void expectSameOutcome(const Result<T>& whole, const Result<T>& sparse, const std::string& what) {
+    ASSERT_EQ(whole.ok(), sparse.ok()) << what << ": whole "
+                                       << (whole.ok() ? std::string("ok") : whole.error().message)
+                                       << ", sparse " << (sparse.ok() ? std::string("ok") : sparse.error().message);
+    if (whole.ok()) {
+        EXPECT_EQ(*whole, *sparse) << what;
+    } else {
+        // The same problem; the file name differs.
+        const auto tail = [](const std::string& m) { return m.substr(std::min(m.find(':'), m.size())); };
+        EXPECT_EQ(tail(whole.error().message), tail(sparse.error().message)) << what;
+    }
+}
+
+TEST(SparseReader, CorruptChunksDecodeAsInTheWholeFile) {
+    // Chunk bytes corrupted and their hashes resealed, so that the decoders' own checks run:
+    // the split package fails (or not) exactly as the whole one does.
+    const auto bytes = sampleBytes();
+    std::mt19937 random(3);
+    for (int trial = 0; trial < 200; ++trial) {
+        auto mutated = bytes;
+        const FileHeader h = headerOf(mutated);
+        const size_t chunk = random() % h.chunkCount;
+        TocEntry e = entryOf(mutated, chunk);
+        if (e.storedSize == 0) continue;
+        for (int k = 0; k < 1 + trial % 4; ++k)
+            mutated[e.offset + random() % e.storedSize] ^= std::byte(uint8_t(1u << (random() % 8)));
+        e.contentHash = hash64(std::span(mutated).subspan(e.offset, e.storedSize));
+        setEntry(mutated, chunk, e);
+        reseal(mutated);
+        auto whole = PackageReader::fromBytes(mutated, "whole.tpk");
+        ASSERT_TRUE(whole.ok()) << whole.error().message;
+        const WebSplit split = splitForWeb(mutated);
+        PackageReader sparse = sparseReader(split, mutated.size());
+        for (uint32_t g = 0; g < split.groups.size(); ++g) ASSERT_TRUE(sparse.provideWebGroup(g, split.groups[g]).ok());
+        const std::string what = fmt::format("trial {}, chunk {}", trial, chunk);
+        expectSameOutcome(whole->metadata(), sparse.metadata(), what + " metadata");
+        expectSameOutcome(whole->labelStatistics(), sparse.labelStatistics(), what + " statistics");
+        for (uint32_t v = 0; v < kSampleViews; ++v) {
+            expectSameOutcome(whole->camera(v), sparse.camera(v), what + " camera");
+            expectSameOutcome(whole->colourImage(v), sparse.colourImage(v), what + " image");
+            expectSameOutcome(whole->labelMap(v), sparse.labelMap(v), what + " label map");
+            expectSameOutcome(whole->superpixels(v), sparse.superpixels(v), what + " superpixels");
+            expectSameOutcome(whole->labels(v), sparse.labels(v), what + " labels");
+            expectSameOutcome(whole->depthSamples(v), sparse.depthSamples(v), what + " samples");
+            expectSameOutcome(whole->warpMeshes(v), sparse.warpMeshes(v), what + " meshes");
+            expectSameOutcome(whole->likelihoodTerms(v), sparse.likelihoodTerms(v), what + " terms");
+            expectSameOutcome(whole->depthMeshes(v), sparse.depthMeshes(v), what + " depth meshes");
+        }
     }
 }
 

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "ChunkCodecs.h"
+#include "tessera/format/ZstdFrame.h"
 
 namespace {
 
@@ -76,58 +77,6 @@ EM_JS(int, tessera_draco_decode,
         draco.destroy(decoder);
     }
 });
-
-// The content size a zstd frame header declares, and the frame's size in bytes (walking its
-// block headers), as ZSTD_getFrameContentSize and ZSTD_findFrameCompressedSize give them.
-struct ZstdFrame {
-    bool valid = false;
-    bool sizeDeclared = false;
-    uint64_t contentSize = 0;
-    uint64_t frameSize = 0;  // 0: the blocks run past the end
-};
-
-uint64_t readLittle(const uint8_t* p, int bytes) {
-    uint64_t value = 0;
-    for (int i = bytes - 1; i >= 0; --i) value = value << 8 | p[i];
-    return value;
-}
-
-ZstdFrame parseZstdFrame(std::span<const std::byte> stored) {
-    ZstdFrame frame;
-    const auto* p = reinterpret_cast<const uint8_t*>(stored.data());
-    const uint64_t n = stored.size();
-    if (n < 5 || readLittle(p, 4) != 0xFD2FB528u) return frame;
-    const uint8_t descriptor = p[4];
-    const int sizeFlag = descriptor >> 6;
-    const bool singleSegment = (descriptor >> 5) & 1;
-    const bool checksum = (descriptor >> 2) & 1;
-    const int dictionaryFlag = descriptor & 3;
-    if (descriptor & 0x08) return frame;  // reserved bit
-    const int sizeBytes[4] = {singleSegment ? 1 : 0, 2, 4, 8};
-    const int dictionaryBytes[4] = {0, 1, 2, 4};
-    uint64_t at = 5 + (singleSegment ? 0 : 1) + uint64_t(dictionaryBytes[dictionaryFlag]);
-    const int fcs = sizeBytes[sizeFlag];
-    if (at + uint64_t(fcs) > n) return frame;
-    frame.valid = true;
-    frame.sizeDeclared = fcs > 0;
-    frame.contentSize = readLittle(p + at, fcs) + (fcs == 2 ? 256 : 0);
-    at += uint64_t(fcs);
-    for (;;) {
-        if (at + 3 > n) return frame;
-        const uint64_t header = readLittle(p + at, 3);
-        at += 3;
-        const bool last = header & 1;
-        const uint64_t type = (header >> 1) & 3;
-        const uint64_t size = header >> 3;
-        if (type == 3) return frame;  // reserved block type
-        at += type == 1 ? 1 : size;   // an RLE block stores one byte
-        if (at > n) return frame;
-        if (last) break;
-    }
-    if (checksum) at += 4;
-    if (at <= n) frame.frameSize = at;
-    return frame;
-}
 
 }  // namespace
 

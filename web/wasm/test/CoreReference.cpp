@@ -7,11 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "../src/PlayerCore.h"
 #include "tessera/core/FileIO.h"
+#include "tessera/core/Hash.h"
 #include "tessera/format/WebChunkGroups.h"
 #include "tessera/frame/RenderSettings.h"
 
@@ -53,6 +55,55 @@ Status split(const fs::path& package, const fs::path& dir) {
     for (size_t g = 0; g < groups.size(); ++g)
         TESSERA_CHECK(writeArray(dir / format::webGroupFileName(uint32_t(g)), groups[g]));
     return {};
+}
+
+// Packages with one view chunk corrupted and its hash resealed, so that the decoders (zstd,
+// Draco, the images, the records' checks) meet the bad bytes: each split into its own folder,
+// with the error (or none) the native core gives when it loads the view.
+Result<nlohmann::json> writeCorrupt(const fs::path& package, const fs::path& dir) {
+    TESSERA_TRY(auto original, readBytes(package));
+    const format::ChunkType types[] = {format::ChunkType::LabelMap, format::ChunkType::WarpMeshes,
+                                       format::ChunkType::DepthSamples, format::ChunkType::ColourImage,
+                                       format::ChunkType::DepthMeshes, format::ChunkType::Labels};
+    nlohmann::json cases = nlohmann::json::array();
+    uint64_t state = 1;
+    auto next = [&state] { return state = state * 6364136223846793005ull + 1442695040888963407ull, state >> 33; };
+    for (int trial = 0; trial < 24; ++trial) {
+        TESSERA_TRY(auto reader, format::PackageReader::fromBytes(original, "corrupt.tpk"));
+        const uint32_t view = uint32_t(trial) % reader.viewCount();
+        const auto index = reader.find(types[size_t(trial) % std::size(types)], view);
+        if (!index) continue;
+        std::vector<std::byte> bytes = original;
+        format::TocEntry e = reader.entries()[*index];
+        if (e.storedSize == 0) continue;
+        for (int k = 0; k < 1 + trial % 3; ++k)
+            bytes[e.offset + next() % e.storedSize] ^= std::byte(uint8_t(1u << (next() % 8)));
+        e.contentHash = hash64(std::span(bytes).subspan(e.offset, e.storedSize));
+        format::FileHeader h;
+        std::memcpy(&h, bytes.data(), sizeof(h));
+        std::memcpy(bytes.data() + h.tocOffset + *index * sizeof(e), &e, sizeof(e));
+        h.tocHash = hash64(std::span(bytes).subspan(h.tocOffset, uint64_t{h.chunkCount} * sizeof(e)));
+        h.headerHash = 0;
+        h.headerHash = hash64(std::as_bytes(std::span(&h, 1)));
+        std::memcpy(bytes.data(), &h, sizeof(h));
+        const fs::path caseDir = dir / fmt::format("{}", trial);
+        fs::create_directories(caseDir);
+        const fs::path corruptPackage = caseDir / "corrupt.tpk";
+        TESSERA_CHECK(writeArray(corruptPackage, bytes));
+        TESSERA_CHECK(split(corruptPackage, caseDir));
+        fs::remove(corruptPackage);
+        web::PlayerCore core("corrupt.tpk");
+        TESSERA_TRY(auto head, readBytes(caseDir / "head.bin"));
+        TESSERA_TRY(auto indexBytes, readBytes(caseDir / "index.bin"));
+        TESSERA_CHECK(core.open(std::move(head), std::move(indexBytes)));
+        TESSERA_TRY(auto viewBytes, readBytes(caseDir / format::webGroupFileName(view + 1)));
+        const Status loaded = core.loadView(int(view), std::move(viewBytes));
+        cases.push_back({{"dir", caseDir.string()},
+                         {"view", view},
+                         {"chunk", std::string(format::chunkTypeName(e.type))},
+                         {"error", loaded.ok() ? std::string() : loaded.error().message}});
+    }
+    return cases;
 }
 
 Status run(const fs::path& package, const fs::path& out) {
@@ -128,6 +179,7 @@ Status run(const fs::path& package, const fs::path& out) {
         TESSERA_CHECK(writeArray(refDir / fmt::format("frame-{}.uniforms", i), f.uniforms));
         TESSERA_CHECK(writeArray(refDir / fmt::format("frame-{}.warp", i), f.warp));
     }
+    TESSERA_TRY(ref["corrupt"], writeCorrupt(package, out / "corrupt"));
     std::ofstream(refDir / "reference.json") << ref.dump(1) << "\n";
     return {};
 }

@@ -154,9 +154,26 @@ head[70] ^= 1;
 check(bad.open(head, scene('index.bin')).startsWith('bad.tpk: table of contents checksum mismatch'),
       'a corrupt head fails by name');
 
+// Corrupt chunks with resealed hashes (web_core_reference writes them): the WebAssembly
+// decoders (fzstd, draco3d, stb_image, the records' checks) refuse what the native ones refuse,
+// with an error, never a crash. fzstd is stricter than libzstd: a damaged frame that libzstd
+// still decodes (to other bytes) fzstd may refuse, which is the better answer for a package
+// whose hashes were forged.
+let stricter = 0;
+for (const c of ref.corrupt) {
+    const q = new core.PlayerCore('corrupt.tpk');
+    const read = (name) => new Uint8Array(fs.readFileSync(`${c.dir}/${name}`));
+    check(q.open(read('head.bin'), read('index.bin')) === '', `corrupt ${c.chunk} of view ${c.view}: open`);
+    const error = q.loadView(c.view, read(`view-${String(c.view).padStart(5, '0')}.bin`));
+    if (error !== '' && c.error === '' && error.includes(': zstd: ')) ++stricter;
+    else check((error === '') === (c.error === ''), `corrupt ${c.chunk} of view ${c.view}: "${error}", native "${c.error}"`);
+    q.delete();
+}
+const refused = ref.corrupt.filter((c) => c.error !== '').length;
+
 if (failures > 0) {
     console.error(`core-smoke: ${failures} checks failed`);
     process.exit(1);
 }
 console.log(`core-smoke: the WebAssembly core agrees with the native one (${ref.viewCount} views, ` +
-            `${ref.frames.length} frames)`);
+            `${ref.frames.length} frames, ${ref.corrupt.length} corrupt views of which ${refused} refused, ${stricter} more by fzstd)`);
