@@ -59,7 +59,7 @@ window.tessera = {
     stats: () => ({
         frameMs: state.frameMs, fps: state.fps, bytesFetched: state.bytesFetched,
         bytesBeforeFirstFrame: state.bytesBeforeFirstFrame, viewsResident: state.gpuViews.size,
-        viewsPending: state.pending.size,
+        viewsPending: state.pending.size, passMs: state.renderer && state.renderer.passMs,
     }),
     benchmark: (camera, width, height, frames, settings) =>
         guarded(() => benchmark(camera, width, height, frames, settings)),
@@ -290,7 +290,10 @@ async function benchmark(camera, width, height, frames = 20, settingsJson) {
 // ---- interactive loop and controls ----
 
 const keys = new Set();
-let lastTime = performance.now(), fpsFrames = 0, fpsStart = performance.now(), step = 0.05;
+let lastTime = performance.now(), step = 0.05;
+// The frame rate: from the intervals between frames drawn back to back (a paused, unchanged
+// camera draws nothing, which is not a slow frame).
+let lastDrawn = null, fpsIntervals = 0, fpsSum = 0, fpsShown = performance.now();
 
 function setPlaying(playing) {
     state.playing = playing;
@@ -309,7 +312,10 @@ function loop(now) {
     const dt = Math.min(0.1, (now - lastTime) / 1000);
     lastTime = now;
     try {
-        if (!state.playing && keys.size === 0 && !state.dirty) return;
+        if (!state.playing && keys.size === 0 && !state.dirty) {
+            lastDrawn = null;
+            return;
+        }
         state.dirty = false;
         if (!state.playing && keys.size > 0) {
             const k = (a, b) => (keys.has(a) || keys.has(b) ? 1 : 0);
@@ -332,13 +338,20 @@ function loop(now) {
                 // The walkthrough waits for its views rather than running ahead of them.
                 if (state.playing) ++state.frameIndex;
             }
-            ++fpsFrames;
+            if (lastDrawn !== null) {
+                fpsSum += now - lastDrawn;
+                ++fpsIntervals;
+            }
+            lastDrawn = now;
+        } else {
+            lastDrawn = null;
         }
-        if (now - fpsStart > 1000) {
-            state.fps = (fpsFrames * 1000) / (now - fpsStart);
-            $('fps').textContent = state.fps > 0 ? `${state.fps.toFixed(1)} fps (${(1000 / state.fps).toFixed(0)} ms)` : '';
-            fpsFrames = 0;
-            fpsStart = now;
+        if (fpsIntervals > 0 && now - fpsShown > 1000) {
+            state.fps = (fpsIntervals * 1000) / fpsSum;
+            $('fps').textContent = `${state.fps.toFixed(1)} fps (${(fpsSum / fpsIntervals).toFixed(0)} ms)`;
+            fpsIntervals = 0;
+            fpsSum = 0;
+            fpsShown = now;
         }
     } catch (e) {
         fail(e.message || e);
@@ -458,6 +471,7 @@ async function start() {
                                             preserveDrawingBuffer: true});
     if (!gl) throw new Error('this browser has no WebGL2, which the player needs');
     state.renderer = new Renderer(gl);
+    state.renderer.profile = params.get('profile') === '1';
     let scene;
     const sceneBytes = await fetchBytes('scene/scene.json');
     try {

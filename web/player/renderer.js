@@ -233,6 +233,7 @@ export class Renderer {
         gl.depthMask(true);
         gl.depthRange(0, 1);
         const zero = new Float32Array(4);
+        const mark = this.profiler(t);
         for (let i = 0; i < count; ++i) {
             gl.bindFramebuffer(gl.FRAMEBUFFER, t.layerFbs[i]);
             gl.clearBufferfv(gl.COLOR, 0, zero);
@@ -268,7 +269,9 @@ export class Renderer {
         this.bindTexture(kUnitLayerDepth, t.depthOut, gl.TEXTURE_2D_ARRAY);
         for (let i = 0; i < kMaxLayers; ++i)
             this.bindTexture(kUnitViewDepth + i, i < count ? gpuViews.get(frame.views[i]).depth : this.noViewDepth);
+        mark('layers');
         this.fullscreen(count <= 4 ? this.blend4 : this.blend8, t.outputFb, width, height);
+        mark('blend');
         let result = t.output;
         if (fill.run) {
             // Pull level 0 from the output and up the levels, push down to level 0 (into
@@ -297,8 +300,25 @@ export class Renderer {
             for (const unit of [kUnitFine, kUnitCoarse, kUnitOutput]) this.bindTexture(unit, null);
         }
         gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        mark('fill');
         this.result = result;
         return result;
+    }
+
+    // With `profile` set, each pass's milliseconds in `passMs` (each waited for by a one-pixel
+    // read back, which costs time of its own: for finding where the time goes only).
+    profiler(t) {
+        if (!this.profile) return () => {};
+        const gl = this.gl, pixel = new Uint8Array(4);
+        let last = performance.now();
+        this.passMs = {};
+        return (name) => {
+            gl.bindFramebuffer(gl.FRAMEBUFFER, t.outputFb);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+            const now = performance.now();
+            this.passMs[name] = now - last;
+            last = now;
+        };
     }
 
     // The last frame's pixels, RGBA8, rows top-down (as the Vulkan renderer's output).
