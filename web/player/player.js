@@ -470,6 +470,7 @@ async function start() {
     const gl = canvas.getContext('webgl2', {antialias: false, depth: false, alpha: false,
                                             preserveDrawingBuffer: true});
     if (!gl) throw new Error('this browser has no WebGL2, which the player needs');
+    canvas.addEventListener('webglcontextlost', () => fail('WebGL2: the browser took the GPU context away (reload the page)'));
     state.renderer = new Renderer(gl);
     state.renderer.profile = params.get('profile') === '1';
     let scene;
