@@ -8,13 +8,20 @@ import { Renderer } from './renderer.js';
 import { turned, moved, resized, centreOf } from './camera.js';
 
 const params = new URLSearchParams(location.search);
-// Host and GPU bytes the resident views may take (the views one frame draws stay).
-const kBudgetBytes = Number(params.get('budget') || 512) * 1024 * 1024;
-const kRenderWidth = Number(params.get('width') || 640);  // the walkthrough's render width
-const kWalkthroughFrames = Number(params.get('frames') || 240);
+// A positive whole number from the URL, else the default.
+const param = (name, fallback) => {
+    const value = Number(params.get(name));
+    return Number.isInteger(value) && value > 0 ? value : fallback;
+};
+// Host and GPU bytes the resident views may take, ?budget=MB (the views one frame draws stay).
+const kBudgetBytes = param('budget', 512) * 1024 * 1024;
+const kRenderWidth = param('width', 640);  // the walkthrough's render width, ?width=
+const kWalkthroughFrames = param('frames', 240);  // cameras along the walkthrough, ?frames=
 const kFetchTimeoutMs = 60000;
 const kParallelFetches = 2;
 const kWebFormat = 'tessera-web 1';
+// ?test=1: the test driver's page, which draws and fetches only what the driver asks for.
+const kTestMode = params.get('test') === '1';
 
 const $ = (id) => document.getElementById(id);
 let resolveReady, rejectReady;
@@ -29,11 +36,9 @@ const state = {
     queue: [], active: 0, tick: 0,
     bytesFetched: 0, bytesBeforeFirstFrame: null, frameMs: 0, fps: 0,
     // ?play=0 or ?test=1 (the test driver) start paused.
-    walkthrough: [], frameIndex: 0, playing: params.get('play') !== '0' && params.get('test') !== '1',
+    walkthrough: [], frameIndex: 0, playing: params.get('play') !== '0' && !kTestMode,
     camera: null, busy: false,
-    // A paused camera draws again only after a change; the test driver's page draws only
-    // what it asks for.
-    dirty: params.get('test') !== '1',
+    dirty: !kTestMode,  // a paused camera draws again only after a change
     batches: new Map(),
     frameWanted: [],  // the views the current camera's frame draws (wantedViews' first)
 };
@@ -194,6 +199,11 @@ function want(camera, count = state.p.viewsPerFrame() + 2) {
         planned += perView;
         requestView(v).catch((e) => fail(e.message || e));
     });
+    // The queue in the current camera's order: its views first, nearest first, so that a
+    // moving camera does not wait behind the views an earlier one asked for.
+    const rank = new Map(wanted.map((v, i) => [v, i]));
+    const order = (job) => (rank.has(job.v) ? rank.get(job.v) : wanted.length);
+    state.queue.sort((a, b) => order(a) - order(b));
     return wanted;
 }
 
@@ -260,7 +270,7 @@ async function renderCamera(camera, width, height, settingsJson) {
         return {width: cam.width, height: cam.height, rgba: toBase64(rgba)};
     } finally {
         state.busy = false;
-        state.dirty = true;
+        state.dirty = !kTestMode;  // the page's own camera again
     }
 }
 
@@ -283,7 +293,7 @@ async function benchmark(camera, width, height, frames = 20, settingsJson) {
         return {frameMs: (performance.now() - start) / frames, width: cam.width, height: cam.height};
     } finally {
         state.busy = false;
-        state.dirty = true;
+        state.dirty = !kTestMode;  // the page's own camera again
     }
 }
 
