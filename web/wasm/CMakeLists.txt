@@ -20,10 +20,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Small and quick to load: -O2 code, no exception catching (the engine reports errors as
-# Result values; a throw aborts the call, which the player shows as an error).
+# -O2. Exceptions as WebAssembly's own (-fwasm-exceptions: free until one is thrown): the
+# engine reports errors as Result values, but a few readers of untrusted JSON catch what
+# nlohmann::json throws (frame/TestCamera.cpp), and without catching, a throw would abort the
+# whole module instead of naming the problem.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-fwasm-exceptions)
+add_link_options(-fwasm-exceptions)
 
 get_filename_component(TESSERA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(TESSERA_SYSTEM_INCLUDE_DIR /usr/include CACHE PATH "Where the Debian header-only libraries are")

@@ -106,6 +106,39 @@ Result<nlohmann::json> writeCorrupt(const fs::path& package, const fs::path& dir
     return cases;
 }
 
+// A package whose metadata names a held-out camera's rotation wrongly (its hash resealed): the
+// metadata's readers throw inside nlohmann::json, and the error must come back as a message,
+// also from WebAssembly.
+Result<nlohmann::json> writeBadMetadata(const fs::path& package, const fs::path& dir) {
+    TESSERA_TRY(auto bytes, readBytes(package));
+    TESSERA_TRY(auto reader, format::PackageReader::fromBytes(bytes, "bad-metadata.tpk"));
+    const auto index = reader.find(format::ChunkType::Metadata, format::kSceneLevel);
+    if (!index) return makeError("{}: no metadata", package.string());
+    format::TocEntry e = reader.entries()[*index];
+    std::string text(reinterpret_cast<const char*>(bytes.data() + e.offset), e.storedSize);
+    const size_t at = text.find("\"rotation\"");
+    if (at == std::string::npos) return makeError("{}: no held-out camera rotation", package.string());
+    bytes[e.offset + at + 8] = std::byte{'m'};  // "rotatiom": the same length
+    e.contentHash = hash64(std::span(bytes).subspan(e.offset, e.storedSize));
+    format::FileHeader h;
+    std::memcpy(&h, bytes.data(), sizeof(h));
+    std::memcpy(bytes.data() + h.tocOffset + *index * sizeof(e), &e, sizeof(e));
+    h.tocHash = hash64(std::span(bytes).subspan(h.tocOffset, uint64_t{h.chunkCount} * sizeof(e)));
+    h.headerHash = 0;
+    h.headerHash = hash64(std::as_bytes(std::span(&h, 1)));
+    std::memcpy(bytes.data(), &h, sizeof(h));
+    fs::create_directories(dir);
+    TESSERA_CHECK(writeArray(dir / "bad-metadata.tpk", bytes));
+    TESSERA_CHECK(split(dir / "bad-metadata.tpk", dir));
+    fs::remove(dir / "bad-metadata.tpk");
+    web::PlayerCore core("bad-metadata.tpk");
+    TESSERA_TRY(auto head, readBytes(dir / "head.bin"));
+    TESSERA_TRY(auto indexBytes, readBytes(dir / "index.bin"));
+    const Status opened = core.open(std::move(head), std::move(indexBytes));
+    if (opened.ok()) return makeError("{}: a rotation misnamed opens", package.string());
+    return nlohmann::json{{"dir", dir.string()}, {"error", opened.error().message}};
+}
+
 Status run(const fs::path& package, const fs::path& out) {
     const fs::path sceneDir = out / "scene", refDir = out / "reference";
     fs::create_directories(sceneDir);
@@ -180,6 +213,7 @@ Status run(const fs::path& package, const fs::path& out) {
         TESSERA_CHECK(writeArray(refDir / fmt::format("frame-{}.warp", i), f.warp));
     }
     TESSERA_TRY(ref["corrupt"], writeCorrupt(package, out / "corrupt"));
+    TESSERA_TRY(ref["badMetadata"], writeBadMetadata(package, out / "bad-metadata"));
     std::ofstream(refDir / "reference.json") << ref.dump(1) << "\n";
     return {};
 }

@@ -169,6 +169,19 @@ for (const c of ref.corrupt) {
     else check((error === '') === (c.error === ''), `corrupt ${c.chunk} of view ${c.view}: "${error}", native "${c.error}"`);
     q.delete();
 }
+// Metadata that makes nlohmann::json throw: a message, as natively, not an abort.
+{
+    const q = new core.PlayerCore('bad-metadata.tpk');
+    const read = (name) => new Uint8Array(fs.readFileSync(`${ref.badMetadata.dir}/${name}`));
+    let error;
+    try {
+        error = q.open(read('head.bin'), read('index.bin'));
+    } catch (e) {
+        error = `threw ${e}`;  // an exception the module did not catch: it is dead now
+    }
+    check(error === ref.badMetadata.error, `bad metadata: "${error}", native "${ref.badMetadata.error}"`);
+    q.delete();
+}
 const refused = ref.corrupt.filter((c) => c.error !== '').length;
 
 if (failures > 0) {
