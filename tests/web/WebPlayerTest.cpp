@@ -1,19 +1,23 @@
 // The web player in a real browser: the synthetic street exported (tessera-bake export-web),
 // served on 127.0.0.1 and rendered in headless Chromium by scripts/web-render, against the
 // Vulkan renderer (tessera-view --headless on lavapipe) and against the held-out photos as
-// tessera-view --eval scores them; a corrupt view file and a truncated head each end in the
-// page's error line, not a hang or a frame. Skips, saying why, where Chromium, node's
-// puppeteer-core or the built player is missing.
+// tessera-view --eval scores them; a corrupt view file, a truncated head and a package of
+// another version each end in the page's error line, not a hang or a frame. Skips, saying
+// why, where Chromium, node's puppeteer-core or the built player is missing.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <span>
 #include <fstream>
 #include <map>
 
 #include "WebTestScene.h"
 #include "app/ViewerTestUtil.h"
+#include "tessera/core/Hash.h"
 #include "tessera/eval/ImageMetrics.h"
+#include "tessera/format/ChunkLayouts.h"
 
 namespace tessera::web::test {
 namespace {
@@ -151,6 +155,27 @@ TEST_F(WebPlayer, ACorruptViewFileShowsItsError) {
     EXPECT_NE(r.output.find("page error:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("view 1"), std::string::npos) << "the error does not name the view\n" << r.output;
     EXPECT_FALSE(fs::exists(m_dir / "corrupt.png")) << "a frame was drawn from a corrupt view";
+}
+
+// A package of a major version this player does not read (its header checksum made good):
+// the page names the version.
+TEST_F(WebPlayer, AWrongVersionShowsItsError) {
+    const fs::path site = copyOfSite("wrong-version");
+    const fs::path file = site / "scene" / "head.bin";
+    std::vector<std::byte> bytes = readBytes(file);
+    ASSERT_GE(bytes.size(), sizeof(format::FileHeader));
+    format::FileHeader header;
+    std::memcpy(&header, bytes.data(), sizeof(header));
+    header.major = static_cast<uint16_t>(header.major + 1);
+    header.headerHash = 0;
+    header.headerHash = hash64(std::as_bytes(std::span(&header, 1)));
+    std::memcpy(bytes.data(), &header, sizeof(header));
+    writeBytes(file, bytes);
+    const RunResult r = webRender(site, webTestScene().heldOut.at(0).name, m_dir / "version.png");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("page error:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("version"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(m_dir / "version.png"));
 }
 
 // head.bin cut short: the page refuses the package before drawing anything.
