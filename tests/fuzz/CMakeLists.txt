@@ -39,7 +39,7 @@ function(tessera_add_fuzzer name)
 endfunction()
 
 # The package reader's seeds are the format tests' committed fixture.
-tessera_add_fuzzer(fuzz_package_reader SOURCES PackageReaderFuzz.cpp LIBS tessera::format
+tessera_add_fuzzer(fuzz_package_reader SOURCES PackageReaderFuzz.cpp LIBS tessera::format PkgConfig::ZSTD
                    SEEDS ${CMAKE_SOURCE_DIR}/tests/format/fixtures)
 tessera_add_fuzzer(fuzz_package_roundtrip SOURCES PackageRoundTripFuzz.cpp LIBS tessera::format)
 tessera_add_fuzzer(fuzz_colmap_text SOURCES ColmapTextFuzz.cpp LIBS tessera::baker)
