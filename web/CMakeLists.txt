@@ -5,7 +5,9 @@
 add_subdirectory(shaders)
 
 find_program(TESSERA_EMCC emcc)
-if(TESSERA_EMCC)
+# Not in the sanitizer build by default: the WebAssembly build gets no sanitizers, and the
+# release build already builds and tests it.
+if(TESSERA_EMCC AND NOT TESSERA_SANITIZE AND NOT TESSERA_FUZZ_INSTRUMENT)
   set(_tessera_web_default ON)
 else()
   set(_tessera_web_default OFF)
