@@ -9,6 +9,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 #include "WebTestScene.h"
 #include "app/ViewerTestUtil.h"
@@ -163,6 +164,22 @@ TEST_F(ExportWeb, AMissingPlayerIsNamed) {
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find((m_dir / "nowhere").string()), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(site));
+}
+
+// An install may keep the page beside the player folder (share/tessera/web/index.html).
+TEST_F(ExportWeb, FindsThePageBesideThePlayerFolder) {
+    const fs::path web = m_dir / "web";
+    fs::create_directories(web / "player");
+    std::ofstream(web / "index.html") << "<!doctype html><title>beside</title>\n";
+    std::ofstream(web / "player" / "main.js") << "export {};\n";
+    const fs::path site = m_dir / "site";
+    const ToolRun run = runBake("export-web " + shellQuote(webTestScene().package.string()) + " --out " +
+                                shellQuote(site.string()) + " --player " + shellQuote((web / "player").string()));
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    std::ifstream page(site / "index.html");
+    const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("beside"), std::string::npos) << text;
+    EXPECT_TRUE(fs::is_regular_file(site / "player" / "main.js"));
 }
 
 TEST_F(ExportWeb, HelpNamesTheOptions) {
