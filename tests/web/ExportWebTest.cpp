@@ -115,6 +115,14 @@ TEST_F(ExportWeb, ReplacesAPreviousExportButNotAnotherFolderWithoutForce) {
     EXPECT_TRUE(fs::is_regular_file(site / "scene" / "scene.json"));
     expectNoTemporaries(site);
 
+    // With a trailing slash: the same folder.
+    const ToolRun slash = exportWeb(webTestScene().package, site.string() + "/");
+    ASSERT_EQ(slash.exitCode, 0) << slash.output;
+    EXPECT_TRUE(fs::is_regular_file(site / "scene" / "scene.json"));
+    for (const auto& entry : fs::directory_iterator(site))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+    expectNoTemporaries(site);
+
     const fs::path other = m_dir / "other";
     fs::create_directories(other);
     std::ofstream(other / "notes.txt") << "mine\n";

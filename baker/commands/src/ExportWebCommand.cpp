@@ -243,7 +243,9 @@ Command registerExportWebCommand(CLI::App& root) {
     app->add_option("--player", o->player,
                     "The web player folder to copy (default: share/tessera/web/player beside the program)");
     return Command{app, [o]() -> Status {
-        const fs::path out = fs::path(o->out).lexically_normal();
+        // "site/" is the folder "site": the temporary goes beside it, not into it.
+        fs::path out = fs::path(o->out).lexically_normal();
+        if (out.filename().empty() && out.has_parent_path()) out = out.parent_path();
         TESSERA_CHECK(checkOutputDirectory(out, "--out"));
         TESSERA_CHECK(checkReplaceable(out, o->force));
         TESSERA_TRY(const PlayerFiles player, findPlayer(o->player));
