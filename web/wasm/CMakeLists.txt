@@ -20,12 +20,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -O2. Exceptions as WebAssembly's own (-fwasm-exceptions: free until one is thrown): the
+# TESSERA_WEB_OPT: -Os, smaller to download than -O2 and no slower on the test scene. Exceptions as WebAssembly's own (-fwasm-exceptions: free until one is thrown): the
 # engine reports errors as Result values, but a few readers of untrusted JSON catch what
 # nlohmann::json throws (frame/TestCamera.cpp), and without catching, a throw would abort the
 # whole module instead of naming the problem.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(TESSERA_WEB_OPT -Os CACHE STRING "The WebAssembly build's optimisation flag (-O2, -Os, -Oz)")
+set(CMAKE_CXX_FLAGS_RELEASE "${TESSERA_WEB_OPT} -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "${TESSERA_WEB_OPT} -DNDEBUG")
 add_compile_options(-fwasm-exceptions)
 add_link_options(-fwasm-exceptions)
 
@@ -91,7 +92,7 @@ tessera_project_target(tessera-core)
 set_target_properties(tessera-core PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${TESSERA_WEB_PLAYER_DIR})
 target_link_options(tessera-core PRIVATE
   --bind
-  -O2
+  ${TESSERA_WEB_OPT}
   -sMODULARIZE=1
   -sEXPORT_ES6=1
   -sEXPORT_NAME=createTesseraCore
