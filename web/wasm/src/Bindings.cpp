@@ -5,6 +5,8 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <optional>
+
 #include "PlayerCore.h"
 #include "WebJson.h"
 #include "tessera/frame/FrameUniforms.h"
@@ -29,11 +31,24 @@ val copyOf(const T* data, size_t count) {
 
 std::string errorOf(const Status& status) { return status.ok() ? std::string() : status.error().message; }
 
+// What the engine throws on untrusted input is caught where it reads it; what is left is the
+// allocator's (a package whose sizes do not fit the page's memory): an error, not an abort.
+template <class F>
+std::string guarded(const std::string& name, F&& run) {
+    try {
+        return run();
+    } catch (const std::exception& e) {
+        return fmt::format("{}: {}", name, e.what());
+    }
+}
+
 class PlayerCoreJs {
 public:
     explicit PlayerCoreJs(std::string name) : m_core(std::move(name)) {}
 
-    std::string open(const val& head, const val& index) { return errorOf(m_core.open(bytesOf(head), bytesOf(index))); }
+    std::string open(const val& head, const val& index) {
+        return guarded(m_core.name(), [&] { return errorOf(m_core.open(bytesOf(head), bytesOf(index))); });
+    }
     int viewCount() const { return m_core.viewCount(); }
     int viewsPerFrame() const { return m_core.viewsPerFrame(); }
     double viewGroupBytes(int v) const {
@@ -48,7 +63,9 @@ public:
     std::string wantedViews(const std::string& camera, int count) const {
         return m_core.wantedViewsJson(camera, count);
     }
-    std::string loadView(int v, const val& bytes) { return errorOf(m_core.loadView(v, bytesOf(bytes))); }
+    std::string loadView(int v, const val& bytes) {
+        return guarded(m_core.name(), [&] { return errorOf(m_core.loadView(v, bytesOf(bytes))); });
+    }
     void dropView(int v) { m_core.dropView(v); }
     double viewHostBytes(int v) const {
         auto data = m_core.view(v);
@@ -103,11 +120,16 @@ public:
     val frame(const std::string& cameraJson, int width, int height, const std::string& settingsJson,
               const std::string& residentJson) const {
         val out = val::object();
-        auto planned = m_core.planFrameJson(cameraJson, width, height, settingsJson, residentJson);
-        if (!planned.ok()) {
-            out.set("error", planned.error().message);
+        std::optional<Result<PlannedFrame>> result;
+        const std::string thrown = guarded(m_core.name(), [&] {
+            result = m_core.planFrameJson(cameraJson, width, height, settingsJson, residentJson);
+            return std::string();
+        });
+        if (!result || !result->ok()) {
+            out.set("error", result ? result->error().message : thrown);
             return out;
         }
+        const Result<PlannedFrame>& planned = *result;
         const PlannedFrame& f = *planned;
         out.set("error", std::string());
         out.set("views", val::array(f.views.begin(), f.views.end()));
