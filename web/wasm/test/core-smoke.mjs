@@ -56,6 +56,13 @@ function sameJson(a, b, what) {
     check(close(JSON.parse(a), JSON.parse(b)), `${what}: ${a} differs from the native ${b}`);
 }
 
+for (const file of ['fzstd/esm/index.mjs', 'draco3d/draco_decoder_nodejs.js'])
+    if (!fs.existsSync(`${args['node-modules']}/${file}`))
+        throw new Error(`core-smoke: ${args['node-modules']}/${file} is missing (run \`npm ci --prefix web\`)`);
+for (const file of ['tessera-core.js', 'tessera-core.wasm'])
+    if (!fs.existsSync(`${args.core}/${file}`))
+        throw new Error(`core-smoke: ${args.core}/${file} is missing (build the target tessera_web)`);
+
 const work = path.resolve(args.work);
 fs.rmSync(work, {recursive: true, force: true});
 fs.mkdirSync(work, {recursive: true});
