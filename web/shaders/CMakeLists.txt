@@ -102,6 +102,15 @@ add_custom_command(
 # The decoders the core calls for zstd and Draco chunks (web/wasm/src/codecs.js), from the npm
 # packages of web/package-lock.json (`npm ci --prefix web`): copied, never downloaded.
 set(node_modules ${web_dir}/node_modules)
+# Without them the player could not decode a package: no player at all then (export-web
+# says where it looked), rather than one that fails in the browser.
+foreach(from fzstd/esm/index.mjs draco3d/draco_decoder_nodejs.js draco3d/draco_decoder.wasm)
+  if(NOT EXISTS ${node_modules}/${from})
+    message(WARNING "web player: ${node_modules}/${from} is missing (run `npm ci --prefix web`, "
+                    "which scripts/setup does): the web player is not built")
+    return()
+  endif()
+endforeach()
 set(vendor_copies)
 foreach(pair "fzstd/esm/index.mjs=vendor/fzstd.mjs"
              "draco3d/draco_decoder_nodejs.js=vendor/draco/draco_decoder.js"
@@ -109,11 +118,6 @@ foreach(pair "fzstd/esm/index.mjs=vendor/fzstd.mjs"
   string(REPLACE "=" ";" pair "${pair}")
   list(GET pair 0 from)
   list(GET pair 1 to)
-  if(NOT EXISTS ${node_modules}/${from})
-    message(WARNING "web player: ${node_modules}/${from} is missing (run `npm ci --prefix web`); "
-                    "the player cannot decode zstd or Draco chunks without it")
-    continue()
-  endif()
   add_custom_command(
     OUTPUT ${web_out}/player/${to}
     COMMAND ${CMAKE_COMMAND} -E copy ${node_modules}/${from} ${web_out}/player/${to}

@@ -86,7 +86,11 @@ const nodeModules = path.resolve(args['node-modules']);
 const fzstd = await import(pathToFileURL(`${nodeModules}/fzstd/esm/index.mjs`).href);
 const require = createRequire(import.meta.url);
 const draco = await require(`${nodeModules}/draco3d/draco_decoder_nodejs.js`)();
-const {default: createTesseraCore} = await import(pathToFileURL(`${path.resolve(args.core)}/tessera-core.js`).href);
+// An .mjs copy: the core is an ES module, and a node that does not guess a .js file's module
+// type from its syntax (Debian's node 18) would load it as CommonJS.
+fs.mkdirSync(work, {recursive: true});
+fs.copyFileSync(`${args.core}/tessera-core.js`, `${work}/tessera-core.mjs`);
+const {default: createTesseraCore} = await import(pathToFileURL(path.resolve(`${work}/tessera-core.mjs`)).href);
 const core = await createTesseraCore({fzstd, draco, wasmBinary: fs.readFileSync(`${args.core}/tessera-core.wasm`)});
 
 const p = new core.PlayerCore('street.tpk');
