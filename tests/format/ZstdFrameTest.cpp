@@ -28,9 +28,14 @@ std::vector<std::byte> compress(const std::vector<std::byte>& raw, int level, bo
     return out;
 }
 
-// What libzstd says of `bytes`, where it can say it.
+// What libzstd says of `bytes`, where it can say it, for a standard frame (the readers refuse
+// any other before asking libzstd, which also reads its legacy formats).
 void expectAgreesWithLibzstd(const std::vector<std::byte>& bytes, const std::string& what) {
     const ZstdFrame frame = parseZstdFrame(bytes);
+    if (!isStandardZstdFrame(bytes)) {
+        EXPECT_FALSE(frame.valid) << what;
+        return;
+    }
     const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
     if (declared == ZSTD_CONTENTSIZE_UNKNOWN) {
         EXPECT_TRUE(frame.valid) << what;
@@ -103,4 +108,15 @@ TEST(ZstdFrame, CorruptFramesAgreeWithLibzstdOrAreRefused) {
                                               std::byte{0x18}, std::byte{0},    std::byte{0},
                                               std::byte{0},    std::byte{0}};
     EXPECT_FALSE(parseZstdFrame(skippable).valid) << "a chunk holds a standard frame";
+}
+
+TEST(ZstdFrame, LegacyFramesAreNotStandardOnes) {
+    // A standard frame with the magic number of zstd 0.7's format: libzstd still reads its
+    // header, both readers refuse it.
+    std::vector<std::byte> legacy = compress(sample(3088, true, 1), 3, true, true);
+    ASSERT_TRUE(isStandardZstdFrame(legacy));
+    legacy[0] = std::byte{0x27};
+    EXPECT_FALSE(isStandardZstdFrame(legacy));
+    EXPECT_FALSE(parseZstdFrame(legacy).valid);
+    EXPECT_FALSE(isStandardZstdFrame(std::vector<std::byte>(3)));
 }

@@ -71,6 +71,9 @@ void checkZstdFrames(const PackageReader& reader) {
     for (const TocEntry& e : reader.entries()) {
         if (e.codec != uint32_t(Codec::Zstd)) continue;
         const auto stored = bytes.subspan(e.offset, e.storedSize);
+        // Both readers refuse a chunk that is not one standard frame before they ask
+        // libzstd, which also answers for its legacy formats.
+        if (!isStandardZstdFrame(stored)) continue;
         const ZstdFrame frame = parseZstdFrame(stored);
         const unsigned long long declared = ZSTD_getFrameContentSize(stored.data(), stored.size());
         if (declared != ZSTD_CONTENTSIZE_ERROR && declared != ZSTD_CONTENTSIZE_UNKNOWN &&

@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "tessera/format/ZstdFrame.h"
+
 namespace tessera::format::detail {
 
 std::vector<std::byte> zstdCompress(std::span<const std::byte> raw, int level) {
@@ -20,6 +22,9 @@ std::vector<std::byte> zstdCompress(std::span<const std::byte> raw, int level) {
 }
 
 Result<std::vector<std::byte>> zstdDecompress(std::span<const std::byte> stored, uint64_t rawSize) {
+    // One standard frame: libzstd also decodes the legacy formats (other magic numbers), which
+    // no writer produces and the web build's decoder refuses, so both refuse them.
+    if (!isStandardZstdFrame(stored)) return makeError("not a zstd frame");
     const unsigned long long declared = ZSTD_getFrameContentSize(stored.data(), stored.size());
     if (declared == ZSTD_CONTENTSIZE_ERROR) return makeError("not a zstd frame");
     if (declared == ZSTD_CONTENTSIZE_UNKNOWN)

@@ -17,11 +17,16 @@ constexpr uint32_t kZstdMagic = 0xFD2FB528u;
 // (unless single segment), dictionary id, content size; then blocks of a 3-byte header each
 // (last flag, type, size; an RLE block stores one byte whatever its size says), then the
 // optional 4-byte checksum.
+bool isStandardZstdFrame(std::span<const std::byte> bytes) {
+    return bytes.size() >= 4 &&
+           readLittle(reinterpret_cast<const uint8_t*>(bytes.data()), 4) == kZstdMagic;
+}
+
 ZstdFrame parseZstdFrame(std::span<const std::byte> bytes) {
     ZstdFrame frame;
     const auto* p = reinterpret_cast<const uint8_t*>(bytes.data());
     const uint64_t n = bytes.size();
-    if (n < 5 || readLittle(p, 4) != kZstdMagic) return frame;
+    if (n < 5 || !isStandardZstdFrame(bytes)) return frame;
     const uint8_t descriptor = p[4];
     if (descriptor & 0x08) return frame;  // the reserved bit
     const int sizeFlag = descriptor >> 6;

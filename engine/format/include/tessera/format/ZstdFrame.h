@@ -19,6 +19,10 @@ struct ZstdFrame {
     uint64_t frameSize = 0;     // the frame's bytes up to its checksum; 0: it runs past the end
 };
 
+// Whether `bytes` start with the magic number of a standard zstd frame (RFC 8878); legacy
+// and skippable frames do not.
+bool isStandardZstdFrame(std::span<const std::byte> bytes);
+
 // Skippable frames and dictionary-free or not, any frame that is not a standard one is
 // invalid here: a chunk holds one standard frame.
 ZstdFrame parseZstdFrame(std::span<const std::byte> bytes);
