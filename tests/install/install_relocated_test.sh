@@ -56,6 +56,16 @@ if [ ! -s frames/frame_0000.png ]; then
   ls -la frames >&2 || true
   exit 1
 fi
+# Where the build has the web player, the moved export-web finds it in the prefix.
+if [ -f "$build/share/tessera/web/player/player.js" ]; then
+  step "export-web" "$bin/tessera-bake" -q export-web scene.tpk --out site
+  for file in index.html player/player.js player/shaders.js scene/head.bin scene/index.bin; do
+    if [ ! -s "site/$file" ]; then
+      echo "install_relocated: export-web wrote no site/$file" >&2
+      exit 1
+    fi
+  done
+fi
 # Without its assets the program fails naming the path it looked at.
 rm -rf "$work/b/share/tessera/assets"
 if "$bin/tessera-bake" -q synth --out missing --views 2 --test-views 0 --size 64x48 2>error.txt; then
