@@ -7,6 +7,7 @@ tessera_baker_library(bake
   Exposure.cpp
   GroundTruthReport.cpp
   LabelTable.cpp
+  SuperpixelScale.cpp
   ViewWork.cpp
 )
 target_link_libraries(tessera_baker_bake

@@ -61,3 +61,13 @@ TEST(BakeCommand, TinyImagesAreAnErrorNotACrash) {
                   {"img0.png", "too small"});
     EXPECT_TRUE(fs::is_empty(out.parent_path()));
 }
+
+// --superpixel-size is auto or a size in pixels; anything else is refused before the bake.
+TEST(BakeCommand, SuperpixelSizeIsAutoOrPixels) {
+    const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-spsize");
+    const fs::path out = tessera::pipeline_test::scratch("cli-spsize-out") / "scene.tpk";
+    const std::string in = "bake " + capture.string() + " --quiet --out " + out.string();
+    for (const std::string bad : {"1", "0", "12px", "big", "99999"})
+        expectRefused(bake(in + " --superpixel-size " + bad), {"--superpixel-size", bad});
+    EXPECT_TRUE(fs::is_empty(out.parent_path()));
+}

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "ViewWork.h"
 #include "bake/BakeSchedule.h"
 #include "bake/Exposure.h"
+#include "bake/SuperpixelScale.h"
 #include "import/MemoryBudget.h"
 #include "package/PackStream.h"
 #include "shard/SpatialOrder.h"
@@ -69,6 +71,24 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The superpixel size for the capture (bake/SuperpixelScale.h), from every view's size and
+// its well-seen dense observations (densify's points seen by minViews views or more, the
+// depth samples keep), read one view at a time. Structure-from-motion tracks do not count:
+// they sit on corners and texture, so how many there are says little about whether every
+// small superpixel would hold samples (on the synthetic street's sparse tracks, superpixels
+// sized by them lose to the reference size).
+Result<SuperpixelScaleSurvey> surveySuperpixelScale(const Capture& capture, const DepthSampleOptions& samples) {
+    SuperpixelScaleSurvey survey;
+    for (const InputView& view : capture.views) {
+        TESSERA_TRY(const std::vector<PointObservation> observations, loadObservations(view));
+        const auto wellSeen = std::count_if(observations.begin(), observations.end(), [&](const PointObservation& o) {
+            return o.views > 0 && o.views >= samples.minViews;
+        });
+        survey.addView(view.camera.width(), view.camera.height(), static_cast<uint64_t>(wellSeen));
+    }
+    return survey;
 }
 
 // The views' data in memory while the bake walks its schedule: computed when a step needs
@@ -319,8 +339,9 @@ void finishReport(BakeReport& report, const Capture& capture, const std::vector<
 }  // namespace
 
 Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outPath,
-                               const BakeOptions& options, const BakeRun& run) {
+                               const BakeOptions& requested, const BakeRun& run) {
     const auto start = std::chrono::steady_clock::now();
+    BakeOptions options = requested;  // with the superpixel size resolved, as the package records it
     const std::optional<ShardSpec>& shard = run.shard;
     BakeReport report;
     report.shard = shard;
@@ -328,7 +349,9 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
 
     auto t0 = std::chrono::steady_clock::now();
     ImportOptions import = options.import;
-    import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize);
+    import.minImageSide = std::max(import.minImageSide, options.superpixels.regionSize
+                                                            ? options.superpixels.regionSize
+                                                            : SuperpixelScaleOptions{}.referenceSize);
     import.loadImages = false;  // each view's image is loaded when the view is computed
     import.loadObservations = false;  // and its observations, from the import's temporary file
     TESSERA_TRY(Capture capture, importCapture(capturePath, import));
@@ -347,6 +370,13 @@ Result<BakeReport> bakeCapture(const fs::path& capturePath, const fs::path& outP
     // the same in every shard (merged packages are the unsharded bake's bytes). It decodes
     // each photo before any long work, so that a truncated one is found first.
     TESSERA_TRY(capture.exposure, estimateExposure(capture));
+    if (!options.superpixels.regionSize) {
+        TESSERA_TRY(const SuperpixelScaleSurvey survey, surveySuperpixelScale(capture, options.depthSamples));
+        options.superpixels.regionSize = survey.chosenSize();
+        report.superpixelScale = survey.describe();
+        logInfo("superpixel size: {}", report.superpixelScale);
+    }
+    report.superpixelSize = options.superpixels.regionSize;
     const double importSeconds = secondsSince(t0);
     std::vector<size_t> slotOf(n, 0);  // a view's index in the package
     for (size_t k = 0; k < own.size(); ++k) slotOf[own[k]] = k;

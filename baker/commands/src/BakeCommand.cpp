@@ -37,6 +37,21 @@ Result<std::array<double, kLabelCount>> parsePrior(const std::string& text) {
     return prior;
 }
 
+// A size in pixels, or 0 for "auto" (the bake chooses it from the capture's depth).
+Result<int> parseSuperpixelSize(const std::string& text) {
+    if (text == "auto") return 0;
+    size_t used = 0;
+    int size = 0;
+    try {
+        size = std::stoi(text, &used);
+    } catch (...) {
+        used = 0;
+    }
+    if (used != text.size() || size < 2 || size > 4096)
+        return makeError("--superpixel-size: '{}' is not auto or a size from 2 to 4096 pixels", text);
+    return size;
+}
+
 }  // namespace
 
 Result<uint64_t> parseByteSize(const std::string& text, const std::string& option) {
@@ -72,6 +87,7 @@ struct BakeCommandOptions {
     std::string prior = "1,1,1,0";
     bool noMesh = false;
     std::string slic = "slic";
+    std::string superpixelSize = "auto";
     int threads = 0;
     bool noDense = false;
     bool noDenseVisibility = false;
@@ -92,6 +108,7 @@ Status runBake(const BakeCommandOptions& o) {
     else if (o.slic == "slico") options.superpixels.algorithm = SlicAlgorithm::Slico;
     else if (o.slic == "mslic") options.superpixels.algorithm = SlicAlgorithm::Mslic;
     else return makeError("--slic: unknown variant '{}' (slic, slico, mslic)", o.slic);
+    TESSERA_TRY(options.superpixels.regionSize, parseSuperpixelSize(o.superpixelSize));
     if (o.threads < 0) return makeError("--threads must be >= 0");
     if (o.bake.import.maxImagePixels < 1) return makeError("--max-image-pixels must be >= 1");
     const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -167,7 +184,10 @@ Command registerBakeCommand(CLI::App& root) {
                     "Refuse cameras and photos with more pixels than this (checked before decoding)")
         ->capture_default_str()->group(input);
     auto* seg = "Superpixels";
-    app->add_option("--superpixel-size", b.superpixels.regionSize, "SLIC region size in pixels")
+    app->add_option("--superpixel-size", o->superpixelSize,
+                    "SLIC region size in pixels, or auto: 24 at 1536x1024 and in proportion on smaller photos (a "
+                    "superpixel covers the same share of a view), down to 8, but never smaller than holds 20 of the "
+                    "capture's well-seen dense-stereo samples on average (densify's; without them, 24)")
         ->capture_default_str()->group(seg);
     app->add_option("--compactness", b.superpixels.ruler, "SLIC compactness (ruler)")->capture_default_str()->group(seg);
     app->add_option("--slic", o->slic, "SLIC variant: slic, slico, mslic")->capture_default_str()->group(seg);

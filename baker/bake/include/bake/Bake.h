@@ -25,7 +25,9 @@ namespace tessera::baker {
 
 struct BakeOptions {
     ImportOptions import;
-    SuperpixelOptions superpixels;
+    // regionSize 0: the size the capture's depth supports, chosen by the bake
+    // (bake/SuperpixelScale.h) and recorded in the package as the size used.
+    SuperpixelOptions superpixels{.regionSize = 0};
     DepthSampleOptions depthSamples;
     DepthSynthesisOptions synthesis;
     GeometryOptions geometry;
@@ -43,6 +45,8 @@ struct StageTime {
 struct BakeReport {
     std::vector<StageTime> stages;
     double totalSeconds = 0;
+    int superpixelSize = 0;        // the SLIC region size baked with
+    std::string superpixelScale;   // how it was chosen, where the options left it to the bake
     size_t views = 0;     // views baked into the package
     size_t computed = 0;  // views whose superpixels and geometry were computed (a shard's and their neighbours)
     std::optional<ShardSpec> shard;
