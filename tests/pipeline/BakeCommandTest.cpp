@@ -67,7 +67,7 @@ TEST(BakeCommand, SuperpixelSizeIsAutoOrPixels) {
     const fs::path capture = tessera::pipeline_test::makeTinyCapture("cli-spsize");
     const fs::path out = tessera::pipeline_test::scratch("cli-spsize-out") / "scene.tpk";
     const std::string in = "bake " + capture.string() + " --quiet --out " + out.string();
-    for (const std::string bad : {"1", "0", "12px", "big", "99999"})
-        expectRefused(bake(in + " --superpixel-size " + bad), {"--superpixel-size", bad});
+    for (const char* bad : {"1", "0", "12px", "big", "99999"})
+        expectRefused(bake(in + " --superpixel-size " + bad), {"--superpixel-size", std::string("'") + bad + "'"});
     EXPECT_TRUE(fs::is_empty(out.parent_path()));
 }
