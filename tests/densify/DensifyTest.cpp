@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
 
+#include "bake/Bake.h"
 #include "densify/DenseCloudWriter.h"
 #include "densify/Densify.h"
 #include "import/CaptureImport.h"
 #include "import/DensePoints.h"
+#include "tessera/format/PackageReader.h"
 #include "DensifyFixture.h"
 
 namespace fs = std::filesystem;
@@ -88,4 +91,33 @@ TEST(Densify, ReportsACaptureWithoutAModel) {
     auto r = densify::runDensify(o);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("sparse"), std::string::npos) << r.error().message;
+}
+
+// With densify's points the bake's default superpixel size comes down from 24 (these
+// 240x160 photos are under the 8 px floor in proportion, so the samples it holds decide);
+// without them it stays 24. The package records the size used.
+TEST(Densify, TheBakeSizesSuperpixelsToTheDenseDepth) {
+    const auto& d = densified();
+    baker::BakeOptions options;  // --superpixel-size auto
+    options.selection.neighbours = 2;
+    const fs::path folder = scratch("densify-superpixel-size");
+    auto dense = baker::bakeCapture(d.capture, folder / "dense.tpk", options);
+    ASSERT_TRUE(dense.ok()) << dense.error().message;
+    EXPECT_GE(dense->superpixelSize, 8) << dense->superpixelScale;
+    EXPECT_LT(dense->superpixelSize, 24) << dense->superpixelScale;
+    EXPECT_EQ(dense->superpixelScale.rfind(std::to_string(dense->superpixelSize) + " px (", 0), 0u)
+        << dense->superpixelScale;
+
+    options.import.useDense = false;
+    auto sparse = baker::bakeCapture(d.capture, folder / "sparse.tpk", options);
+    ASSERT_TRUE(sparse.ok()) << sparse.error().message;
+    EXPECT_EQ(sparse->superpixelSize, 24) << sparse->superpixelScale;
+
+    for (const auto& [file, size] : {std::pair{"dense.tpk", dense->superpixelSize}, std::pair{"sparse.tpk", 24}}) {
+        auto reader = format::PackageReader::open(folder / file);
+        ASSERT_TRUE(reader.ok()) << reader.error().message;
+        auto meta = reader->metadata();
+        ASSERT_TRUE(meta.ok()) << meta.error().message;
+        EXPECT_EQ((*meta)["options"]["superpixels"]["region_size"], size) << file;
+    }
 }
