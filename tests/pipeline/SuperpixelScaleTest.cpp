@@ -13,6 +13,13 @@ void addViews(SuperpixelScaleSurvey& survey, int views, int w, int h, double den
         survey.addView(w, h, static_cast<uint64_t>(density * w * h));
 }
 
+// The size chosen for 10 such views.
+int chosenSizeFor(int w, int h, double density) {
+    SuperpixelScaleSurvey survey;
+    addViews(survey, 10, w, h, density);
+    return survey.chosenSize();
+}
+
 }  // namespace
 
 TEST(SuperpixelScale, ReferencePhotosKeepTheReferenceSize) {
@@ -23,23 +30,15 @@ TEST(SuperpixelScale, ReferencePhotosKeepTheReferenceSize) {
 
 TEST(SuperpixelScale, SmallerPhotosWithDenseDepthGetSmallerSuperpixels) {
     // A quarter of the reference's pixels: half its edge length.
-    SuperpixelScaleSurvey quarter;
-    addViews(quarter, 10, 768, 512, 0.5);
-    EXPECT_EQ(quarter.chosenSize(), 12);
+    EXPECT_EQ(chosenSizeFor(768, 512, 0.5), 12);
     // An eighth of LLFF's full-size photos: the floor's neighbourhood, never under it.
-    SuperpixelScaleSurvey small;
-    addViews(small, 10, 504, 378, 0.5);
-    EXPECT_EQ(small.chosenSize(), 8);
-    SuperpixelScaleSurvey tiny;
-    addViews(tiny, 10, 160, 120, 0.5);
-    EXPECT_EQ(tiny.chosenSize(), 8);
+    EXPECT_EQ(chosenSizeFor(504, 378, 0.5), 8);
+    EXPECT_EQ(chosenSizeFor(160, 120, 0.5), 8);
 }
 
 TEST(SuperpixelScale, SparseDepthKeepsSuperpixelsThatHoldTheirSamples) {
     // 0.02 samples a pixel: 20 samples need about 32 px squares, over the reference: 24.
-    SuperpixelScaleSurvey sparse;
-    addViews(sparse, 10, 504, 378, 0.02);
-    EXPECT_EQ(sparse.chosenSize(), 24);
+    EXPECT_EQ(chosenSizeFor(504, 378, 0.02), 24);
     // In between, the size that holds minSamples: sqrt(20 / 0.125) = 12.6.
     SuperpixelScaleSurvey medium;
     addViews(medium, 10, 504, 378, 0.125);
